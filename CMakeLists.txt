@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.16)
+project(liftdyn VERSION 0.1.0 DESCRIPTION "Dynamic stability of ship lifts and anti-sway planning of crane trolleys" LANGUAGES CXX)
+
+option(LIFTDYN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LIFTDYN_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" OFF)
+option(LIFTDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings are errors for the project's own targets only (never exported to consumers).
+add_library(liftdyn_warnings INTERFACE)
+target_compile_options(liftdyn_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(LIFTDYN_SANITIZE)
+  target_compile_options(liftdyn_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(liftdyn_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps/liftdyn)
+
+if(LIFTDYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LIFTDYN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# ---- install and CMake package -------------------------------------------------------------
+install(DIRECTORY include/liftdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES data/ship_lifts.csv data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/liftdyn)
+install(EXPORT liftdynTargets NAMESPACE liftdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
+configure_package_config_file(cmake/liftdynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/liftdynConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/liftdynConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/liftdynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/liftdynConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)

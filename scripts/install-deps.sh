@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package liftdyn needs to build, test, benchmark and draw its figures.
+# Idempotent: packages already present are left as they are. Run as root (or with sudo).
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libsundials-dev libnlopt-cxx-dev libnlopt-dev
+  libgtest-dev libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
+  clang-format python3 python3-numpy python3-scipy python3-matplotlib
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present" >&2
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "install-deps: installing ${missing[*]}" >&2
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2

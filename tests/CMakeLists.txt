@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per <concept>_test.cpp (one per header). The data directory and the path of the
+# command-line program are passed as compile definitions so tests read the bundled files and run the CLI.
+function(liftdyn_add_test source)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE liftdyn::liftdyn GTest::gtest GTest::gtest_main liftdyn_warnings)
+  target_compile_definitions(${name} PRIVATE
+    LIFTDYN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    LIFTDYN_CLI="$<TARGET_FILE:liftdyn_cli>")
+  add_dependencies(${name} liftdyn_cli)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB_RECURSE LIFTDYN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source ${LIFTDYN_TEST_SOURCES})
+  liftdyn_add_test(${source})
+endforeach()
