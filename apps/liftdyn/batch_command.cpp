@@ -1,0 +1,119 @@
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "liftdyn/batch.hpp"
+#include "options.hpp"
+#include "output.hpp"
+
+namespace liftdyn::cli {
+namespace {
+
+struct BatchCommand {
+  LiftsFileOptions lifts;
+  std::string format;
+  bool no_time = false;
+};
+
+std::optional<double> found(const CriticalDistance& c) {
+  if (c.status != CriticalStatus::kFound) return std::nullopt;
+  return c.a_cr;
+}
+
+std::optional<double> published(const LiftRecord& r, const std::string& key) {
+  const auto it = r.published.find(key);
+  if (it == r.published.end()) return std::nullopt;
+  return it->second;
+}
+
+/// Relative deviation of the engine's value from the published one [%].
+std::optional<double> deviation_percent(const std::optional<double>& engine, const std::optional<double>& paper) {
+  if (!engine || !paper || *paper == 0.0) return std::nullopt;
+  return 100.0 * (*engine - *paper) / *paper;
+}
+
+void run(const BatchCommand& command) {
+  if (!command.no_time) {
+    throw std::invalid_argument(
+        "batch: the time-domain columns are not available in this build; pass --no-time");
+  }
+  const LiftTable table = command.lifts.load();
+  BatchOptions options;
+  options.variant = command.lifts.variant();
+  struct Evaluated {
+    const LiftRecord* record;
+    BatchRow row;
+  };
+  std::vector<Evaluated> evaluated;
+  for (const auto& record : table.lifts) evaluated.push_back({&record, evaluate_batch_row(record, options)});
+
+  if (command.format == "json") {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& [record, row] : evaluated) {
+      nlohmann::json published_values = nlohmann::json::object();
+      for (const auto& [key, value] : record->published) published_values[key] = value;
+      rows.push_back({{"name", row.name},
+                      {"a0", row.a0},
+                      {"a_cr_eq18", json_number(row.a_cr_eq18)},
+                      {"a_prime_eq23", json_number(row.a_prime_eq23)},
+                      {"a_dprime_eq29", row.a_dprime_eq29},
+                      {"a_cr_static", json_number(found(row.a_cr_static))},
+                      {"a_cr_static_status", critical_status_name(row.a_cr_static.status)},
+                      {"a_cr_eigen", json_number(found(row.a_cr_eigen))},
+                      {"a_cr_eigen_status", critical_status_name(row.a_cr_eigen.status)},
+                      {"a_cr_time_damped", json_number(row.a_cr_time_damped)},
+                      {"a_cr_time_undamped", json_number(row.a_cr_time_undamped)},
+                      {"n_eq18", json_number(row.n_eq18)},
+                      {"n_eigen", json_number(row.n_eigen)},
+                      {"stable_at_a0", row.stable_at_a0},
+                      {"published", published_values}});
+    }
+    emit(nlohmann::json{{"lifts_file", table.file}, {"model", command.lifts.model}, {"lifts", rows}}.dump(2) +
+         "\n");
+    return;
+  }
+  TextTable out;
+  out.columns = {"name",          "a0",          "a_cr_eq18",        "a_prime_eq23",       "a_dprime_eq29",
+                 "a_cr_static",   "a_cr_eigen",  "a_cr_time_damped", "a_cr_time_undamped", "n_eq18",
+                 "n_eigen",       "stable_at_a0", "pub_a_cr",        "pub_a_prime",        "pub_a_dprime",
+                 "pub_n",         "dev_a_cr_eq18_pct", "dev_a_prime_pct", "dev_a_dprime_pct"};
+  for (const auto& [record, row] : evaluated) {
+    const auto pub_a_cr = published(*record, "a_cr");
+    const auto pub_a_prime = published(*record, "a_prime");
+    const auto pub_a_dprime = published(*record, "a_dprime");
+    auto percent = [](const std::optional<double>& v) { return v ? fmt::format("{:.2f}", *v) : std::string(); };
+    out.rows.push_back({row.name, format_number(row.a0), format_number(row.a_cr_eq18),
+                        format_number(row.a_prime_eq23), format_number(row.a_dprime_eq29),
+                        format_number(found(row.a_cr_static)), format_number(found(row.a_cr_eigen)),
+                        format_number(row.a_cr_time_damped), format_number(row.a_cr_time_undamped),
+                        format_number(row.n_eq18), format_number(row.n_eigen),
+                        row.stable_at_a0 ? "true" : "false", format_number(pub_a_cr), format_number(pub_a_prime),
+                        format_number(pub_a_dprime), format_number(published(*record, "n")),
+                        percent(deviation_percent(row.a_cr_eq18, pub_a_cr)),
+                        percent(deviation_percent(row.a_prime_eq23, pub_a_prime)),
+                        percent(deviation_percent(row.a_dprime_eq29, pub_a_dprime))});
+  }
+  if (command.format == "csv") {
+    emit(render_csv(out));
+  } else {
+    std::string text = render_table(out);
+    text += fmt::format("\nlifts file: {}; model: {}; a_cr_* in m; dev_* = (engine - published) / published\n",
+                        table.file, command.lifts.model);
+    emit(text);
+  }
+}
+
+}  // namespace
+
+void register_batch_command(CLI::App& app) {
+  auto command = std::make_shared<BatchCommand>();
+  CLI::App* sub = app.add_subcommand("batch", "every critical distance of every lift in the lifts file");
+  add_lifts_file_options(sub, command->lifts);
+  add_format_option(sub, command->format, {"table", "csv", "json"});
+  sub->add_flag("--no-time", command->no_time, "leave the time-domain columns empty");
+  sub->callback([command] { run(*command); });
+}
+
+}  // namespace liftdyn::cli

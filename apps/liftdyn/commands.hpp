@@ -1,0 +1,15 @@
+#pragma once
+/// \file commands.hpp
+/// The subcommands of the `liftdyn` program (contract: ../shared/contract.md, copied in docs/cli.md).
+/// Each registers itself on the application; its callback computes everything first and prints the
+/// whole result at once, so an error never leaves a partial result on stdout.
+
+#include <CLI/CLI.hpp>
+
+namespace liftdyn::cli {
+
+void register_batch_command(CLI::App& app);
+void register_stability_command(CLI::App& app);
+void register_critical_command(CLI::App& app);
+
+}  // namespace liftdyn::cli

@@ -1,0 +1,75 @@
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "liftdyn/critical_distance.hpp"
+#include "liftdyn/design_formulas.hpp"
+#include "options.hpp"
+#include "output.hpp"
+
+namespace liftdyn::cli {
+namespace {
+
+struct CriticalCommand {
+  LiftOptions lift;
+  std::string method;
+  bool undamped = false;
+  std::string format;
+};
+
+CriticalDistance compute(const CriticalCommand& command, const LiftParameters& p) {
+  CriticalDistanceOptions options;
+  options.variant = command.lift.variant();
+  if (command.method == "static") return a_cr_static(p, options);
+  if (command.method == "eigen") return a_cr_eigen(p, options);
+  if (command.method == "eq18") {
+    CriticalDistance c;
+    const auto a = a_cr_eq18(p);
+    c.status = a ? CriticalStatus::kFound : CriticalStatus::kFailed;
+    c.a_cr = a.value_or(0.0);
+    c.message = a ? fmt::format("Eq. (18) as printed: a_cr = {:.6f} m", *a) : "Eq. (18) has no real value";
+    return c;
+  }
+  throw std::invalid_argument("critical: --method " + command.method + " is not available in this build");
+}
+
+void run(const CriticalCommand& command) {
+  const LiftRecord record = command.lift.load_lift();
+  const LiftParameters p = command.undamped ? record.parameters.undamped() : record.parameters;
+  const CriticalDistance c = compute(command, p);
+  const std::optional<double> a_cr =
+      c.status == CriticalStatus::kFound ? std::optional<double>(c.a_cr) : std::nullopt;
+  if (command.format == "json") {
+    emit(nlohmann::json{{"lift", p.name},
+                        {"method", command.method},
+                        {"model", command.lift.model},
+                        {"damped", !command.undamped},
+                        {"a_cr", json_number(a_cr)},
+                        {"status", critical_status_name(c.status)},
+                        {"evaluations", c.evaluations},
+                        {"message", c.message}}
+             .dump(2) +
+         "\n");
+    return;
+  }
+  emit(fmt::format("lift {}, method {}, model {}, {}: a_cr = {} m\n{}\n", p.name, command.method,
+                   command.lift.model, command.undamped ? "undamped" : "damped",
+                   a_cr ? format_number(*a_cr) : "none", c.message));
+}
+
+}  // namespace
+
+void register_critical_command(CLI::App& app) {
+  auto command = std::make_shared<CriticalCommand>();
+  CLI::App* sub = app.add_subcommand("critical", "critical distance of the lifting points a_cr");
+  add_lift_options(sub, command->lift);
+  sub->add_option("--method", command->method, "eq18 (as printed), static (det S = 0), eigen (max Re = 0), time")
+      ->required()
+      ->check(CLI::IsMember({"eq18", "static", "eigen", "time"}));
+  sub->add_flag("--undamped", command->undamped, "set gamma1 = gamma2 = gamma3 = 0");
+  add_format_option(sub, command->format, {"table", "json"});
+  sub->callback([command] { run(*command); });
+}
+
+}  // namespace liftdyn::cli

@@ -1,0 +1,41 @@
+#include "options.hpp"
+
+#include <cmath>
+
+namespace liftdyn::cli {
+
+LiftTable LiftsFileOptions::load() const {
+  return lifts_file.empty() ? bundled_lift_table() : read_lift_table(lifts_file);
+}
+
+LiftRecord LiftOptions::load_lift() const { return load().find(lift); }
+
+void add_lifts_file_options(CLI::App* command, LiftsFileOptions& options) {
+  command->add_option("--lifts", options.lifts_file, "lifts file (default: the bundled data/ship_lifts.csv)");
+  command->add_option("--model", options.model, "model variant: eq12 (Eqs. 12, default) or appendix-a")
+      ->check(CLI::IsMember({"eq12", "appendix-a"}));
+}
+
+void add_lift_options(CLI::App* command, LiftOptions& options) {
+  command->add_option("--lift", options.lift, "lift name (case-insensitive)")->required();
+  add_lifts_file_options(command, options);
+}
+
+void add_format_option(CLI::App* command, std::string& format, const std::vector<std::string>& allowed) {
+  format = allowed.front();
+  command->add_option("--format", format, "output format")->check(CLI::IsMember(allowed));
+}
+
+CLI::Validator positive_finite() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
+        if (!std::isfinite(v) || !(v > 0.0)) return "must be a finite number > 0, got " + text;
+        return "";
+      },
+      "POSITIVE");
+}
+
+}  // namespace liftdyn::cli

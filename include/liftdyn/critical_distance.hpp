@@ -1,0 +1,45 @@
+#pragma once
+/// \file critical_distance.hpp
+/// The critical distance of the lifting points a_cr from the model matrices: the root of
+/// det S(a) = 0 (static divergence, paper 1's b14 = 0) and the smallest a above which every
+/// eigenvalue of A(a) has Re < 0. Both find their own bracket on (0, a_max] (root_finding.hpp).
+
+#include <string>
+
+#include "liftdyn/lift_parameters.hpp"
+#include "liftdyn/model.hpp"
+#include "liftdyn/root_finding.hpp"
+
+namespace liftdyn {
+
+enum class CriticalStatus {
+  kFound,             ///< a_cr located; the model is stable (or marginal, undamped) on (a_cr, a_max].
+  kNoCrossing,        ///< Stable on the whole probed range [a_min, a_max]: no critical distance.
+  kUnstableAtMaximum, ///< Not stable even at a = a_max: no critical distance in (0, a_max].
+  kFailed,            ///< The root finder did not converge or met a non-finite value.
+};
+const char* critical_status_name(CriticalStatus status);
+
+struct CriticalDistance {
+  CriticalStatus status = CriticalStatus::kFailed;
+  double a_cr = 0.0;    ///< [m]; meaningful only when status == kFound.
+  int evaluations = 0;  ///< Determinants or eigen decompositions computed.
+  std::string message;  ///< One line for people: what was found, or why not.
+};
+
+/// Options shared by the matrix methods. Defaults probe (1e-3, 1000] m.
+struct CriticalDistanceOptions {
+  RootSearchOptions search;
+  ModelVariant variant = ModelVariant::kEq12;
+};
+
+/// The largest root of det S(a) on (0, a_max], S the stiffness matrix of Eqs. (12): below it the
+/// static stiffness has a negative direction (divergence); det S > 0 is required at a_max.
+CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOptions& options = {});
+
+/// The smallest a above which every eigenvalue of A(a) has Re < 0 (damped model), or Re <= tol
+/// (tol of spectral_verdict(), when gamma1 = gamma2 = gamma3 = 0 and the stable model is only
+/// marginally stable): the largest root of the spectral abscissa on (0, a_max].
+CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
+
+}  // namespace liftdyn
