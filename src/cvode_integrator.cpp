@@ -27,7 +27,8 @@ void CvodeOptions::validate() const {
   if (!(rtol >= 0.0) || !std::isfinite(rtol)) fail("rtol must be finite and >= 0", rtol);
   if (!(atol > 0.0) || !std::isfinite(atol)) fail("atol must be finite and > 0", atol);
   if (!(max_steps > 0)) fail("max_steps must be > 0", static_cast<double>(max_steps));
-  if (!(initial_step >= 0.0) || !std::isfinite(initial_step)) fail("initial_step must be finite and >= 0", initial_step);
+  if (!(initial_step >= 0.0) || !std::isfinite(initial_step))
+    fail("initial_step must be finite and >= 0", initial_step);
   if (!(min_step >= 0.0) || !std::isfinite(min_step)) fail("min_step must be finite and >= 0", min_step);
   if (!(max_step >= 0.0) || !std::isfinite(max_step)) fail("max_step must be finite and >= 0", max_step);
   if (max_order < 0) fail("max_order must be >= 0", max_order);
@@ -112,7 +113,8 @@ IntegrationStatus status_of_flag(int flag) {
 
 }  // namespace
 
-LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options, const LtiObserver& observer) {
+LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options,
+                          const LtiObserver& observer) {
   problem.validate("cvode_integrate");
   options.validate();
   LtiResult result;
@@ -143,7 +145,8 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
                               data.last_error.empty() ? "" : ": ", data.last_error));
   };
 
-  if (!problem.x0.allFinite()) return finish(IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
+  if (!problem.x0.allFinite())
+    return finish(IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
   const bool grid = problem.output_step > 0.0 && observer;
   if (grid && !observer(0.0, problem.x0))
     return finish(IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
@@ -156,13 +159,15 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
   session.y = N_VNew_Serial(kNumStates, session.context);
   session.matrix = SUNDenseMatrix(kNumStates, kNumStates, session.context);
   if (session.y == nullptr || session.matrix == nullptr)
-    return finish(IntegrationStatus::kSolverFailure, 0.0, "SUNDIALS could not allocate the state vector or matrix");
+    return finish(IntegrationStatus::kSolverFailure, 0.0,
+                  "SUNDIALS could not allocate the state vector or matrix");
   Eigen::Map<StateVector> y(N_VGetArrayPointer(session.y));
   y = problem.x0;
   session.solver = SUNLinSol_Dense(session.y, session.matrix, session.context);
   session.memory = CVodeCreate(options.method == CvodeMethod::kBdf ? CV_BDF : CV_ADAMS, session.context);
   if (session.solver == nullptr || session.memory == nullptr)
-    return finish(IntegrationStatus::kSolverFailure, 0.0, "SUNDIALS could not create the linear solver or CVODE");
+    return finish(IntegrationStatus::kSolverFailure, 0.0,
+                  "SUNDIALS could not create the linear solver or CVODE");
 
   void* memory = session.memory;
   int flag = CVodeSetErrHandlerFn(memory, error_handler, &data);
@@ -176,7 +181,8 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
   if ((flag = CVodeSetJacFn(memory, jacobian)) != CV_SUCCESS) return setup_failed("CVodeSetJacFn", flag);
   if ((flag = CVodeSetMaxNumSteps(memory, options.max_steps)) != CV_SUCCESS)
     return setup_failed("CVodeSetMaxNumSteps", flag);
-  if ((flag = CVodeSetStopTime(memory, problem.t_end)) != CV_SUCCESS) return setup_failed("CVodeSetStopTime", flag);
+  if ((flag = CVodeSetStopTime(memory, problem.t_end)) != CV_SUCCESS)
+    return setup_failed("CVodeSetStopTime", flag);
   if (options.initial_step > 0.0 && (flag = CVodeSetInitStep(memory, options.initial_step)) != CV_SUCCESS)
     return setup_failed("CVodeSetInitStep", flag);
   if (options.min_step > 0.0 && (flag = CVodeSetMinStep(memory, options.min_step)) != CV_SUCCESS)
@@ -200,22 +206,25 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
     flag = CVode(memory, t_out, session.y, &t, CV_NORMAL);
     if (flag < 0) {
       return finish(status_of_flag(flag), t,
-                    fmt::format("CVODE {} at t = {} s{}{}", flag_name(flag), t, data.last_error.empty() ? "" : ": ",
-                                data.last_error));
+                    fmt::format("CVODE {} at t = {} s{}{}", flag_name(flag), t,
+                                data.last_error.empty() ? "" : ": ", data.last_error));
     }
-    if (!y.allFinite()) return finish(IntegrationStatus::kNonFiniteState, t, fmt::format("non-finite state at t = {} s", t));
+    if (!y.allFinite())
+      return finish(IntegrationStatus::kNonFiniteState, t, fmt::format("non-finite state at t = {} s", t));
     result.x_final = y;
     if (flag == CV_ROOT_RETURN)
-      return finish(IntegrationStatus::kStopped, t,
-                    fmt::format("stop threshold {:g} reached at t = {} s (CVODE root)", problem.stop_threshold, t));
+      return finish(
+          IntegrationStatus::kStopped, t,
+          fmt::format("stop threshold {:g} reached at t = {} s (CVODE root)", problem.stop_threshold, t));
     if (on_grid && !observer(t, result.x_final))
       return finish(IntegrationStatus::kStopped, t, fmt::format("stopped by the observer at t = {} s", t));
   }
   collect_counters();
-  return finish(IntegrationStatus::kSuccess, t,
-                fmt::format("reached t = {} s in {} CVODE {} steps ({} error-test failures, {} rhs evaluations)", t,
-                            summary.steps, cvode_method_name(options.method), summary.rejected_steps,
-                            summary.rhs_evaluations));
+  return finish(
+      IntegrationStatus::kSuccess, t,
+      fmt::format("reached t = {} s in {} CVODE {} steps ({} error-test failures, {} rhs evaluations)", t,
+                  summary.steps, cvode_method_name(options.method), summary.rejected_steps,
+                  summary.rhs_evaluations));
 }
 
 }  // namespace liftdyn

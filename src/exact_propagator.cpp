@@ -9,7 +9,8 @@ namespace liftdyn {
 
 void ExactPropagatorOptions::validate() const {
   if (!std::isfinite(step) || !(step > 0.0))
-    throw std::invalid_argument(fmt::format("ExactPropagatorOptions: step must be finite and > 0, got {}", step));
+    throw std::invalid_argument(
+        fmt::format("ExactPropagatorOptions: step must be finite and > 0, got {}", step));
 }
 
 LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOptions& options,
@@ -26,16 +27,19 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
     summary.message = std::move(message);
     return result;
   };
-  if (!x.allFinite()) return finish(IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
+  if (!x.allFinite())
+    return finish(IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
   const bool grid = problem.output_step > 0.0 && observer;
   const double h = problem.output_step > 0.0 ? problem.output_step : options.step;
-  if (grid && !observer(0.0, x)) return finish(IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
+  if (grid && !observer(0.0, x))
+    return finish(IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
   if (problem.stop_norm(x) >= problem.stop_threshold)
     return finish(IntegrationStatus::kStopped, 0.0, "stop threshold reached at t = 0");
 
   const StateMatrix phi = (problem.A * h).exp();
   if (!phi.allFinite())
-    return finish(IntegrationStatus::kNonFiniteState, 0.0, fmt::format("exp(A h) is not finite for h = {} s", h));
+    return finish(IntegrationStatus::kNonFiniteState, 0.0,
+                  fmt::format("exp(A h) is not finite for h = {} s", h));
   const long full_steps = grid_size(problem.t_end, h) - 1;
   StateVector next;
   double t = 0.0;
@@ -53,17 +57,19 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
     }
     ++summary.steps;
     if (!next.allFinite())
-      return finish(IntegrationStatus::kNonFiniteState, t_prev, fmt::format("non-finite state at t = {} s", t));
+      return finish(IntegrationStatus::kNonFiniteState, t_prev,
+                    fmt::format("non-finite state at t = {} s", t));
     x = next;
     if (grid && !remainder && !observer(t, x))
       return finish(IntegrationStatus::kStopped, t, fmt::format("stopped by the observer at t = {} s", t));
     if (problem.stop_norm(x) >= problem.stop_threshold)
       return finish(IntegrationStatus::kStopped, t,
-                    fmt::format("stop threshold {:g} reached at t = {} s after {} steps", problem.stop_threshold, t,
-                                summary.steps));
+                    fmt::format("stop threshold {:g} reached at t = {} s after {} steps",
+                                problem.stop_threshold, t, summary.steps));
   }
-  return finish(IntegrationStatus::kSuccess, problem.t_end,
-                fmt::format("reached t = {} s in {} steps of exp(A h), h = {} s", problem.t_end, summary.steps, h));
+  return finish(
+      IntegrationStatus::kSuccess, problem.t_end,
+      fmt::format("reached t = {} s in {} steps of exp(A h), h = {} s", problem.t_end, summary.steps, h));
 }
 
 }  // namespace liftdyn

@@ -22,10 +22,12 @@ IntegratorKind parse_integrator_kind(const std::string& text) {
   if (text == "rk45") return IntegratorKind::kRk45;
   if (text == "cvode") return IntegratorKind::kCvode;
   if (text == "exact") return IntegratorKind::kExact;
-  throw std::invalid_argument(fmt::format("parse_integrator_kind: expected rk45, cvode or exact, got '{}'", text));
+  throw std::invalid_argument(
+      fmt::format("parse_integrator_kind: expected rk45, cvode or exact, got '{}'", text));
 }
 
-LtiResult rk45_integrate_lti(const LtiProblem& problem, const Rk45Options& options, const LtiObserver& observer) {
+LtiResult rk45_integrate_lti(const LtiProblem& problem, const Rk45Options& options,
+                             const LtiObserver& observer) {
   problem.validate("rk45_integrate_lti");
   LtiResult result;
   StateVector& x = result.x_final;
@@ -61,15 +63,17 @@ LtiResult rk45_integrate_lti(const LtiProblem& problem, const Rk45Options& optio
   };
   result.summary = rk45_integrate(rhs, 0.0, problem.t_end, x, options, on_step);
   if (threshold_reached) {
-    result.summary.message = fmt::format("stop threshold {:g} reached at t = {} s after {} steps",
-                                         problem.stop_threshold, result.summary.t_final, result.summary.steps);
+    result.summary.message =
+        fmt::format("stop threshold {:g} reached at t = {} s after {} steps", problem.stop_threshold,
+                    result.summary.t_final, result.summary.steps);
   } else if (observer_stopped) {
     result.summary.message = fmt::format("stopped by the observer at t = {} s", result.summary.t_final);
   }
   return result;
 }
 
-LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& options, const LtiObserver& observer) {
+LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& options,
+                        const LtiObserver& observer) {
   switch (options.kind) {
     case IntegratorKind::kRk45:
       return rk45_integrate_lti(problem, options.rk45, observer);

@@ -50,6 +50,7 @@ struct CvodeOptions {
 /// other failure (CV_TOO_MUCH_ACC, CV_ERR_FAILURE, CV_CONV_FAILURE, ...) is kSolverFailure; nothing is
 /// printed. Summary: steps = CVODE steps, rejected_steps = error-test failures, rhs_evaluations = f
 /// evaluations. Invalid problems or options throw std::invalid_argument.
-LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options, const LtiObserver& observer = {});
+LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options,
+                          const LtiObserver& observer = {});
 
 }  // namespace liftdyn

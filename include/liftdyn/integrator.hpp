@@ -38,9 +38,11 @@ struct IntegratorOptions {
 /// Integrates the problem with the chosen integrator; see LtiProblem for the grid, the stop threshold
 /// and the observer, and each integrator's header for its summary. Invalid input throws
 /// std::invalid_argument; numerical failures are statuses of the summary.
-LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& options, const LtiObserver& observer = {});
+LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& options,
+                        const LtiObserver& observer = {});
 
 /// RK45 on the problem (rk45_integrate with X' = A X; grid samples from the dense output).
-LtiResult rk45_integrate_lti(const LtiProblem& problem, const Rk45Options& options, const LtiObserver& observer = {});
+LtiResult rk45_integrate_lti(const LtiProblem& problem, const Rk45Options& options,
+                             const LtiObserver& observer = {});
 
 }  // namespace liftdyn

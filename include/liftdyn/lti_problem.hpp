@@ -15,9 +15,9 @@ namespace liftdyn {
 
 /// X' = A X on [0, t_end] from X(0) = x0.
 struct LtiProblem {
-  StateMatrix A = StateMatrix::Zero();  ///< State matrix [1/s], Eq. (14).
-  StateVector x0 = StateVector::Zero(); ///< Initial state, Eq. (15) order [rad, m, rad/s, m/s].
-  double t_end = 0.0;                   ///< End time [s], finite and >= 0.
+  StateMatrix A = StateMatrix::Zero();   ///< State matrix [1/s], Eq. (14).
+  StateVector x0 = StateVector::Zero();  ///< Initial state, Eq. (15) order [rad, m, rad/s, m/s].
+  double t_end = 0.0;                    ///< End time [s], finite and >= 0.
   /// Output grid step dt [s], >= 0: the observer sees x at t_k = k dt for k = 0, 1, ... while
   /// t_k <= t_end (a grid point within 1e-9 dt of t_end counts as t_end). 0: no grid output.
   double output_step = 0.0;
@@ -36,7 +36,9 @@ struct LtiProblem {
 };
 
 /// Number of grid points t_k = k dt, k = 0 .. n-1, with t_k <= t_end (1e-9 dt slack); dt > 0.
-inline long grid_size(double t_end, double dt) { return static_cast<long>(std::floor(t_end / dt + 1e-9)) + 1; }
+inline long grid_size(double t_end, double dt) {
+  return static_cast<long>(std::floor(t_end / dt + 1e-9)) + 1;
+}
 /// Grid time t_k = k dt [s], snapped to t_end when within 1e-9 dt of it.
 inline double grid_time(long k, double t_end, double dt) {
   const double t = static_cast<double>(k) * dt;
@@ -48,8 +50,8 @@ using LtiObserver = std::function<bool(double t, const StateVector& x)>;
 
 /// Outcome of one integration of an LtiProblem.
 struct LtiResult {
-  IntegrationSummary summary;                   ///< Status, counters, t_final, message.
-  StateVector x_final = StateVector::Zero();    ///< State at summary.t_final.
+  IntegrationSummary summary;                 ///< Status, counters, t_final, message.
+  StateVector x_final = StateVector::Zero();  ///< State at summary.t_final.
 };
 
 }  // namespace liftdyn

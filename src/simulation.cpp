@@ -1,0 +1,48 @@
+#include "liftdyn/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace liftdyn {
+
+StateVector initial_state(const DofVector& q0, const DofVector& v0) {
+  StateVector x;
+  for (int i = 0; i < kNumDof; ++i) {
+    x(velocity_index(static_cast<Dof>(i))) = v0(i);
+    x(position_index(static_cast<Dof>(i))) = q0(i);
+  }
+  return x;
+}
+
+StateVector paper_initial_state() {
+  DofVector q0 = DofVector::Zero();
+  q0(static_cast<int>(Dof::kAlpha)) = kPaperInitialAlpha;
+  q0(static_cast<int>(Dof::kTheta)) = kPaperInitialTheta;
+  return initial_state(q0);
+}
+
+Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options) {
+  if (!std::isfinite(options.t_end) || !(options.t_end > 0.0))
+    throw std::invalid_argument(fmt::format("simulate: t_end must be finite and > 0, got {}", options.t_end));
+  if (!std::isfinite(options.dt) || !(options.dt > 0.0))
+    throw std::invalid_argument(fmt::format("simulate: dt must be finite and > 0, got {}", options.dt));
+  LtiProblem problem;
+  problem.A = A;
+  problem.x0 = x0;
+  problem.t_end = options.t_end;
+  problem.output_step = options.dt;
+  Simulation simulation;
+  const auto points = static_cast<std::size_t>(grid_size(options.t_end, options.dt));
+  simulation.t.reserve(points);
+  simulation.x.reserve(points);
+  const LtiResult result = integrate_lti(problem, options.integrator, [&](double t, const StateVector& x) {
+    simulation.t.push_back(t);
+    simulation.x.push_back(x);
+    return true;
+  });
+  simulation.summary = result.summary;
+  return simulation;
+}
+
+}  // namespace liftdyn
