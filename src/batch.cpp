@@ -19,7 +19,8 @@ BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& option
   row.a_cr_eigen = a_cr_eigen(p, critical);
   if (row.a_cr_eq18) row.n_eq18 = safety_factor(p.a0, *row.a_cr_eq18);
   if (row.a_cr_eigen.status == CriticalStatus::kFound) row.n_eigen = safety_factor(p.a0, row.a_cr_eigen.a_cr);
-  row.stable_at_a0 = spectral_verdict(eigenvalues(state_matrix(p, p.a0, options.variant))) == Verdict::kStable;
+  row.stable_at_a0 =
+      spectral_verdict(eigenvalues(state_matrix(p, p.a0, options.variant))) == Verdict::kStable;
   return row;
 }
 

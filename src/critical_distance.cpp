@@ -1,7 +1,8 @@
 #include "liftdyn/critical_distance.hpp"
 
-#include <Eigen/LU>
 #include <fmt/format.h>
+
+#include <Eigen/LU>
 
 #include "liftdyn/stability.hpp"
 
@@ -43,10 +44,14 @@ CriticalDistance from_search(const RootSearchResult& r, const RootSearchOptions&
 
 const char* critical_status_name(CriticalStatus status) {
   switch (status) {
-    case CriticalStatus::kFound: return "found";
-    case CriticalStatus::kNoCrossing: return "no_crossing";
-    case CriticalStatus::kUnstableAtMaximum: return "unstable_at_maximum";
-    case CriticalStatus::kFailed: return "failed";
+    case CriticalStatus::kFound:
+      return "found";
+    case CriticalStatus::kNoCrossing:
+      return "no_crossing";
+    case CriticalStatus::kUnstableAtMaximum:
+      return "unstable_at_maximum";
+    case CriticalStatus::kFailed:
+      return "failed";
   }
   return "?";
 }

@@ -61,7 +61,8 @@ double deta_dt2_eq25(const LiftParameters& p, double t2) {
   const double C = p.C, K = p.K, R = p.R, KR2 = K * R * R;
   const double R4 = std::pow(R, 4), R6 = std::pow(R, 6), R8 = std::pow(R, 8);
   const double denominator = C * std::pow(C * C - K * K * R4 * (1.0 + t2) * (1.0 + t2), 2);
-  const double first = std::pow(K, 4) * R8 * t2 * t2 * (KR2 - C) + 2.0 * C * K * K * R4 * t2 * (2.0 * C * C - K * K * R4);
+  const double first =
+      std::pow(K, 4) * R8 * t2 * t2 * (KR2 - C) + 2.0 * C * K * K * R4 * t2 * (2.0 * C * C - K * K * R4);
   const double second = K * K * R4 * (C * C * C + C * C * R * R * K - C * K * K * R4 - K * K * K * R6);
   return (first + second) / denominator;
 }
@@ -124,8 +125,8 @@ std::optional<double> dxi_dC_eq31(const LiftParameters& p) {
 double rope_stiffness_eq32(double E, double d, double N, double H) {
   auto check = [](const char* name, double v) {
     if (!std::isfinite(v) || !(v > 0.0)) {
-      throw std::invalid_argument(std::string("rope_stiffness_eq32: ") + name + " must be finite and > 0, got " +
-                                  std::to_string(v));
+      throw std::invalid_argument(std::string("rope_stiffness_eq32: ") + name +
+                                  " must be finite and > 0, got " + std::to_string(v));
     }
   };
   check("E", E);

@@ -80,7 +80,8 @@ class RowParser {
     char* end = nullptr;
     const double value = std::strtod(text.c_str(), &end);
     if (end != text.c_str() + text.size()) fail(column, fmt::format("cannot parse '{}' as a number", text));
-    if (!std::isfinite(value) || errno == ERANGE) fail(column, fmt::format("'{}' is not a finite number", text));
+    if (!std::isfinite(value) || errno == ERANGE)
+      fail(column, fmt::format("'{}' is not a finite number", text));
     return value;
   }
 
@@ -96,9 +97,9 @@ class RowParser {
 }  // namespace
 
 const std::vector<std::string>& required_lift_columns() {
-  static const std::vector<std::string> columns = {"name", "a0", "L",  "h",  "m1", "m2",     "J1",     "J2",
-                                                   "J3",   "Js", "Cs", "K",  "C",  "R",      "t1",     "t2",
-                                                   "gamma1", "gamma2", "gamma3"};
+  static const std::vector<std::string> columns = {"name", "a0", "L",      "h",      "m1",    "m2", "J1",
+                                                   "J2",   "J3", "Js",     "Cs",     "K",     "C",  "R",
+                                                   "t1",   "t2", "gamma1", "gamma2", "gamma3"};
   return columns;
 }
 

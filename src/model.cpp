@@ -18,7 +18,8 @@ const char* model_variant_name(ModelVariant variant) {
 ModelVariant parse_model_variant(const std::string& text) {
   if (text == "eq12") return ModelVariant::kEq12;
   if (text == "appendix-a") return ModelVariant::kAppendixA;
-  throw std::invalid_argument("parse_model_variant: unknown model '" + text + "' (expected eq12 or appendix-a)");
+  throw std::invalid_argument("parse_model_variant: unknown model '" + text +
+                              "' (expected eq12 or appendix-a)");
 }
 
 SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, ModelVariant variant) {
@@ -26,8 +27,8 @@ SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, Model
   if (!std::isfinite(a) || !(a > 0.0)) {
     throw std::invalid_argument("assemble_second_order: a must be finite and > 0, got " + std::to_string(a));
   }
-  const double J = p.J1 + p.J2;       // hoist + pulley inertia, Eqs. (12.1)-(12.2)
-  const double Jc = p.J3 + 2.0 * p.Js;  // chamber pitch inertia with the sloshing water, Eq. (12.3)
+  const double J = p.J1 + p.J2;                   // hoist + pulley inertia, Eqs. (12.1)-(12.2)
+  const double Jc = p.J3 + 2.0 * p.Js;            // chamber pitch inertia with the sloshing water, Eq. (12.3)
   const double ws2 = p.sloshing_omega_squared();  // 10 g h / L^2, Eq. (5)
   const double K = p.K, R = p.R, C = p.C, t1 = p.t1, t2 = p.t2, Cs = p.Cs;
   // Appendix A lets the counterweight ropes stretch with the pitch too: t2 K (R phi + y -/+ a alpha / 2).

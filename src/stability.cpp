@@ -152,23 +152,31 @@ double ScaledValue::value() const {
   return sign * std::pow(10.0, log10_abs);
 }
 
-HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b) {
+HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b,
+                                         const PolynomialCoefficients& scales) {
   constexpr int n = kPolynomialDegree;
   double s = std::pow(std::abs(b(n)), 1.0 / n);
   if (!(s > 0.0) || !std::isfinite(s)) s = 1.0;
-  PolynomialCoefficients c;
-  for (int i = 0; i <= n; ++i) c(i) = b(i) / std::pow(s, i);
-  auto coefficient = [&](int i) { return (i < 0 || i > n) ? 0.0 : c(i); };
+  PolynomialCoefficients c, c_error;
+  for (int i = 0; i <= n; ++i) {
+    c(i) = b(i) / std::pow(s, i);
+    c_error(i) = kCoefficientZeroRatio * scales(i) / std::pow(s, i);
+  }
+  auto entry = [&](const PolynomialCoefficients& v, int i, int j) {
+    const int index = 2 * (j + 1) - (i + 1);  // Eq. (21): H_ij = b_(2j - i), 1-based
+    return (index < 0 || index > n) ? 0.0 : v(index);
+  };
 
   HurwitzDeterminants h;
   h.all_positive = true;
   for (int k = 1; k <= n - 1; ++k) {
-    Eigen::MatrixXd H(k, k);
+    Eigen::MatrixXd H(k, k), dH(k, k);
     for (int i = 0; i < k; ++i) {
-      for (int j = 0; j < k; ++j) H(i, j) = coefficient(2 * (j + 1) - (i + 1));
+      for (int j = 0; j < k; ++j) {
+        H(i, j) = entry(c, i, j);
+        dH(i, j) = entry(c_error, i, j);
+      }
     }
-    double log_row_norms = 0.0;
-    for (int i = 0; i < k; ++i) log_row_norms += std::log10(H.row(i).norm());
     Eigen::PartialPivLU<Eigen::MatrixXd> lu(H);
     const Eigen::MatrixXd& U = lu.matrixLU();
     int sign = lu.permutationP().determinant();
@@ -185,7 +193,9 @@ HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b) {
     ScaledValue& delta = h.delta[k - 1];
     delta.sign = sign;
     delta.log10_abs = sign == 0 ? 0.0 : log_abs + 0.5 * k * (k + 1) * std::log10(s);
-    h.hadamard_ratio[k - 1] = sign == 0 ? 0.0 : std::pow(10.0, log_abs - log_row_norms);
+    // Jacobi: dDelta / Delta = trace(H^-1 dH); bound it by the absolute values.
+    h.relative_uncertainty[k - 1] = sign == 0 ? std::numeric_limits<double>::infinity()
+                                              : (lu.inverse().transpose().cwiseAbs().cwiseProduct(dH)).sum();
     if (sign <= 0) h.all_positive = false;
   }
   return h;
@@ -193,9 +203,12 @@ HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b) {
 
 const char* verdict_name(Verdict verdict) {
   switch (verdict) {
-    case Verdict::kStable: return "stable";
-    case Verdict::kMarginal: return "marginal";
-    case Verdict::kUnstable: return "unstable";
+    case Verdict::kStable:
+      return "stable";
+    case Verdict::kMarginal:
+      return "marginal";
+    case Verdict::kUnstable:
+      return "unstable";
   }
   return "?";
 }
@@ -210,7 +223,7 @@ Verdict spectral_verdict(const ComplexStateVector& lambda) {
 }
 
 Verdict hurwitz_verdict(const PolynomialCoefficients& b, const PolynomialCoefficients& scales,
-                                    const HurwitzDeterminants& h) {
+                        const HurwitzDeterminants& h) {
   bool zero_seen = false;
   for (int i = 1; i <= kPolynomialDegree; ++i) {
     const int s = coefficient_sign(b(i), scales(i));
@@ -218,7 +231,7 @@ Verdict hurwitz_verdict(const PolynomialCoefficients& b, const PolynomialCoeffic
     if (s == 0) zero_seen = true;
   }
   for (int k = 0; k < kPolynomialDegree - 1; ++k) {
-    const bool is_zero = h.delta[k].sign == 0 || h.hadamard_ratio[k] < kHurwitzZeroRatio;
+    const bool is_zero = h.delta[k].sign == 0 || !(h.relative_uncertainty[k] < 1.0);
     if (is_zero) {
       zero_seen = true;
     } else if (h.delta[k].sign < 0) {
@@ -236,10 +249,11 @@ StabilityReport analyze_stability(const StateMatrix& A) {
   const PolynomialCoefficients scales = coefficient_scales(report.eigenvalues);
   const double det_minus_a = (-A).partialPivLu().determinant();
   report.b14_determinant_mismatch =
-      det_minus_a == 0.0 ? std::abs(report.coefficients(kPolynomialDegree))
-                         : std::abs(report.coefficients(kPolynomialDegree) - det_minus_a) / std::abs(det_minus_a);
+      det_minus_a == 0.0
+          ? std::abs(report.coefficients(kPolynomialDegree))
+          : std::abs(report.coefficients(kPolynomialDegree) - det_minus_a) / std::abs(det_minus_a);
   report.sign_changes = descartes_sign_changes(report.coefficients, scales);
-  report.hurwitz = hurwitz_determinants(report.coefficients);
+  report.hurwitz = hurwitz_determinants(report.coefficients, scales);
   report.verdict = spectral_verdict(report.eigenvalues);
   report.hurwitz_verdict = hurwitz_verdict(report.coefficients, scales, report.hurwitz);
   report.verdicts_agree = report.verdict == report.hurwitz_verdict;

@@ -29,7 +29,8 @@ std::optional<double> published(const LiftRecord& r, const std::string& key) {
 }
 
 /// Relative deviation of the engine's value from the published one [%].
-std::optional<double> deviation_percent(const std::optional<double>& engine, const std::optional<double>& paper) {
+std::optional<double> deviation_percent(const std::optional<double>& engine,
+                                        const std::optional<double>& paper) {
   if (!engine || !paper || *paper == 0.0) return std::nullopt;
   return 100.0 * (*engine - *paper) / *paper;
 }
@@ -75,32 +76,50 @@ void run(const BatchCommand& command) {
     return;
   }
   TextTable out;
-  out.columns = {"name",          "a0",          "a_cr_eq18",        "a_prime_eq23",       "a_dprime_eq29",
-                 "a_cr_static",   "a_cr_eigen",  "a_cr_time_damped", "a_cr_time_undamped", "n_eq18",
-                 "n_eigen",       "stable_at_a0", "pub_a_cr",        "pub_a_prime",        "pub_a_dprime",
-                 "pub_n",         "dev_a_cr_eq18_pct", "dev_a_prime_pct", "dev_a_dprime_pct"};
+  out.columns = {"name",
+                 "a0",
+                 "a_cr_eq18",
+                 "a_prime_eq23",
+                 "a_dprime_eq29",
+                 "a_cr_static",
+                 "a_cr_eigen",
+                 "a_cr_time_damped",
+                 "a_cr_time_undamped",
+                 "n_eq18",
+                 "n_eigen",
+                 "stable_at_a0",
+                 "pub_a_cr",
+                 "pub_a_prime",
+                 "pub_a_dprime",
+                 "pub_n",
+                 "dev_a_cr_eq18_pct",
+                 "dev_a_prime_pct",
+                 "dev_a_dprime_pct"};
   for (const auto& [record, row] : evaluated) {
     const auto pub_a_cr = published(*record, "a_cr");
     const auto pub_a_prime = published(*record, "a_prime");
     const auto pub_a_dprime = published(*record, "a_dprime");
-    auto percent = [](const std::optional<double>& v) { return v ? fmt::format("{:.2f}", *v) : std::string(); };
-    out.rows.push_back({row.name, format_number(row.a0), format_number(row.a_cr_eq18),
-                        format_number(row.a_prime_eq23), format_number(row.a_dprime_eq29),
-                        format_number(found(row.a_cr_static)), format_number(found(row.a_cr_eigen)),
-                        format_number(row.a_cr_time_damped), format_number(row.a_cr_time_undamped),
-                        format_number(row.n_eq18), format_number(row.n_eigen),
-                        row.stable_at_a0 ? "true" : "false", format_number(pub_a_cr), format_number(pub_a_prime),
-                        format_number(pub_a_dprime), format_number(published(*record, "n")),
-                        percent(deviation_percent(row.a_cr_eq18, pub_a_cr)),
-                        percent(deviation_percent(row.a_prime_eq23, pub_a_prime)),
-                        percent(deviation_percent(row.a_dprime_eq29, pub_a_dprime))});
+    auto percent = [](const std::optional<double>& v) {
+      return v ? fmt::format("{:.2f}", *v) : std::string();
+    };
+    out.rows.push_back(
+        {row.name, format_number(row.a0), format_number(row.a_cr_eq18), format_number(row.a_prime_eq23),
+         format_number(row.a_dprime_eq29), format_number(found(row.a_cr_static)),
+         format_number(found(row.a_cr_eigen)), format_number(row.a_cr_time_damped),
+         format_number(row.a_cr_time_undamped), format_number(row.n_eq18), format_number(row.n_eigen),
+         row.stable_at_a0 ? "true" : "false", format_number(pub_a_cr), format_number(pub_a_prime),
+         format_number(pub_a_dprime), format_number(published(*record, "n")),
+         percent(deviation_percent(row.a_cr_eq18, pub_a_cr)),
+         percent(deviation_percent(row.a_prime_eq23, pub_a_prime)),
+         percent(deviation_percent(row.a_dprime_eq29, pub_a_dprime))});
   }
   if (command.format == "csv") {
     emit(render_csv(out));
   } else {
     std::string text = render_table(out);
-    text += fmt::format("\nlifts file: {}; model: {}; a_cr_* in m; dev_* = (engine - published) / published\n",
-                        table.file, command.lifts.model);
+    text +=
+        fmt::format("\nlifts file: {}; model: {}; a_cr_* in m; dev_* = (engine - published) / published\n",
+                    table.file, command.lifts.model);
     emit(text);
   }
 }

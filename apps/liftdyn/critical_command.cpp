@@ -64,7 +64,8 @@ void register_critical_command(CLI::App& app) {
   auto command = std::make_shared<CriticalCommand>();
   CLI::App* sub = app.add_subcommand("critical", "critical distance of the lifting points a_cr");
   add_lift_options(sub, command->lift);
-  sub->add_option("--method", command->method, "eq18 (as printed), static (det S = 0), eigen (max Re = 0), time")
+  sub->add_option("--method", command->method,
+                  "eq18 (as printed), static (det S = 0), eigen (max Re = 0), time")
       ->required()
       ->check(CLI::IsMember({"eq18", "static", "eigen", "time"}));
   sub->add_flag("--undamped", command->undamped, "set gamma1 = gamma2 = gamma3 = 0");

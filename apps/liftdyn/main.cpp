@@ -2,19 +2,32 @@
 /// one line "liftdyn: error: ..." with exit code 2 (bad usage or input) and nothing on stdout.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"liftdyn: dynamic stability of fully balanced hoist vertical ship lifts and anti-sway "
-               "planning of crane trolleys"};
+  CLI::App app{
+      "liftdyn: dynamic stability of fully balanced hoist vertical ship lifts and anti-sway "
+      "planning of crane trolleys"};
   app.require_subcommand(1);
   liftdyn::cli::register_batch_command(app);
   liftdyn::cli::register_stability_command(app);
   liftdyn::cli::register_critical_command(app);
   try {
+    const auto commands = app.get_subcommands({});
+    const bool known_command =
+        argc > 1 && std::any_of(commands.begin(), commands.end(),
+                                [&](const CLI::App* c) { return c->get_name() == argv[1]; });
+    if (argc > 1 && argv[1][0] != '-' && !known_command) {
+      std::string known;
+      for (const CLI::App* command : commands) known += (known.empty() ? "" : ", ") + command->get_name();
+      std::fprintf(stderr, "liftdyn: error: unknown command '%s' (commands: %s)\n", argv[1], known.c_str());
+      return 2;
+    }
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

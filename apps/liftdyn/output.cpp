@@ -32,7 +32,8 @@ std::string render_table(const TextTable& table) {
   std::vector<std::size_t> width(table.columns.size());
   for (std::size_t i = 0; i < table.columns.size(); ++i) width[i] = table.columns[i].size();
   for (const auto& row : table.rows) {
-    for (std::size_t i = 0; i < row.size() && i < width.size(); ++i) width[i] = std::max(width[i], row[i].size());
+    for (std::size_t i = 0; i < row.size() && i < width.size(); ++i)
+      width[i] = std::max(width[i], row[i].size());
   }
   auto is_numeric = [](const std::string& s) {
     return !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '+');
@@ -42,7 +43,8 @@ std::string render_table(const TextTable& table) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string cell = cells[i].empty() && !header ? "-" : cells[i];
       const bool right = !header && is_numeric(cell);
-      out += (i ? "  " : "") + (right ? fmt::format("{:>{}}", cell, width[i]) : fmt::format("{:<{}}", cell, width[i]));
+      out += (i ? "  " : "") +
+             (right ? fmt::format("{:>{}}", cell, width[i]) : fmt::format("{:<{}}", cell, width[i]));
     }
     while (!out.empty() && out.back() == ' ') out.pop_back();
     out += '\n';

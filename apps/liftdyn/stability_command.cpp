@@ -25,7 +25,8 @@ void run(const StabilityCommand& command) {
 
   if (command.format == "json") {
     nlohmann::json eig = nlohmann::json::array();
-    for (int i = 0; i < kNumStates; ++i) eig.push_back({report.eigenvalues(i).real(), report.eigenvalues(i).imag()});
+    for (int i = 0; i < kNumStates; ++i)
+      eig.push_back({report.eigenvalues(i).real(), report.eigenvalues(i).imag()});
     nlohmann::json coefficients = nlohmann::json::array();
     for (int i = 0; i <= kPolynomialDegree; ++i) coefficients.push_back(report.coefficients(i));
     nlohmann::json hurwitz = nlohmann::json::array();
@@ -35,7 +36,7 @@ void run(const StabilityCommand& command) {
                          {"sign", d.sign},
                          {"log10_abs", d.sign == 0 ? nlohmann::json(nullptr) : nlohmann::json(d.log10_abs)},
                          {"value", json_number(d.value())},
-                         {"hadamard_ratio", report.hurwitz.hadamard_ratio[k]}});
+                         {"relative_uncertainty", json_number(report.hurwitz.relative_uncertainty[k])}});
     }
     nlohmann::json mode_rows = nlohmann::json::array();
     for (const Mode& m : modes) {
@@ -73,7 +74,8 @@ void run(const StabilityCommand& command) {
                                format_number(m.damping_ratio), dof_name(m.dominant_dof)});
   }
   text += render_table(mode_table);
-  text += fmt::format("\nspectral abscissa max Re(lambda) = {} 1/s\n", format_number(report.spectral_abscissa));
+  text +=
+      fmt::format("\nspectral abscissa max Re(lambda) = {} 1/s\n", format_number(report.spectral_abscissa));
   TextTable poly;
   poly.columns = {"i", "b_i", "Delta_i (sign)", "log10|Delta_i|"};
   for (int i = 0; i <= kPolynomialDegree; ++i) {
@@ -87,7 +89,8 @@ void run(const StabilityCommand& command) {
   }
   text += "\n" + render_table(poly);
   text += fmt::format(
-      "\nDescartes sign changes: {}\nall Hurwitz determinants > 0: {}\nb14 vs det(-A): relative mismatch {:.2e}\n"
+      "\nDescartes sign changes: {}\nall Hurwitz determinants > 0: {}\nb14 vs det(-A): relative mismatch "
+      "{:.2e}\n"
       "verdict: {} (eigenvalues); Routh-Hurwitz: {}{}\n",
       report.sign_changes, report.hurwitz.all_positive ? "yes" : "no", report.b14_determinant_mismatch,
       verdict_name(report.verdict), verdict_name(report.hurwitz_verdict),
@@ -99,9 +102,12 @@ void run(const StabilityCommand& command) {
 
 void register_stability_command(CLI::App& app) {
   auto command = std::make_shared<StabilityCommand>();
-  CLI::App* sub = app.add_subcommand("stability", "eigenvalues, characteristic polynomial and Hurwitz test at one a");
+  CLI::App* sub =
+      app.add_subcommand("stability", "eigenvalues, characteristic polynomial and Hurwitz test at one a");
   add_lift_options(sub, command->lift);
-  sub->add_option("--a", command->a, "distance of the lifting points a [m], > 0")->required()->check(positive_finite());
+  sub->add_option("--a", command->a, "distance of the lifting points a [m], > 0")
+      ->required()
+      ->check(positive_finite());
   sub->add_flag("--undamped", command->undamped, "set gamma1 = gamma2 = gamma3 = 0");
   add_format_option(sub, command->format, {"table", "json"});
   sub->callback([command] { run(*command); });

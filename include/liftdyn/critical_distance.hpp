@@ -13,10 +13,10 @@
 namespace liftdyn {
 
 enum class CriticalStatus {
-  kFound,             ///< a_cr located; the model is stable (or marginal, undamped) on (a_cr, a_max].
-  kNoCrossing,        ///< Stable on the whole probed range [a_min, a_max]: no critical distance.
-  kUnstableAtMaximum, ///< Not stable even at a = a_max: no critical distance in (0, a_max].
-  kFailed,            ///< The root finder did not converge or met a non-finite value.
+  kFound,              ///< a_cr located; the model is stable (or marginal, undamped) on (a_cr, a_max].
+  kNoCrossing,         ///< Stable on the whole probed range [a_min, a_max]: no critical distance.
+  kUnstableAtMaximum,  ///< Not stable even at a = a_max: no critical distance in (0, a_max].
+  kFailed,             ///< The root finder did not converge or met a non-finite value.
 };
 const char* critical_status_name(CriticalStatus status);
 

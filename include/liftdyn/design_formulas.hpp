@@ -17,7 +17,8 @@ struct Eq19Terms {
   double A1 = 0.0;  ///< [(J3 + 2Js) 10gh/L^2 + Cs] [K R^2 (1 + t2) + (1 + t1) C]
   double A2 = 0.0;  ///< (Cs - Js 10gh/L^2) [K R^2 (1 + t2) + (1 + t1) C]
   double B1 = 0.0;  ///< (1 + t1) C - t2 K R^2
-  double B2 = 0.0;  ///< K^2 R^2 (t2^2 - 1) - t2 K C (1 + t1) - (1 + t2) t2^2 K^3 R^4 / [K R^2 (1 + t2) + (1 + t1) C]
+  double B2 =
+      0.0;  ///< K^2 R^2 (t2^2 - 1) - t2 K C (1 + t1) - (1 + t2) t2^2 K^3 R^4 / [K R^2 (1 + t2) + (1 + t1) C]
   double B3 = 0.0;  ///< t2^2 K^2 R^4 (3 Js + J3) 10gh/L^2
 };
 Eq19Terms eq19_terms(const LiftParameters& p);

@@ -21,10 +21,10 @@ class LiftDataError : public std::runtime_error {
 
 /// One row of the lifts file.
 struct LiftRecord {
-  LiftParameters parameters;                  ///< Validated.
-  std::map<std::string, double> published;    ///< `pub_*` columns that have a value, key without `pub_`.
-  std::string source;                         ///< Free-text `source` column (may be empty).
-  int line = 0;                               ///< Line number in the file (1-based).
+  LiftParameters parameters;                ///< Validated.
+  std::map<std::string, double> published;  ///< `pub_*` columns that have a value, key without `pub_`.
+  std::string source;                       ///< Free-text `source` column (may be empty).
+  int line = 0;                             ///< Line number in the file (1-based).
 };
 
 /// All rows of one lifts file, in file order.

@@ -11,25 +11,25 @@ namespace liftdyn {
 /// The distance of the lifting points `a` is the design variable and is passed separately to the
 /// analyses; `a0` is the as-built value.
 struct LiftParameters {
-  std::string name;    ///< Identifier, no spaces (e.g. "GouPitan2").
-  double a0 = 0.0;     ///< As-built distance of the lifting points a0 [m], > 0. Table 1.
-  double L = 0.0;      ///< Chamber length L [m], > 0. Eqs. (2), (8), (9).
-  double h = 0.0;      ///< Water depth h [m], > 0. Eq. (5).
-  double m1 = 0.0;     ///< Mass of chamber and water m1 [kg], > 0. Eq. (11.1).
-  double m2 = 0.0;     ///< Mass of one gravity-counterweight group m2 [kg], > 0. Eq. (11.1).
-  double J1 = 0.0;     ///< Inertia of a hoist and its torque counterweights J1 [kg m^2], > 0.
-  double J2 = 0.0;     ///< Inertia of the pulleys J2 [kg m^2], > 0.
-  double J3 = 0.0;     ///< Pitch inertia of chamber and water J3 [kg m^2], > 0.
-  double Js = 0.0;     ///< Hydrodynamic inertia of the sloshing water Js [kg m^2], > 0. Eq. (8).
-  double Cs = 0.0;     ///< Hydrostatic overturning coefficient Cs [N m/rad], > 0. Eq. (9).
-  double K = 0.0;      ///< Chamber wire-rope stiffness K [N/m], > 0. Eq. (11.1).
-  double C = 0.0;      ///< Synchronous-shaft torsional stiffness C [N m/rad], > 0. Eq. (11.1).
-  double R = 0.0;      ///< Hoist and pulley radius R [m], > 0. Eq. (11.1).
-  double t1 = 0.0;     ///< Motor-drive-shaft to synchronous-shaft stiffness ratio t1 [-], >= 0.
-  double t2 = 0.0;     ///< Counterweight-rope to chamber-rope stiffness ratio t2 [-], >= 0.
-  double gamma1 = 0.0; ///< Torsional damping of hoists and pulleys gamma1 [N m s/rad], >= 0. Eq. (12.1).
-  double gamma2 = 0.0; ///< Pitch damping of the chamber gamma2 [N m s/rad], >= 0. Eq. (12.3).
-  double gamma3 = 0.0; ///< Vertical damping of chamber and counterweights gamma3 [N s/m], >= 0. Eq. (12.5).
+  std::string name;     ///< Identifier, no spaces (e.g. "GouPitan2").
+  double a0 = 0.0;      ///< As-built distance of the lifting points a0 [m], > 0. Table 1.
+  double L = 0.0;       ///< Chamber length L [m], > 0. Eqs. (2), (8), (9).
+  double h = 0.0;       ///< Water depth h [m], > 0. Eq. (5).
+  double m1 = 0.0;      ///< Mass of chamber and water m1 [kg], > 0. Eq. (11.1).
+  double m2 = 0.0;      ///< Mass of one gravity-counterweight group m2 [kg], > 0. Eq. (11.1).
+  double J1 = 0.0;      ///< Inertia of a hoist and its torque counterweights J1 [kg m^2], > 0.
+  double J2 = 0.0;      ///< Inertia of the pulleys J2 [kg m^2], > 0.
+  double J3 = 0.0;      ///< Pitch inertia of chamber and water J3 [kg m^2], > 0.
+  double Js = 0.0;      ///< Hydrodynamic inertia of the sloshing water Js [kg m^2], > 0. Eq. (8).
+  double Cs = 0.0;      ///< Hydrostatic overturning coefficient Cs [N m/rad], > 0. Eq. (9).
+  double K = 0.0;       ///< Chamber wire-rope stiffness K [N/m], > 0. Eq. (11.1).
+  double C = 0.0;       ///< Synchronous-shaft torsional stiffness C [N m/rad], > 0. Eq. (11.1).
+  double R = 0.0;       ///< Hoist and pulley radius R [m], > 0. Eq. (11.1).
+  double t1 = 0.0;      ///< Motor-drive-shaft to synchronous-shaft stiffness ratio t1 [-], >= 0.
+  double t2 = 0.0;      ///< Counterweight-rope to chamber-rope stiffness ratio t2 [-], >= 0.
+  double gamma1 = 0.0;  ///< Torsional damping of hoists and pulleys gamma1 [N m s/rad], >= 0. Eq. (12.1).
+  double gamma2 = 0.0;  ///< Pitch damping of the chamber gamma2 [N m s/rad], >= 0. Eq. (12.3).
+  double gamma3 = 0.0;  ///< Vertical damping of chamber and counterweights gamma3 [N s/m], >= 0. Eq. (12.5).
 
   std::optional<double> H;  ///< Lifting height H [m], > 0 where given. Eq. (32).
   std::optional<double> B;  ///< Chamber width B [m], > 0 where given. Eqs. (8), (9).

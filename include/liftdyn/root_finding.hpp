@@ -12,17 +12,17 @@ namespace liftdyn {
 
 /// Outcome of a bracketed root search.
 enum class RootStatus {
-  kConverged,        ///< |b - a| <= x_tolerance; `root` is the best estimate.
-  kNoSignChange,     ///< g keeps the sign of g(a_max) down to a_min.
-  kBadEndpoint,      ///< g(a_max) is not < 0.
-  kNonFinite,        ///< g returned NaN or inf at a probe.
-  kMaxIterations,    ///< Brent did not converge in max_iterations; `root` is the best estimate.
+  kConverged,      ///< |b - a| <= x_tolerance; `root` is the best estimate.
+  kNoSignChange,   ///< g keeps the sign of g(a_max) down to a_min.
+  kBadEndpoint,    ///< g(a_max) is not < 0.
+  kNonFinite,      ///< g returned NaN or inf at a probe.
+  kMaxIterations,  ///< Brent did not converge in max_iterations; `root` is the best estimate.
 };
 
 /// Options of find_largest_root().
 struct RootSearchOptions {
-  double a_min = 1e-3;   ///< Smallest abscissa probed [same unit as a], > 0.
-  double a_max = 1000.0; ///< Largest abscissa; g(a_max) must be < 0.
+  double a_min = 1e-3;    ///< Smallest abscissa probed [same unit as a], > 0.
+  double a_max = 1000.0;  ///< Largest abscissa; g(a_max) must be < 0.
   /// Ratio of successive probes a_{k+1} = a_k / step_ratio, > 1. Two roots closer than this ratio
   /// can hide each other (a sign change of g is found only if it is odd between probes).
   double step_ratio = 1.25;
@@ -80,7 +80,10 @@ RootSearchResult brent(Function&& g, double a, double b, double ga, double gb, d
         p = s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0));
         q = (q - 1.0) * (r - 1.0) * (s - 1.0);
       }
-      if (p > 0.0) q = -q; else p = -p;
+      if (p > 0.0)
+        q = -q;
+      else
+        p = -p;
       if (2.0 * p < std::min(3.0 * m * q - std::abs(tol * q), std::abs(e * q))) {
         e = d;
         d = p / q;
@@ -139,8 +142,8 @@ RootSearchResult find_largest_root(Function&& g, const RootSearchOptions& option
         result.root = result.lower = result.upper = lower;
         return result;
       }
-      RootSearchResult refined = brent(g, lower, upper, g_lower, g_upper, options.relative_tolerance,
-                                       options.max_iterations);
+      RootSearchResult refined =
+          brent(g, lower, upper, g_lower, g_upper, options.relative_tolerance, options.max_iterations);
       refined.evaluations += result.evaluations;
       return refined;
     }

@@ -46,9 +46,10 @@ PolynomialCoefficients characteristic_polynomial(const ComplexStateVector& lambd
 /// against which a computed b_i is judged to be zero.
 PolynomialCoefficients coefficient_scales(const ComplexStateVector& lambda);
 
-/// Relative size below which a computed coefficient counts as zero: |b_i| <= ratio * scale_i
-/// (the expansion over 14 eigenvalues rounds to a few hundred ulps of the scale).
-inline constexpr double kCoefficientZeroRatio = 1e-10;
+/// Relative error assumed for each computed coefficient, |db_i| <= ratio * scale_i (the expansion over
+/// 14 eigenvalues rounds to a few ulps of the scale; 1e-12 leaves a margin of about 1e3), and the size
+/// below which a coefficient counts as zero.
+inline constexpr double kCoefficientZeroRatio = 1e-12;
 
 /// Descartes' count of sign changes in b0..b14, Eq. (17): an upper bound on the number of positive
 /// real roots of Eq. (16); 0 is necessary for stability. Coefficients with |b_i| <= kCoefficientZeroRatio
@@ -70,15 +71,15 @@ struct ScaledValue {
 /// s^(k(k+1)/2).
 struct HurwitzDeterminants {
   std::array<ScaledValue, kPolynomialDegree - 1> delta;  ///< delta[k-1] = Delta_k.
-  /// |Delta_k(scaled)| / prod(row norms), Hadamard's ratio in [0, 1]: how far each determinant is
-  /// from zero relative to its own size; below kHurwitzZeroRatio it counts as zero (marginal).
-  std::array<double, kPolynomialDegree - 1> hadamard_ratio{};
-  bool all_positive = false;  ///< Every Delta_k > 0 (the contract's `hurwitz_positive`).
+  /// First-order bound on |dDelta_k / Delta_k| when every b_i carries an error of
+  /// kCoefficientZeroRatio * scales(i): sum_ij |(H^-1)_ji| |dH_ij| (Jacobi's formula). At 1 or more
+  /// the computed sign of Delta_k cannot be trusted and the determinant counts as zero.
+  std::array<double, kPolynomialDegree - 1> relative_uncertainty{};
+  bool all_positive = false;  ///< Every computed Delta_k > 0 (the contract's `hurwitz_positive`).
 };
-HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b);
+HurwitzDeterminants hurwitz_determinants(
+    const PolynomialCoefficients& b, const PolynomialCoefficients& scales = PolynomialCoefficients::Zero());
 
-/// Threshold of the Hadamard ratio below which a Hurwitz determinant is taken as zero.
-inline constexpr double kHurwitzZeroRatio = 1e-9;
 /// Relative band around Re = 0, in units of the spectral radius, inside which the spectral abscissa
 /// counts as zero (marginal): about 1e4 times the backward error of the QR algorithm.
 inline constexpr double kMarginalRelativeTolerance = 1e-10;
@@ -90,16 +91,16 @@ const char* verdict_name(Verdict verdict);
 /// otherwise, with tol = kMarginalRelativeTolerance * max(1, max |lambda|).
 Verdict spectral_verdict(const ComplexStateVector& lambda);
 /// Verdict from the Routh-Hurwitz criterion: stable when b1..b14 > 0 and every Delta_k > 0; marginal
-/// when none is negative but some is zero (b_i relative to `scales`, Delta_k by its Hadamard
-/// ratio); unstable otherwise.
+/// when none is negative but some is zero (b_i relative to `scales`, Delta_k when its sign is
+/// indeterminate: relative_uncertainty >= 1); unstable otherwise.
 Verdict hurwitz_verdict(const PolynomialCoefficients& b, const PolynomialCoefficients& scales,
                         const HurwitzDeterminants& h);
 
 /// Everything the `stability` command reports for one state matrix.
 struct StabilityReport {
   ComplexStateVector eigenvalues;
-  double spectral_abscissa = 0.0;        ///< [1/s]
-  PolynomialCoefficients coefficients;   ///< b0..b14
+  double spectral_abscissa = 0.0;       ///< [1/s]
+  PolynomialCoefficients coefficients;  ///< b0..b14
   /// |b14 - det(-A)| / |det(-A)|: the expansion over the eigenvalues checked against an LU
   /// determinant (b14 = det(-A) = prod(-lambda_i)).
   double b14_determinant_mismatch = 0.0;

@@ -1,0 +1,70 @@
+#include "liftdyn/critical_distance.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+
+#include "liftdyn/stability.hpp"
+#include "test_utils.hpp"
+
+namespace liftdyn {
+namespace {
+
+/// The agreement target between the two matrix criteria.
+constexpr double kMethodAgreement = 1e-6;
+
+TEST(CriticalDistance, StaticAndEigenAgreeOnEveryBundledLift) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    for (ModelVariant variant : {ModelVariant::kEq12, ModelVariant::kAppendixA}) {
+      CriticalDistanceOptions options;
+      options.variant = variant;
+      const CriticalDistance s = a_cr_static(record.parameters, options);
+      const CriticalDistance e = a_cr_eigen(record.parameters, options);
+      ASSERT_EQ(s.status, CriticalStatus::kFound) << record.parameters.name << ": " << s.message;
+      ASSERT_EQ(e.status, CriticalStatus::kFound) << record.parameters.name << ": " << e.message;
+      EXPECT_TRUE(test::RelNear(e.a_cr, s.a_cr, kMethodAgreement)) << record.parameters.name;
+    }
+  }
+}
+
+TEST(CriticalDistance, UndampedEigenCriterionMatchesStatic) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    const CriticalDistance s = a_cr_static(record.parameters);
+    const CriticalDistance e = a_cr_eigen(record.parameters.undamped());
+    ASSERT_EQ(e.status, CriticalStatus::kFound) << e.message;
+    EXPECT_TRUE(test::RelNear(e.a_cr, s.a_cr, kMethodAgreement)) << record.parameters.name;
+  }
+}
+
+TEST(CriticalDistance, StabilityChangesAcrossTheRoot) {
+  const LiftParameters p = test::goupitan();
+  const double a_cr = a_cr_eigen(p).a_cr;
+  EXPECT_EQ(spectral_verdict(eigenvalues(state_matrix(p, a_cr * (1 + 1e-4)))), Verdict::kStable);
+  EXPECT_EQ(spectral_verdict(eigenvalues(state_matrix(p, a_cr * (1 - 1e-4)))), Verdict::kUnstable);
+  EXPECT_GT(assemble_second_order(p, a_cr * 1.01).S.determinant(), 0.0);
+  EXPECT_LT(assemble_second_order(p, a_cr * 0.99).S.determinant(), 0.0);
+}
+
+TEST(CriticalDistance, ReportsWhenNoCrossingExists) {
+  // Stiff enough ropes: stable at every a down to 1 mm is impossible (a -> 0 loses the rope torque),
+  // so shrink the probed range instead: above a_cr only.
+  const LiftParameters p = test::goupitan();
+  CriticalDistanceOptions options;
+  options.search.a_min = 25.0;
+  const CriticalDistance c = a_cr_static(p, options);
+  EXPECT_EQ(c.status, CriticalStatus::kNoCrossing) << c.message;
+  options.search.a_min = 1e-3;
+  options.search.a_max = 10.0;  // unstable at the largest probed a
+  EXPECT_EQ(a_cr_eigen(p, options).status, CriticalStatus::kUnstableAtMaximum);
+  EXPECT_EQ(a_cr_static(p, options).status, CriticalStatus::kUnstableAtMaximum);
+}
+
+TEST(CriticalDistance, GrowsWithOverturningStiffness) {
+  LiftParameters p = test::goupitan();
+  const double base = a_cr_static(p).a_cr;
+  p.Cs *= 1.2;
+  EXPECT_GT(a_cr_static(p).a_cr, base);
+}
+
+}  // namespace
+}  // namespace liftdyn
