@@ -1,0 +1,96 @@
+// Tests of the exact propagator x(t + h) = exp(A h) x(t) (include/liftdyn/exact_propagator.hpp).
+#include "liftdyn/exact_propagator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+
+#include "lti_test_systems.hpp"
+
+namespace liftdyn {
+namespace {
+
+// exp(A h) is exact up to rounding: a few hundred ulps over thousands of steps.
+constexpr double kRoundingTolerance = 1e-10;
+
+LtiProblem oscillator_problem(double t_end, double output_step) {
+  LtiProblem problem;
+  problem.A = test::oscillator_matrix();
+  problem.x0 = test::oscillator_solution(0.0, test::oscillator_q0());
+  problem.t_end = t_end;
+  problem.output_step = output_step;
+  return problem;
+}
+
+TEST(ExactPropagator, MatchesClosedFormOnEveryGridPoint) {
+  const LtiProblem problem = oscillator_problem(100.0, 0.05);
+  long samples = 0;
+  double worst = 0.0;
+  const LtiResult result = propagate_exact(problem, {}, [&](double t, const StateVector& x) {
+    worst = std::max(worst, (x - test::oscillator_solution(t, test::oscillator_q0())).cwiseAbs().maxCoeff());
+    ++samples;
+    return true;
+  });
+  ASSERT_EQ(result.summary.status, IntegrationStatus::kSuccess) << result.summary.message;
+  EXPECT_EQ(samples, 2001);  // t = 0, 0.05, ..., 100
+  EXPECT_DOUBLE_EQ(result.summary.t_final, 100.0);
+  EXPECT_EQ(result.summary.rhs_evaluations, 0);
+  EXPECT_LT(worst, kRoundingTolerance);
+}
+
+TEST(ExactPropagator, LastShorterStepReachesEndTime) {
+  LtiProblem problem = oscillator_problem(1.05, 0.0);
+  ExactPropagatorOptions options;
+  options.step = 0.1;  // ten full steps and one of 0.05 s
+  const LtiResult result = propagate_exact(problem, options);
+  ASSERT_EQ(result.summary.status, IntegrationStatus::kSuccess);
+  EXPECT_EQ(result.summary.steps, 11);
+  EXPECT_LT((result.x_final - test::oscillator_solution(1.05, test::oscillator_q0())).cwiseAbs().maxCoeff(),
+            kRoundingTolerance);
+}
+
+TEST(ExactPropagator, StopsAtThreshold) {
+  // q'' = q from q(0) = 1 at rest: q = cosh t reaches 10 at t = acosh(10) = 2.993.
+  LtiProblem problem;
+  problem.A = test::synthetic_family(test::kSyntheticCritical - 1.0, 0.0);
+  problem.x0 = StateVector::Zero();
+  problem.x0(position_index(Dof::kAlpha)) = 1.0;
+  problem.stop_weights = StateVector::Zero();
+  problem.stop_weights(position_index(Dof::kAlpha)) = 1.0;
+  problem.stop_threshold = 10.0;
+  problem.t_end = 100.0;
+  ExactPropagatorOptions options;
+  options.step = 0.01;
+  const LtiResult result = propagate_exact(problem, options);
+  EXPECT_EQ(result.summary.status, IntegrationStatus::kStopped) << result.summary.message;
+  // The first step end past the crossing: within one step after acosh(10).
+  EXPECT_GE(result.summary.t_final, std::acosh(10.0));
+  EXPECT_LE(result.summary.t_final, std::acosh(10.0) + options.step);
+}
+
+TEST(ExactPropagator, NonFiniteStateIsReported) {
+  LtiProblem problem = oscillator_problem(1.0, 0.0);
+  problem.x0(3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(propagate_exact(problem, {}).summary.status, IntegrationStatus::kNonFiniteState);
+  // exp(A h) overflows for a huge unstable rate.
+  LtiProblem overflow = oscillator_problem(10.0, 0.0);
+  overflow.A(0, 0) = 1e4;
+  const LtiResult result = propagate_exact(overflow, {});
+  EXPECT_EQ(result.summary.status, IntegrationStatus::kNonFiniteState) << result.summary.message;
+}
+
+TEST(ExactPropagator, CallerMistakesThrow) {
+  ExactPropagatorOptions bad;
+  bad.step = 0.0;
+  EXPECT_THROW(propagate_exact(oscillator_problem(1.0, 0.0), bad), std::invalid_argument);
+  try {
+    propagate_exact(oscillator_problem(-1.0, 0.0), {});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("propagate_exact: t_end"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace liftdyn
