@@ -4,9 +4,11 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "integrator_flags.hpp"
 #include "liftdyn/batch.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "progress.hpp"
 
 namespace liftdyn::cli {
 namespace {
@@ -15,6 +17,7 @@ struct BatchCommand {
   LiftsFileOptions lifts;
   std::string format;
   bool no_time = false;
+  IntegratorFlags integrator;
 };
 
 std::optional<double> found(const CriticalDistance& c) {
@@ -36,19 +39,24 @@ std::optional<double> deviation_percent(const std::optional<double>& engine,
 }
 
 void run(const BatchCommand& command) {
-  if (!command.no_time) {
-    throw std::invalid_argument(
-        "batch: the time-domain columns are not available in this build; pass --no-time");
-  }
   const LiftTable table = command.lifts.load();
   BatchOptions options;
   options.variant = command.lifts.variant();
+  options.time_domain = !command.no_time;
+  options.time_integrator = command.integrator.options();
   struct Evaluated {
     const LiftRecord* record;
     BatchRow row;
   };
   std::vector<Evaluated> evaluated;
-  for (const auto& record : table.lifts) evaluated.push_back({&record, evaluate_batch_row(record, options)});
+  {
+    Progress progress;
+    for (const auto& record : table.lifts) {
+      progress.update(fmt::format("batch: {} ({} of {})", record.parameters.name, evaluated.size() + 1,
+                                  table.lifts.size()));
+      evaluated.push_back({&record, evaluate_batch_row(record, options)});
+    }
+  }
 
   if (command.format == "json") {
     nlohmann::json rows = nlohmann::json::array();
@@ -132,6 +140,8 @@ void register_batch_command(CLI::App& app) {
   add_lifts_file_options(sub, command->lifts);
   add_format_option(sub, command->format, {"table", "csv", "json"});
   sub->add_flag("--no-time", command->no_time, "leave the time-domain columns empty");
+  // exact by default: 14 bisections of ~17 runs of 500 s each fit the 2 s budget with room to spare.
+  add_integrator_flags(sub, command->integrator, IntegratorKind::kExact);
   sub->callback([command] { run(*command); });
 }
 

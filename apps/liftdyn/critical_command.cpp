@@ -3,10 +3,12 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "integrator_flags.hpp"
 #include "liftdyn/critical_distance.hpp"
 #include "liftdyn/design_formulas.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "progress.hpp"
 
 namespace liftdyn::cli {
 namespace {
@@ -16,6 +18,8 @@ struct CriticalCommand {
   std::string method;
   bool undamped = false;
   std::string format;
+  IntegratorFlags integrator;  // --method time
+  double tolerance = 1e-3;     // --method time: bisection tolerance [m]
 };
 
 CriticalDistance compute(const CriticalCommand& command, const LiftParameters& p) {
@@ -23,6 +27,20 @@ CriticalDistance compute(const CriticalCommand& command, const LiftParameters& p
   options.variant = command.lift.variant();
   if (command.method == "static") return a_cr_static(p, options);
   if (command.method == "eigen") return a_cr_eigen(p, options);
+  if (command.method == "time") {
+    TimeCriticalDistanceOptions time;
+    time.variant = options.variant;
+    time.bisection.integrator = command.integrator.options();
+    time.bisection.tolerance = command.tolerance;
+    Progress progress;
+    if (progress.enabled()) {
+      time.bisection.progress = [&](int runs, double a_diverging, double a_stable) {
+        progress.update(fmt::format("critical --method time: run {}, bracket [{:.4f}, {:.4f}] m", runs,
+                                    a_diverging, a_stable));
+      };
+    }
+    return a_cr_time(p, time);
+  }
   if (command.method == "eq18") {
     CriticalDistance c;
     const auto a = a_cr_eq18(p);
@@ -48,6 +66,8 @@ void run(const CriticalCommand& command) {
                         {"a_cr", json_number(a_cr)},
                         {"status", critical_status_name(c.status)},
                         {"evaluations", c.evaluations},
+                        {"integrator", command.method == "time" ? nlohmann::json(command.integrator.integrator)
+                                                                : nlohmann::json(nullptr)},
                         {"message", c.message}}
              .dump(2) +
          "\n");
@@ -69,6 +89,10 @@ void register_critical_command(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember({"eq18", "static", "eigen", "time"}));
   sub->add_flag("--undamped", command->undamped, "set gamma1 = gamma2 = gamma3 = 0");
+  add_integrator_flags(sub, command->integrator, IntegratorKind::kRk45);
+  sub->add_option("--tolerance", command->tolerance, "--method time: bisection tolerance on a [m]")
+      ->check(positive_finite())
+      ->capture_default_str();
   add_format_option(sub, command->format, {"table", "json"});
   sub->callback([command] { run(*command); });
 }

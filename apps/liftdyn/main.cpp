@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   liftdyn::cli::register_batch_command(app);
   liftdyn::cli::register_stability_command(app);
   liftdyn::cli::register_critical_command(app);
+  liftdyn::cli::register_simulate_command(app);
   try {
     const auto commands = app.get_subcommands({});
     const bool known_command =

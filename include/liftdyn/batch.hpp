@@ -12,6 +12,10 @@ namespace liftdyn {
 
 struct BatchOptions {
   ModelVariant variant = ModelVariant::kEq12;
+  /// Fill a_cr_time_damped / a_cr_time_undamped (two time-domain bisections per lift).
+  bool time_domain = false;
+  /// Integrator of the time-domain bisections (exact by default: the fastest of the three, which agree).
+  IntegratorOptions time_integrator = IntegratorOptions{}.with_kind(IntegratorKind::kExact);
 };
 
 struct BatchRow {
@@ -29,7 +33,8 @@ struct BatchRow {
   bool stable_at_a0 = false;                 ///< spectral verdict at a = a0 is stable
 };
 
-/// Evaluates the formula and matrix columns for one lift (the time-domain columns stay empty).
+/// Evaluates the formula and matrix columns for one lift, and the time-domain columns when
+/// options.time_domain (they stay empty when a bisection finds no critical distance).
 BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& options = {});
 
 }  // namespace liftdyn

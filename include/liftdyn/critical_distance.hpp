@@ -3,9 +3,12 @@
 /// The critical distance of the lifting points a_cr from the model matrices: the root of
 /// det S(a) = 0 (static divergence, paper 1's b14 = 0) and the smallest a above which every
 /// eigenvalue of A(a) has Re < 0. Both find their own bracket on (0, a_max] (root_finding.hpp).
+/// The time-domain method of paper 1, Sec. 4 bisects between diverging and non-diverging runs
+/// (divergence.hpp).
 
 #include <string>
 
+#include "liftdyn/divergence.hpp"
 #include "liftdyn/lift_parameters.hpp"
 #include "liftdyn/model.hpp"
 #include "liftdyn/root_finding.hpp"
@@ -41,5 +44,17 @@ CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOpti
 /// (tol of spectral_verdict(), when gamma1 = gamma2 = gamma3 = 0 and the stable model is only
 /// marginally stable): the largest root of the spectral abscissa on (0, a_max].
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
+
+/// Options of a_cr_time.
+struct TimeCriticalDistanceOptions {
+  DivergenceBisectionOptions bisection;     ///< Rule (500 s, growth factor), integrator, 1 mm tolerance.
+  ModelVariant variant = ModelVariant::kEq12;
+  StateVector x0 = paper_initial_state();   ///< Initial disturbance, paper 1, Sec. 4.
+};
+
+/// The time-domain critical distance of paper 1, Sec. 4: the smallest a whose run from x0 does not
+/// diverge, bisected to the tolerance from a bracket found from a0 (divergence.hpp states the rule).
+/// Uses the damping of `p` as given (pass p.undamped() for the undamped model). evaluations = runs.
+CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOptions& options = {});
 
 }  // namespace liftdyn

@@ -1,0 +1,80 @@
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "integrator_flags.hpp"
+#include "liftdyn/model.hpp"
+#include "liftdyn/simulation.hpp"
+#include "options.hpp"
+#include "output.hpp"
+
+namespace liftdyn::cli {
+namespace {
+
+struct SimulateCommand {
+  LiftOptions lift;
+  double a = 0.0;
+  SimulationOptions simulation;
+  IntegratorFlags integrator;
+  bool undamped = false;
+  std::string format;
+  DofVector q0 = DofVector::Zero();  // initial positions [rad, m], paper 1 Sec. 4 by default
+};
+
+void run(const SimulateCommand& command) {
+  const LiftRecord record = command.lift.load_lift();
+  const LiftParameters p = command.undamped ? record.parameters.undamped() : record.parameters;
+  SimulationOptions options = command.simulation;
+  options.integrator = command.integrator.options();
+  const Simulation s =
+      simulate(state_matrix(p, command.a, command.lift.variant()), initial_state(command.q0), options);
+  if (s.summary.failed()) {
+    throw std::runtime_error(fmt::format("simulate: {} integrator failed ({}): {}",
+                                         command.integrator.integrator,
+                                         integration_status_name(s.summary.status), s.summary.message));
+  }
+  TextTable table;
+  table.columns = {"t", "phi1", "phi2", "alpha", "theta", "y1", "y2", "y3"};
+  table.rows.reserve(s.t.size());
+  for (std::size_t k = 0; k < s.t.size(); ++k) {
+    std::vector<std::string> row{format_number(s.t[k])};
+    for (int i = 0; i < kNumDof; ++i)
+      row.push_back(format_number(s.x[k](position_index(static_cast<Dof>(i)))));
+    table.rows.push_back(std::move(row));
+  }
+  emit(command.format == "csv" ? render_csv(table) : render_table(table));
+}
+
+}  // namespace
+
+void register_simulate_command(CLI::App& app) {
+  auto command = std::make_shared<SimulateCommand>();
+  CLI::App* sub = app.add_subcommand(
+      "simulate",
+      "time response X' = A X from the disturbance of paper 1, Sec. 4 (angles in rad, lengths in m)");
+  add_lift_options(sub, command->lift);
+  sub->add_option("--a", command->a, "distance of the lifting points a [m]")
+      ->required()
+      ->check(positive_finite());
+  sub->add_option("--t-end", command->simulation.t_end, "simulated time [s]")
+      ->check(positive_finite())
+      ->capture_default_str();
+  sub->add_option("--dt", command->simulation.dt, "output step [s]")
+      ->check(positive_finite())
+      ->capture_default_str();
+  add_integrator_flags(sub, command->integrator, IntegratorKind::kRk45);
+  sub->add_flag("--undamped", command->undamped, "set gamma1 = gamma2 = gamma3 = 0");
+  command->q0(static_cast<int>(Dof::kAlpha)) = kPaperInitialAlpha;
+  command->q0(static_cast<int>(Dof::kTheta)) = kPaperInitialTheta;
+  for (int i = 0; i < kNumDof; ++i) {
+    const std::string name = dof_name(static_cast<Dof>(i));
+    sub->add_option("--" + name + "0", command->q0(i),
+                    "initial " + name + (i < static_cast<int>(Dof::kY1) ? " [rad]" : " [m]") + ", at rest")
+        ->capture_default_str();
+  }
+  add_format_option(sub, command->format, {"table", "csv"});
+  sub->callback([command] { run(*command); });
+}
+
+}  // namespace liftdyn::cli
