@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "liftdyn/hessenberg_qr.hpp"
+
 namespace liftdyn {
 namespace {
 
@@ -82,8 +84,10 @@ StateMatrix balance(const StateMatrix& A) {
 ComplexStateVector eigenvalues(const StateMatrix& A) {
   StateMatrix B = A;
   balance_in_place(B);
-  Eigen::EigenSolver<StateMatrix> solver(B, /*computeEigenvectors=*/false);
-  ComplexStateVector lambda = solver.eigenvalues();
+  ComplexStateVector lambda;
+  if (!hessenberg_qr_eigenvalues(B, lambda)) {
+    lambda = Eigen::EigenSolver<StateMatrix>(B, /*computeEigenvectors=*/false).eigenvalues();
+  }
   sort_eigenvalues(lambda);
   return lambda;
 }

@@ -45,6 +45,12 @@ void run(const StabilityCommand& command) {
                            {"damping_ratio", m.damping_ratio},
                            {"dominant_dof", dof_name(m.dominant_dof)}});
     }
+    nlohmann::json matrix = nlohmann::json::array();
+    for (int i = 0; i < kNumStates; ++i) {
+      nlohmann::json row = nlohmann::json::array();
+      for (int j = 0; j < kNumStates; ++j) row.push_back(A(i, j));
+      matrix.push_back(row);
+    }
     const nlohmann::json out = {{"lift", p.name},
                                 {"a", command.a},
                                 {"model", command.lift.model},
@@ -59,7 +65,8 @@ void run(const StabilityCommand& command) {
                                 {"verdict", verdict_name(report.verdict)},
                                 {"hurwitz_verdict", verdict_name(report.hurwitz_verdict)},
                                 {"verdicts_agree", report.verdicts_agree},
-                                {"modes", mode_rows}};
+                                {"modes", mode_rows},
+                                {"state_matrix", matrix}};
     emit(out.dump(2) + "\n");
     return;
   }
