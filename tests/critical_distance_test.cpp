@@ -59,6 +59,19 @@ TEST(CriticalDistance, ReportsWhenNoCrossingExists) {
   EXPECT_EQ(a_cr_static(p, options).status, CriticalStatus::kUnstableAtMaximum);
 }
 
+TEST(CriticalDistance, IndependentOfCounterweightRopeStiffnessUnlikeEq18) {
+  // Statically the counterweights follow their ropes (y2 = -R phi1, y3 = -R phi2), so t2 K drops out
+  // of det S(a) = 0, and the divergence boundary of A with it; Eq. (18) depends on t2 (docs/model.md).
+  LiftParameters p = test::goupitan();
+  const double base_static = a_cr_static(p).a_cr;
+  const double base_eigen = a_cr_eigen(p).a_cr;
+  for (double t2 : {0.5, 2.0, 8.0}) {
+    p.t2 = t2;
+    EXPECT_TRUE(test::RelNear(a_cr_static(p).a_cr, base_static, 1e-10)) << "t2 = " << t2;
+    EXPECT_TRUE(test::RelNear(a_cr_eigen(p).a_cr, base_eigen, 1e-8)) << "t2 = " << t2;
+  }
+}
+
 TEST(CriticalDistance, GrowsWithOverturningStiffness) {
   LiftParameters p = test::goupitan();
   const double base = a_cr_static(p).a_cr;
