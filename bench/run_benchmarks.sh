@@ -10,7 +10,7 @@ for b in build-bench/bench/*_bench; do
   echo "== $b"
   "$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 done
-for script in bench/compare_*.py; do
+for script in bench/compare_*.py bench/scipy_*.py; do
   echo "== $script"
   /usr/bin/python3 "$script" build-bench
 done
