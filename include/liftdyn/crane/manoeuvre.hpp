@@ -1,0 +1,110 @@
+#pragma once
+/// \file manoeuvre.hpp
+/// One braking or acceleration manoeuvre of the trolley planned by any of the anti-sway methods
+/// (paper 2's adaptive, digital and optimal damping, and the ZV, ZVD and EI input shapers), its
+/// trajectory (psi, psi', v, u, F_d), its summary (T, cost of Eq. 8, peak sway, residual sway, peak
+/// drive force) and its robustness to an error in the rope length.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "liftdyn/crane/damping.hpp"
+#include "liftdyn/crane/optimal.hpp"
+#include "liftdyn/crane/pendulum.hpp"
+
+namespace liftdyn::crane {
+
+/// Anti-sway methods.
+enum class Method {
+  kAdaptive,  ///< Paper 2 Eqs. (17)-(19).
+  kDigital,   ///< Paper 2 Eqs. (20)-(24).
+  kOptimal,   ///< Paper 2 Eqs. (8)-(13), (25)-(28).
+  kZv,        ///< ZV-shaped ramp (damping.hpp).
+  kZvd,       ///< ZVD-shaped ramp.
+  kEi,        ///< EI-shaped ramp.
+};
+
+/// All methods in the order above.
+inline constexpr Method kAllMethods[] = {Method::kAdaptive, Method::kDigital, Method::kOptimal,
+                                         Method::kZv,       Method::kZvd,     Method::kEi};
+
+/// "adaptive", "digital", "optimal", "zv", "zvd" or "ei".
+const char* method_name(Method method);
+/// Parses a method name; throws std::invalid_argument("parse_method: unknown method 'x' ...").
+Method parse_method(const std::string& text);
+
+/// What to plan.
+struct ManoeuvreRequest {
+  Task task = Task::kBrake;
+  Method method = Method::kAdaptive;
+  Pendulum pendulum;  ///< The rope length the plan assumes.
+  double V = 0.0;     ///< Stationary trolley speed V_t [m/s], >= 0, Eqs. (6)-(7).
+  /// Manoeuvre time [s] > 0: required by kOptimal, ignored by the others (their T follows from L).
+  std::optional<double> T;
+  /// Limit on |u| [m/s^2] > 0 that the plan must respect (see damping.hpp for how each method does).
+  std::optional<double> u_max;
+};
+
+/// A planned manoeuvre: the command on [0, T] and what is needed to evaluate it.
+struct Manoeuvre {
+  ManoeuvreRequest request;
+  double T = 0.0;           ///< Duration [s].
+  SwayState start;          ///< [0, 0, v_start].
+  PiecewiseControl stages;  ///< The command of every method except kOptimal.
+  OptimalSolution optimal;  ///< kOptimal only: the exact solution of the BVP (13).
+};
+
+/// Plans the manoeuvre. Throws std::invalid_argument naming the value for L <= 0, V < 0, T <= 0 or a
+/// missing T (optimal), u_max <= 0, an ill-conditioned boundary-value problem (condition number above
+/// kMaxBoundaryConditionNumber, i.e. T too short), or a limit on |u| the method cannot meet.
+Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request);
+
+/// One point of the trajectory of the planned pendulum.
+struct MotionPoint {
+  double t = 0.0;        ///< Time [s].
+  double psi = 0.0;      ///< Sway angle [rad].
+  double psi_dot = 0.0;  ///< Sway rate [rad/s].
+  double v = 0.0;        ///< Trolley velocity [m/s].
+  double u = 0.0;        ///< Trolley acceleration [m/s^2] (right-continuous; at t = T the last stage's).
+  double F_d = 0.0;      ///< Drive force [N], pendulum.hpp drive_force().
+};
+
+/// The point at time t in [0, T].
+MotionPoint motion_at(const Manoeuvre& manoeuvre, const TrolleyData& trolley, double t);
+
+/// Points at t = 0, dt, 2 dt, ... below T, and t = T. Throws std::invalid_argument for dt <= 0 or
+/// more than kMaxSamples points.
+std::vector<MotionPoint> sample_manoeuvre(const Manoeuvre& manoeuvre, const TrolleyData& trolley, double dt);
+
+/// Largest number of points sample_manoeuvre() returns.
+inline constexpr long kMaxSamples = 10'000'000;
+
+/// State [psi, psi', v] at t = T of a pendulum of length actual.L (possibly not the planned one)
+/// driven by the planned command; exact (Eqs. 15-16 stage by stage, or the matrix exponential of the
+/// state-costate system coupled to the actual pendulum for kOptimal).
+SwayState terminal_state(const Manoeuvre& manoeuvre, const Pendulum& actual);
+
+/// Residual sway amplitude sqrt(psi^2 + (psi'/k)^2) [rad] at T when the actual rope length is
+/// L (1 + length_error); length_error > -1.
+double residual_sway(const Manoeuvre& manoeuvre, double length_error);
+
+/// Summary of a manoeuvre.
+struct ManoeuvreSummary {
+  double T = 0.0;                 ///< Duration [s].
+  double cost = 0.0;              ///< Integral of (psi^2 + psi'^2 + u^2)/2 over [0, T], Eq. (8), exact.
+  double psi_max = 0.0;           ///< Peak |psi| [rad] (sampled, see kSummaryPointsPerPeriod).
+  double u_peak = 0.0;            ///< Peak |u| [m/s^2].
+  double F_max = 0.0;             ///< Peak |F_d| [N] (sampled).
+  double residual_psi = 0.0;      ///< psi(T) [rad], exact.
+  double residual_psi_dot = 0.0;  ///< psi'(T) [rad/s], exact.
+};
+
+/// Sampling density of the peaks psi_max and F_max: points per natural period, within every stage
+/// (both ends included, with the stage's u) or over [0, T] for kOptimal. The sampled peak of a
+/// sinusoid is then low by at most (2 pi / 512)^2 / 8, about 2e-5 relative.
+inline constexpr int kSummaryPointsPerPeriod = 512;
+
+ManoeuvreSummary summarize(const Manoeuvre& manoeuvre, const TrolleyData& trolley);
+
+}  // namespace liftdyn::crane

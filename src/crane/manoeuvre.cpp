@@ -1,0 +1,207 @@
+#include "liftdyn/crane/manoeuvre.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "check.hpp"
+
+namespace liftdyn::crane {
+
+const char* method_name(Method method) {
+  switch (method) {
+    case Method::kAdaptive:
+      return "adaptive";
+    case Method::kDigital:
+      return "digital";
+    case Method::kOptimal:
+      return "optimal";
+    case Method::kZv:
+      return "zv";
+    case Method::kZvd:
+      return "zvd";
+    case Method::kEi:
+      return "ei";
+  }
+  return "unknown";
+}
+
+Method parse_method(const std::string& text) {
+  for (const Method method : kAllMethods)
+    if (text == method_name(method)) return method;
+  throw std::invalid_argument("parse_method: unknown method '" + text +
+                              "' (expected adaptive, digital, optimal, zv, zvd or ei)");
+}
+
+namespace {
+
+// Number of sampling points for a span of `duration` seconds (kSummaryPointsPerPeriod per period).
+int span_points(double duration, double period) {
+  return 2 + static_cast<int>(std::ceil(kSummaryPointsPerPeriod * duration / period));
+}
+
+// Calls visit(t, x, u) at sampling points of every stage, both ends included.
+template <class Visit>
+void visit_stages(const Manoeuvre& m, Visit&& visit) {
+  const Pendulum& p = m.request.pendulum;
+  SwayState x = m.start;
+  double t0 = 0.0;
+  for (const ControlStage& stage : m.stages) {
+    const int n = span_points(stage.duration, p.period());
+    for (int i = 0; i < n; ++i) {
+      const double tau = stage.duration * i / (n - 1);
+      visit(t0 + tau, propagate_constant_acceleration(p, x, stage.u, tau), stage.u);
+    }
+    x = propagate_constant_acceleration(p, x, stage.u, stage.duration);
+    t0 += stage.duration;
+  }
+}
+
+MotionPoint make_point(const Manoeuvre& m, const TrolleyData& trolley, double t, const SwayState& x,
+                       double u) {
+  return {t, x[0], x[1], x[2], u, drive_force(trolley, m.request.pendulum, x, u)};
+}
+
+}  // namespace
+
+Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request) {
+  request.pendulum.validate();
+  const VelocityChange bc = velocity_change(request.task, request.V);
+  if (request.u_max) detail::require_positive("plan_manoeuvre", "u_max", *request.u_max);
+  Manoeuvre m;
+  m.request = request;
+  m.start = SwayState(0.0, 0.0, bc.v_start);
+  const double dv = bc.v_end - bc.v_start;
+  const Pendulum& p = request.pendulum;
+  switch (request.method) {
+    case Method::kAdaptive:
+      m.stages = adaptive_damping(p, dv, request.u_max);
+      break;
+    case Method::kDigital:
+      m.stages = digital_damping(p, dv, request.u_max);
+      break;
+    case Method::kZv:
+      m.stages = shaped_command(Shaper::kZv, p, dv, request.u_max);
+      break;
+    case Method::kZvd:
+      m.stages = shaped_command(Shaper::kZvd, p, dv, request.u_max);
+      break;
+    case Method::kEi:
+      m.stages = shaped_command(Shaper::kEi, p, dv, request.u_max);
+      break;
+    case Method::kOptimal: {
+      if (!request.T) throw std::invalid_argument("plan_manoeuvre: the optimal method needs T");
+      detail::require_positive("plan_manoeuvre", "T", *request.T);
+      m.optimal = solve_optimal_exact(p, request.task, request.V, *request.T);
+      if (!m.optimal.well_conditioned)
+        throw std::invalid_argument(
+            fmt::format("plan_manoeuvre: T = {} s is too short for L = {} m: the boundary-value problem is "
+                        "ill-conditioned "
+                        "(condition number {:.3g} > {:.0e})",
+                        *request.T, p.L, m.optimal.condition_number, kMaxBoundaryConditionNumber));
+      m.T = *request.T;
+      if (request.u_max) {
+        const double peak = summarize(m, TrolleyData{}).u_peak;
+        if (peak > *request.u_max)
+          throw std::invalid_argument(
+              fmt::format("plan_manoeuvre: the optimal control for T = {} s peaks at |u| = {:.6g} m/s^2 > "
+                          "u_max = {} m/s^2 "
+                          "(a longer T lowers the peak)",
+                          m.T, peak, *request.u_max));
+      }
+      return m;
+    }
+  }
+  m.T = total_duration(m.stages);
+  return m;
+}
+
+MotionPoint motion_at(const Manoeuvre& m, const TrolleyData& trolley, double t) {
+  if (m.request.method == Method::kOptimal) {
+    const CostateVector X = optimal_state_at(m.optimal, t);
+    return make_point(m, trolley, t, X.head<3>(), control_row(m.request.pendulum) * X);
+  }
+  SwayState x = m.start;
+  double t0 = 0.0;
+  for (std::size_t i = 0; i < m.stages.size(); ++i) {
+    const ControlStage& stage = m.stages[i];
+    if (t < t0 + stage.duration || i + 1 == m.stages.size())
+      return make_point(m, trolley, t,
+                        propagate_constant_acceleration(m.request.pendulum, x, stage.u, t - t0), stage.u);
+    x = propagate_constant_acceleration(m.request.pendulum, x, stage.u, stage.duration);
+    t0 += stage.duration;
+  }
+  return make_point(m, trolley, t, x, 0.0);  // an empty command (V = 0 never gets here: stages exist)
+}
+
+std::vector<MotionPoint> sample_manoeuvre(const Manoeuvre& m, const TrolleyData& trolley, double dt) {
+  detail::require_positive("sample_manoeuvre", "dt", dt);
+  const double count = std::ceil(m.T / dt);
+  if (count >= kMaxSamples)
+    throw std::invalid_argument(
+        fmt::format("sample_manoeuvre: dt = {} s gives {} points over T = {} s (at most {})", dt, count, m.T,
+                    kMaxSamples));
+  std::vector<MotionPoint> points;
+  // Relative margin so that a T that is a multiple of dt up to rounding is not sampled twice.
+  for (long i = 0; i * dt < m.T * (1.0 - 1e-12); ++i) points.push_back(motion_at(m, trolley, i * dt));
+  points.push_back(motion_at(m, trolley, m.T));
+  return points;
+}
+
+SwayState terminal_state(const Manoeuvre& m, const Pendulum& actual) {
+  actual.validate();
+  if (m.request.method != Method::kOptimal) return terminal_state(actual, m.stages, m.start);
+  // Z = [X, psi_a, psi_a']: the planned state-costate system (13) drives the actual pendulum by u = c X.
+  using Matrix8 = Eigen::Matrix<double, 8, 8>;
+  Matrix8 M = Matrix8::Zero();
+  M.block<6, 6>(0, 0) = state_costate_matrix(m.request.pendulum);
+  M(6, 7) = 1.0;
+  M(7, 6) = -actual.g / actual.L;
+  M.block<1, 6>(7, 0) = -control_row(m.request.pendulum) / actual.L;
+  Eigen::Matrix<double, 8, 1> z0 = Eigen::Matrix<double, 8, 1>::Zero();
+  z0.head<6>() = m.optimal.initial;
+  z0.tail<2>() = m.start.head<2>();
+  const Eigen::Matrix<double, 8, 1> z = (M * m.T).exp() * z0;
+  return SwayState(z[6], z[7], z[2]);
+}
+
+double residual_sway(const Manoeuvre& m, double length_error) {
+  if (!(std::isfinite(length_error) && length_error > -1.0))
+    throw std::invalid_argument(
+        fmt::format("residual_sway: length_error must be > -1, got {}", length_error));
+  Pendulum actual = m.request.pendulum;
+  actual.L *= 1.0 + length_error;
+  return sway_amplitude(actual, terminal_state(m, actual));
+}
+
+ManoeuvreSummary summarize(const Manoeuvre& m, const TrolleyData& trolley) {
+  ManoeuvreSummary s;
+  s.T = m.T;
+  const auto visit = [&](double t, const SwayState& x, double u) {
+    const MotionPoint point = make_point(m, trolley, t, x, u);
+    s.psi_max = std::max(s.psi_max, std::abs(point.psi));
+    s.u_peak = std::max(s.u_peak, std::abs(point.u));
+    s.F_max = std::max(s.F_max, std::abs(point.F_d));
+  };
+  const Pendulum& p = m.request.pendulum;
+  if (m.request.method == Method::kOptimal) {
+    s.cost = optimal_cost(m.optimal);
+    const int n = span_points(m.T, p.period());
+    const CostateMatrix step = (state_costate_matrix(p) * (m.T / (n - 1))).exp();
+    const ControlRow c = control_row(p);
+    CostateVector X = m.optimal.initial;
+    for (int i = 0; i < n; ++i, X = step * X) visit(m.T * i / (n - 1), X.head<3>(), c * X);
+  } else {
+    s.cost = control_cost(p, m.stages, m.start);
+    visit_stages(m, visit);
+  }
+  const SwayState end = terminal_state(m, p);
+  s.residual_psi = end[0];
+  s.residual_psi_dot = end[1];
+  return s;
+}
+
+}  // namespace liftdyn::crane
