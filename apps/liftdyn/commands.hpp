@@ -11,5 +11,6 @@ namespace liftdyn::cli {
 void register_batch_command(CLI::App& app);
 void register_stability_command(CLI::App& app);
 void register_critical_command(CLI::App& app);
+void register_pendulum_command(CLI::App& app);
 
 }  // namespace liftdyn::cli

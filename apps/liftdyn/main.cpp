@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   liftdyn::cli::register_batch_command(app);
   liftdyn::cli::register_stability_command(app);
   liftdyn::cli::register_critical_command(app);
+  liftdyn::cli::register_pendulum_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

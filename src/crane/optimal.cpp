@@ -147,3 +147,46 @@ IntegrationConstants integration_constants(const Pendulum& pendulum, Task task, 
 }
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn::crane {
+
+Rk45Options optimal_shooting_rk45_options() {
+  Rk45Options options;
+  options.rtol = 1e-11;
+  options.atol = 1e-12;
+  return options;
+}
+
+OptimalShooting solve_optimal_shooting(const Pendulum& pendulum, Task task, double V, double T,
+                                       const Rk45Options& rk45, const ShootingOptions& options) {
+  pendulum.validate();
+  check_task("solve_optimal_shooting", V, T);
+  const VelocityChange bc = velocity_change(task, V);
+  const CostateMatrix A = state_costate_matrix(pendulum);
+  OptimalShooting out;
+  const auto rhs = [&A](double, const CostateVector& x, CostateVector& dxdt) { dxdt.noalias() = A * x; };
+  const auto flow = [&](const CostateVector& x0, CostateVector& x1) {
+    x1 = x0;
+    out.last_integration = rk45_integrate(rhs, 0.0, T, x1, rk45).status;
+    return out.last_integration == IntegrationStatus::kSuccess;
+  };
+  const auto initial_state = [&](const Eigen::Vector3d& lambda0) {
+    CostateVector x0;
+    x0 << 0.0, 0.0, bc.v_start, lambda0;
+    return x0;
+  };
+  const auto residual = [&](const CostateVector& x1) {
+    return Eigen::Vector3d(x1[0], x1[1], x1[2] - bc.v_end);
+  };
+  out.report = shoot<6, 3>(flow, initial_state, residual, Eigen::Vector3d::Zero(), options);
+  out.solution.pendulum = pendulum;
+  out.solution.T = T;
+  out.solution.initial = out.report.initial_state;
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(out.report.jacobian);
+  const Eigen::Vector3d sv = svd.singularValues();
+  out.solution.condition_number = sv[2] > 0.0 ? sv[0] / sv[2] : INFINITY;
+  out.solution.well_conditioned = out.solution.condition_number <= kMaxBoundaryConditionNumber;
+  return out;
+}
+
+}  // namespace liftdyn::crane

@@ -59,6 +59,7 @@ struct ShootingResult {
   Eigen::Matrix<double, N, 1> initial_state;   ///< x(t0) assembled from p.
   Eigen::Matrix<double, N, 1> terminal_state;  ///< x(t1) by the flow.
   Eigen::Matrix<double, M, 1> residual;        ///< r(x(t1)).
+  Eigen::Matrix<double, M, M> jacobian;        ///< Last finite-difference Jacobian dr/dp (zero if none).
   double residual_norm = 0.0;                  ///< ||r||_2.
   int iterations = 0;                          ///< Newton steps taken.
   int flow_evaluations = 0;                    ///< Calls of the flow map.
@@ -84,6 +85,7 @@ ShootingResult<N, M> shoot(Flow&& flow, InitialState&& initial_state, TerminalRe
   using VectorM = Eigen::Matrix<double, M, 1>;
   ShootingResult<N, M> result;
   result.unknowns = guess;
+  result.jacobian.setZero();
   // Evaluates the residual at p; false when the flow fails.
   const auto evaluate = [&](const VectorM& p, StateN& x0, StateN& x1, VectorM& r) {
     x0 = initial_state(p);
@@ -102,7 +104,7 @@ ShootingResult<N, M> shoot(Flow&& flow, InitialState&& initial_state, TerminalRe
       result.status = ShootingStatus::kMaxIterations;
       return result;
     }
-    Eigen::Matrix<double, M, M> jacobian;
+    Eigen::Matrix<double, M, M>& jacobian = result.jacobian;
     StateN x0;
     StateN x1;
     VectorM r;
