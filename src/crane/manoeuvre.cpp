@@ -38,9 +38,11 @@ Method parse_method(const std::string& text) {
 
 namespace {
 
-// Number of sampling points for a span of `duration` seconds (kSummaryPointsPerPeriod per period).
+// Number of sampling points for a span of `duration` seconds: kSummaryPointsPerPeriod intervals per
+// natural period (so a span of whole periods is sampled at every 1/512 of a period), both ends.
 int span_points(double duration, double period) {
-  return 2 + static_cast<int>(std::ceil(kSummaryPointsPerPeriod * duration / period));
+  return 1 + std::max(
+                 1, static_cast<int>(std::ceil(kSummaryPointsPerPeriod * duration / period * (1.0 - 1e-12))));
 }
 
 // Calls visit(t, x, u) at sampling points of every stage, both ends included.
