@@ -70,10 +70,11 @@ void run_constants(const ConstantsCommand& c) {
     const Pendulum p{L};
     const double T = c.T_factor * p.period();
     if (!solve_optimal_exact(p, Task::kBrake, 1.0, T).well_conditioned)
-      throw std::invalid_argument(fmt::format(
-          "pendulum constants: --T-factor {} gives T = {} s, too short: the boundary-value problem is "
-          "ill-conditioned",
-          c.T_factor, T));
+      throw std::invalid_argument(
+          fmt::format("pendulum constants: --T-factor {} gives T = {:.6g} s for L = {} m, too short: the "
+                      "boundary-value problem is "
+                      "ill-conditioned",
+                      c.T_factor, T, L));
     for (const double V : kTableSpeeds) {
       const IntegrationConstants C = integration_constants(p, Task::kBrake, V, T);
       std::vector<std::string> row{format_number(L), format_number(V)};

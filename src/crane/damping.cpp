@@ -104,11 +104,10 @@ PiecewiseControl digital_damping(const Pendulum& pendulum, double dv, std::optio
   if (u_max) {
     t_stage = std::max(t_stage, std::abs(dv) / (2.0 * *u_max));
     if (t_stage > 0.5 * Tn)
-      throw std::invalid_argument(
-          fmt::format("digital_damping: |u| <= u_max = {} m/s^2 needs stages of |dv| / (2 u_max) = {} s, "
-                      "longer than half "
-                      "the natural period T_n/2 = {} s (use adaptive or an input shaper)",
-                      *u_max, t_stage, 0.5 * Tn));
+      throw std::invalid_argument(fmt::format(
+          "digital_damping: |u| <= u_max = {} m/s^2 needs stages of |dv| / (2 u_max) = {:.6g} s, "
+          "longer than half the natural period T_n/2 = {:.6g} s (use adaptive or an input shaper)",
+          *u_max, t_stage, 0.5 * Tn));
   }
   return shape_ramp(shaper_impulses(Shaper::kZv, pendulum), dv, t_stage);
 }

@@ -79,7 +79,7 @@ double motion_resistance(const TrolleyData& trolley, double g) {
 }
 
 double resistance_force(const TrolleyData& trolley, double v, double g) {
-  if (v == 0.0) return 0.0;
+  if (std::abs(v) <= kRestSpeed) return 0.0;
   return std::copysign(motion_resistance(trolley, g), v);
 }
 

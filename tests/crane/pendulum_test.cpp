@@ -96,6 +96,7 @@ TEST(Trolley, ResistanceOfEq1OpposesMotion) {
   EXPECT_EQ(resistance_force(trolley, 0.7), F_w);
   EXPECT_EQ(resistance_force(trolley, -0.7), -F_w);
   EXPECT_EQ(resistance_force(trolley, 0.0), 0.0);
+  EXPECT_EQ(resistance_force(trolley, -1e-17), 0.0);  // rest up to rounding
 }
 
 TEST(Trolley, DriveForceOfEq2) {

@@ -83,8 +83,13 @@ struct TrolleyData {
 /// paper 2 Eq. (1). About 3.41 kN with the defaults.
 double motion_resistance(const TrolleyData& trolley, double g = kStandardGravity);
 
-/// Signed resistance at trolley velocity v [m/s]: F_w sign(v) [N], opposing the motion. At v = 0 the
-/// trolley is at rest and the resistance is taken as 0 (static friction is not modelled).
+/// Speed below which the trolley counts as at rest [m/s]: the end velocity of a planned manoeuvre is
+/// zero only up to rounding (about 1e-16 m/s), which must not flip the sign of F_w.
+inline constexpr double kRestSpeed = 1e-9;
+
+/// Signed resistance at trolley velocity v [m/s]: F_w sign(v) [N], opposing the motion. For
+/// |v| <= kRestSpeed the trolley is at rest and the resistance is taken as 0 (static friction, any
+/// value in [-F_w, F_w], is not modelled).
 double resistance_force(const TrolleyData& trolley, double v, double g = kStandardGravity);
 
 /// Drive force F_d [N] that realises the motion (psi, psi', v, u) with a rope of constant length:
