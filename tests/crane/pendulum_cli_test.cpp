@@ -1,11 +1,7 @@
 // Tests of `liftdyn pendulum ...` (contract: constants, brake, accelerate; plus robustness and
 // compare): headers, values against the library, errors on stderr with nothing on stdout.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -13,33 +9,13 @@
 
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/optimal.hpp"
+#include "test_utils.hpp"
 
 namespace liftdyn::crane {
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-CliRun run_cli(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "liftdyn_pendulum_cli_stderr.txt";
-  const std::string command = std::string(LIFTDYN_CLI) + " " + args + " 2>" + err_file;
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::stringstream ss;
-  ss << err.rdbuf();
-  run.err = ss.str();
-  return run;
-}
+using test::CliResult;
+using test::run_cli;
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -49,7 +25,7 @@ std::vector<std::string> lines(const std::string& text) {
 }
 
 TEST(PendulumCli, ConstantsCsvReproducesTheLibrary) {
-  const CliRun r = run_cli("pendulum constants --T-factor 1 --format csv");
+  const CliResult r = run_cli("pendulum constants --T-factor 1 --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<std::string> rows = lines(r.out);
   ASSERT_EQ(rows.size(), 10u);
@@ -61,7 +37,7 @@ TEST(PendulumCli, ConstantsCsvReproducesTheLibrary) {
 }
 
 TEST(PendulumCli, BrakeCsvHeaderAndEnds) {
-  const CliRun r = run_cli("pendulum brake --method digital --L 7 --V 1.05 --dt 0.05 --format csv");
+  const CliResult r = run_cli("pendulum brake --method digital --L 7 --V 1.05 --dt 0.05 --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<std::string> rows = lines(r.out);
   ASSERT_GT(rows.size(), 3u);
@@ -70,7 +46,7 @@ TEST(PendulumCli, BrakeCsvHeaderAndEnds) {
 }
 
 TEST(PendulumCli, JsonSummaryOfOptimal) {
-  const CliRun r = run_cli("pendulum accelerate --method optimal --L 7 --V 1.05 --T 5.3 --format json");
+  const CliResult r = run_cli("pendulum accelerate --method optimal --L 7 --V 1.05 --T 5.3 --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   for (const char* key : {"T", "cost", "psi_max", "residual_psi", "residual_psi_dot", "F_max"})
@@ -88,11 +64,11 @@ TEST(PendulumCli, JsonSummaryOfOptimal) {
 }
 
 TEST(PendulumCli, StudiesHaveTheirColumns) {
-  const CliRun robust = run_cli("pendulum robustness --L 7 --V 1.05 --steps 5 --format csv");
+  const CliResult robust = run_cli("pendulum robustness --L 7 --V 1.05 --steps 5 --format csv");
   ASSERT_EQ(robust.exit_code, 0) << robust.err;
   EXPECT_EQ(lines(robust.out).at(0), "length_error,L_true,adaptive,digital,optimal,zv,zvd,ei");
   EXPECT_EQ(lines(robust.out).size(), 6u);
-  const CliRun compare = run_cli("pendulum compare --L 7 --V 1.05 --format csv");
+  const CliResult compare = run_cli("pendulum compare --L 7 --V 1.05 --format csv");
   ASSERT_EQ(compare.exit_code, 0) << compare.err;
   EXPECT_EQ(lines(compare.out).at(0), "method,T,u_peak,psi_max,cost,F_max,residual_minus10,residual_plus10");
   EXPECT_EQ(lines(compare.out).size(), 7u);
@@ -110,7 +86,7 @@ TEST(PendulumCli, BadInputIsOneLineOnStderrAndNothingOnStdout) {
       {"pendulum constants --T-factor 0.001 --format csv", "0.001"},
   };
   for (const auto& [args, text] : cases) {
-    const CliRun r = run_cli(args);
+    const CliResult r = run_cli(args);
     EXPECT_NE(r.exit_code, 0) << args;
     EXPECT_TRUE(r.out.empty()) << args << " wrote: " << r.out;
     EXPECT_EQ(lines(r.err).size(), 1u) << args << ": " << r.err;
