@@ -267,7 +267,7 @@ TEST(OptimalClosedForm, CorrectedEigenvalues) {
   double best = INFINITY;
   for (int i = 0; i < 6; ++i) best = std::min(best, std::abs(lambda[i] - std::complex<double>(cf.a, cf.b)));
   EXPECT_LT(best, 1e-10);
-  // The printed a, b (without the inner square root) would be sqrt((1 + g^2)/L) = 3.72 times larger.
+  // The printed a, b (without the inner square root) would be (1 + g^2)^(1/4) = 3.14 times larger.
   EXPECT_NEAR(std::hypot(cf.a, cf.b), std::pow(std::sqrt(1.0 + p.g * p.g) / p.L, 0.5), kExactTolerance);
 }
 
