@@ -83,7 +83,7 @@ enum class StageSolveStatus {
   kConverged,         ///< |residual of (20)| <= residual_tolerance.
   kMaxIterations,     ///< Not converged within max_iterations.
   kSingularJacobian,  ///< Newton matrix (numerically) rank deficient.
-  kNonPositiveStage,  ///< Converged to a root with a stage of length <= 0.
+  kNonPositiveStage,  ///< Converged to a root with t_I <= 0 or t_II < 0.
 };
 
 /// "converged", "max-iterations", "singular-jacobian" or "non-positive-stage".
