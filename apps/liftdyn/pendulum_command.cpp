@@ -33,6 +33,7 @@ struct ManoeuvreOptions {
   double V = 0.0;
   std::optional<double> T;
   std::optional<double> u_max;
+  TrolleyData trolley;  ///< Paper 2, Sec. 3 unless --m1 / --m2 override.
   std::string format;
 };
 
@@ -41,9 +42,12 @@ void add_manoeuvre_options(CLI::App* sub, ManoeuvreOptions& o, const std::string
   sub->add_option("--V", o.V, "stationary trolley speed V [m/s], >= 0")->required();
   sub->add_option("--T", o.T, T_help);
   sub->add_option("--u-max", o.u_max, "limit on |u| [m/s^2], > 0, respected by the plan or refused");
+  sub->add_option("--m1", o.trolley.m1, "mass of grab and cargo m1 [kg] (default 12500, paper 2 Sec. 3)");
+  sub->add_option("--m2", o.trolley.m2, "mass of the trolley m2 [kg] (default 15000, paper 2 Sec. 3)");
 }
 
 ManoeuvreRequest make_request(const ManoeuvreOptions& o, Task task, Method method) {
+  o.trolley.validate();
   ManoeuvreRequest request;
   request.task = task;
   request.method = method;
@@ -58,6 +62,7 @@ ManoeuvreRequest make_request(const ManoeuvreOptions& o, Task task, Method metho
 
 struct ConstantsCommand {
   double T_factor = 1.0;
+  std::string task = "brake";
   std::string format;
 };
 
@@ -69,6 +74,7 @@ void run_constants(const ConstantsCommand& c) {
   for (const double L : kTableLengths) {
     const Pendulum p{L};
     const double T = c.T_factor * p.period();
+    // The conditioning of the boundary-value problem depends on L and T only, not on V.
     if (!solve_optimal_exact(p, Task::kBrake, 1.0, T).well_conditioned)
       throw std::invalid_argument(
           fmt::format("pendulum constants: --T-factor {} gives T = {:.6g} s for L = {} m, too short: the "
@@ -76,7 +82,7 @@ void run_constants(const ConstantsCommand& c) {
                       "ill-conditioned",
                       c.T_factor, T, L));
     for (const double V : kTableSpeeds) {
-      const IntegrationConstants C = integration_constants(p, Task::kBrake, V, T);
+      const IntegrationConstants C = integration_constants(p, parse_task(c.task), V, T);
       std::vector<std::string> row{format_number(L), format_number(V)};
       for (int i = 0; i < 6; ++i) row.push_back(format_number(C[i]));
       table.rows.push_back(row);
@@ -124,7 +130,7 @@ nlohmann::json optimal_details(const Manoeuvre& m) {
 void run_manoeuvre(const ManoeuvreCommand& c) {
   const Method method = parse_method(c.method);
   const Manoeuvre m = plan_manoeuvre(make_request(c.options, c.task, method));
-  const TrolleyData trolley;
+  const TrolleyData& trolley = c.options.trolley;
   if (c.options.format == "csv") {
     TextTable table{{"t", "psi", "psi_dot", "v", "u", "F_d"}, {}};
     for (const MotionPoint& q : sample_manoeuvre(m, trolley, c.dt))
@@ -206,7 +212,7 @@ void run_robustness(const StudyCommand& c) {
 
 void run_compare(const StudyCommand& c) {
   const std::vector<Manoeuvre> plans = plan_all(c);
-  const TrolleyData trolley;
+  const TrolleyData& trolley = c.options.trolley;
   TextTable table{
       {"method", "T", "u_peak", "psi_max", "cost", "F_max", "residual_minus10", "residual_plus10"}, {}};
   nlohmann::json j = nlohmann::json::array();
@@ -250,6 +256,8 @@ void register_pendulum_command(CLI::App& app) {
       pendulum->add_subcommand("constants", "integration constants C1..C6 of Eqs. (25)-(28), Tables 1-2");
   sub->add_option("--T-factor", constants->T_factor, "T = F * 2 pi sqrt(L/g) (1: Table 1, 0.75: Table 2)")
       ->required();
+  sub->add_option("--task", constants->task, "brake (default, Tables 1-2) or accelerate")
+      ->check(CLI::IsMember({"brake", "accelerate"}));
   add_format_option(sub, constants->format, {"table", "csv"});
   sub->callback([constants] { run_constants(*constants); });
 
