@@ -99,11 +99,11 @@ Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request) {
       detail::require_positive("plan_manoeuvre", "T", *request.T);
       m.optimal = solve_optimal_exact(p, request.task, request.V, *request.T);
       if (!m.optimal.well_conditioned)
-        throw std::invalid_argument(
-            fmt::format("plan_manoeuvre: T = {} s is too short for L = {} m: the boundary-value problem is "
-                        "ill-conditioned "
-                        "(condition number {:.3g} > {:.0e})",
-                        *request.T, p.L, m.optimal.condition_number, kMaxBoundaryConditionNumber));
+        throw std::invalid_argument(fmt::format(
+            "plan_manoeuvre: T = {} s is too {} for L = {} m: the boundary-value problem is ill-conditioned "
+            "(condition number {:.3g} > {:.0e})",
+            *request.T, *request.T < p.period() ? "short" : "long", p.L, m.optimal.condition_number,
+            kMaxBoundaryConditionNumber));
       m.T = *request.T;
       if (request.u_max) {
         const double peak = summarize(m, TrolleyData{}).u_peak;

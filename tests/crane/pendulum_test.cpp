@@ -314,12 +314,14 @@ TEST(OptimalExact, ResidualAndCost) {
   }
 }
 
-TEST(OptimalExact, IllConditionedShortTimes) {
+TEST(OptimalExact, IllConditionedShortAndLongTimes) {
   const Pendulum p = pendulum(7.0);
   EXPECT_TRUE(solve_optimal_exact(p, Task::kBrake, 1.0, 0.5).well_conditioned);
   const OptimalSolution s = solve_optimal_exact(p, Task::kBrake, 1.0, 0.05);
   EXPECT_FALSE(s.well_conditioned);
   EXPECT_GT(s.condition_number, kMaxBoundaryConditionNumber);
+  EXPECT_TRUE(solve_optimal_exact(p, Task::kBrake, 1.0, 200.0).well_conditioned);
+  EXPECT_FALSE(solve_optimal_exact(p, Task::kBrake, 1.0, 300.0).well_conditioned);  // exp(2 a T) growth
   expect_throws_with([&] { solve_optimal_exact(p, Task::kBrake, 1.0, 0.0); },
                      "solve_optimal_exact: T must be finite and > 0, got 0");
 }
@@ -413,6 +415,8 @@ TEST(Manoeuvre, BadRequestsNameTheValue) {
                      "T must be finite and > 0, got -3");
   expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, 0.05)); },
                      "T = 0.05 s is too short");
+  expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, 300.0)); },
+                     "T = 300 s is too long");
   expect_throws_with([] { parse_method("fast"); }, "unknown method 'fast'");
   ManoeuvreRequest r = request(Method::kOptimal, 7.0, 1.05, 5.3);
   r.u_max = 0.05;

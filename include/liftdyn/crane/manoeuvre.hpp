@@ -57,7 +57,7 @@ struct Manoeuvre {
 
 /// Plans the manoeuvre. Throws std::invalid_argument naming the value for L <= 0, V < 0, T <= 0 or a
 /// missing T (optimal), u_max <= 0, an ill-conditioned boundary-value problem (condition number above
-/// kMaxBoundaryConditionNumber, i.e. T too short), or a limit on |u| the method cannot meet.
+/// kMaxBoundaryConditionNumber: T too short or too long), or a limit on |u| the method cannot meet.
 Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request);
 
 /// One point of the trajectory of the planned pendulum.

@@ -29,8 +29,9 @@ using IntegrationConstants = Eigen::Matrix<double, 6, 1>;
 
 /// Largest accepted 2-norm condition number of the boundary-value problem (the 3x3 block
 /// Phi_{y lambda}(T) of exp(A T) that maps the unknown initial costates to the final state). With
-/// double precision (2.2e-16) the costates are then accurate to about 1e-8 relative; shorter T make
-/// the problem worse like T^-4 (for L = 7 m the limit is reached near T = 0.12 s).
+/// double precision (2.2e-16) the costates are then accurate to about 1e-8 relative. Short T make the
+/// problem worse like T^-4, long T like exp(2 a T) (for L = 7 m the limit is reached below T = 0.12 s
+/// and above T = 270 s).
 inline constexpr double kMaxBoundaryConditionNumber = 1e8;
 
 /// A of Eq. (13) for `pendulum` (validated).
