@@ -76,11 +76,10 @@ void run_constants(const ConstantsCommand& c) {
     const double T = c.T_factor * p.period();
     // The conditioning of the boundary-value problem depends on L and T only, not on V.
     if (!solve_optimal_exact(p, Task::kBrake, 1.0, T).well_conditioned)
-      throw std::invalid_argument(
-          fmt::format("pendulum constants: --T-factor {} gives T = {:.6g} s for L = {} m, too short: the "
-                      "boundary-value problem is "
-                      "ill-conditioned",
-                      c.T_factor, T, L));
+      throw std::invalid_argument(fmt::format(
+          "pendulum constants: --T-factor {} gives T = {:.6g} s for L = {} m: the boundary-value problem is "
+          "ill-conditioned (condition number above {:.0e})",
+          c.T_factor, T, L, kMaxBoundaryConditionNumber));
     for (const double V : kTableSpeeds) {
       const IntegrationConstants C = integration_constants(p, parse_task(c.task), V, T);
       std::vector<std::string> row{format_number(L), format_number(V)};

@@ -108,11 +108,10 @@ Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request) {
       if (request.u_max) {
         const double peak = summarize(m, TrolleyData{}).u_peak;
         if (peak > *request.u_max)
-          throw std::invalid_argument(
-              fmt::format("plan_manoeuvre: the optimal control for T = {} s peaks at |u| = {:.6g} m/s^2 > "
-                          "u_max = {} m/s^2 "
-                          "(a longer T lowers the peak)",
-                          m.T, peak, *request.u_max));
+          throw std::invalid_argument(fmt::format(
+              "plan_manoeuvre: the optimal control for T = {} s peaks at |u| = {:.6g} m/s^2 > u_max = {} "
+              "m/s^2 (a longer T lowers the peak)",
+              m.T, peak, *request.u_max));
       }
       return m;
     }
