@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -195,9 +196,15 @@ LiftTable parse_lift_table(std::istream& in, const std::string& file_label) {
 }
 
 LiftTable read_lift_table(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw LiftDataError(fmt::format("{}: cannot open lifts file (it is a directory)", path));
+  }
   std::ifstream in(path);
   if (!in) throw LiftDataError(fmt::format("{}: cannot open lifts file ({})", path, std::strerror(errno)));
-  return parse_lift_table(in, path);
+  LiftTable table = parse_lift_table(in, path);
+  if (in.bad()) throw LiftDataError(fmt::format("{}: read error", path));
+  return table;
 }
 
 LiftTable bundled_lift_table() {

@@ -119,6 +119,12 @@ TEST(LiftData, MissingFileAndUnknownLift) {
   } catch (const LiftDataError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/lifts.csv: cannot open"), std::string::npos);
   }
+  try {
+    read_lift_table("/tmp");
+    FAIL();
+  } catch (const LiftDataError& e) {
+    EXPECT_NE(std::string(e.what()).find("it is a directory"), std::string::npos);
+  }
   EXPECT_THROW(test::bundled_lifts().find("Atlantis"), std::invalid_argument);
 }
 
