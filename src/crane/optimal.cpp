@@ -146,10 +146,6 @@ IntegrationConstants integration_constants(const Pendulum& pendulum, Task task, 
   return M.fullPivLu().solve(rhs);
 }
 
-}  // namespace liftdyn::crane
-
-namespace liftdyn::crane {
-
 Rk45Options optimal_shooting_rk45_options() {
   Rk45Options options;
   options.rtol = 1e-11;
