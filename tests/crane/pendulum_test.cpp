@@ -147,6 +147,18 @@ TEST(Damping, DurationsOfEqs19And24) {
   EXPECT_NEAR(digital[2].u, -1.05 / (2.0 * t), kExactTolerance);
 }
 
+TEST(Damping, ZvOnAQuarterPeriodRampIsDigitalDamping) {
+  // damping.hpp's construction: the paper's three stages are the ZV shaper applied to a ramp of T_n/4.
+  const Pendulum p = pendulum(8.0);
+  const PiecewiseControl zv = shaped_command(Shaper::kZv, p, -1.3);
+  const PiecewiseControl digital = digital_damping(p, -1.3);
+  ASSERT_EQ(zv.size(), digital.size());
+  for (std::size_t i = 0; i < zv.size(); ++i) {
+    EXPECT_NEAR(zv[i].duration, digital[i].duration, kExactTolerance);
+    EXPECT_NEAR(zv[i].u, digital[i].u, kExactTolerance);
+  }
+}
+
 TEST(Damping, EiIsLessSensitiveThanZv) {
   // The point of ZVD and EI: smaller residual sway than ZV when the rope is 10 % off. EI leaves by
   // design a small residual at the nominal length (Singer & Seering's vibration tolerance).

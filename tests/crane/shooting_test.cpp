@@ -42,7 +42,8 @@ TEST(Shooting, NonlinearBoundaryValueProblem) {
   EXPECT_NEAR(r.unknowns[0], -8.0, 1e-8);
   EXPECT_LE(r.residual_norm, 1e-10);
   EXPECT_GT(r.iterations, 1);  // nonlinear: more than one Newton step
-  EXPECT_NE(r.brief_report().find("converged"), std::string::npos);
+  EXPECT_EQ(r.brief_report().find("shooting: converged after"), 0u) << r.brief_report();
+  EXPECT_NE(r.brief_report().find("|r| = "), std::string::npos);
 }
 
 TEST(Shooting, ReportsFailures) {

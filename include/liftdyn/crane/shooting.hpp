@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace liftdyn::crane {
@@ -65,11 +66,12 @@ struct ShootingResult {
   int flow_evaluations = 0;                    ///< Calls of the flow map.
   ShootingStatus status = ShootingStatus::kMaxIterations;
 
-  /// One line, e.g. "shooting: converged after 1 iterations (5 flows), |r| = 3.1e-12".
+  /// One line, e.g. "shooting: converged after 1 iterations (5 flows), |r| = 9.8e-10".
   std::string brief_report() const {
-    return std::string("shooting: ") + shooting_status_name(status) + " after " + std::to_string(iterations) +
-           " iterations (" + std::to_string(flow_evaluations) +
-           " flows), |r| = " + std::to_string(residual_norm);
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "shooting: %s after %d iterations (%d flows), |r| = %.2g",
+                  shooting_status_name(status), iterations, flow_evaluations, residual_norm);
+    return buffer;
   }
 };
 
