@@ -181,13 +181,20 @@ struct StudyCommand {
   int steps = 41;
 };
 
-/// One plan per method; optimal at --T or, by default, T = 2 pi sqrt(L/g) (Table 1's T).
-std::vector<Manoeuvre> plan_all(const StudyCommand& c) {
+/// One plan per method; optimal at --T or, by default, at T = 2 pi sqrt(L/g) (Table 1's T) and, when
+/// `also_digital_time`, a second optimal plan at T = (3 pi/2) sqrt(L/g) (Table 2's T), so each
+/// paper method has an optimal plan of its own duration beside it.
+std::vector<Manoeuvre> plan_all(const StudyCommand& c, bool also_digital_time) {
+  const Task task = parse_task(c.task);
   ManoeuvreOptions o = c.options;
-  if (!o.T) o.T = Pendulum{o.L}.period();
+  const bool default_time = !o.T;
+  if (default_time) o.T = Pendulum{o.L}.period();
   std::vector<Manoeuvre> plans;
-  for (const Method method : kAllMethods)
-    plans.push_back(plan_manoeuvre(make_request(o, parse_task(c.task), method)));
+  for (const Method method : kAllMethods) plans.push_back(plan_manoeuvre(make_request(o, task, method)));
+  if (default_time && also_digital_time) {
+    o.T = 0.75 * *o.T;
+    plans.push_back(plan_manoeuvre(make_request(o, task, Method::kOptimal)));
+  }
   return plans;
 }
 
@@ -197,7 +204,7 @@ void run_robustness(const StudyCommand& c) {
         fmt::format("pendulum robustness: --error-max must be in (0, 1), got {}", c.error_max));
   if (c.steps < 2)
     throw std::invalid_argument(fmt::format("pendulum robustness: --steps must be >= 2, got {}", c.steps));
-  const std::vector<Manoeuvre> plans = plan_all(c);
+  const std::vector<Manoeuvre> plans = plan_all(c, false);
   TextTable table{{"length_error", "L_true"}, {}};
   for (const Method method : kAllMethods) table.columns.push_back(method_name(method));
   for (int i = 0; i < c.steps; ++i) {
@@ -210,7 +217,7 @@ void run_robustness(const StudyCommand& c) {
 }
 
 void run_compare(const StudyCommand& c) {
-  const std::vector<Manoeuvre> plans = plan_all(c);
+  const std::vector<Manoeuvre> plans = plan_all(c, true);
   const TrolleyData& trolley = c.options.trolley;
   TextTable table{
       {"method", "T", "u_peak", "psi_max", "cost", "F_max", "residual_minus10", "residual_plus10"}, {}};
@@ -286,7 +293,8 @@ void register_pendulum_command(CLI::App& app) {
 
   auto compare = std::make_shared<StudyCommand>();
   sub = pendulum->add_subcommand("compare",
-                                 "every method side by side (residuals at -10 % and +10 % length error)");
+                                 "every method side by side (residuals at -10 % and +10 % length error); "
+                                 "without --T, optimal at both paper times");
   add_study_options(sub, *compare);
   add_format_option(sub, compare->options.format, {"table", "csv", "json"});
   sub->callback([compare] { run_compare(*compare); });

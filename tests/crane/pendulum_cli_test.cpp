@@ -71,7 +71,9 @@ TEST(PendulumCli, StudiesHaveTheirColumns) {
   const CliResult compare = run_cli("pendulum compare --L 7 --V 1.05 --format csv");
   ASSERT_EQ(compare.exit_code, 0) << compare.err;
   EXPECT_EQ(lines(compare.out).at(0), "method,T,u_peak,psi_max,cost,F_max,residual_minus10,residual_plus10");
-  EXPECT_EQ(lines(compare.out).size(), 7u);
+  EXPECT_EQ(lines(compare.out).size(), 8u);  // six methods, optimal also at the digital T
+  const CliResult given_T = run_cli("pendulum compare --L 7 --V 1.05 --T 4 --format csv");
+  EXPECT_EQ(lines(given_T.out).size(), 7u);
 }
 
 TEST(PendulumCli, BadInputIsOneLineOnStderrAndNothingOnStdout) {
