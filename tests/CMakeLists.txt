@@ -21,7 +21,10 @@ foreach(source ${LIFTDYN_TEST_SOURCES})
 endforeach()
 
 # The installed CMake package works for a consumer project (install + find_package + link + run).
+# Not in sanitizer builds: the consumer is not linked with the sanitizer runtime.
+if(NOT LIFTDYN_SANITIZE)
 add_test(NAME packaging.find_package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
 set_tests_properties(packaging.find_package_consumer PROPERTIES TIMEOUT 300)
+endif()
