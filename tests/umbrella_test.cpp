@@ -1,0 +1,18 @@
+// The umbrella headers compile on their own and expose both modules.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "liftdyn/liftdyn.hpp"
+
+namespace liftdyn {
+namespace {
+
+TEST(Umbrella, ExposesShipLiftAndCraneModules) {
+  EXPECT_EQ(kNumStates, 14);
+  EXPECT_STREQ(model_variant_name(ModelVariant::kEq12), "eq12");
+  EXPECT_NEAR(crane::Pendulum{7.0}.period(), 2.0 * crane::kPi * std::sqrt(7.0 / kStandardGravity), 1e-12);
+}
+
+}  // namespace
+}  // namespace liftdyn
