@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -91,6 +92,25 @@ TEST(BatchCommand, TimeColumnsAreFilledWithinTwoSeconds) {
   }
   const auto no_time = nlohmann::json::parse(run_cli("batch --no-time --format json").out);
   EXPECT_TRUE(no_time["lifts"][0]["a_cr_time_damped"].is_null());
+}
+
+TEST(Progress, ShownOnStderrOnlyWhenItIsATerminal) {
+  // util-linux `script` runs the program on a pseudo-terminal and copies what it prints.
+  if (std::system("test -x /usr/bin/script") != 0) GTEST_SKIP() << "/usr/bin/script not available";
+  const std::string arguments = "critical --lift GouPitan2 --method time --integrator exact";
+  const std::string command =
+      "/usr/bin/script -qec '" + std::string(LIFTDYN_CLI) + " " + arguments + "' /dev/null";
+  std::string terminal;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) terminal.append(buffer, n);
+    pclose(pipe);
+  }
+  EXPECT_NE(terminal.find("critical --method time: run 1"), std::string::npos) << terminal;
+  EXPECT_NE(terminal.find("a_cr = 18.01"), std::string::npos) << terminal;
+  const auto piped = run_cli(arguments);  // stderr redirected to a file: silent
+  EXPECT_EQ(piped.exit_code, 0);
+  EXPECT_TRUE(piped.err.empty()) << piped.err;
 }
 
 }  // namespace
