@@ -79,5 +79,31 @@ TEST(CriticalDistance, GrowsWithOverturningStiffness) {
   EXPECT_GT(a_cr_static(p).a_cr, base);
 }
 
+TEST(CriticalDistance, TimeMethodMatchesEigenForBothModelVariants) {
+  const LiftParameters p = test::goupitan();
+  for (ModelVariant variant : {ModelVariant::kEq12, ModelVariant::kAppendixA}) {
+    TimeCriticalDistanceOptions time;
+    time.variant = variant;
+    time.bisection.integrator.kind = IntegratorKind::kExact;
+    CriticalDistanceOptions eigen_options;
+    eigen_options.variant = variant;
+    const CriticalDistance t = a_cr_time(p, time);
+    ASSERT_EQ(t.status, CriticalStatus::kFound) << t.message;
+    EXPECT_TRUE(test::RelNear(t.a_cr, a_cr_eigen(p, eigen_options).a_cr, 2e-3))
+        << model_variant_name(variant);
+    EXPECT_GT(t.evaluations, 10);  // bracket search + bisection from a0 to 1 mm: 17 runs of 500 s
+    EXPECT_NE(t.message.find("time domain"), std::string::npos) << t.message;
+  }
+}
+
+TEST(CriticalDistance, TimeMethodReportsARunFailure) {
+  TimeCriticalDistanceOptions time;
+  time.bisection.integrator.kind = IntegratorKind::kCvode;
+  time.bisection.integrator.cvode.max_steps = 5;
+  const CriticalDistance t = a_cr_time(test::goupitan(), time);
+  EXPECT_EQ(t.status, CriticalStatus::kFailed);
+  EXPECT_NE(t.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << t.message;
+}
+
 }  // namespace
 }  // namespace liftdyn
