@@ -205,6 +205,7 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
     if (t_out <= t) break;  // the last grid point was t_end
     flag = CVode(memory, t_out, session.y, &t, CV_NORMAL);
     if (flag < 0) {
+      if (y.allFinite()) result.x_final = y;  // CVODE returns the last successful state
       return finish(status_of_flag(flag), t,
                     fmt::format("CVODE {} at t = {} s{}{}", flag_name(flag), t,
                                 data.last_error.empty() ? "" : ": ", data.last_error));
