@@ -4,4 +4,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-./build/apps/liftdyn/liftdyn batch --no-time "$@"
+./build/apps/liftdyn/liftdyn batch "$@"
