@@ -20,7 +20,7 @@
 ///     "bounded"; both verdicts count as stable, which is the eigenvalue criterion max Re(lambda) <= tol
 ///     of the undamped model. A mode growing so slowly that e^(sigma t_end) stays below the factor is
 ///     not seen: the bisection then lands slightly below the eigenvalue a_cr, by the a-distance at which
-///     sigma(a) t_end ~ ln(growth_factor) (a few mm for GouPitan, see docs/reproduction_time.md).
+///     sigma(a) t_end ~ ln(growth_factor) (a few mm for GouPitan, see docs/reproduction.md).
 
 #include <functional>
 #include <string>
