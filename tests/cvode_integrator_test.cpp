@@ -11,15 +11,6 @@
 namespace liftdyn {
 namespace {
 
-LtiProblem oscillator_problem(double t_end, double output_step) {
-  LtiProblem problem;
-  problem.A = test::oscillator_matrix();
-  problem.x0 = test::oscillator_solution(0.0, test::oscillator_q0());
-  problem.t_end = t_end;
-  problem.output_step = output_step;
-  return problem;
-}
-
 class CvodeMethods : public ::testing::TestWithParam<CvodeMethod> {};
 
 TEST_P(CvodeMethods, MatchesClosedFormToTolerance) {
@@ -30,7 +21,7 @@ TEST_P(CvodeMethods, MatchesClosedFormToTolerance) {
   double worst = 0.0;
   long samples = 0;
   const LtiResult result =
-      cvode_integrate(oscillator_problem(30.0, 0.5), options, [&](double t, const StateVector& x) {
+      cvode_integrate(test::oscillator_problem(30.0, 0.5), options, [&](double t, const StateVector& x) {
         worst =
             std::max(worst, (x - test::oscillator_solution(t, test::oscillator_q0())).cwiseAbs().maxCoeff());
         ++samples;
@@ -49,15 +40,7 @@ INSTANTIATE_TEST_SUITE_P(BdfAndAdams, CvodeMethods,
                          ::testing::Values(CvodeMethod::kBdf, CvodeMethod::kAdams));
 
 TEST(Cvode, RootStopsRunAtThreshold) {
-  // q'' = q from q(0) = 1 at rest: ||x||_w = q = cosh t reaches 10 at t = acosh(10).
-  LtiProblem problem;
-  problem.A = test::synthetic_family(test::kSyntheticCritical - 1.0, 0.0);
-  problem.x0 = StateVector::Zero();
-  problem.x0(position_index(Dof::kAlpha)) = 1.0;
-  problem.stop_weights = StateVector::Zero();
-  problem.stop_weights(position_index(Dof::kAlpha)) = 1.0;
-  problem.stop_threshold = 10.0;
-  problem.t_end = 100.0;
+  const LtiProblem problem = test::cosh_threshold_problem();
   CvodeOptions options;
   options.rtol = 1e-10;
   options.atol = 1e-12;
@@ -72,7 +55,7 @@ TEST(Cvode, TooFewStepsIsReportedNotPrinted) {
   CvodeOptions options;
   options.max_steps = 5;
   testing::internal::CaptureStderr();
-  const LtiResult result = cvode_integrate(oscillator_problem(100.0, 0.0), options);
+  const LtiResult result = cvode_integrate(test::oscillator_problem(100.0, 0.0), options);
   const std::string printed = testing::internal::GetCapturedStderr();
   EXPECT_EQ(result.summary.status, IntegrationStatus::kMaxSteps);
   EXPECT_TRUE(result.summary.failed());
@@ -86,21 +69,21 @@ TEST(Cvode, TooMuchAccuracyIsASolverFailure) {
   options.rtol = 0.0;
   options.atol = 1e-300;  // below what double precision can deliver: CV_TOO_MUCH_ACC
   testing::internal::CaptureStderr();
-  const LtiResult result = cvode_integrate(oscillator_problem(10.0, 0.0), options);
+  const LtiResult result = cvode_integrate(test::oscillator_problem(10.0, 0.0), options);
   testing::internal::GetCapturedStderr();
   EXPECT_EQ(result.summary.status, IntegrationStatus::kSolverFailure) << result.summary.message;
   EXPECT_NE(result.summary.message.find("CVODE"), std::string::npos);
 }
 
 TEST(Cvode, NonFiniteInitialStateIsReported) {
-  LtiProblem problem = oscillator_problem(1.0, 0.0);
+  LtiProblem problem = test::oscillator_problem(1.0, 0.0);
   problem.x0(0) = std::numeric_limits<double>::infinity();
   EXPECT_EQ(cvode_integrate(problem, {}).summary.status, IntegrationStatus::kNonFiniteState);
 }
 
 TEST(Cvode, ObserverStopsRun) {
   long calls = 0;
-  const LtiResult result = cvode_integrate(oscillator_problem(10.0, 1.0), {},
+  const LtiResult result = cvode_integrate(test::oscillator_problem(10.0, 1.0), {},
                                            [&](double, const StateVector&) { return ++calls < 3; });
   EXPECT_EQ(result.summary.status, IntegrationStatus::kStopped);
   EXPECT_EQ(calls, 3);

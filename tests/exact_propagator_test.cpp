@@ -14,17 +14,8 @@ namespace {
 // exp(A h) is exact up to rounding: a few hundred ulps over thousands of steps.
 constexpr double kRoundingTolerance = 1e-10;
 
-LtiProblem oscillator_problem(double t_end, double output_step) {
-  LtiProblem problem;
-  problem.A = test::oscillator_matrix();
-  problem.x0 = test::oscillator_solution(0.0, test::oscillator_q0());
-  problem.t_end = t_end;
-  problem.output_step = output_step;
-  return problem;
-}
-
 TEST(ExactPropagator, MatchesClosedFormOnEveryGridPoint) {
-  const LtiProblem problem = oscillator_problem(100.0, 0.05);
+  const LtiProblem problem = test::oscillator_problem(100.0, 0.05);
   long samples = 0;
   double worst = 0.0;
   const LtiResult result = propagate_exact(problem, {}, [&](double t, const StateVector& x) {
@@ -40,7 +31,7 @@ TEST(ExactPropagator, MatchesClosedFormOnEveryGridPoint) {
 }
 
 TEST(ExactPropagator, LastShorterStepReachesEndTime) {
-  LtiProblem problem = oscillator_problem(1.05, 0.0);
+  LtiProblem problem = test::oscillator_problem(1.05, 0.0);
   ExactPropagatorOptions options;
   options.step = 0.1;  // ten full steps and one of 0.05 s
   const LtiResult result = propagate_exact(problem, options);
@@ -51,15 +42,7 @@ TEST(ExactPropagator, LastShorterStepReachesEndTime) {
 }
 
 TEST(ExactPropagator, StopsAtThreshold) {
-  // q'' = q from q(0) = 1 at rest: q = cosh t reaches 10 at t = acosh(10) = 2.993.
-  LtiProblem problem;
-  problem.A = test::synthetic_family(test::kSyntheticCritical - 1.0, 0.0);
-  problem.x0 = StateVector::Zero();
-  problem.x0(position_index(Dof::kAlpha)) = 1.0;
-  problem.stop_weights = StateVector::Zero();
-  problem.stop_weights(position_index(Dof::kAlpha)) = 1.0;
-  problem.stop_threshold = 10.0;
-  problem.t_end = 100.0;
+  const LtiProblem problem = test::cosh_threshold_problem();
   ExactPropagatorOptions options;
   options.step = 0.01;
   const LtiResult result = propagate_exact(problem, options);
@@ -70,11 +53,11 @@ TEST(ExactPropagator, StopsAtThreshold) {
 }
 
 TEST(ExactPropagator, NonFiniteStateIsReported) {
-  LtiProblem problem = oscillator_problem(1.0, 0.0);
+  LtiProblem problem = test::oscillator_problem(1.0, 0.0);
   problem.x0(3) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(propagate_exact(problem, {}).summary.status, IntegrationStatus::kNonFiniteState);
   // exp(A h) overflows for a huge unstable rate.
-  LtiProblem overflow = oscillator_problem(10.0, 0.0);
+  LtiProblem overflow = test::oscillator_problem(10.0, 0.0);
   overflow.A(0, 0) = 1e4;
   const LtiResult result = propagate_exact(overflow, {});
   EXPECT_EQ(result.summary.status, IntegrationStatus::kNonFiniteState) << result.summary.message;
@@ -83,9 +66,9 @@ TEST(ExactPropagator, NonFiniteStateIsReported) {
 TEST(ExactPropagator, CallerMistakesThrow) {
   ExactPropagatorOptions bad;
   bad.step = 0.0;
-  EXPECT_THROW(propagate_exact(oscillator_problem(1.0, 0.0), bad), std::invalid_argument);
+  EXPECT_THROW(propagate_exact(test::oscillator_problem(1.0, 0.0), bad), std::invalid_argument);
   try {
-    propagate_exact(oscillator_problem(-1.0, 0.0), {});
+    propagate_exact(test::oscillator_problem(-1.0, 0.0), {});
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("propagate_exact: t_end"), std::string::npos) << e.what();

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "liftdyn/lti_problem.hpp"
 #include "liftdyn/types.hpp"
 
 namespace liftdyn::test {
@@ -56,6 +57,30 @@ inline StateMatrix synthetic_family(double a, double zeta_scale) {
   A(2 * alpha, 2 * alpha) = -0.1 * zeta_scale;
   A(2 * alpha, 2 * alpha + 1) = -(a - kSyntheticCritical);
   return A;
+}
+
+/// The seven oscillators from oscillator_q0() at rest, sampled every output_step up to t_end [s].
+inline LtiProblem oscillator_problem(double t_end, double output_step) {
+  LtiProblem problem;
+  problem.A = oscillator_matrix();
+  problem.x0 = oscillator_solution(0.0, oscillator_q0());
+  problem.t_end = t_end;
+  problem.output_step = output_step;
+  return problem;
+}
+
+/// q'' = q for the pitch from q(0) = 1 at rest, stopped where the pitch reaches 10: the weighted norm
+/// is cosh t, so the run must stop at t = acosh(10) = 2.993 s.
+inline LtiProblem cosh_threshold_problem() {
+  LtiProblem problem;
+  problem.A = synthetic_family(kSyntheticCritical - 1.0, 0.0);
+  problem.x0 = StateVector::Zero();
+  problem.x0(position_index(Dof::kAlpha)) = 1.0;
+  problem.stop_weights = StateVector::Zero();
+  problem.stop_weights(position_index(Dof::kAlpha)) = 1.0;
+  problem.stop_threshold = 10.0;
+  problem.t_end = 100.0;
+  return problem;
 }
 
 }  // namespace liftdyn::test

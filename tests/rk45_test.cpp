@@ -10,22 +10,7 @@
 #include <new>
 #include <stdexcept>
 
-// Counts every heap allocation of this test program, so a test can show that the steps allocate nothing.
-// GCC flags free() on memory from the (replaced) operator new once both are inlined; here they pair up.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.hpp"
 
 namespace liftdyn {
 namespace {
@@ -249,7 +234,7 @@ TEST(Rk45, StepsAllocateNothing) {
   long first = -1;
   long last = -1;
   rk45_integrate(oscillator, 0.0, 50.0, x, Rk45Options{}, [&](const Rk45Step<2>& step) {
-    const long now = g_allocations.load();
+    const long now = test::g_allocations.load();
     if (first < 0) first = now;
     last = now;
     return step.interpolate(step.t_begin()).allFinite();

@@ -15,20 +15,13 @@ namespace {
 
 using test::run_cli;
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 TEST(SimulateCommand, CsvHasTheContractColumnsAndOneRowPerDt) {
   for (const std::string integrator : {"rk45", "cvode", "exact"}) {
     const auto r = run_cli("simulate --lift goupitan2 --a 20 --t-end 2 --dt 0.5 --format csv --integrator " +
                            integrator);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;  // progress only on a terminal
-    const auto lines = lines_of(r.out);
+    const auto lines = test::split_lines(r.out);
     ASSERT_EQ(lines.size(), 6u) << r.out;  // header + t = 0, 0.5, 1, 1.5, 2
     EXPECT_EQ(lines[0], "t,phi1,phi2,alpha,theta,y1,y2,y3");
     // t = 0 row: the disturbance of paper 1, Sec. 4 in rad.
@@ -42,7 +35,7 @@ TEST(SimulateCommand, InitialStateFlagsAndUndamped) {
       "simulate --lift GouPitan2 --a 20 --t-end 1 --dt 1 --alpha0 0 --theta0 0 --y10 0.01 "
       "--undamped --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto lines = lines_of(r.out);
+  const auto lines = test::split_lines(r.out);
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[1], "0,0,0,0,0,0.01,0,0");
 }

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "liftdyn/lift_data.hpp"
 
@@ -63,6 +64,14 @@ inline CliResult run_cli(const std::string& arguments) {
   std::remove(out_name);
   std::remove(err_name);
   return result;
+}
+
+/// The lines of `text`, without their newlines.
+inline std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
 }
 
 /// Writes `content` to a fresh temporary file and returns its path.

@@ -7,23 +7,9 @@
 #include <cstdlib>
 #include <new>
 
+#include "allocation_counter.hpp"
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/optimal.hpp"
-
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace liftdyn::crane {
 namespace {
@@ -36,20 +22,20 @@ TEST(NoAllocation, ResidualSwayOfEveryMethod) {
     request.V = 1.05;
     request.T = 5.0;
     const Manoeuvre m = plan_manoeuvre(request);
-    const long before = g_allocations.load();
+    const long before = test::g_allocations.load();
     double sum = 0.0;
     for (int j = 0; j < 10; ++j) sum += residual_sway(m, -0.2 + 0.04 * j);
-    EXPECT_EQ(g_allocations.load() - before, 0) << method_name(method);
+    EXPECT_EQ(test::g_allocations.load() - before, 0) << method_name(method);
     EXPECT_GT(sum, 0.0);
   }
 }
 
 TEST(NoAllocation, ExactOptimalSolveAndCost) {
   const Pendulum p{7.0};
-  const long before = g_allocations.load();
+  const long before = test::g_allocations.load();
   const OptimalSolution s = solve_optimal_exact(p, Task::kBrake, 1.05, p.period());
   const double cost = optimal_cost(s);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::g_allocations.load() - before, 0);
   EXPECT_GT(cost, 0.0);
 }
 

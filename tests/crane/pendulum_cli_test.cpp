@@ -17,17 +17,10 @@ namespace {
 using test::CliResult;
 using test::run_cli;
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string line; std::getline(ss, line);) out.push_back(line);
-  return out;
-}
-
 TEST(PendulumCli, ConstantsCsvReproducesTheLibrary) {
   const CliResult r = run_cli("pendulum constants --T-factor 1 --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::vector<std::string> rows = lines(r.out);
+  const std::vector<std::string> rows = test::split_lines(r.out);
   ASSERT_EQ(rows.size(), 10u);
   EXPECT_EQ(rows[0], "L,V,C1,C2,C3,C4,C5,C6");
   // Row 1 is L = 6, V = 5/6: C1 printed with 10 significant digits.
@@ -39,7 +32,7 @@ TEST(PendulumCli, ConstantsCsvReproducesTheLibrary) {
 TEST(PendulumCli, BrakeCsvHeaderAndEnds) {
   const CliResult r = run_cli("pendulum brake --method digital --L 7 --V 1.05 --dt 0.05 --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::vector<std::string> rows = lines(r.out);
+  const std::vector<std::string> rows = test::split_lines(r.out);
   ASSERT_GT(rows.size(), 3u);
   EXPECT_EQ(rows[0], "t,psi,psi_dot,v,u,F_d");
   EXPECT_EQ(rows[1].substr(0, 2), "0,");
@@ -66,14 +59,15 @@ TEST(PendulumCli, JsonSummaryOfOptimal) {
 TEST(PendulumCli, StudiesHaveTheirColumns) {
   const CliResult robust = run_cli("pendulum robustness --L 7 --V 1.05 --steps 5 --format csv");
   ASSERT_EQ(robust.exit_code, 0) << robust.err;
-  EXPECT_EQ(lines(robust.out).at(0), "length_error,L_true,adaptive,digital,optimal,zv,zvd,ei");
-  EXPECT_EQ(lines(robust.out).size(), 6u);
+  EXPECT_EQ(test::split_lines(robust.out).at(0), "length_error,L_true,adaptive,digital,optimal,zv,zvd,ei");
+  EXPECT_EQ(test::split_lines(robust.out).size(), 6u);
   const CliResult compare = run_cli("pendulum compare --L 7 --V 1.05 --format csv");
   ASSERT_EQ(compare.exit_code, 0) << compare.err;
-  EXPECT_EQ(lines(compare.out).at(0), "method,T,u_peak,psi_max,cost,F_max,residual_minus10,residual_plus10");
-  EXPECT_EQ(lines(compare.out).size(), 8u);  // six methods, optimal also at the digital T
+  EXPECT_EQ(test::split_lines(compare.out).at(0),
+            "method,T,u_peak,psi_max,cost,F_max,residual_minus10,residual_plus10");
+  EXPECT_EQ(test::split_lines(compare.out).size(), 8u);  // six methods, optimal also at the digital T
   const CliResult given_T = run_cli("pendulum compare --L 7 --V 1.05 --T 4 --format csv");
-  EXPECT_EQ(lines(given_T.out).size(), 7u);
+  EXPECT_EQ(test::split_lines(given_T.out).size(), 7u);
 }
 
 TEST(PendulumCli, BadInputIsOneLineOnStderrAndNothingOnStdout) {
@@ -91,7 +85,7 @@ TEST(PendulumCli, BadInputIsOneLineOnStderrAndNothingOnStdout) {
     const CliResult r = run_cli(args);
     EXPECT_NE(r.exit_code, 0) << args;
     EXPECT_TRUE(r.out.empty()) << args << " wrote: " << r.out;
-    EXPECT_EQ(lines(r.err).size(), 1u) << args << ": " << r.err;
+    EXPECT_EQ(test::split_lines(r.err).size(), 1u) << args << ": " << r.err;
     EXPECT_NE(r.err.find("liftdyn: error: "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(text), std::string::npos) << args << ": " << r.err;
   }
