@@ -11,5 +11,10 @@ namespace liftdyn::cli {
 void register_batch_command(CLI::App& app);
 void register_stability_command(CLI::App& app);
 void register_critical_command(CLI::App& app);
+void register_coeff_min_command(CLI::App& app);
+void register_coeff_curve_command(CLI::App& app);
+void register_optimize_hd_command(CLI::App& app);
+void register_sweep_command(CLI::App& app);
+void register_root_locus_command(CLI::App& app);
 
 }  // namespace liftdyn::cli

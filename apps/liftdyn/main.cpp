@@ -17,6 +17,11 @@ int main(int argc, char** argv) {
   liftdyn::cli::register_batch_command(app);
   liftdyn::cli::register_stability_command(app);
   liftdyn::cli::register_critical_command(app);
+  liftdyn::cli::register_coeff_min_command(app);
+  liftdyn::cli::register_coeff_curve_command(app);
+  liftdyn::cli::register_optimize_hd_command(app);
+  liftdyn::cli::register_sweep_command(app);
+  liftdyn::cli::register_root_locus_command(app);
   try {
     const auto commands = app.get_subcommands({});
     const bool known_command =
