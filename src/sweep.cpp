@@ -122,6 +122,9 @@ std::vector<SweepRow> run_sweep(const LiftParameters& base, const SweepOptions& 
   LiftParameters p = base;
   for (const auto& [name, value] : options.fixed) p = with_parameter(p, name, value);
   p.validate();
+  // A missing H or d is the caller's mistake (the same for every row), not a status of one row.
+  if (options.parameter == "H") required(p.d, p, "d", "H");
+  if (options.parameter == "d") required(p.H, p, "H", "d");
 
   const auto n = static_cast<std::size_t>(options.steps);
   std::vector<SweepRow> rows(n);
