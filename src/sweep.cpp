@@ -67,20 +67,26 @@ SweepRow evaluate_row(const LiftParameters& base, const SweepOptions& o, double 
   row.eta_eq24 = eta_eq24(p, p.t2);
   if (!row.eta_eq24) reasons.emplace_back("eq24: no real value");
 
-  const CriticalDistance s0 = a_cr_static(no_counterweight_ropes, critical);
-  if (!found(s0)) reasons.push_back(std::string("static at t2 -> 0: ") + critical_status_name(s0.status));
-  row.xi_static = ratio(found(s0), row.a_dprime_eq29);
-  if (p.t2 == 0.0) {
+  if (p.t1 == 0.0) {
     reasons.emplace_back(
-        "t2 = 0: the counterweights are free, det S(a) = 0 for every a (static, eigen undefined)");
+        "t1 = 0: no motor stiffness, the lift moves vertically as a rigid body and det S(a) = 0 for every a "
+        "(static, eigen undefined)");
   } else {
-    const CriticalDistance s = a_cr_static(p, critical);
-    row.a_cr_static = found(s);
-    if (!row.a_cr_static) reasons.push_back(std::string("static: ") + critical_status_name(s.status));
-    row.eta_static = ratio(row.a_cr_static, found(s0));
-    const CriticalDistance e = a_cr_eigen(p, critical);
-    row.a_cr_eigen = found(e);
-    if (!row.a_cr_eigen) reasons.push_back(std::string("eigen: ") + critical_status_name(e.status));
+    const CriticalDistance s0 = a_cr_static(no_counterweight_ropes, critical);
+    if (!found(s0)) reasons.push_back(std::string("static at t2 -> 0: ") + critical_status_name(s0.status));
+    row.xi_static = ratio(found(s0), row.a_dprime_eq29);
+    if (p.t2 == 0.0) {
+      reasons.emplace_back(
+          "t2 = 0: the counterweights are free, det S(a) = 0 for every a (static, eigen undefined)");
+    } else {
+      const CriticalDistance s = a_cr_static(p, critical);
+      row.a_cr_static = found(s);
+      if (!row.a_cr_static) reasons.push_back(std::string("static: ") + critical_status_name(s.status));
+      row.eta_static = ratio(row.a_cr_static, found(s0));
+      const CriticalDistance e = a_cr_eigen(p, critical);
+      row.a_cr_eigen = found(e);
+      if (!row.a_cr_eigen) reasons.push_back(std::string("eigen: ") + critical_status_name(e.status));
+    }
   }
 
   for (const auto& reason : reasons) row.status += (row.status.empty() ? "" : "; ") + reason;

@@ -49,12 +49,12 @@ TEST(Sweep, RowsDoNotDependOnThreads) {
 
 TEST(Sweep, RowsAgreeWithTheDirectCalls) {
   const LiftParameters p = test::goupitan();
-  const auto rows = run_sweep(p, options("t1", 0.0, 4.0, 5));
+  const auto rows = run_sweep(p, options("t1", 0.5, 4.5, 5));
   ASSERT_EQ(rows.size(), 5u);
-  EXPECT_EQ(rows.front().value, 0.0);
-  EXPECT_EQ(rows.back().value, 4.0);
+  EXPECT_EQ(rows.front().value, 0.5);
+  EXPECT_EQ(rows.back().value, 4.5);
   LiftParameters q = p;
-  q.t1 = 3.0;
+  q.t1 = 3.5;
   EXPECT_EQ(rows[3].a_cr_eq18, a_cr_eq18(q));
   EXPECT_EQ(rows[3].xi_eq30, xi_eq30(q));
   EXPECT_EQ(*rows[3].a_cr_static, a_cr_static(q).a_cr);
@@ -73,6 +73,14 @@ TEST(Sweep, StaticCriterionDoesNotDependOnT2) {
     EXPECT_NEAR(*rows[k].eta_static, 1.0, 1e-8) << rows[k].value;
   }
   EXPECT_GT(*rows.back().eta_eq24, 2.0);  // the printed Eq. (24) grows strongly: a finding, not a match
+}
+
+TEST(Sweep, ZeroMotorStiffnessIsARigidBodyModeNotACriticalDistance) {
+  const auto rows = run_sweep(test::goupitan(), options("t1", 0.0, 1.0, 2));
+  EXPECT_FALSE(rows[0].a_cr_static || rows[0].a_cr_eigen || rows[0].xi_static);
+  EXPECT_NE(rows[0].status.find("t1 = 0"), std::string::npos) << rows[0].status;
+  EXPECT_TRUE(rows[0].xi_eq30.has_value());  // the printed formula still has a value
+  EXPECT_TRUE(rows[1].a_cr_static.has_value());
 }
 
 TEST(Sweep, HeightAndDiameterRecomputeStiffnessAndRadius) {

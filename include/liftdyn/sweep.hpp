@@ -57,7 +57,9 @@ struct SweepRow {
   std::optional<double> R;              ///< Hoist radius used [m]
   /// "ok", or "; "-separated reasons: "invalid: <message>" (the parameters fail validation: no value
   /// at all), "eq18: no real value", "eq23: no real value (K R^2 >= (1 + t1) C)", "static: <status>",
-  /// "t2 = 0: ..." (the static and eigen criteria need t2 > 0).
+  /// "t2 = 0: ..." or "t1 = 0: ..." (S(a) is singular for every a: the static and eigen criteria need
+  /// t1 > 0, which anchors the lift's vertical rigid-body motion, and t2 > 0, which holds the
+  /// counterweights).
   std::string status;
 };
 

@@ -1,0 +1,45 @@
+// Benchmarks of the optimisation and study layer (issue 4): a 1000 x 1000 (H, d) grid of Eq. (18) and
+// the static criterion on 1 and 2 threads, optimize-hd, and the coefficient search b10..b14.
+// Run: build/bench/optim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "liftdyn/coefficient_search.hpp"
+#include "liftdyn/hd_design.hpp"
+#include "liftdyn/lift_data.hpp"
+
+namespace {
+
+liftdyn::LiftParameters lift(const char* name) { return liftdyn::bundled_lift_table().find(name).parameters; }
+
+void BM_HdGrid1000x1000(benchmark::State& state) {
+  const liftdyn::LiftParameters p = lift("ShuiKou");
+  for (auto _ : state) {
+    const liftdyn::HdGrid grid =
+        liftdyn::evaluate_hd_grid(p, 1000, 1000, {}, static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(grid.exact.data());
+  }
+}
+BENCHMARK(BM_HdGrid1000x1000)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_OptimizeHd(benchmark::State& state) {
+  const liftdyn::LiftParameters p = lift("ShuiKou");
+  for (auto _ : state) benchmark::DoNotOptimize(liftdyn::optimize_hd(p).exact.a_min);
+}
+BENCHMARK(BM_OptimizeHd)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_CoeffMin(benchmark::State& state) {
+  const liftdyn::LiftParameters p = lift("GouPitan2");
+  liftdyn::CoefficientSearchOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(liftdyn::minimize_coefficients(p, options).back().min);
+}
+BENCHMARK(BM_CoeffMin)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
