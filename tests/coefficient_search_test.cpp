@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 
@@ -37,6 +38,18 @@ TEST(CoefficientSearch, EveryCoefficientIsAnEvenQuadraticInA) {
       EXPECT_LE(std::abs(b3(i) - predicted), kStructureTolerance * scale(i)) << "b" << i;
     }
   }
+}
+
+TEST(CoefficientSearch, StiffnessDeterminantIsTheEvenQuadratic) {
+  const LiftParameters p = test::goupitan();
+  const EvenQuadratic q = stiffness_determinant_quadratic(p);
+  for (const double a : {3.0, 18.0, 150.0}) {
+    const double det = assemble_second_order(p, a).S.partialPivLu().determinant();
+    // Two sampled LU determinants carry about 1e-15 relative error each; |c0| + |c2| a^2 bounds the size.
+    EXPECT_LE(std::abs(q(a) - det), kStructureTolerance * (std::abs(q.c0) + std::abs(q.c2) * a * a)) << a;
+  }
+  EXPECT_EQ((EvenQuadratic{1.0, 2.0}.positive_root()), std::nullopt);
+  EXPECT_EQ((EvenQuadratic{-8.0, 2.0}.positive_root()), 2.0);
 }
 
 TEST(CoefficientSearch, MinimaAgreeWithADenseScan) {

@@ -69,11 +69,12 @@ void run(const OptimizeHdCommand& command) {
        fmt::format(
            "\nlift {}: a(H, d) minimised over H in [{}, {}] m, d in [{}, {}] m; K by Eq. (32) with N = {}, "
            "E = {} Pa; R = {} d / 2.\nmu: KKT multiplier of the active bound [m/m] (>= 0 at a minimum); "
-           "a_cr_static at the static optimum: {} m\n",
+           "a_cr_static at the static optimum: {} m\neq18 search: {}\nstatic search: {}\n",
            base.name, format_number(command.box.H_min), format_number(command.box.H_max),
            format_number(command.box.d_min), format_number(command.box.d_max), format_number(options.N),
            format_number(options.E), format_number(options.hoist_diameter_ratio),
-           format_number(design.a_cr_static_check)));
+           format_number(design.a_cr_static_check), design.eq18.summary.brief_report(),
+           design.exact.summary.brief_report()));
 }
 
 }  // namespace

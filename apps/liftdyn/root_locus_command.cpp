@@ -51,7 +51,8 @@ void run(const RootLocusCommand& command) {
       crossings.push_back({{"branch", c.branch},
                            {"a", c.a},
                            {"direction", c.direction > 0 ? "destabilising" : "stabilising"},
-                           {"eigenvalue", {c.eigenvalue.real(), c.eigenvalue.imag()}}});
+                           {"eigenvalue", {c.eigenvalue.real(), c.eigenvalue.imag()}},
+                           {"brent_evaluations", c.refinement.evaluations}});
     }
     nlohmann::json branches = nlohmann::json::array();
     for (std::size_t k = 0; k < locus.a.size(); ++k) {

@@ -36,8 +36,8 @@ struct SearchSummary {
   SearchStatus status = SearchStatus::kFailed;
   int global_evaluations = 0;
   int local_evaluations = 0;
-  std::string global_result;  ///< e.g. "NLOPT_MAXEVAL_REACHED"
-  std::string local_result;   ///< e.g. "NLOPT_XTOL_REACHED"
+  std::string global_result;  ///< NLopt's result name, e.g. "MAXEVAL_REACHED"
+  std::string local_result;   ///< e.g. "XTOL_REACHED"
   /// One line for people: "converged after 300 + 41 evaluations (...)".
   std::string brief_report() const;
 };

@@ -32,9 +32,6 @@ struct RootLocusCrossing {
   RootSearchResult refinement;      ///< Brent's search on Re(lambda(a)) of the branch.
 };
 
-/// Relative band |Re(lambda)| <= kMarginalRelativeTolerance * max(1, |lambda|) (stability.hpp) inside
-/// which a branch counts as on the axis: a branch that only enters or leaves it (the undamped
-/// model's neutral modes) is not a crossing.
 struct RootLocus {
   std::vector<double> a;                     ///< [m], steps values.
   std::vector<ComplexStateVector> branches;  ///< branches[k](j): branch j at a[k] [1/s].
@@ -45,7 +42,10 @@ struct RootLocus {
 /// total distance (Hungarian method) between each step's eigenvalues and the branches' linear
 /// extrapolation from the two previous steps; branch j starts as the j-th eigenvalue at a[0] in the
 /// order of eigenvalues(). Each sign change of Re on a branch is refined by Brent on the real part of
-/// the eigenvalue of A(a) nearest the branch's linear interpolation, to relative 1e-12 in a.
+/// the eigenvalue of A(a) nearest the branch's linear interpolation, to relative 1e-12 in a. A branch
+/// counts as on the axis inside the band |Re| <= kMarginalRelativeTolerance * max(1, |lambda|) of
+/// spectral_verdict(): one that only enters or leaves it (the undamped model's neutral modes) does
+/// not cross.
 /// Throws std::invalid_argument for an empty or inverted range, a <= 0, steps < 2 or invalid parameters.
 RootLocus root_locus(const LiftParameters& p, const RootLocusOptions& options);
 
