@@ -14,6 +14,20 @@
 namespace liftdyn {
 namespace {
 
+/// H, d, K by Eq. (32) and R = ratio * d / 2 written into p (in place: no copy of the name).
+void apply_design(LiftParameters& p, double H, double d, const HdDesignOptions& options) {
+  p.K = rope_stiffness_eq32(options.E, d, options.N, H);
+  p.R = 0.5 * options.hoist_diameter_ratio * d;
+  p.H = H;
+  p.d = d;
+  p.N = options.N;
+  p.E = options.E;
+}
+
+std::optional<double> criterion_value(const LiftParameters& p, HdCriterion criterion, ModelVariant variant) {
+  return criterion == HdCriterion::kEq18 ? a_cr_eq18(p) : a_cr_static_closed_form(p, variant);
+}
+
 void check_box(const LiftParameters& base, const HdDesignOptions& o) {
   const HdBox& b = o.box;
   auto check_range = [](const char* name, double lo, double hi) {
@@ -95,19 +109,13 @@ const char* hd_criterion_name(HdCriterion criterion) {
 
 LiftParameters hd_lift(const LiftParameters& base, double H, double d, const HdDesignOptions& options) {
   LiftParameters p = base;
-  p.K = rope_stiffness_eq32(options.E, d, options.N, H);
-  p.R = 0.5 * options.hoist_diameter_ratio * d;
-  p.H = H;
-  p.d = d;
-  p.N = options.N;
-  p.E = options.E;
+  apply_design(p, H, d, options);
   return p;
 }
 
 std::optional<double> hd_critical_distance(const LiftParameters& base, double H, double d,
                                            HdCriterion criterion, const HdDesignOptions& options) {
-  const LiftParameters p = hd_lift(base, H, d, options);
-  return criterion == HdCriterion::kEq18 ? a_cr_eq18(p) : a_cr_static_closed_form(p, options.variant);
+  return criterion_value(hd_lift(base, H, d, options), criterion, options.variant);
 }
 
 HdDesign optimize_hd(const LiftParameters& base, const HdDesignOptions& options) {
@@ -143,9 +151,11 @@ HdGrid evaluate_hd_grid(const LiftParameters& base, int nH, int nd, const HdDesi
   g.eq18.resize(nh * ndd);
   g.exact.resize(nh * ndd);
   detail::parallel_for(nh, detail::resolve_threads(threads, nh, "evaluate_hd_grid"), [&](std::size_t i) {
+    LiftParameters work = base;  // one copy per row; the inner loop only writes numbers into it
     for (std::size_t j = 0; j < ndd; ++j) {
-      g.eq18[i * ndd + j] = hd_critical_distance(base, g.H[i], g.d[j], HdCriterion::kEq18, options);
-      g.exact[i * ndd + j] = hd_critical_distance(base, g.H[i], g.d[j], HdCriterion::kStatic, options);
+      apply_design(work, g.H[i], g.d[j], options);
+      g.eq18[i * ndd + j] = criterion_value(work, HdCriterion::kEq18, options.variant);
+      g.exact[i * ndd + j] = criterion_value(work, HdCriterion::kStatic, options.variant);
     }
   });
   return g;
