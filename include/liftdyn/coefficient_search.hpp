@@ -46,7 +46,10 @@ PolynomialCoefficients coefficients_at(const LiftParameters& p, double a,
 struct CoefficientSearchOptions {
   double a_min = 0.0;    ///< Lower end of the interval [m], >= 0 (evaluated from kSmallestDistance).
   double a_max = 200.0;  ///< Upper end [m], > max(a_min, kSmallestDistance). Paper 1: a <= 200 m.
-  BoxSearchOptions search{60, 60, 1e-12};  ///< DIRECT-L then COBYLA on [a_min, a_max].
+  /// DIRECT-L then COBYLA on [a_min, a_max], 60 evaluations each: b_i is p_i + q_i a^2 (file comment),
+  /// so a few trisection levels find the right end or the vertex and the polish does the rest; the
+  /// x tolerance 1e-12 of the interval is about 2e-10 m on [0, 200] m.
+  BoxSearchOptions search{60, 60, 1e-12};
   ModelVariant variant = ModelVariant::kEq12;
   int threads = 0;  ///< One coefficient per thread at most; 0 = all cores. The result does not depend on it.
 };
