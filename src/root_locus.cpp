@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -135,6 +136,14 @@ RootLocus root_locus(const LiftParameters& p, const RootLocusOptions& o) {
           brent([&](double a) { return on_branch(a).real(); }, a0, a1, l0.real(), l1.real(), 1e-12, 200);
       c.a = c.refinement.root;
       c.eigenvalue = on_branch(c.a);
+      const SecondOrderSystem system = assemble_second_order(p, c.a, o.variant);
+      const std::vector<Mode> modes = modal_table(state_matrix(system), system.M.diagonal());
+      const auto distance = [&](const Mode& m) {
+        return std::abs(m.eigenvalue - std::conj(c.eigenvalue)) * std::abs(m.eigenvalue - c.eigenvalue);
+      };
+      c.dominant_dof = std::min_element(modes.begin(), modes.end(), [&](const Mode& x, const Mode& y) {
+                         return distance(x) < distance(y);
+                       })->dominant_dof;
       locus.crossings.push_back(c);
     }
   }

@@ -61,7 +61,8 @@ TEST(RootLocus, GouPitanCrossesAtTheStaticCriticalDistance) {
   ASSERT_EQ(locus.crossings.size(), 1u);
   const RootLocusCrossing& c = locus.crossings[0];
   EXPECT_EQ(c.direction, -1);
-  EXPECT_EQ(c.eigenvalue.imag(), 0.0);  // a real eigenvalue through zero: static divergence
+  EXPECT_EQ(c.eigenvalue.imag(), 0.0);     // a real eigenvalue through zero: static divergence
+  EXPECT_EQ(c.dominant_dof, Dof::kAlpha);  // of the chamber pitch
   EXPECT_TRUE(RelNear(c.a, a_cr_static(p).a_cr, kCrossingTolerance));
   EXPECT_TRUE(RelNear(c.a, a_cr_eigen(p).a_cr, kCrossingTolerance));
   EXPECT_LE(locus.a[static_cast<std::size_t>(c.step)], c.a);

@@ -29,7 +29,9 @@ struct RootLocusCrossing {
   double a = 0.0;     ///< Distance of the lifting points where Re(lambda) = 0 on the branch [m].
   int direction = 0;  ///< -1: Re goes from > 0 to < 0 as a grows (the mode becomes stable); +1: the reverse.
   std::complex<double> eigenvalue;  ///< The branch's eigenvalue at the crossing [1/s] (Im = 0: divergence).
-  RootSearchResult refinement;      ///< Brent's search on Re(lambda(a)) of the branch.
+  /// Degree of freedom that dominates the crossing mode (modal_table() of stability.hpp at c.a).
+  Dof dominant_dof = Dof::kPhi1;
+  RootSearchResult refinement;  ///< Brent's search on Re(lambda(a)) of the branch.
 };
 
 struct RootLocus {
