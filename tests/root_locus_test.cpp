@@ -61,7 +61,9 @@ TEST(RootLocus, GouPitanCrossesAtTheStaticCriticalDistance) {
   ASSERT_EQ(locus.crossings.size(), 1u);
   const RootLocusCrossing& c = locus.crossings[0];
   EXPECT_EQ(c.direction, -1);
-  EXPECT_EQ(c.eigenvalue.imag(), 0.0);     // a real eigenvalue through zero: static divergence
+  // A real eigenvalue through zero (static divergence): Im is zero up to the eigen solver's backward error,
+  // about 1e-15 of the spectral radius (~20 1/s); 1e-12 1/s leaves a margin of 50.
+  EXPECT_NEAR(c.eigenvalue.imag(), 0.0, 1e-12);
   EXPECT_EQ(c.dominant_dof, Dof::kAlpha);  // of the chamber pitch
   EXPECT_TRUE(RelNear(c.a, a_cr_static(p).a_cr, kCrossingTolerance));
   EXPECT_TRUE(RelNear(c.a, a_cr_eigen(p).a_cr, kCrossingTolerance));
