@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "liftdyn/coefficient_search.hpp"
+#include "liftdyn/critical_distance.hpp"
 #include "liftdyn/hd_design.hpp"
 #include "liftdyn/lift_data.hpp"
 
@@ -25,6 +26,21 @@ BENCHMARK(BM_HdGrid1000x1000)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// For comparison: the bracketing search a_cr_static() on a 100 x 100 grid (1e4 designs; x 100 for 1e6).
+void BM_BracketingStatic100x100(benchmark::State& state) {
+  const liftdyn::LiftParameters p = lift("ShuiKou");
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (int i = 0; i < 100; ++i) {
+      for (int j = 0; j < 100; ++j) {
+        sum += liftdyn::a_cr_static(liftdyn::hd_lift(p, 120.0 + 0.8 * i, 0.032 + 0.00048 * j)).a_cr;
+      }
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_BracketingStatic100x100)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_OptimizeHd(benchmark::State& state) {
   const liftdyn::LiftParameters p = lift("ShuiKou");
