@@ -53,6 +53,7 @@ TEST(OptimCli, OptimizeHdJsonHasTheContractKeys) {
   EXPECT_GE(j["H"].get<double>(), 120.0);
   EXPECT_LE(j["d"].get<double>(), 0.08);
   EXPECT_EQ(j["exact"]["kkt"]["d"]["active"], "upper");
+  EXPECT_EQ(j["exact"]["active_bounds"], nlohmann::json({"H_min", "d_max"}));
 }
 
 TEST(OptimCli, SweepCsvHeaderAndBytesDoNotDependOnThreads) {

@@ -23,7 +23,13 @@ nlohmann::json kkt_json(const HdVariableKkt& k) {
 }
 
 nlohmann::json optimum_json(const HdOptimum& o) {
+  nlohmann::json active = nlohmann::json::array();
+  for (const auto& [k, name] : {std::pair{0, "H"}, std::pair{1, "d"}}) {
+    const HdVariableKkt& v = o.kkt[static_cast<std::size_t>(k)];
+    if (v.at_lower || v.at_upper) active.push_back(std::string(name) + (v.at_lower ? "_min" : "_max"));
+  }
   return {{"criterion", hd_criterion_name(o.criterion)},
+          {"active_bounds", active},
           {"H", o.H},
           {"d", o.d},
           {"a_min", o.a_min},
