@@ -1,4 +1,4 @@
-// Benchmarks of the crane module (issue 5 targets): one optimal solve by shooting (<= 100 us), by the
+// Benchmarks of the crane module (targets): one optimal solve by shooting (<= 100 us), by the
 // exact propagator (<= 20 us), and a 100 x 100 robustness grid (< 1 s): 100 rope lengths from 5 to
 // 15 m, each planned once, times 100 rope-length errors from -20 % to +20 %.
 #include <benchmark/benchmark.h>

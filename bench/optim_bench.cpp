@@ -1,4 +1,4 @@
-// Benchmarks of the optimisation and study layer (issue 4): a 1000 x 1000 (H, d) grid of Eq. (18) and
+// Benchmarks of the optimisation and study layer: a 1000 x 1000 (H, d) grid of Eq. (18) and
 // the static criterion on 1 and 2 threads, optimize-hd, and the coefficient search b10..b14.
 // Run: build/bench/optim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>

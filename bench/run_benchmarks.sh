@@ -14,3 +14,15 @@ for script in bench/compare_*.py bench/scipy_*.py; do
   echo "== $script"
   /usr/bin/python3 "$script" build-bench
 done
+echo "== liftdyn batch (seven lifts, every column), wall time of 11 runs"
+/usr/bin/python3 - <<'PY'
+import statistics, subprocess, time
+for extra in ([], ["--integrator", "rk45"]):
+    times = []
+    for _ in range(11):
+        start = time.perf_counter()
+        subprocess.run(["build-bench/apps/liftdyn/liftdyn", "batch", "--format", "csv", *extra], check=True,
+                       stdout=subprocess.DEVNULL)
+        times.append(time.perf_counter() - start)
+    print(f"batch {' '.join(extra) or '(default: exact propagator)'}: median {statistics.median(times) * 1e3:.1f} ms")
+PY

@@ -1,5 +1,5 @@
-// Benchmarks of issue 2: assembling A and deciding stability from its eigenvalues for one design, and
-// the critical distance by the static and the eigenvalue criteria (GouPitan2 of the bundled data).
+// Benchmarks of the stability core: assembling A and deciding stability from its eigenvalues for one design,
+// and the critical distance by the static and the eigenvalue criteria (GouPitan2 of the bundled data).
 #include <benchmark/benchmark.h>
 
 #include "liftdyn/critical_distance.hpp"

@@ -1,4 +1,4 @@
-// Benchmarks of issue 3 (time domain), GouPitan2 of the bundled data with its damping: the time-domain
+// Benchmarks of the time domain, GouPitan2 of the bundled data with its damping: the time-domain
 // bisection for a_cr to 1 mm with each integrator (paper 1, Sec. 4: 500 s runs from alpha0 = 0.24 deg,
 // theta0 = 0.2 deg), and one 500 s run at a0 per integrator. bench/scipy_time_bisection.py times the
 // same RK45 bisection with scipy.integrate.solve_ivp.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file commands.hpp
-/// The subcommands of the `liftdyn` program (contract: ../shared/contract.md, copied in docs/cli.md).
+/// The subcommands of the `liftdyn` program (the fixed interface: docs/cli.md).
 /// Each registers itself on the application; its callback computes everything first and prints the
 /// whole result at once, so an error never leaves a partial result on stdout.
 

@@ -21,9 +21,10 @@ namespace liftdyn::crane {
 namespace {
 
 // The tables print 7 decimals (rounding 5e-8 absolute, 6e-6 relative on the smallest entry 0.0036);
-// facts.md found the engine within about 2e-5 relative. 1e-4 is the acceptance of issue 5.
+// the engine reproduces them within about 2e-5 relative (docs/reproduction.md). 1e-4 is the
+// acceptance threshold of the crane module.
 constexpr double kTableRelativeTolerance = 1e-4;
-// Residual sway required by issue 5 for the exactly tuned methods [rad, rad/s].
+// Residual sway required of the exactly tuned methods [rad, rad/s].
 constexpr double kResidualTolerance = 1e-9;
 // Agreement of two exact evaluations of the same quantity (closed forms, matrix exponentials of
 // O(1) matrices over O(1) times): a few hundred units of double rounding (2.2e-16).
