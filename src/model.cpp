@@ -1,5 +1,7 @@
 #include "liftdyn/model.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -25,7 +27,7 @@ ModelVariant parse_model_variant(const std::string& text) {
 SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, ModelVariant variant) {
   p.validate();
   if (!std::isfinite(a) || !(a > 0.0)) {
-    throw std::invalid_argument("assemble_second_order: a must be finite and > 0, got " + std::to_string(a));
+    throw std::invalid_argument(fmt::format("assemble_second_order: a must be finite and > 0, got {:g}", a));
   }
   const double J = p.J1 + p.J2;                   // hoist + pulley inertia, Eqs. (12.1)-(12.2)
   const double Jc = p.J3 + 2.0 * p.Js;            // chamber pitch inertia with the sloshing water, Eq. (12.3)
@@ -85,6 +87,10 @@ SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, Model
   s.S(y3, f2) = t2 * K * R;
   s.S(y3, al) = 0.5 * a * t2 * K * cw_pitch;
   s.S(y3, y3) = t2 * K;
+  if (!s.S.allFinite() || !s.D.allFinite() || !s.M.allFinite()) {
+    throw std::invalid_argument(fmt::format(
+        "assemble_second_order: a = {:g} m makes the model matrices overflow (non-finite entries)", a));
+  }
   return s;
 }
 

@@ -66,6 +66,8 @@ TEST(Cli, BadInputGivesOneLineErrorAndNothingOnStdout) {
   expect_clean_error(run_cli("stability --lift GouPitan2 --a 0"), "--a");
   expect_clean_error(run_cli("stability --lift GouPitan2 --a -5"), "--a");
   expect_clean_error(run_cli("stability --lift GouPitan2 --a abc"), "--a");
+  expect_clean_error(run_cli("stability --lift GouPitan2 --a 1e308"), "overflow");
+  expect_clean_error(run_cli("stability --lift GouPitan2 --a inf"), "--a");
   expect_clean_error(run_cli("stability --lift GouPitan2 --a 20 --bogus"), "--bogus");
   expect_clean_error(run_cli("critical --lift GouPitan2 --method magic"), "--method");
   expect_clean_error(run_cli("batch --no-time --lifts /nonexistent.csv"), "/nonexistent.csv: cannot open");

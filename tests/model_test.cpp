@@ -148,6 +148,7 @@ TEST(Model, RejectsBadDistanceAndParameters) {
   EXPECT_THROW(assemble_second_order(p, 0.0), std::invalid_argument);
   EXPECT_THROW(assemble_second_order(p, -1.0), std::invalid_argument);
   EXPECT_THROW(assemble_second_order(p, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(assemble_second_order(p, 1e300), std::invalid_argument);  // a^2 K overflows
   LiftParameters bad = p;
   bad.m1 = 0.0;
   EXPECT_THROW(assemble_second_order(bad, 10.0), std::invalid_argument);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <limits>
 #include <random>
 
 #include "liftdyn/critical_distance.hpp"
@@ -67,6 +68,13 @@ TEST(Balance, KeepsEigenvaluesAndEqualisesNorms) {
       nearest = std::min(nearest, std::abs(plain.eigenvalues()(j) - lambda(i)));
     EXPECT_LT(nearest, 1e-8 * std::max(1.0, std::abs(lambda(i))));
   }
+}
+
+TEST(Eigenvalues, NonFiniteMatrixIsACallerError) {
+  StateMatrix A = state_matrix(test::goupitan(), 30.0);
+  A(3, 4) = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(eigenvalues(A), std::invalid_argument);
+  EXPECT_THROW(modal_table(A, DofVector::Ones()), std::invalid_argument);
 }
 
 TEST(Descartes, CountsSignChangesSkippingZeros) {

@@ -34,7 +34,8 @@ struct SecondOrderSystem {
 };
 
 /// Assembles M, D and S of Eqs. (12.1)-(12.7) for the distance of the lifting points `a` [m].
-/// Throws std::invalid_argument when the parameters are invalid or a is not finite and > 0.
+/// Throws std::invalid_argument when the parameters are invalid, a is not finite and > 0, or a is so
+/// large that an entry overflows.
 SecondOrderSystem assemble_second_order(const LiftParameters& p, double a,
                                         ModelVariant variant = ModelVariant::kEq12);
 

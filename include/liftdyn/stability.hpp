@@ -18,7 +18,7 @@ namespace liftdyn {
 StateMatrix balance(const StateMatrix& A);
 
 /// The 14 eigenvalues of A [1/s], computed from the balanced matrix, sorted by decreasing real part
-/// (ties by decreasing imaginary part).
+/// (ties by decreasing imaginary part). Throws std::invalid_argument when A has a non-finite entry.
 ComplexStateVector eigenvalues(const StateMatrix& A);
 
 /// Spectral abscissa max Re(lambda_i) [1/s].
