@@ -86,6 +86,10 @@ TEST(BatchCommand, TimeColumnsAreFilled) {
 TEST(Progress, ShownOnStderrOnlyWhenItIsATerminal) {
   // util-linux `script` runs the program on a pseudo-terminal and copies what it prints.
   if (std::system("test -x /usr/bin/script") != 0) GTEST_SKIP() << "/usr/bin/script not available";
+  // A chroot or container without /dev/pts cannot open a pseudo-terminal: nothing to test there.
+  if (std::system("/usr/bin/script -qec true /dev/null >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "no pseudo-terminal can be opened here";
+  }
   const std::string arguments = "critical --lift GouPitan2 --method time --integrator exact";
   const std::string command =
       "/usr/bin/script -qec '" + std::string(LIFTDYN_CLI) + " " + arguments + "' /dev/null";
