@@ -10,13 +10,6 @@ namespace {
 
 using test::run_cli;
 
-void expect_clean_error(const test::CliResult& r, const std::string& fragment) {
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_TRUE(r.out.empty()) << "stdout: " << r.out;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << "stderr: " << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "stderr: " << r.err;
-}
-
 TEST(Cli, BatchCsvHasTheContractColumnsAndSevenRows) {
   const auto r = run_cli("batch --no-time --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -62,21 +55,21 @@ TEST(Cli, CriticalMethodsAgree) {
 }
 
 TEST(Cli, BadInputGivesOneLineErrorAndNothingOnStdout) {
-  expect_clean_error(run_cli("stability --lift Atlantis --a 20"), "unknown lift 'Atlantis'");
-  expect_clean_error(run_cli("stability --lift GouPitan2 --a 0"), "--a");
-  expect_clean_error(run_cli("stability --lift GouPitan2 --a -5"), "--a");
-  expect_clean_error(run_cli("stability --lift GouPitan2 --a abc"), "--a");
-  expect_clean_error(run_cli("stability --lift GouPitan2 --a 1e308"), "overflow");
-  expect_clean_error(run_cli("stability --lift GouPitan2 --a inf"), "--a");
-  expect_clean_error(run_cli("stability --lift GouPitan2 --a 20 --bogus"), "--bogus");
-  expect_clean_error(run_cli("critical --lift GouPitan2 --method magic"), "--method");
-  expect_clean_error(run_cli("batch --no-time --lifts /nonexistent.csv"), "/nonexistent.csv: cannot open");
-  expect_clean_error(run_cli("batch --no-time --model eq99"), "--model");
-  expect_clean_error(run_cli("frobnicate"), "frobnicate");
+  test::expect_clean_error(run_cli("stability --lift Atlantis --a 20"), "unknown lift 'Atlantis'");
+  test::expect_clean_error(run_cli("stability --lift GouPitan2 --a 0"), "--a");
+  test::expect_clean_error(run_cli("stability --lift GouPitan2 --a -5"), "--a");
+  test::expect_clean_error(run_cli("stability --lift GouPitan2 --a abc"), "--a");
+  test::expect_clean_error(run_cli("stability --lift GouPitan2 --a 1e308"), "overflow");
+  test::expect_clean_error(run_cli("stability --lift GouPitan2 --a inf"), "--a");
+  test::expect_clean_error(run_cli("stability --lift GouPitan2 --a 20 --bogus"), "--bogus");
+  test::expect_clean_error(run_cli("critical --lift GouPitan2 --method magic"), "--method");
+  test::expect_clean_error(run_cli("batch --no-time --lifts /nonexistent.csv"), "/nonexistent.csv: cannot open");
+  test::expect_clean_error(run_cli("batch --no-time --model eq99"), "--model");
+  test::expect_clean_error(run_cli("frobnicate"), "frobnicate");
   const std::string bad = test::write_temp_file(
       "name,a0,L,h,m1,m2,J1,J2,J3,Js,Cs,K,C,R,t1,t2,gamma1,gamma2,gamma3\n"
       "X,36.2,71,2.5,1e6,1e6,1e7,1e7,9e8,6e8,4.8e9,nan,1.5e9,2,2,4,0,0,0\n");
-  expect_clean_error(run_cli("batch --no-time --lifts " + bad), ":2: column 'K' (field 12)");
+  test::expect_clean_error(run_cli("batch --no-time --lifts " + bad), ":2: column 'K' (field 12)");
   std::remove(bad.c_str());
 }
 

@@ -13,13 +13,6 @@ using test::run_cli;
 
 std::string header(const std::string& csv) { return csv.substr(0, csv.find('\n')); }
 
-void expect_clean_error(const test::CliResult& r, const std::string& fragment) {
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(r.out.empty()) << "stdout: " << r.out;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << "stderr: " << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "stderr: " << r.err;
-}
-
 TEST(OptimCli, CoeffMinJsonIsAnArrayOfTheContractKeys) {
   const auto r = run_cli("coeff-min --lift goupitan2 --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -85,25 +78,25 @@ TEST(OptimCli, RootLocusCsvAndCrossing) {
 }
 
 TEST(OptimCli, BadInputGivesOneLineErrorAndNothingOnStdout) {
-  expect_clean_error(run_cli("sweep --lift GouPitan2 --param bogus --from 0 --to 1 --steps 3"),
+  test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param bogus --from 0 --to 1 --steps 3"),
                      "unknown parameter 'bogus'");
-  expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 5 --to 1 --steps 3"),
+  test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 5 --to 1 --steps 3"),
                      "empty or inverted");
-  expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 1 --to 1 --steps 3"),
+  test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 1 --to 1 --steps 3"),
                      "empty or inverted");
-  expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 0 --to 1 --steps 1"),
+  test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 0 --to 1 --steps 1"),
                      "steps must be >= 2");
-  expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 0 --to 1 --steps 3 --set C"), "--set");
-  expect_clean_error(run_cli("sweep --lift GaoBazhou --param H --from 100 --to 200 --steps 3"), "needs d");
-  expect_clean_error(run_cli("optimize-hd --lift ShuiKou --H-min 200 --H-max 120"), "empty or inverted");
-  expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-min 0.08 --d-max 0.032"), "empty or inverted");
-  expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-min 0"), "--d-min");
-  expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-max 0.3"), "Eq. (23)");
-  expect_clean_error(run_cli("coeff-min --lift GouPitan2 --a-min 50 --a-max 10"), "empty or inverted");
-  expect_clean_error(run_cli("coeff-min --lift GouPitan2 --a-min -1"), "--a-min");
-  expect_clean_error(run_cli("coeff-curve --lift GouPitan2 --steps 1"), "steps must be >= 2");
-  expect_clean_error(run_cli("root-locus --lift GouPitan2 --from 30 --to 10 --steps 5"), "empty or inverted");
-  expect_clean_error(run_cli("root-locus --lift GouPitan2 --from 10 --to 30 --steps 5 --threads -1"),
+  test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 0 --to 1 --steps 3 --set C"), "--set");
+  test::expect_clean_error(run_cli("sweep --lift GaoBazhou --param H --from 100 --to 200 --steps 3"), "needs d");
+  test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --H-min 200 --H-max 120"), "empty or inverted");
+  test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-min 0.08 --d-max 0.032"), "empty or inverted");
+  test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-min 0"), "--d-min");
+  test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-max 0.3"), "Eq. (23)");
+  test::expect_clean_error(run_cli("coeff-min --lift GouPitan2 --a-min 50 --a-max 10"), "empty or inverted");
+  test::expect_clean_error(run_cli("coeff-min --lift GouPitan2 --a-min -1"), "--a-min");
+  test::expect_clean_error(run_cli("coeff-curve --lift GouPitan2 --steps 1"), "steps must be >= 2");
+  test::expect_clean_error(run_cli("root-locus --lift GouPitan2 --from 30 --to 10 --steps 5"), "empty or inverted");
+  test::expect_clean_error(run_cli("root-locus --lift GouPitan2 --from 10 --to 30 --steps 5 --threads -1"),
                      "--threads");
 }
 

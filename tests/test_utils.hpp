@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -64,6 +65,15 @@ inline CliResult run_cli(const std::string& arguments) {
   std::remove(out_name);
   std::remove(err_name);
   return result;
+}
+
+/// A failed command as the contract wants it: exit code 2, nothing on stdout, one line on stderr that
+/// contains `fragment`.
+inline void expect_clean_error(const CliResult& r, const std::string& fragment) {
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty()) << "stdout: " << r.out;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << "stderr: " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "stderr: " << r.err;
 }
 
 /// The lines of `text`, without their newlines.

@@ -59,18 +59,19 @@ void run(const CriticalCommand& command) {
   const std::optional<double> a_cr =
       c.status == CriticalStatus::kFound ? std::optional<double>(c.a_cr) : std::nullopt;
   if (command.format == "json") {
-    emit(nlohmann::json{{"lift", p.name},
-                        {"method", command.method},
-                        {"model", command.lift.model},
-                        {"damped", !command.undamped},
-                        {"a_cr", json_number(a_cr)},
-                        {"status", critical_status_name(c.status)},
-                        {"evaluations", c.evaluations},
-                        {"integrator", command.method == "time" ? nlohmann::json(command.integrator.integrator)
-                                                                : nlohmann::json(nullptr)},
-                        {"message", c.message}}
-             .dump(2) +
-         "\n");
+    emit(
+        nlohmann::json{{"lift", p.name},
+                       {"method", command.method},
+                       {"model", command.lift.model},
+                       {"damped", !command.undamped},
+                       {"a_cr", json_number(a_cr)},
+                       {"status", critical_status_name(c.status)},
+                       {"evaluations", c.evaluations},
+                       {"integrator", command.method == "time" ? nlohmann::json(command.integrator.integrator)
+                                                               : nlohmann::json(nullptr)},
+                       {"message", c.message}}
+            .dump(2) +
+        "\n");
     return;
   }
   emit(fmt::format("lift {}, method {}, model {}, {}: a_cr = {} m\n{}\n", p.name, command.method,

@@ -47,9 +47,9 @@ CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptio
 
 /// Options of a_cr_time.
 struct TimeCriticalDistanceOptions {
-  DivergenceBisectionOptions bisection;     ///< Rule (500 s, growth factor), integrator, 1 mm tolerance.
+  DivergenceBisectionOptions bisection;  ///< Rule (500 s, growth factor), integrator, 1 mm tolerance.
   ModelVariant variant = ModelVariant::kEq12;
-  StateVector x0 = paper_initial_state();   ///< Initial disturbance, paper 1, Sec. 4.
+  StateVector x0 = paper_initial_state();  ///< Initial disturbance, paper 1, Sec. 4.
 };
 
 /// The time-domain critical distance of paper 1, Sec. 4: the smallest a whose run from x0 does not

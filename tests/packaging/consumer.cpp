@@ -1,7 +1,6 @@
 // Reads the installed lifts file and prints the critical distance of GouPitan2 (exit 0 when found).
-#include <liftdyn/liftdyn.hpp>
-
 #include <cstdio>
+#include <liftdyn/liftdyn.hpp>
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;
