@@ -28,3 +28,10 @@ add_test(NAME packaging.find_package_consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
 set_tests_properties(packaging.find_package_consumer PROPERTIES TIMEOUT 300)
 endif()
+
+# The bundled lifts file is exactly what its derivation script writes (data/README.md provenance).
+find_program(LIFTDYN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(LIFTDYN_PYTHON3)
+  add_test(NAME data.derivation_reproduces_ship_lifts_csv
+    COMMAND bash -c "${LIFTDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/data/derive_ship_lifts.py | diff - ${PROJECT_SOURCE_DIR}/data/ship_lifts.csv")
+endif()
