@@ -63,7 +63,8 @@ TEST(Cli, BadInputGivesOneLineErrorAndNothingOnStdout) {
   test::expect_clean_error(run_cli("stability --lift GouPitan2 --a inf"), "--a");
   test::expect_clean_error(run_cli("stability --lift GouPitan2 --a 20 --bogus"), "--bogus");
   test::expect_clean_error(run_cli("critical --lift GouPitan2 --method magic"), "--method");
-  test::expect_clean_error(run_cli("batch --no-time --lifts /nonexistent.csv"), "/nonexistent.csv: cannot open");
+  test::expect_clean_error(run_cli("batch --no-time --lifts /nonexistent.csv"),
+                           "/nonexistent.csv: cannot open");
   test::expect_clean_error(run_cli("batch --no-time --model eq99"), "--model");
   test::expect_clean_error(run_cli("frobnicate"), "frobnicate");
   const std::string bad = test::write_temp_file(

@@ -79,25 +79,30 @@ TEST(OptimCli, RootLocusCsvAndCrossing) {
 
 TEST(OptimCli, BadInputGivesOneLineErrorAndNothingOnStdout) {
   test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param bogus --from 0 --to 1 --steps 3"),
-                     "unknown parameter 'bogus'");
+                           "unknown parameter 'bogus'");
   test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 5 --to 1 --steps 3"),
-                     "empty or inverted");
+                           "empty or inverted");
   test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 1 --to 1 --steps 3"),
-                     "empty or inverted");
+                           "empty or inverted");
   test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 0 --to 1 --steps 1"),
-                     "steps must be >= 2");
-  test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 0 --to 1 --steps 3 --set C"), "--set");
-  test::expect_clean_error(run_cli("sweep --lift GaoBazhou --param H --from 100 --to 200 --steps 3"), "needs d");
-  test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --H-min 200 --H-max 120"), "empty or inverted");
-  test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-min 0.08 --d-max 0.032"), "empty or inverted");
+                           "steps must be >= 2");
+  test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 0 --to 1 --steps 3 --set C"),
+                           "--set");
+  test::expect_clean_error(run_cli("sweep --lift GaoBazhou --param H --from 100 --to 200 --steps 3"),
+                           "needs d");
+  test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --H-min 200 --H-max 120"),
+                           "empty or inverted");
+  test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-min 0.08 --d-max 0.032"),
+                           "empty or inverted");
   test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-min 0"), "--d-min");
   test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-max 0.3"), "Eq. (23)");
   test::expect_clean_error(run_cli("coeff-min --lift GouPitan2 --a-min 50 --a-max 10"), "empty or inverted");
   test::expect_clean_error(run_cli("coeff-min --lift GouPitan2 --a-min -1"), "--a-min");
   test::expect_clean_error(run_cli("coeff-curve --lift GouPitan2 --steps 1"), "steps must be >= 2");
-  test::expect_clean_error(run_cli("root-locus --lift GouPitan2 --from 30 --to 10 --steps 5"), "empty or inverted");
+  test::expect_clean_error(run_cli("root-locus --lift GouPitan2 --from 30 --to 10 --steps 5"),
+                           "empty or inverted");
   test::expect_clean_error(run_cli("root-locus --lift GouPitan2 --from 10 --to 30 --steps 5 --threads -1"),
-                     "--threads");
+                           "--threads");
 }
 
 }  // namespace
