@@ -18,16 +18,13 @@ BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& option
   row.a_cr_static = a_cr_static(p, critical);
   row.a_cr_eigen = a_cr_eigen(p, critical);
   if (row.a_cr_eq18) row.n_eq18 = safety_factor(p.a0, *row.a_cr_eq18);
-  if (row.a_cr_eigen.status == CriticalStatus::kFound) row.n_eigen = safety_factor(p.a0, row.a_cr_eigen.a_cr);
+  if (const auto a = row.a_cr_eigen.value()) row.n_eigen = safety_factor(p.a0, *a);
   if (options.time_domain) {
     TimeCriticalDistanceOptions time;
     time.variant = options.variant;
     time.bisection.integrator = options.time_integrator;
-    auto a_cr = [](const CriticalDistance& c) {
-      return c.status == CriticalStatus::kFound ? std::optional<double>(c.a_cr) : std::nullopt;
-    };
-    row.a_cr_time_damped = a_cr(a_cr_time(p, time));
-    row.a_cr_time_undamped = a_cr(a_cr_time(p.undamped(), time));
+    row.a_cr_time_damped = a_cr_time(p, time).value();
+    row.a_cr_time_undamped = a_cr_time(p.undamped(), time).value();
   }
   row.stable_at_a0 =
       spectral_verdict(eigenvalues(state_matrix(p, p.a0, options.variant))) == Verdict::kStable;

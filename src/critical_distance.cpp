@@ -71,7 +71,7 @@ CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptio
     const double sigma = spectral_abscissa(lambda);
     if (!undamped) return sigma;
     // The stable undamped model is marginal: accept Re <= tol, the band of spectral_verdict().
-    return sigma - kMarginalRelativeTolerance * std::max(1.0, lambda.cwiseAbs().maxCoeff());
+    return sigma - marginal_band(lambda);
   };
   return from_search(find_largest_root(g, options.search), options.search,
                      undamped ? "max Re(lambda) <= tol (undamped)" : "max Re(lambda) = 0");

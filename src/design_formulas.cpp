@@ -13,16 +13,12 @@ std::optional<double> real_sqrt(double radicand) {
   return std::sqrt(radicand);
 }
 
-double hoist_stiffness(const LiftParameters& p) {
-  return p.K * p.R * p.R * (1.0 + p.t2) + (1.0 + p.t1) * p.C;
-}
-
 }  // namespace
 
 Eq19Terms eq19_terms(const LiftParameters& p) {
   const double w = p.sloshing_omega_squared();
   const double K = p.K, R = p.R, C = p.C, t1 = p.t1, t2 = p.t2;
-  const double Q = hoist_stiffness(p);
+  const double Q = p.hoist_stiffness();
   Eq19Terms t;
   t.A1 = ((p.J3 + 2.0 * p.Js) * w + p.Cs) * Q;
   t.A2 = (p.Cs - p.Js * w) * Q;

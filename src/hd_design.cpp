@@ -126,8 +126,7 @@ HdDesign optimize_hd(const LiftParameters& base, const HdDesignOptions& options)
   CriticalDistanceOptions check;
   check.variant = options.variant;
   const CriticalDistance c = a_cr_static(hd_lift(base, design.exact.H, design.exact.d, options), check);
-  design.a_cr_static_check =
-      c.status == CriticalStatus::kFound ? c.a_cr : std::numeric_limits<double>::quiet_NaN();
+  design.a_cr_static_check = c.value().value_or(std::numeric_limits<double>::quiet_NaN());
   return design;
 }
 

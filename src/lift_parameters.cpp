@@ -82,6 +82,8 @@ LiftParameters LiftParameters::undamped() const {
   return copy;
 }
 
+double LiftParameters::hoist_stiffness() const { return K * R * R * (1.0 + t2) + (1.0 + t1) * C; }
+
 double LiftParameters::sloshing_omega_squared() const { return 10.0 * kStandardGravity * h / (L * L); }
 
 double parameter_value(const LiftParameters& p, const std::string& field) {

@@ -32,7 +32,7 @@ SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, Model
   const double J = p.J1 + p.J2;                   // hoist + pulley inertia, Eqs. (12.1)-(12.2)
   const double Jc = p.J3 + 2.0 * p.Js;            // chamber pitch inertia with the sloshing water, Eq. (12.3)
   const double ws2 = p.sloshing_omega_squared();  // 10 g h / L^2, Eq. (5)
-  const double K = p.K, R = p.R, C = p.C, t1 = p.t1, t2 = p.t2, Cs = p.Cs;
+  const double K = p.K, R = p.R, C = p.C, t2 = p.t2, Cs = p.Cs;
   // Appendix A lets the counterweight ropes stretch with the pitch too: t2 K (R phi + y -/+ a alpha / 2).
   const double cw_pitch = variant == ModelVariant::kAppendixA ? 1.0 : 0.0;
   const double rope_pitch = 1.0 + cw_pitch * t2;  // the factor (1 + t2) of C4, C5, C7
@@ -51,7 +51,7 @@ SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, Model
   s.D(y1, y1) = s.D(y2, y2) = s.D(y3, y3) = p.gamma3;
 
   // Eqs. (12.1), (12.2): hoists, chamber ropes K, counterweight ropes t2 K, shafts C and t1 C.
-  const double k_phi = K * R * R * (1.0 + t2) + (1.0 + t1) * C;
+  const double k_phi = p.hoist_stiffness();
   s.S(f1, f1) = k_phi;
   s.S(f1, f2) = -C;
   s.S(f1, al) = -0.5 * a * K * R * rope_pitch;

@@ -220,9 +220,12 @@ const char* verdict_name(Verdict verdict) {
   return "?";
 }
 
+double marginal_band(const ComplexStateVector& lambda) {
+  return kMarginalRelativeTolerance * std::max(1.0, lambda.cwiseAbs().maxCoeff());
+}
+
 Verdict spectral_verdict(const ComplexStateVector& lambda) {
-  const double radius = lambda.cwiseAbs().maxCoeff();
-  const double tol = kMarginalRelativeTolerance * std::max(1.0, radius);
+  const double tol = marginal_band(lambda);
   const double sigma = spectral_abscissa(lambda);
   if (sigma > tol) return Verdict::kUnstable;
   if (sigma >= -tol) return Verdict::kMarginal;

@@ -30,9 +30,7 @@ HdDesignOptions rope_data(const LiftParameters& p) {
   return o;
 }
 
-std::optional<double> found(const CriticalDistance& c) {
-  return c.status == CriticalStatus::kFound ? std::optional<double>(c.a_cr) : std::nullopt;
-}
+std::optional<double> found(const CriticalDistance& c) { return c.value(); }
 
 std::optional<double> ratio(const std::optional<double>& x, const std::optional<double>& y) {
   if (!x || !y || *y == 0.0) return std::nullopt;

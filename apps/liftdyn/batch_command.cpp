@@ -20,11 +20,6 @@ struct BatchCommand {
   IntegratorFlags integrator;
 };
 
-std::optional<double> found(const CriticalDistance& c) {
-  if (c.status != CriticalStatus::kFound) return std::nullopt;
-  return c.a_cr;
-}
-
 std::optional<double> published(const LiftRecord& r, const std::string& key) {
   const auto it = r.published.find(key);
   if (it == r.published.end()) return std::nullopt;
@@ -68,9 +63,9 @@ void run(const BatchCommand& command) {
                       {"a_cr_eq18", json_number(row.a_cr_eq18)},
                       {"a_prime_eq23", json_number(row.a_prime_eq23)},
                       {"a_dprime_eq29", row.a_dprime_eq29},
-                      {"a_cr_static", json_number(found(row.a_cr_static))},
+                      {"a_cr_static", json_number(row.a_cr_static.value())},
                       {"a_cr_static_status", critical_status_name(row.a_cr_static.status)},
-                      {"a_cr_eigen", json_number(found(row.a_cr_eigen))},
+                      {"a_cr_eigen", json_number(row.a_cr_eigen.value())},
                       {"a_cr_eigen_status", critical_status_name(row.a_cr_eigen.status)},
                       {"a_cr_time_damped", json_number(row.a_cr_time_damped)},
                       {"a_cr_time_undamped", json_number(row.a_cr_time_undamped)},
@@ -112,8 +107,8 @@ void run(const BatchCommand& command) {
     };
     out.rows.push_back(
         {row.name, format_number(row.a0), format_number(row.a_cr_eq18), format_number(row.a_prime_eq23),
-         format_number(row.a_dprime_eq29), format_number(found(row.a_cr_static)),
-         format_number(found(row.a_cr_eigen)), format_number(row.a_cr_time_damped),
+         format_number(row.a_dprime_eq29), format_number(row.a_cr_static.value()),
+         format_number(row.a_cr_eigen.value()), format_number(row.a_cr_time_damped),
          format_number(row.a_cr_time_undamped), format_number(row.n_eq18), format_number(row.n_eigen),
          row.stable_at_a0 ? "true" : "false", format_number(pub_a_cr), format_number(pub_a_prime),
          format_number(pub_a_dprime), format_number(published(*record, "n")),

@@ -34,8 +34,7 @@ void run(const CoeffMinCommand& command) {
   CriticalDistanceOptions critical;
   critical.variant = options.variant;
   const CriticalDistance s = a_cr_static(p, critical);
-  const std::optional<double> a_static =
-      s.status == CriticalStatus::kFound ? std::optional<double>(s.a_cr) : std::nullopt;
+  const std::optional<double> a_static = s.value();
   const std::optional<double> difference =
       b14_zero && a_static ? std::optional<double>(std::abs(*b14_zero - *a_static) / *a_static)
                            : std::nullopt;

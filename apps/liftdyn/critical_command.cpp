@@ -56,8 +56,7 @@ void run(const CriticalCommand& command) {
   const LiftRecord record = command.lift.load_lift();
   const LiftParameters p = command.undamped ? record.parameters.undamped() : record.parameters;
   const CriticalDistance c = compute(command, p);
-  const std::optional<double> a_cr =
-      c.status == CriticalStatus::kFound ? std::optional<double>(c.a_cr) : std::nullopt;
+  const std::optional<double> a_cr = c.value();
   if (command.format == "json") {
     emit(
         nlohmann::json{{"lift", p.name},

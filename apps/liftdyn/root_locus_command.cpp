@@ -43,8 +43,7 @@ void run(const RootLocusCommand& command) {
   CriticalDistanceOptions critical;
   critical.variant = options.variant;
   const CriticalDistance eigen = a_cr_eigen(p, critical);
-  const std::optional<double> a_eigen =
-      eigen.status == CriticalStatus::kFound ? std::optional<double>(eigen.a_cr) : std::nullopt;
+  const std::optional<double> a_eigen = eigen.value();
   if (command.format == "json") {
     nlohmann::json crossings = nlohmann::json::array();
     for (const auto& c : locus.crossings) {

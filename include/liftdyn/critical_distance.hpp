@@ -6,6 +6,7 @@
 /// The time-domain method of paper 1, Sec. 4 bisects between diverging and non-diverging runs
 /// (divergence.hpp).
 
+#include <optional>
 #include <string>
 
 #include "liftdyn/divergence.hpp"
@@ -28,6 +29,11 @@ struct CriticalDistance {
   double a_cr = 0.0;    ///< [m]; meaningful only when status == kFound.
   int evaluations = 0;  ///< Determinants or eigen decompositions computed.
   std::string message;  ///< One line for people: what was found, or why not.
+
+  /// a_cr [m] when status == kFound, empty otherwise.
+  std::optional<double> value() const {
+    return status == CriticalStatus::kFound ? std::optional<double>(a_cr) : std::nullopt;
+  }
 };
 
 /// Options shared by the matrix methods. Defaults probe (1e-3, 1000] m.

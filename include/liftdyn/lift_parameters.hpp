@@ -44,6 +44,10 @@ struct LiftParameters {
   /// A copy with gamma1 = gamma2 = gamma3 = 0 (the undamped model of paper 1, Sec. 4).
   LiftParameters undamped() const;
 
+  /// Torsional stiffness seen by one hoist k_phi = K R^2 (1 + t2) + (1 + t1) C [N m/rad]: the
+  /// diagonal of Eqs. (12.1)-(12.2), the bracket of Eqs. (19.1)-(19.2).
+  double hoist_stiffness() const;
+
   /// Sloshing stiffness ratio omega_s^2 = 10 g h / L^2 [1/s^2] of Eq. (5).
   double sloshing_omega_squared() const;
 };

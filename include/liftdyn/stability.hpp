@@ -84,11 +84,15 @@ HurwitzDeterminants hurwitz_determinants(
 /// counts as zero (marginal): about 1e4 times the backward error of the QR algorithm.
 inline constexpr double kMarginalRelativeTolerance = 1e-10;
 
+/// Half-width of the band around Re = 0 inside which the spectral abscissa counts as zero [1/s]:
+/// kMarginalRelativeTolerance * max(1, max |lambda|).
+double marginal_band(const ComplexStateVector& lambda);
+
 enum class Verdict { kStable, kMarginal, kUnstable };
 const char* verdict_name(Verdict verdict);
 
 /// Verdict from the eigenvalues: unstable when max Re > tol, marginal when |max Re| <= tol, stable
-/// otherwise, with tol = kMarginalRelativeTolerance * max(1, max |lambda|).
+/// otherwise, with tol = marginal_band(lambda).
 Verdict spectral_verdict(const ComplexStateVector& lambda);
 /// Verdict from the Routh-Hurwitz criterion: stable when b1..b14 > 0 and every Delta_k > 0; marginal
 /// when none is negative but some is zero (b_i relative to `scales`, Delta_k when its sign is
