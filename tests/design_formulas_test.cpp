@@ -91,13 +91,16 @@ TEST(DesignFormulas, ExtremaOfEtaZeroItsDerivative) {
   const LiftParameters p = test::goupitan();
   const auto extrema = t2_extrema_of_eta(p);
   ASSERT_TRUE(extrema);
+  int checked = 0;
   for (double t2 : *extrema) {
     const auto eta = eta_eq24(p, t2);
     if (!eta) continue;  // outside the domain of Eq. (24)
+    ++checked;
     const double h = 1e-4 * std::max(1.0, std::abs(t2));
     const double slope = (*eta_eq24(p, t2 + h) - *eta_eq24(p, t2 - h)) / (2 * h);
     EXPECT_LT(std::abs(slope), 1e-6) << "t2' = " << t2;
   }
+  EXPECT_GE(checked, 1) << "no extreme point inside the domain of Eq. (24): nothing was checked";
   // Both far outside 0 <= t2 <= 10: eta increases with t2 in practice (paper 1, Sec. 3.2).
   EXPECT_TRUE((*extrema)[1] > 10.0 && (*extrema)[0] < 0.0);
   EXPECT_TRUE(t2_extrema_eq26_printed(p));
