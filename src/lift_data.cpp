@@ -176,18 +176,7 @@ LiftTable parse_lift_table(std::istream& in, const std::string& file_label) {
       }
     }
     if (const auto it = column_of.find("source"); it != column_of.end()) record.source = row.text(it->second);
-    try {
-      p.validate();
-    } catch (const std::invalid_argument& e) {
-      // Point at the offending column: validate() names the field first after "LiftParameters X: ".
-      const std::string message = e.what();
-      const auto colon = message.find(": ");
-      const std::string detail = colon == std::string::npos ? message : message.substr(colon + 2);
-      const std::string field = detail.substr(0, detail.find(' '));
-      const auto it = column_of.find(field);
-      if (it != column_of.end()) row.fail(it->second, detail);
-      throw LiftDataError(fmt::format("{}: {}", where, detail));
-    }
+    if (const auto problem = p.first_problem()) row.fail(column_of.at(problem->field), problem->describe());
     table.lifts.push_back(std::move(record));
   }
   if (header.empty()) throw LiftDataError(fmt::format("{}: no header row", file_label));

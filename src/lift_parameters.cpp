@@ -54,25 +54,32 @@ std::string format_value(double v) {
   return os.str();
 }
 
-[[noreturn]] void fail(const LiftParameters& p, const char* field, const char* requirement, double value) {
-  throw std::invalid_argument("LiftParameters " + (p.name.empty() ? std::string("<unnamed>") : p.name) +
-                              ": " + field + " must be " + requirement + ", got " + format_value(value));
-}
-
 }  // namespace
 
-void LiftParameters::validate() const {
+std::string ParameterProblem::describe() const {
+  return field + " must be " + requirement + ", got " + format_value(value);
+}
+
+std::optional<ParameterProblem> LiftParameters::first_problem() const {
   for (const auto& f : kRequiredFields) {
     const double v = this->*f.member;
-    if (!std::isfinite(v)) fail(*this, f.name, "finite", v);
-    if (f.range == Range::kPositive && !(v > 0.0)) fail(*this, f.name, "> 0", v);
-    if (f.range == Range::kNonNegative && !(v >= 0.0)) fail(*this, f.name, ">= 0", v);
+    if (!std::isfinite(v)) return ParameterProblem{f.name, "finite", v};
+    if (f.range == Range::kPositive && !(v > 0.0)) return ParameterProblem{f.name, "> 0", v};
+    if (f.range == Range::kNonNegative && !(v >= 0.0)) return ParameterProblem{f.name, ">= 0", v};
   }
   for (const auto& f : kOptionalFields) {
     const auto& v = this->*f.member;
     if (!v) continue;
-    if (!std::isfinite(*v)) fail(*this, f.name, "finite", *v);
-    if (!(*v > 0.0)) fail(*this, f.name, "> 0", *v);
+    if (!std::isfinite(*v)) return ParameterProblem{f.name, "finite", *v};
+    if (!(*v > 0.0)) return ParameterProblem{f.name, "> 0", *v};
+  }
+  return std::nullopt;
+}
+
+void LiftParameters::validate() const {
+  if (const auto problem = first_problem()) {
+    throw std::invalid_argument("LiftParameters " + (name.empty() ? std::string("<unnamed>") : name) + ": " +
+                                problem->describe());
   }
 }
 

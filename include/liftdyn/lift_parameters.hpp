@@ -7,6 +7,15 @@
 
 namespace liftdyn {
 
+/// The first field of a LiftParameters that is out of its range.
+struct ParameterProblem {
+  std::string field;        ///< Field name as in the lifts file ("K", "gamma2", ...).
+  std::string requirement;  ///< "finite", "> 0" or ">= 0".
+  double value = 0.0;       ///< The offending value.
+  /// "K must be > 0, got -3e+07".
+  std::string describe() const;
+};
+
 /// Inputs of paper 1's 7-DOF model. Constant data only: the model matrices are computed from it.
 /// The distance of the lifting points `a` is the design variable and is passed separately to the
 /// analyses; `a0` is the as-built value.
@@ -40,6 +49,8 @@ struct LiftParameters {
   /// Throws std::invalid_argument("LiftParameters <name>: K must be > 0, got -3e+07") for the first
   /// field that is not finite or out of its range.
   void validate() const;
+  /// The first field validate() would reject, or nothing when every field is in range.
+  std::optional<ParameterProblem> first_problem() const;
 
   /// A copy with gamma1 = gamma2 = gamma3 = 0 (the undamped model of paper 1, Sec. 4).
   LiftParameters undamped() const;
