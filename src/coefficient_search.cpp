@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "argument_checks.hpp"
 #include "liftdyn/design_formulas.hpp"
 #include "liftdyn/stability.hpp"
 #include "parallel.hpp"
@@ -15,9 +16,7 @@ namespace {
 
 /// Lower end actually evaluated, after checking the interval.
 double checked_lower_end(const char* caller, double a_min, double a_max) {
-  if (!std::isfinite(a_min) || !(a_min >= 0.0)) {
-    throw std::invalid_argument(fmt::format("{}: a_min must be finite and >= 0, got {}", caller, a_min));
-  }
+  detail::require_non_negative(caller, "a_min", a_min);
   const double lower = std::max(a_min, kSmallestDistance);
   if (!std::isfinite(a_max) || !(a_max > lower)) {
     throw std::invalid_argument(fmt::format(

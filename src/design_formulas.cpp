@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
+#include <utility>
+
+#include "argument_checks.hpp"
 
 namespace liftdyn {
 namespace {
@@ -119,16 +120,10 @@ std::optional<double> dxi_dC_eq31(const LiftParameters& p) {
 }
 
 double rope_stiffness_eq32(double E, double d, double N, double H) {
-  auto check = [](const char* name, double v) {
-    if (!std::isfinite(v) || !(v > 0.0)) {
-      throw std::invalid_argument(std::string("rope_stiffness_eq32: ") + name +
-                                  " must be finite and > 0, got " + std::to_string(v));
-    }
-  };
-  check("E", E);
-  check("d", d);
-  check("N", N);
-  check("H", H);
+  for (const auto& [name, value] :
+       {std::pair{"E", E}, std::pair{"d", d}, std::pair{"N", N}, std::pair{"H", H}}) {
+    detail::require_positive("rope_stiffness_eq32", name, value);
+  }
   return E * M_PI * (0.5 * d) * (0.5 * d) * N / H;
 }
 

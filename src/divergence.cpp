@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "argument_checks.hpp"
+
 namespace liftdyn {
 
 StateVector pitch_norm_weights() {
@@ -16,14 +18,11 @@ StateVector pitch_norm_weights() {
 }
 
 void DivergenceRule::validate() const {
-  if (!std::isfinite(t_end) || !(t_end > 0.0))
-    throw std::invalid_argument(fmt::format("DivergenceRule: t_end must be finite and > 0, got {}", t_end));
+  detail::require_positive("DivergenceRule", "t_end", t_end);
   if (!std::isfinite(growth_factor) || !(growth_factor > 1.0))
     throw std::invalid_argument(
         fmt::format("DivergenceRule: growth_factor must be > 1, got {}", growth_factor));
-  if (!std::isfinite(sample_step) || !(sample_step > 0.0))
-    throw std::invalid_argument(
-        fmt::format("DivergenceRule: sample_step must be finite and > 0, got {}", sample_step));
+  detail::require_positive("DivergenceRule", "sample_step", sample_step);
   if (!weights.allFinite() || !(weights.array() >= 0.0).all())
     throw std::invalid_argument("DivergenceRule: weights must be finite and >= 0");
 }

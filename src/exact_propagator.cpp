@@ -5,12 +5,12 @@
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "argument_checks.hpp"
+
 namespace liftdyn {
 
 void ExactPropagatorOptions::validate() const {
-  if (!std::isfinite(step) || !(step > 0.0))
-    throw std::invalid_argument(
-        fmt::format("ExactPropagatorOptions: step must be finite and > 0, got {}", step));
+  detail::require_positive("ExactPropagatorOptions", "step", step);
 }
 
 LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOptions& options,

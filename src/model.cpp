@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "argument_checks.hpp"
+
 namespace liftdyn {
 namespace {
 
@@ -26,9 +28,7 @@ ModelVariant parse_model_variant(const std::string& text) {
 
 SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, ModelVariant variant) {
   p.validate();
-  if (!std::isfinite(a) || !(a > 0.0)) {
-    throw std::invalid_argument(fmt::format("assemble_second_order: a must be finite and > 0, got {:g}", a));
-  }
+  detail::require_positive("assemble_second_order", "a", a);
   const double J = p.J1 + p.J2;                   // hoist + pulley inertia, Eqs. (12.1)-(12.2)
   const double Jc = p.J3 + 2.0 * p.Js;            // chamber pitch inertia with the sloshing water, Eq. (12.3)
   const double ws2 = p.sloshing_omega_squared();  // 10 g h / L^2, Eq. (5)

@@ -1,8 +1,9 @@
 #include "liftdyn/simulation.hpp"
 
-#include <fmt/format.h>
 
 #include <stdexcept>
+
+#include "argument_checks.hpp"
 
 namespace liftdyn {
 
@@ -23,10 +24,8 @@ StateVector paper_initial_state() {
 }
 
 Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options) {
-  if (!std::isfinite(options.t_end) || !(options.t_end > 0.0))
-    throw std::invalid_argument(fmt::format("simulate: t_end must be finite and > 0, got {}", options.t_end));
-  if (!std::isfinite(options.dt) || !(options.dt > 0.0))
-    throw std::invalid_argument(fmt::format("simulate: dt must be finite and > 0, got {}", options.dt));
+  detail::require_positive("simulate", "t_end", options.t_end);
+  detail::require_positive("simulate", "dt", options.dt);
   LtiProblem problem;
   problem.A = A;
   problem.x0 = x0;

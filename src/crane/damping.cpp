@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "check.hpp"
+#include "../argument_checks.hpp"
 
 namespace liftdyn::crane {
 

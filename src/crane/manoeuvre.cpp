@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "check.hpp"
+#include "../argument_checks.hpp"
 
 namespace liftdyn::crane {
 

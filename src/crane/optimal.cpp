@@ -5,7 +5,7 @@
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "check.hpp"
+#include "../argument_checks.hpp"
 
 namespace liftdyn::crane {
 

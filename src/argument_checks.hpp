@@ -1,13 +1,14 @@
 #pragma once
-// Argument checks shared by the crane sources: each throws std::invalid_argument whose message starts
-// with the calling function and names the bad value, e.g. "Pendulum: L must be finite and > 0, got -1".
+// Internal: argument checks shared by the library's sources. Each throws std::invalid_argument whose
+// message starts with the calling function and names the bad value, e.g.
+// "Pendulum: L must be finite and > 0, got -1".
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <stdexcept>
 
-namespace liftdyn::crane::detail {
+namespace liftdyn::detail {
 
 inline void require_positive(const char* where, const char* name, double value) {
   if (!(std::isfinite(value) && value > 0.0))
@@ -19,4 +20,4 @@ inline void require_non_negative(const char* where, const char* name, double val
     throw std::invalid_argument(fmt::format("{}: {} must be finite and >= 0, got {}", where, name, value));
 }
 
-}  // namespace liftdyn::crane::detail
+}  // namespace liftdyn::detail
