@@ -1,6 +1,5 @@
 #include "liftdyn/simulation.hpp"
 
-
 #include <stdexcept>
 
 #include "argument_checks.hpp"
