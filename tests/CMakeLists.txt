@@ -35,3 +35,15 @@ if(LIFTDYN_PYTHON3)
   add_test(NAME data.derivation_reproduces_ship_lifts_csv
     COMMAND bash -c "${LIFTDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/data/derive_ship_lifts.py | diff - ${PROJECT_SOURCE_DIR}/data/ship_lifts.csv")
 endif()
+
+# Golden CLI outputs: every case of tests/cli/golden/commands.txt prints exactly its committed file.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/commands.txt golden_lines REGEX "^[^#].*\\|")
+foreach(line ${golden_lines})
+  string(REGEX REPLACE "^ *([^ |]+) *\\|.*$" "\\1" golden_name "${line}")
+  string(REGEX REPLACE "^[^|]*\\| *(.*[^ ]) *$" "\\1" golden_args "${line}")
+  separate_arguments(golden_args UNIX_COMMAND "${golden_args}")
+  add_test(NAME golden.${golden_name}
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:liftdyn_cli> "-DARGS=${golden_args}"
+            -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/expected/${golden_name}.out
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/run_golden.cmake)
+endforeach()
