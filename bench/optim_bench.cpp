@@ -3,10 +3,10 @@
 // Run: build/bench/optim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "liftdyn/coefficient_search.hpp"
-#include "liftdyn/critical_distance.hpp"
-#include "liftdyn/hd_design.hpp"
-#include "liftdyn/lift_data.hpp"
+#include "liftdyn/io/lift_data.hpp"
+#include "liftdyn/shiplift/coefficient_search.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/hd_design.hpp"
 
 namespace {
 

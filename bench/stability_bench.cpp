@@ -2,10 +2,10 @@
 // and the critical distance by the static and the eigenvalue criteria (GouPitan2 of the bundled data).
 #include <benchmark/benchmark.h>
 
-#include "liftdyn/critical_distance.hpp"
-#include "liftdyn/lift_data.hpp"
-#include "liftdyn/model.hpp"
-#include "liftdyn/stability.hpp"
+#include "liftdyn/io/lift_data.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/model.hpp"
+#include "liftdyn/shiplift/stability.hpp"
 
 namespace {
 

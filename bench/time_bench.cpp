@@ -4,10 +4,10 @@
 // same RK45 bisection with scipy.integrate.solve_ivp.
 #include <benchmark/benchmark.h>
 
-#include "liftdyn/critical_distance.hpp"
-#include "liftdyn/divergence.hpp"
-#include "liftdyn/lift_data.hpp"
-#include "liftdyn/model.hpp"
+#include "liftdyn/io/lift_data.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/divergence.hpp"
+#include "liftdyn/shiplift/model.hpp"
 
 namespace {
 

@@ -10,9 +10,15 @@ add_custom_command(OUTPUT ${bundled_cpp}
 add_library(liftdyn ${LIFTDYN_SOURCES} ${bundled_cpp})
 add_library(liftdyn::liftdyn ALIAS liftdyn)
 target_compile_features(liftdyn PUBLIC cxx_std_17)
+# liftdyn/version.hpp is generated from cmake/version.hpp.in into the build tree (and installed).
+set(LIFTDYN_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/generated/include)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${LIFTDYN_GENERATED_INCLUDE_DIR}/liftdyn/version.hpp @ONLY)
+install(FILES ${LIFTDYN_GENERATED_INCLUDE_DIR}/liftdyn/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/liftdyn)
 target_include_directories(liftdyn PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<BUILD_INTERFACE:${LIFTDYN_GENERATED_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(liftdyn
   PUBLIC Eigen3::Eigen
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared

@@ -47,3 +47,7 @@ foreach(line ${golden_lines})
             -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/expected/${golden_name}.out
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/run_golden.cmake)
 endforeach()
+
+# The layering rule (numerics knows no physics, crane knows no ship lift) and the 400-line limit.
+add_test(NAME layout.include_rule_and_file_size
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.cmake)

@@ -5,7 +5,7 @@
 
 #include "commands.hpp"
 #include "integrator_flags.hpp"
-#include "liftdyn/batch.hpp"
+#include "liftdyn/shiplift/batch.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "progress.hpp"

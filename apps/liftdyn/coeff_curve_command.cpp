@@ -1,7 +1,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "liftdyn/coefficient_search.hpp"
+#include "liftdyn/shiplift/coefficient_search.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "threads_option.hpp"

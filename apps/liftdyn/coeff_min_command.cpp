@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "commands.hpp"
-#include "liftdyn/coefficient_search.hpp"
-#include "liftdyn/critical_distance.hpp"
+#include "liftdyn/shiplift/coefficient_search.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "threads_option.hpp"
@@ -28,9 +28,9 @@ void run(const CoeffMinCommand& command) {
   options.variant = command.lift.variant();
   options.threads = command.threads;
   const std::vector<CoefficientMinimum> minima = minimize_coefficients(p, options);
-  const RootSearchResult root = b14_root(p, options);
+  const numerics::RootSearchResult root = b14_root(p, options);
   const std::optional<double> b14_zero =
-      root.status == RootStatus::kConverged ? std::optional<double>(root.root) : std::nullopt;
+      root.status == numerics::RootStatus::kConverged ? std::optional<double>(root.root) : std::nullopt;
   CriticalDistanceOptions critical;
   critical.variant = options.variant;
   const CriticalDistance s = a_cr_static(p, critical);
@@ -46,7 +46,7 @@ void run(const CoeffMinCommand& command) {
                             {"min", m.min},
                             {"argmin", m.argmin},
                             {"scale", m.scale},
-                            {"status", search_status_name(m.summary.status)},
+                            {"status", numerics::search_status_name(m.summary.status)},
                             {"evaluations", m.summary.global_evaluations + m.summary.local_evaluations}};
       if (m.i == kPolynomialDegree) {
         row["root"] = json_number(b14_zero);
@@ -62,7 +62,7 @@ void run(const CoeffMinCommand& command) {
   table.columns = {"i", "min", "argmin", "scale", "status"};
   for (const CoefficientMinimum& m : minima) {
     table.rows.push_back({std::to_string(m.i), format_number(m.min), format_number(m.argmin),
-                          format_number(m.scale), search_status_name(m.summary.status)});
+                          format_number(m.scale), numerics::search_status_name(m.summary.status)});
   }
   if (command.format == "csv") {
     emit(render_csv(table));

@@ -4,8 +4,8 @@
 
 #include "commands.hpp"
 #include "integrator_flags.hpp"
-#include "liftdyn/critical_distance.hpp"
-#include "liftdyn/design_formulas.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/design_formulas.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "progress.hpp"

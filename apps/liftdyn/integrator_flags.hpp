@@ -6,14 +6,14 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "liftdyn/integrator.hpp"
+#include "liftdyn/shiplift/integrator.hpp"
 
 namespace liftdyn::cli {
 
 struct IntegratorFlags {
   std::string integrator;
-  double rtol = Rk45Options{}.rtol;  ///< RK45 and CVODE relative tolerance (their Options structs)
-  double atol = Rk45Options{}.atol;  ///< RK45 and CVODE absolute tolerance
+  double rtol = numerics::Rk45Options{}.rtol;  ///< RK45 and CVODE relative tolerance (their Options structs)
+  double atol = numerics::Rk45Options{}.atol;  ///< RK45 and CVODE absolute tolerance
   std::string cvode_method = "bdf";
 
   /// The library options these flags select.

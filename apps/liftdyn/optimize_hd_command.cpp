@@ -1,7 +1,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "liftdyn/hd_design.hpp"
+#include "liftdyn/shiplift/hd_design.hpp"
 #include "options.hpp"
 #include "output.hpp"
 
@@ -36,7 +36,7 @@ nlohmann::json optimum_json(const HdOptimum& o) {
           {"K", o.K},
           {"R", o.R},
           {"kkt", {{"H", kkt_json(o.kkt[0])}, {"d", kkt_json(o.kkt[1])}}},
-          {"status", search_status_name(o.summary.status)},
+          {"status", numerics::search_status_name(o.summary.status)},
           {"evaluations", o.summary.global_evaluations + o.summary.local_evaluations}};
 }
 
@@ -69,7 +69,7 @@ void run(const OptimizeHdCommand& command) {
                           active_bound(o->kkt[0]), format_number(o->kkt[0].multiplier),
                           active_bound(o->kkt[1]), format_number(o->kkt[1].multiplier),
                           format_number(o->kkt[0].derivative), format_number(o->kkt[1].derivative),
-                          search_status_name(o->summary.status)});
+                          numerics::search_status_name(o->summary.status)});
   }
   emit(render_table(table) +
        fmt::format(

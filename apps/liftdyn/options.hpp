@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "liftdyn/lift_data.hpp"
-#include "liftdyn/model.hpp"
+#include "liftdyn/io/lift_data.hpp"
+#include "liftdyn/shiplift/model.hpp"
 
 namespace liftdyn::cli {
 

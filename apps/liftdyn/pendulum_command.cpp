@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "liftdyn/crane/manoeuvre.hpp"
+#include "liftdyn/numerics/grid.hpp"
 #include "options.hpp"
 #include "output.hpp"
 
@@ -118,7 +119,7 @@ nlohmann::json optimal_details(const Manoeuvre& m) {
           {"constants", std::vector<double>(C.data(), C.data() + 6)},
           {"closed_form_max_deviation", closed_form_deviation},
           {"shooting",
-           {{"status", shooting_status_name(shot.report.status)},
+           {{"status", numerics::shooting_status_name(shot.report.status)},
             {"iterations", shot.report.iterations},
             {"flow_evaluations", shot.report.flow_evaluations},
             {"residual_norm", shot.report.residual_norm},
@@ -208,7 +209,7 @@ void run_robustness(const StudyCommand& c) {
   TextTable table{{"length_error", "L_true"}, {}};
   for (const Method method : kAllMethods) table.columns.push_back(method_name(method));
   for (int i = 0; i < c.steps; ++i) {
-    const double e = -c.error_max + 2.0 * c.error_max * i / (c.steps - 1);
+    const double e = numerics::grid_point(-c.error_max, c.error_max, i, c.steps);
     std::vector<std::string> row{format_number(e), format_number(c.options.L * (1.0 + e))};
     for (const Manoeuvre& m : plans) row.push_back(format_number(residual_sway(m, e)));
     table.rows.push_back(row);

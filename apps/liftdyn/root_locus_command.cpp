@@ -1,8 +1,8 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "liftdyn/critical_distance.hpp"
-#include "liftdyn/root_locus.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/root_locus.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "threads_option.hpp"

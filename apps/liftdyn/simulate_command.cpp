@@ -4,8 +4,8 @@
 
 #include "commands.hpp"
 #include "integrator_flags.hpp"
-#include "liftdyn/model.hpp"
-#include "liftdyn/simulation.hpp"
+#include "liftdyn/shiplift/model.hpp"
+#include "liftdyn/shiplift/simulation.hpp"
 #include "options.hpp"
 #include "output.hpp"
 
@@ -30,9 +30,9 @@ void run(const SimulateCommand& command) {
   const Simulation s =
       simulate(state_matrix(p, command.a, command.lift.variant()), initial_state(command.q0), options);
   if (s.summary.failed()) {
-    throw std::runtime_error(fmt::format("simulate: {} integrator failed ({}): {}",
-                                         command.integrator.integrator,
-                                         integration_status_name(s.summary.status), s.summary.message));
+    throw std::runtime_error(
+        fmt::format("simulate: {} integrator failed ({}): {}", command.integrator.integrator,
+                    numerics::integration_status_name(s.summary.status), s.summary.message));
   }
   TextTable table;
   table.columns = {"t", "phi1", "phi2", "alpha", "theta", "y1", "y2", "y3"};

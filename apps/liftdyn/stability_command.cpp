@@ -1,7 +1,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "liftdyn/stability.hpp"
+#include "liftdyn/shiplift/stability.hpp"
 #include "options.hpp"
 #include "output.hpp"
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
-#include "liftdyn/sweep.hpp"
+#include "liftdyn/shiplift/sweep.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "threads_option.hpp"

@@ -6,4 +6,3 @@
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/optimal.hpp"
 #include "liftdyn/crane/pendulum.hpp"
-#include "liftdyn/crane/shooting.hpp"

@@ -1,28 +1,11 @@
 #pragma once
 /// \file liftdyn.hpp
-/// Umbrella header of the liftdyn engine.
+/// Umbrella header of the liftdyn engine: every layer. Layers: numerics (general, knows no physics),
+/// shiplift (paper 1), crane (paper 2), io (files). See docs/design.md.
 
-#include "liftdyn/batch.hpp"
-#include "liftdyn/box_search.hpp"
-#include "liftdyn/coefficient_search.hpp"
+#include "liftdyn/constants.hpp"
 #include "liftdyn/crane.hpp"
-#include "liftdyn/critical_distance.hpp"
-#include "liftdyn/cvode_integrator.hpp"
-#include "liftdyn/design_formulas.hpp"
-#include "liftdyn/divergence.hpp"
-#include "liftdyn/exact_propagator.hpp"
-#include "liftdyn/hd_design.hpp"
-#include "liftdyn/hessenberg_qr.hpp"
-#include "liftdyn/integration_summary.hpp"
-#include "liftdyn/integrator.hpp"
-#include "liftdyn/lift_data.hpp"
-#include "liftdyn/lift_parameters.hpp"
-#include "liftdyn/lti_problem.hpp"
-#include "liftdyn/model.hpp"
-#include "liftdyn/rk45.hpp"
-#include "liftdyn/root_finding.hpp"
-#include "liftdyn/root_locus.hpp"
-#include "liftdyn/simulation.hpp"
-#include "liftdyn/stability.hpp"
-#include "liftdyn/sweep.hpp"
-#include "liftdyn/types.hpp"
+#include "liftdyn/io.hpp"
+#include "liftdyn/numerics.hpp"
+#include "liftdyn/shiplift.hpp"
+#include "liftdyn/version.hpp"

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "../argument_checks.hpp"
+#include "internal/argument_checks.hpp"
 
 namespace liftdyn::crane {
 

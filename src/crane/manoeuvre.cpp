@@ -7,7 +7,8 @@
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "../argument_checks.hpp"
+#include "internal/argument_checks.hpp"
+#include "liftdyn/numerics/grid.hpp"
 
 namespace liftdyn::crane {
 
@@ -54,7 +55,7 @@ void visit_stages(const Manoeuvre& m, Visit&& visit) {
   for (const ControlStage& stage : m.stages) {
     const int n = span_points(stage.duration, p.period());
     for (int i = 0; i < n; ++i) {
-      const double tau = stage.duration * i / (n - 1);
+      const double tau = numerics::grid_point(0.0, stage.duration, i, n);
       visit(t0 + tau, propagate_constant_acceleration(p, x, stage.u, tau), stage.u);
     }
     x = propagate_constant_acceleration(p, x, stage.u, stage.duration);
@@ -194,7 +195,7 @@ ManoeuvreSummary summarize(const Manoeuvre& m, const TrolleyData& trolley) {
     const CostateMatrix step = (state_costate_matrix(p) * (m.T / (n - 1))).exp();
     const ControlRow c = control_row(p);
     CostateVector X = m.optimal.initial;
-    for (int i = 0; i < n; ++i, X = step * X) visit(m.T * i / (n - 1), X.head<3>(), c * X);
+    for (int i = 0; i < n; ++i, X = step * X) visit(numerics::grid_point(0.0, m.T, i, n), X.head<3>(), c * X);
   } else {
     s.cost = control_cost(p, m.stages, m.start);
     visit_stages(m, visit);

@@ -3,9 +3,10 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
+#include <limits>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "../argument_checks.hpp"
+#include "internal/argument_checks.hpp"
 
 namespace liftdyn::crane {
 
@@ -57,7 +58,7 @@ OptimalSolution solve_optimal_exact(const Pendulum& pendulum, Task task, double 
   solution.T = T;
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Phi_yl);
   const Eigen::Vector3d sv = svd.singularValues();
-  solution.condition_number = sv[2] > 0.0 ? sv[0] / sv[2] : INFINITY;
+  solution.condition_number = sv[2] > 0.0 ? sv[0] / sv[2] : std::numeric_limits<double>::infinity();
   solution.well_conditioned = solution.condition_number <= kMaxBoundaryConditionNumber;
   solution.initial << y0, Phi_yl.partialPivLu().solve(yT - Phi.block<3, 3>(0, 0) * y0);
   return solution;
@@ -146,15 +147,16 @@ IntegrationConstants integration_constants(const Pendulum& pendulum, Task task, 
   return M.fullPivLu().solve(rhs);
 }
 
-Rk45Options optimal_shooting_rk45_options() {
-  Rk45Options options;
+numerics::Rk45Options optimal_shooting_rk45_options() {
+  numerics::Rk45Options options;
   options.rtol = 1e-11;
   options.atol = 1e-12;
   return options;
 }
 
 OptimalShooting solve_optimal_shooting(const Pendulum& pendulum, Task task, double V, double T,
-                                       const Rk45Options& rk45, const ShootingOptions& options) {
+                                       const numerics::Rk45Options& rk45,
+                                       const numerics::ShootingOptions& options) {
   pendulum.validate();
   check_task("solve_optimal_shooting", V, T);
   const VelocityChange bc = velocity_change(task, V);
@@ -163,8 +165,8 @@ OptimalShooting solve_optimal_shooting(const Pendulum& pendulum, Task task, doub
   const auto rhs = [&A](double, const CostateVector& x, CostateVector& dxdt) { dxdt.noalias() = A * x; };
   const auto flow = [&](const CostateVector& x0, CostateVector& x1) {
     x1 = x0;
-    out.last_integration = rk45_integrate(rhs, 0.0, T, x1, rk45).status;
-    return out.last_integration == IntegrationStatus::kSuccess;
+    out.last_integration = numerics::rk45_integrate(rhs, 0.0, T, x1, rk45).status;
+    return out.last_integration == numerics::IntegrationStatus::kSuccess;
   };
   const auto initial_state = [&](const Eigen::Vector3d& lambda0) {
     CostateVector x0;
@@ -174,13 +176,13 @@ OptimalShooting solve_optimal_shooting(const Pendulum& pendulum, Task task, doub
   const auto residual = [&](const CostateVector& x1) {
     return Eigen::Vector3d(x1[0], x1[1], x1[2] - bc.v_end);
   };
-  out.report = shoot<6, 3>(flow, initial_state, residual, Eigen::Vector3d::Zero(), options);
+  out.report = numerics::shoot<6, 3>(flow, initial_state, residual, Eigen::Vector3d::Zero(), options);
   out.solution.pendulum = pendulum;
   out.solution.T = T;
   out.solution.initial = out.report.initial_state;
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(out.report.jacobian);
   const Eigen::Vector3d sv = svd.singularValues();
-  out.solution.condition_number = sv[2] > 0.0 ? sv[0] / sv[2] : INFINITY;
+  out.solution.condition_number = sv[2] > 0.0 ? sv[0] / sv[2] : std::numeric_limits<double>::infinity();
   out.solution.well_conditioned = out.solution.condition_number <= kMaxBoundaryConditionNumber;
   return out;
 }

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <new>
 
-#include "allocation_counter.hpp"
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/optimal.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace liftdyn::crane {
 namespace {

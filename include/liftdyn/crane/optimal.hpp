@@ -13,8 +13,8 @@
 #include <Eigen/Core>
 
 #include "liftdyn/crane/pendulum.hpp"
-#include "liftdyn/crane/shooting.hpp"
-#include "liftdyn/rk45.hpp"
+#include "liftdyn/numerics/rk45.hpp"
+#include "liftdyn/numerics/shooting.hpp"
 
 namespace liftdyn::crane {
 
@@ -63,21 +63,22 @@ double optimal_cost(const OptimalSolution& solution);
 
 /// RK45 tolerances for shooting the BVP (13): rtol = 1e-11, atol = 1e-12 (states and costates are
 /// O(1) or smaller), so the terminal residual is about 1e-10.
-Rk45Options optimal_shooting_rk45_options();
+numerics::Rk45Options optimal_shooting_rk45_options();
 
 /// The BVP (13) solved by shooting and its convergence report.
 struct OptimalShooting {
   OptimalSolution solution;  ///< initial = [y(0), lambda(0) found]; condition number of the Jacobian.
-  ShootingResult<6, 3> report;
-  IntegrationStatus last_integration = IntegrationStatus::kSuccess;  ///< Of the last flow evaluated.
+  numerics::ShootingResult<6, 3> report;
+  numerics::IntegrationStatus last_integration =
+      numerics::IntegrationStatus::kSuccess;  ///< Of the last flow evaluated.
 };
 
 /// Solves the BVP (13) with (6) or (7) by shooting(): unknowns lambda(0) (guess 0), flow = liftdyn's
 /// RK45 over [0, T], residual y(T) - y_target. Throws like solve_optimal_exact(); numerical failures
 /// are in report.status.
 OptimalShooting solve_optimal_shooting(const Pendulum& pendulum, Task task, double V, double T,
-                                       const Rk45Options& rk45 = optimal_shooting_rk45_options(),
-                                       const ShootingOptions& options = {});
+                                       const numerics::Rk45Options& rk45 = optimal_shooting_rk45_options(),
+                                       const numerics::ShootingOptions& options = {});
 
 /// Constants of the printed basis functions of Eqs. (25)-(28), with the corrected a and b.
 struct ClosedFormCoefficients {

@@ -12,12 +12,9 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "liftdyn/types.hpp"
+#include "liftdyn/constants.hpp"
 
 namespace liftdyn::crane {
-
-/// pi, for the phases of paper 2 (k t = pi/2, 2 pi, ...).
-inline constexpr double kPi = 3.14159265358979323846;
 
 /// State of Eq. (5): [y1, y2, y3] = [psi [rad], psi' [rad/s], v [m/s]], paper 2 Eq. (4).
 using SwayState = Eigen::Vector3d;

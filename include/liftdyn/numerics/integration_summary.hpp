@@ -1,0 +1,55 @@
+#pragma once
+/// \file integration_summary.hpp
+/// Outcome of one initial-value integration, shared by every integrator of liftdyn (RK45, CVODE, the
+/// exact propagator). Numerical outcomes are values of IntegrationStatus, never exceptions.
+
+#include <string>
+
+namespace liftdyn::numerics {
+
+/// How an integration ended.
+enum class IntegrationStatus {
+  kSuccess,            ///< Reached the requested end time.
+  kStopped,            ///< Stopped early because the observer (or a root/event) asked for it.
+  kStepSizeUnderflow,  ///< The step-size controller asked for a step below the minimum step.
+  kMaxSteps,           ///< The maximum number of attempted steps was reached before the end time.
+  kNonFiniteState,     ///< The state or its derivative became NaN or infinite.
+  kSolverFailure,      ///< A solver library reported an error flag (the message names it).
+};
+
+/// "success", "stopped", "step-size-underflow", "max-steps", "non-finite-state", "solver-failure".
+inline const char* integration_status_name(IntegrationStatus status) {
+  switch (status) {
+    case IntegrationStatus::kSuccess:
+      return "success";
+    case IntegrationStatus::kStopped:
+      return "stopped";
+    case IntegrationStatus::kStepSizeUnderflow:
+      return "step-size-underflow";
+    case IntegrationStatus::kMaxSteps:
+      return "max-steps";
+    case IntegrationStatus::kNonFiniteState:
+      return "non-finite-state";
+    case IntegrationStatus::kSolverFailure:
+      return "solver-failure";
+  }
+  return "unknown";
+}
+
+/// Counters and outcome of one integration run.
+struct IntegrationSummary {
+  IntegrationStatus status = IntegrationStatus::kSuccess;
+  long steps = 0;            ///< Accepted steps.
+  long rejected_steps = 0;   ///< Steps rejected by the error test (and retried with a smaller step).
+  long rhs_evaluations = 0;  ///< Evaluations of the right-hand side f(t, x).
+  double t_final = 0.0;      ///< Time reached [time units of the problem, s for the lift].
+  std::string message;       ///< One line saying what happened, e.g. "reached t = 500 in 812 steps ...".
+
+  /// True for the outcomes that mean the integrator could not go on (underflow, max steps, non-finite
+  /// state, solver failure); false for kSuccess and kStopped.
+  bool failed() const {
+    return status != IntegrationStatus::kSuccess && status != IntegrationStatus::kStopped;
+  }
+};
+
+}  // namespace liftdyn::numerics

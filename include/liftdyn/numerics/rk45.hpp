@@ -1,0 +1,316 @@
+#pragma once
+/// \file rk45.hpp
+/// Dormand-Prince 5(4) explicit Runge-Kutta integrator (J. R. Dormand, P. J. Prince, J. Comput. Appl.
+/// Math. 6 (1980) 19-26) with adaptive step size, FSAL, the PI step-size controller and the 4th-order
+/// dense output of Hairer, Norsett & Wanner, "Solving Ordinary Differential Equations I", 2nd ed.,
+/// Secs. II.4-II.6 and their code DOPRI5. Header-only and generic over the fixed dimension N of the state
+/// Eigen::Matrix<double, N, 1>; nothing is allocated on the heap per step.
+///
+/// Usage:
+/// \code
+///   Eigen::Vector2d x(1.0, 0.0);
+///   auto rhs = [](double, const Eigen::Vector2d& x, Eigen::Vector2d& dxdt) { dxdt << x(1), -x(0); };
+///   IntegrationSummary s = rk45_integrate(rhs, 0.0, 10.0, x, Rk45Options{});
+/// \endcode
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "liftdyn/numerics/integration_summary.hpp"
+
+namespace liftdyn::numerics {
+
+/// Options of rk45_integrate. The defaults suit a smooth, non-stiff problem with states of order one.
+struct Rk45Options {
+  /// Relative tolerance rtol [-], >= 0. A step from x to x_new with the embedded error estimate
+  /// e = x5 - x4 (5th- minus 4th-order solution) is accepted when the scaled RMS norm
+  ///   err = sqrt( (1/N) sum_i ( e_i / (atol + rtol * max(|x_i|, |x_new_i|)) )^2 ) <= 1.
+  double rtol = 1e-6;
+  /// Absolute tolerance atol [state units], > 0; the error floor of components near zero (see rtol).
+  double atol = 1e-9;
+  /// Maximum number of attempted (accepted + rejected) steps, > 0; reaching it gives kMaxSteps.
+  long max_steps = 1'000'000;
+  /// First trial step [time units], >= 0; 0 selects it automatically by Hairer's starting-step
+  /// algorithm (HNW I, Sec. II.4): h0 = 0.01 ||x0|| / ||f0||, then h = min(100 h0, (0.01 / max(||f'||,
+  /// ||f0||))^(1/5)) with ||f'|| the difference quotient of f over one explicit Euler step of h0.
+  double initial_step = 0.0;
+  /// Smallest step [time units], >= 0. The run ends with kStepSizeUnderflow when the controller asks
+  /// for a step h < max(min_step, 10 * ulp(t)) (ulp(t): spacing of doubles at t).
+  double min_step = 0.0;
+  /// Largest step [time units], > 0 (infinity: no limit).
+  double max_step = std::numeric_limits<double>::infinity();
+  /// Safety factor of the step-size controller, in (0, 1).
+  double safety = 0.9;
+  /// Bounds of the step-size ratio h_new / h per step: min_factor in (0, 1), max_factor > 1.
+  double min_factor = 0.2;
+  double max_factor = 10.0;
+  /// Exponent beta of the PI controller, h_new = h * safety * err_n^-(0.2 - 0.75 beta) * err_(n-1)^beta
+  /// (HNW I, Eq. II.4.40, Lund stabilisation), in [0, 0.2); 0 gives the elementary controller
+  /// h_new = h * safety * err^-1/5.
+  double beta = 0.04;
+
+  /// Throws std::invalid_argument("Rk45Options: rtol must be >= 0, got -1") for the first bad field.
+  void validate() const {
+    auto fail = [](const char* what, double value) {
+      char buffer[160];
+      std::snprintf(buffer, sizeof buffer, "Rk45Options: %s, got %g", what, value);
+      throw std::invalid_argument(buffer);
+    };
+    if (!(rtol >= 0.0)) fail("rtol must be >= 0", rtol);
+    if (!(atol > 0.0) || !std::isfinite(atol)) fail("atol must be finite and > 0", atol);
+    if (!(max_steps > 0)) fail("max_steps must be > 0", static_cast<double>(max_steps));
+    if (!(initial_step >= 0.0) || !std::isfinite(initial_step))
+      fail("initial_step must be >= 0", initial_step);
+    if (!(min_step >= 0.0) || !std::isfinite(min_step)) fail("min_step must be >= 0", min_step);
+    if (!(max_step > 0.0)) fail("max_step must be > 0", max_step);
+    if (!(safety > 0.0 && safety < 1.0)) fail("safety must be in (0, 1)", safety);
+    if (!(min_factor > 0.0 && min_factor < 1.0)) fail("min_factor must be in (0, 1)", min_factor);
+    if (!(max_factor > 1.0) || !std::isfinite(max_factor))
+      fail("max_factor must be finite and > 1", max_factor);
+    if (!(beta >= 0.0 && beta < 0.2)) fail("beta must be in [0, 0.2)", beta);
+  }
+};
+
+/// One accepted step from t_begin() to t_end(), as handed to the observer of rk45_integrate. It refers
+/// to the integrator's stage vectors and is valid only during the observer call.
+template <int N>
+class Rk45Step {
+ public:
+  using Vector = Eigen::Matrix<double, N, 1>;
+
+  /// Built by rk45_integrate: k1..k7 are the stage derivatives (k7 = f(t_end, x_end), FSAL).
+  Rk45Step(double t_begin, double t_end, const Vector& x_begin, const Vector& x_end, const Vector& k1,
+           const Vector& k3, const Vector& k4, const Vector& k5, const Vector& k6, const Vector& k7)
+      : t_begin_(t_begin),
+        t_end_(t_end),
+        x_begin_(x_begin),
+        x_end_(x_end),
+        k1_(k1),
+        k3_(k3),
+        k4_(k4),
+        k5_(k5),
+        k6_(k6),
+        k7_(k7) {}
+
+  double t_begin() const { return t_begin_; }
+  double t_end() const { return t_end_; }
+  const Vector& x_begin() const { return x_begin_; }
+  const Vector& x_end() const { return x_end_; }
+  /// f(t_end, x_end) [state units / time unit].
+  const Vector& dxdt_end() const { return k7_; }
+
+  /// The state at t in [t_begin, t_end] from the continuous extension of order 4 (HNW I, Sec. II.6,
+  /// DOPRI5's CONTD5); exact at both ends of the step. Costs a few vector operations per call.
+  Vector interpolate(double t) const {
+    constexpr double d1 = -12715105075.0 / 11282082432.0;
+    constexpr double d3 = 87487479700.0 / 32700410799.0;
+    constexpr double d4 = -10690763975.0 / 1880347072.0;
+    constexpr double d5 = 701980252875.0 / 199316789632.0;
+    constexpr double d6 = -1453857185.0 / 822651844.0;
+    constexpr double d7 = 69997945.0 / 29380423.0;
+    const double h = t_end_ - t_begin_;
+    const double s = (t - t_begin_) / h;
+    const double s1 = 1.0 - s;
+    const Vector ydiff = x_end_ - x_begin_;
+    const Vector bspl = h * k1_ - ydiff;
+    const Vector r4 = ydiff - h * k7_ - bspl;
+    const Vector r5 = h * (d1 * k1_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
+    return x_begin_ + s * (ydiff + s1 * (bspl + s * (r4 + s1 * r5)));
+  }
+
+ private:
+  double t_begin_;
+  double t_end_;
+  const Vector& x_begin_;
+  const Vector& x_end_;
+  const Vector& k1_;
+  const Vector& k3_;
+  const Vector& k4_;
+  const Vector& k5_;
+  const Vector& k6_;
+  const Vector& k7_;
+};
+
+/// Integrates x' = f(t, x) from t0 to t_end >= t0 with the Dormand-Prince 5(4) pair.
+///
+/// \param rhs      callable `void(double t, const Vector& x, Vector& dxdt)` writing f(t, x) into dxdt.
+/// \param t0       initial time [time units].
+/// \param t_end    final time [time units], >= t0 (forward integration only).
+/// \param x        in: the initial state x(t0); out: the state at summary.t_final (the last accepted state).
+/// \param options  tolerances and limits, see Rk45Options (validated; invalid options throw).
+/// \param observer callable `bool(const Rk45Step<N>& step)` called after every accepted step; it may
+///                 sample the step's dense output and returns false to stop the run (kStopped).
+/// \return the summary; integration failures are statuses (kStepSizeUnderflow, kMaxSteps,
+///         kNonFiniteState, the latter also for a non-finite x(t0) or f(t0, x0)), never exceptions.
+///         Exceptions thrown by rhs or observer propagate unchanged.
+template <int N, class Rhs, class Observer>
+IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Matrix<double, N, 1>& x,
+                                  const Rk45Options& options, Observer&& observer) {
+  static_assert(N > 0, "rk45_integrate: the state dimension must be fixed and positive");
+  using Vector = Eigen::Matrix<double, N, 1>;
+  options.validate();
+  if (!std::isfinite(t0) || !std::isfinite(t_end) || !(t_end >= t0)) {
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "rk45_integrate: need finite t0 <= t_end, got t0 = %g, t_end = %g",
+                  t0, t_end);
+    throw std::invalid_argument(buffer);
+  }
+
+  // Dormand-Prince 5(4) coefficients (HNW I, Table II.5.2); e_i = b_i - b*_i of the error estimate.
+  constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+  constexpr double a21 = 1.0 / 5;
+  constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+  constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+  constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                   a65 = -5103.0 / 18656;
+  constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                   a76 = 11.0 / 84;
+  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                   e6 = 22.0 / 525, e7 = -1.0 / 40;
+
+  IntegrationSummary summary;
+  char buffer[200];
+  auto finish = [&](IntegrationStatus status, double t) {
+    summary.status = status;
+    summary.t_final = t;
+    return summary;
+  };
+  // Scaled RMS norm of v with the weights atol + rtol * max(|x_i|, |y_i|).
+  auto scaled_norm = [&](const Vector& v, const Vector& xa, const Vector& xb) {
+    const Vector scale =
+        (options.atol + options.rtol * xa.cwiseAbs().cwiseMax(xb.cwiseAbs()).array()).matrix();
+    return std::sqrt(v.cwiseQuotient(scale).squaredNorm() / N);
+  };
+
+  double t = t0;
+  Vector k1, k2, k3, k4, k5, k6, k7, x_stage, x_new;
+  if (t_end == t0) {
+    summary.message = "nothing to do: t_end = t0";
+    return finish(IntegrationStatus::kSuccess, t);
+  }
+  if (!x.allFinite()) {
+    std::snprintf(buffer, sizeof buffer, "non-finite initial state at t = %.9g", t);
+    summary.message = buffer;
+    return finish(IntegrationStatus::kNonFiniteState, t);
+  }
+  rhs(t, static_cast<const Vector&>(x), k1);
+  ++summary.rhs_evaluations;
+  if (!k1.allFinite()) {
+    std::snprintf(buffer, sizeof buffer, "non-finite derivative f(t0, x0) at t = %.9g", t);
+    summary.message = buffer;
+    return finish(IntegrationStatus::kNonFiniteState, t);
+  }
+
+  double h = options.initial_step;
+  if (h == 0.0) {
+    const double d0 = scaled_norm(x, x, x);
+    const double d1 = scaled_norm(k1, x, x);
+    double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+    h0 = std::min({h0, options.max_step, t_end - t0});
+    x_stage = x + h0 * k1;
+    rhs(t + h0, static_cast<const Vector&>(x_stage), k2);
+    ++summary.rhs_evaluations;
+    const double d2 = scaled_norm(k2 - k1, x, x) / h0;
+    const double d12 = std::max(d2, d1);
+    const double h1 = d12 <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / d12, 1.0 / 5.0);
+    h = std::min({100.0 * h0, h1, options.max_step});
+    if (!(h > 0.0)) h = h0;  // a non-finite difference quotient: the first step reports it
+  }
+  h = std::min(h, options.max_step);
+
+  const double exponent = 0.2 - 0.75 * options.beta;
+  double err_old = 1e-4;
+  bool rejected_last = false;
+  long attempts = 0;
+  while (t < t_end) {
+    if (attempts >= options.max_steps) {
+      std::snprintf(buffer, sizeof buffer, "maximum number of steps (%ld) reached at t = %.9g",
+                    options.max_steps, t);
+      summary.message = buffer;
+      return finish(IntegrationStatus::kMaxSteps, t);
+    }
+    const double h_min =
+        std::max(options.min_step, 10.0 * (std::nextafter(t, std::numeric_limits<double>::infinity()) - t));
+    if (h < h_min) {
+      std::snprintf(buffer, sizeof buffer,
+                    "step size underflow at t = %.17g: h = %.3g below the minimum %.3g", t, h, h_min);
+      summary.message = buffer;
+      return finish(IntegrationStatus::kStepSizeUnderflow, t);
+    }
+    // The last step lands exactly on t_end; it may stretch the proposed step by up to 1 %.
+    const bool last = t + h >= t_end || (t + 1.01 * h >= t_end && t_end - t <= options.max_step);
+    if (last) h = t_end - t;
+    ++attempts;
+
+    x_stage = x + h * (a21 * k1);
+    rhs(t + c2 * h, static_cast<const Vector&>(x_stage), k2);
+    x_stage = x + h * (a31 * k1 + a32 * k2);
+    rhs(t + c3 * h, static_cast<const Vector&>(x_stage), k3);
+    x_stage = x + h * (a41 * k1 + a42 * k2 + a43 * k3);
+    rhs(t + c4 * h, static_cast<const Vector&>(x_stage), k4);
+    x_stage = x + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
+    rhs(t + c5 * h, static_cast<const Vector&>(x_stage), k5);
+    x_stage = x + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
+    const double t_new = last ? t_end : t + h;
+    rhs(t_new, static_cast<const Vector&>(x_stage), k6);
+    x_new = x + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
+    rhs(t_new, static_cast<const Vector&>(x_new), k7);
+    summary.rhs_evaluations += 6;
+
+    x_stage = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);  // error estimate
+    const double err = scaled_norm(x_stage, x, x_new);
+    if (!std::isfinite(err) || !x_new.allFinite() || !k2.allFinite()) {
+      std::snprintf(buffer, sizeof buffer,
+                    "non-finite state or derivative in the step from t = %.9g (h = %.3g)", t, h);
+      summary.message = buffer;
+      return finish(IntegrationStatus::kNonFiniteState, t);
+    }
+
+    const double err_pow = std::pow(err, exponent);
+    if (err <= 1.0) {
+      ++summary.steps;
+      const double ratio = std::clamp(options.safety / (err_pow * std::pow(err_old, -options.beta)),
+                                      options.min_factor, options.max_factor);
+      err_old = std::max(err, 1e-4);
+      const bool go_on = observer(Rk45Step<N>(t, t_new, x, x_new, k1, k3, k4, k5, k6, k7));
+      x = x_new;
+      k1 = k7;
+      t = t_new;
+      if (!go_on) {
+        std::snprintf(buffer, sizeof buffer, "stopped by the observer at t = %.9g after %ld steps", t,
+                      summary.steps);
+        summary.message = buffer;
+        return finish(IntegrationStatus::kStopped, t);
+      }
+      double h_next = std::min(h * ratio, options.max_step);
+      if (rejected_last) h_next = std::min(h_next, h);
+      rejected_last = false;
+      h = h_next;
+    } else {
+      ++summary.rejected_steps;
+      h *= std::max(options.min_factor, options.safety / err_pow);
+      rejected_last = true;
+    }
+  }
+  std::snprintf(buffer, sizeof buffer, "reached t = %.9g in %ld steps (%ld rejected, %ld rhs evaluations)", t,
+                summary.steps, summary.rejected_steps, summary.rhs_evaluations);
+  summary.message = buffer;
+  return finish(IntegrationStatus::kSuccess, t);
+}
+
+/// rk45_integrate without an observer: integrates from t0 to t_end and returns the summary.
+template <int N, class Rhs>
+IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Matrix<double, N, 1>& x,
+                                  const Rk45Options& options) {
+  return rk45_integrate(std::forward<Rhs>(rhs), t0, t_end, x, options,
+                        [](const Rk45Step<N>&) { return true; });
+}
+
+}  // namespace liftdyn::numerics

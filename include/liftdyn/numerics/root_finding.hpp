@@ -1,0 +1,155 @@
+#pragma once
+/// \file root_finding.hpp
+/// Scalar root finding with a self-found bracket: the largest sign change of g on (a_min, a_max],
+/// located by stepping down geometrically from a_max, then refined by Brent's method.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace liftdyn::numerics {
+
+/// Outcome of a bracketed root search.
+enum class RootStatus {
+  kConverged,      ///< |b - a| <= x_tolerance; `root` is the best estimate.
+  kNoSignChange,   ///< g keeps the sign of g(a_max) down to a_min.
+  kBadEndpoint,    ///< g(a_max) is not < 0.
+  kNonFinite,      ///< g returned NaN or inf at a probe.
+  kMaxIterations,  ///< Brent did not converge in max_iterations; `root` is the best estimate.
+};
+
+/// Options of find_largest_root().
+struct RootSearchOptions {
+  double a_min = 1e-3;    ///< Smallest abscissa probed [same unit as a], > 0.
+  double a_max = 1000.0;  ///< Largest abscissa; g(a_max) must be < 0.
+  /// Ratio of successive probes a_{k+1} = a_k / step_ratio, > 1. Two roots closer than this ratio
+  /// can hide each other (a sign change of g is found only if it is odd between probes).
+  double step_ratio = 1.25;
+  /// Brent stops when the bracket is narrower than x_tolerance * max(1, |root|).
+  double relative_tolerance = 1e-13;
+  int max_iterations = 200;  ///< Brent iterations at most.
+};
+
+struct RootSearchResult {
+  RootStatus status = RootStatus::kNoSignChange;
+  double root = std::numeric_limits<double>::quiet_NaN();
+  double lower = 0.0, upper = 0.0;  ///< Final bracket around the root.
+  int evaluations = 0;              ///< Calls of g.
+};
+
+/// Brent's method (Brent 1973, ch. 4) on a bracket [a, b] with g(a), g(b) of opposite signs.
+template <class Function>
+RootSearchResult brent(Function&& g, double a, double b, double ga, double gb, double relative_tolerance,
+                       int max_iterations) {
+  RootSearchResult result;
+  double c = a, gc = ga, d = b - a, e = d;
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+    if ((gb > 0.0) == (gc > 0.0)) {
+      c = a;
+      gc = ga;
+      d = e = b - a;
+    }
+    if (std::abs(gc) < std::abs(gb)) {
+      a = b;
+      b = c;
+      c = a;
+      ga = gb;
+      gb = gc;
+      gc = ga;
+    }
+    const double tol = 2.0 * std::numeric_limits<double>::epsilon() * std::abs(b) +
+                       0.5 * relative_tolerance * std::max(1.0, std::abs(b));
+    const double m = 0.5 * (c - b);
+    if (std::abs(m) <= tol || gb == 0.0) {
+      result.status = RootStatus::kConverged;
+      result.root = b;
+      result.lower = std::min(b, c);
+      result.upper = std::max(b, c);
+      return result;
+    }
+    if (std::abs(e) >= tol && std::abs(ga) > std::abs(gb)) {
+      double p, q, r;
+      const double s = gb / ga;
+      if (a == c) {
+        p = 2.0 * m * s;
+        q = 1.0 - s;
+      } else {
+        q = ga / gc;
+        r = gb / gc;
+        p = s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0));
+        q = (q - 1.0) * (r - 1.0) * (s - 1.0);
+      }
+      if (p > 0.0)
+        q = -q;
+      else
+        p = -p;
+      if (2.0 * p < std::min(3.0 * m * q - std::abs(tol * q), std::abs(e * q))) {
+        e = d;
+        d = p / q;
+      } else {
+        d = m;
+        e = m;
+      }
+    } else {
+      d = m;
+      e = m;
+    }
+    a = b;
+    ga = gb;
+    b += std::abs(d) > tol ? d : (m > 0.0 ? tol : -tol);
+    gb = g(b);
+    ++result.evaluations;
+  }
+  result.status = RootStatus::kMaxIterations;
+  result.root = b;
+  return result;
+}
+
+/// The largest root of g on [a_min, a_max] where g changes from > 0 (below) to < 0 (at a_max):
+/// probes a_max, a_max / r, a_max / r^2, ... until g > 0, then refines with Brent.
+template <class Function>
+RootSearchResult find_largest_root(Function&& g, const RootSearchOptions& options) {
+  RootSearchResult result;
+  double upper = options.a_max;
+  double g_upper = g(upper);
+  result.evaluations = 1;
+  if (!std::isfinite(g_upper)) {
+    result.status = RootStatus::kNonFinite;
+    return result;
+  }
+  if (!(g_upper < 0.0)) {
+    result.status = RootStatus::kBadEndpoint;
+    return result;
+  }
+  while (true) {
+    const double lower = upper / options.step_ratio;
+    if (lower < options.a_min) {
+      result.status = RootStatus::kNoSignChange;
+      result.lower = result.upper = upper;
+      return result;
+    }
+    const double g_lower = g(lower);
+    ++result.evaluations;
+    if (!std::isfinite(g_lower)) {
+      result.status = RootStatus::kNonFinite;
+      result.lower = result.upper = lower;
+      return result;
+    }
+    if (!(g_lower < 0.0)) {
+      if (g_lower == 0.0) {
+        result.status = RootStatus::kConverged;
+        result.root = result.lower = result.upper = lower;
+        return result;
+      }
+      RootSearchResult refined =
+          brent(g, lower, upper, g_lower, g_upper, options.relative_tolerance, options.max_iterations);
+      refined.evaluations += result.evaluations;
+      return refined;
+    }
+    upper = lower;
+    g_upper = g_lower;
+  }
+}
+
+}  // namespace liftdyn::numerics

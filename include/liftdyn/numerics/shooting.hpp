@@ -1,0 +1,156 @@
+#pragma once
+/// \file shooting.hpp
+/// Generic single shooting for two-point boundary-value problems x' = f(t, x) on [t0, t1]: the
+/// unknown part p of the initial state is found by Newton's method on the terminal residual
+/// r(x(t1; p)) = 0, with a forward-difference Jacobian. The integration is supplied by the caller as a
+/// flow map x0 -> x(t1), so any integrator (liftdyn's RK45, an exact propagator) can be used.
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace liftdyn::numerics {
+
+/// Outcome of a shooting solve.
+enum class ShootingStatus {
+  kConverged,         ///< ||r|| <= residual_tolerance.
+  kMaxIterations,     ///< Not converged within max_iterations Newton steps.
+  kSingularJacobian,  ///< The finite-difference Jacobian is not invertible.
+  kFlowFailed,        ///< The flow map (integrator) reported a failure.
+  kNoDescent,         ///< Backtracking could not reduce ||r|| (noise floor of the integrator).
+};
+
+/// "converged", "max-iterations", "singular-jacobian", "flow-failed" or "no-descent".
+inline const char* shooting_status_name(ShootingStatus status) {
+  switch (status) {
+    case ShootingStatus::kConverged:
+      return "converged";
+    case ShootingStatus::kMaxIterations:
+      return "max-iterations";
+    case ShootingStatus::kSingularJacobian:
+      return "singular-jacobian";
+    case ShootingStatus::kFlowFailed:
+      return "flow-failed";
+    case ShootingStatus::kNoDescent:
+      return "no-descent";
+  }
+  return "unknown";
+}
+
+/// Options of shoot(); defaults suit O(1) unknowns and an integrator accurate to about 1e-10.
+struct ShootingOptions {
+  int max_iterations = 20;
+  /// Stop when the Euclidean norm of the terminal residual is <= this (units of the residual).
+  double residual_tolerance = 1e-9;
+  /// Forward-difference step h_j = fd_step * max(1, |p_j|). Large against the integrator's error
+  /// (about 1e-10) so the Jacobian's noise (error / h, about 1e-6 relative) keeps Newton contracting;
+  /// the truncation error of the difference is zero for a linear problem.
+  double fd_step = 1e-4;
+  /// Halvings of a Newton step tried while ||r|| does not decrease.
+  int max_backtracks = 8;
+};
+
+/// Result and convergence report of shoot().
+template <int N, int M>
+struct ShootingResult {
+  Eigen::Matrix<double, M, 1> unknowns;        ///< p at the last iterate.
+  Eigen::Matrix<double, N, 1> initial_state;   ///< x(t0) assembled from p.
+  Eigen::Matrix<double, N, 1> terminal_state;  ///< x(t1) by the flow.
+  Eigen::Matrix<double, M, 1> residual;        ///< r(x(t1)).
+  Eigen::Matrix<double, M, M> jacobian;        ///< Last finite-difference Jacobian dr/dp (zero if none).
+  double residual_norm = 0.0;                  ///< ||r||_2.
+  int iterations = 0;                          ///< Newton steps taken.
+  int flow_evaluations = 0;                    ///< Calls of the flow map.
+  ShootingStatus status = ShootingStatus::kMaxIterations;
+
+  /// One line, e.g. "shooting: converged after 1 iterations (5 flows), |r| = 9.8e-10".
+  std::string brief_report() const {
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer, "shooting: %s after %d iterations (%d flows), |r| = %.2g",
+                  shooting_status_name(status), iterations, flow_evaluations, residual_norm);
+    return buffer;
+  }
+};
+
+/// Solves r(flow(initial_state(p))) = 0 for p by Newton's method with backtracking.
+///  - flow: bool(const Eigen::Matrix<double, N, 1>& x0, Eigen::Matrix<double, N, 1>& x1), false on failure;
+///  - initial_state: Eigen::Matrix<double, N, 1>(const Eigen::Matrix<double, M, 1>& p);
+///  - terminal_residual: Eigen::Matrix<double, M, 1>(const Eigen::Matrix<double, N, 1>& x1).
+/// Fixed sizes throughout: no heap allocation.
+template <int N, int M, class Flow, class InitialState, class TerminalResidual>
+ShootingResult<N, M> shoot(Flow&& flow, InitialState&& initial_state, TerminalResidual&& terminal_residual,
+                           const Eigen::Matrix<double, M, 1>& guess, const ShootingOptions& options = {}) {
+  using StateN = Eigen::Matrix<double, N, 1>;
+  using VectorM = Eigen::Matrix<double, M, 1>;
+  ShootingResult<N, M> result;
+  result.unknowns = guess;
+  result.jacobian.setZero();
+  // Evaluates the residual at p; false when the flow fails.
+  const auto evaluate = [&](const VectorM& p, StateN& x0, StateN& x1, VectorM& r) {
+    x0 = initial_state(p);
+    ++result.flow_evaluations;
+    if (!flow(x0, x1)) return false;
+    r = terminal_residual(x1);
+    return true;
+  };
+  if (!evaluate(result.unknowns, result.initial_state, result.terminal_state, result.residual)) {
+    result.status = ShootingStatus::kFlowFailed;
+    return result;
+  }
+  result.residual_norm = result.residual.norm();
+  while (result.residual_norm > options.residual_tolerance) {
+    if (result.iterations == options.max_iterations) {
+      result.status = ShootingStatus::kMaxIterations;
+      return result;
+    }
+    Eigen::Matrix<double, M, M>& jacobian = result.jacobian;
+    StateN x0;
+    StateN x1;
+    VectorM r;
+    for (int j = 0; j < M; ++j) {
+      VectorM p = result.unknowns;
+      const double h = options.fd_step * std::max(1.0, std::abs(p[j]));
+      p[j] += h;
+      if (!evaluate(p, x0, x1, r)) {
+        result.status = ShootingStatus::kFlowFailed;
+        return result;
+      }
+      jacobian.col(j) = (r - result.residual) / h;
+    }
+    const Eigen::FullPivLU<Eigen::Matrix<double, M, M>> lu(jacobian);
+    if (!lu.isInvertible()) {
+      result.status = ShootingStatus::kSingularJacobian;
+      return result;
+    }
+    const VectorM step = lu.solve(-result.residual);
+    ++result.iterations;
+    double scale = 1.0;
+    bool descended = false;
+    for (int k = 0; k <= options.max_backtracks && !descended; ++k, scale *= 0.5) {
+      const VectorM p = result.unknowns + scale * step;
+      if (!evaluate(p, x0, x1, r)) {
+        result.status = ShootingStatus::kFlowFailed;
+        return result;
+      }
+      if (r.norm() < result.residual_norm) {
+        descended = true;
+        result.unknowns = p;
+        result.initial_state = x0;
+        result.terminal_state = x1;
+        result.residual = r;
+        result.residual_norm = r.norm();
+      }
+    }
+    if (!descended) {
+      result.status = ShootingStatus::kNoDescent;
+      return result;
+    }
+  }
+  result.status = ShootingStatus::kConverged;
+  return result;
+}
+
+}  // namespace liftdyn::numerics

@@ -1,0 +1,66 @@
+#pragma once
+/// \file critical_distance.hpp
+/// The critical distance of the lifting points a_cr from the model matrices: the root of
+/// det S(a) = 0 (static divergence, paper 1's b14 = 0) and the smallest a above which every
+/// eigenvalue of A(a) has Re < 0. Both find their own bracket on (0, a_max] (root_finding.hpp).
+/// The time-domain method of paper 1, Sec. 4 bisects between diverging and non-diverging runs
+/// (divergence.hpp).
+
+#include <optional>
+#include <string>
+
+#include "liftdyn/numerics/root_finding.hpp"
+#include "liftdyn/shiplift/divergence.hpp"
+#include "liftdyn/shiplift/lift_parameters.hpp"
+#include "liftdyn/shiplift/model.hpp"
+
+namespace liftdyn {
+
+enum class CriticalStatus {
+  kFound,              ///< a_cr located; the model is stable (or marginal, undamped) on (a_cr, a_max].
+  kNoCrossing,         ///< Stable on the whole probed range [a_min, a_max]: no critical distance.
+  kUnstableAtMaximum,  ///< Not stable even at a = a_max: no critical distance in (0, a_max].
+  kFailed,             ///< The root finder did not converge or met a non-finite value.
+};
+const char* critical_status_name(CriticalStatus status);
+
+struct CriticalDistance {
+  CriticalStatus status = CriticalStatus::kFailed;
+  double a_cr = 0.0;    ///< [m]; meaningful only when status == kFound.
+  int evaluations = 0;  ///< Determinants or eigen decompositions computed.
+  std::string message;  ///< One line for people: what was found, or why not.
+
+  /// a_cr [m] when status == kFound, empty otherwise.
+  std::optional<double> value() const {
+    return status == CriticalStatus::kFound ? std::optional<double>(a_cr) : std::nullopt;
+  }
+};
+
+/// Options shared by the matrix methods. Defaults probe (1e-3, 1000] m.
+struct CriticalDistanceOptions {
+  numerics::RootSearchOptions search;
+  ModelVariant variant = ModelVariant::kEq12;
+};
+
+/// The largest root of det S(a) on (0, a_max], S the stiffness matrix of Eqs. (12): below it the
+/// static stiffness has a negative direction (divergence); det S > 0 is required at a_max.
+CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOptions& options = {});
+
+/// The smallest a above which every eigenvalue of A(a) has Re < 0 (damped model), or Re <= tol
+/// (tol of spectral_verdict(), when gamma1 = gamma2 = gamma3 = 0 and the stable model is only
+/// marginally stable): the largest root of the spectral abscissa on (0, a_max].
+CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
+
+/// Options of a_cr_time.
+struct TimeCriticalDistanceOptions {
+  DivergenceBisectionOptions bisection;  ///< Rule (500 s, growth factor), integrator, 1 mm tolerance.
+  ModelVariant variant = ModelVariant::kEq12;
+  StateVector x0 = paper_initial_state();  ///< Initial disturbance, paper 1, Sec. 4.
+};
+
+/// The time-domain critical distance of paper 1, Sec. 4: the smallest a whose run from x0 does not
+/// diverge, bisected to the tolerance from a bracket found from a0 (divergence.hpp states the rule).
+/// Uses the damping of `p` as given (pass p.undamped() for the undamped model). evaluations = runs.
+CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOptions& options = {});
+
+}  // namespace liftdyn

@@ -1,0 +1,56 @@
+#pragma once
+/// \file cvode_integrator.hpp
+/// SUNDIALS CVODE 6.4 (variable-order, variable-step BDF or Adams-Moulton) applied to the linear lift
+/// model X' = A X, with a dense direct linear solver fed the exact Jacobian A and root finding for the
+/// stop threshold. SUNDIALS types stay in src/cvode_integrator.cpp.
+
+#include <string>
+
+#include "liftdyn/shiplift/lti_problem.hpp"
+
+namespace liftdyn {
+
+/// Linear multistep family of CVODE.
+enum class CvodeMethod {
+  kBdf,    ///< Backward differentiation formulas, orders 1-5 (CV_BDF), for stiff problems.
+  kAdams,  ///< Adams-Moulton, orders 1-12 (CV_ADAMS), for non-stiff problems.
+};
+
+/// "bdf" or "adams".
+const char* cvode_method_name(CvodeMethod method);
+/// Parses "bdf" / "adams"; throws std::invalid_argument naming the value otherwise.
+CvodeMethod parse_cvode_method(const std::string& text);
+
+/// Options of cvode_integrate.
+struct CvodeOptions {
+  CvodeMethod method = CvodeMethod::kBdf;
+  /// Relative tolerance rtol [-], >= 0. CVODE accepts a step when its local error estimate e satisfies
+  ///   sqrt( (1/n) sum_i ( e_i / (rtol |x_i| + atol) )^2 ) <= 1   (CVodeSStolerances).
+  double rtol = 1e-6;
+  /// Absolute tolerance atol [state units], > 0 (see rtol).
+  double atol = 1e-9;
+  /// Maximum number of internal steps per output interval, > 0 (CVodeSetMaxNumSteps; CVODE's
+  /// default of 500 is far too few for 500 s). Exceeding it gives kMaxSteps.
+  long max_steps = 1'000'000;
+  /// First step [s], >= 0; 0 lets CVODE estimate it (CVodeSetInitStep).
+  double initial_step = 0.0;
+  /// Smallest step [s], >= 0 (CVodeSetMinStep).
+  double min_step = 0.0;
+  /// Largest step [s], >= 0; 0 means no limit (CVodeSetMaxStep).
+  double max_step = 0.0;
+  /// Maximum order, >= 0; 0 keeps CVODE's maximum (5 for BDF, 12 for Adams) (CVodeSetMaxOrd).
+  int max_order = 0;
+
+  /// Throws std::invalid_argument("CvodeOptions: rtol must be >= 0, got -1") for the first bad field.
+  void validate() const;
+};
+
+/// Integrates the problem with CVODE. CVODE's error flags come back as statuses with CVODE's own
+/// message: CV_TOO_MUCH_WORK is kMaxSteps, a non-finite state or derivative is kNonFiniteState, every
+/// other failure (CV_TOO_MUCH_ACC, CV_ERR_FAILURE, CV_CONV_FAILURE, ...) is kSolverFailure; nothing is
+/// printed. Summary: steps = CVODE steps, rejected_steps = error-test failures, rhs_evaluations = f
+/// evaluations. Invalid problems or options throw std::invalid_argument.
+LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options,
+                          const LtiObserver& observer = {});
+
+}  // namespace liftdyn

@@ -1,0 +1,48 @@
+#pragma once
+/// \file lti_problem.hpp
+/// The initial-value problem X' = A X, X(0) = x0 of the linear time-invariant lift model (paper 1,
+/// Eq. 14, state order of Eq. 15) as every liftdyn integrator receives it: output grid, early-stop
+/// threshold and the observer of the sampled response.
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "liftdyn/numerics/grid.hpp"
+#include "liftdyn/numerics/integration_summary.hpp"
+#include "liftdyn/shiplift/types.hpp"
+
+namespace liftdyn {
+
+/// X' = A X on [0, t_end] from X(0) = x0.
+struct LtiProblem {
+  StateMatrix A = StateMatrix::Zero();   ///< State matrix [1/s], Eq. (14).
+  StateVector x0 = StateVector::Zero();  ///< Initial state, Eq. (15) order [rad, m, rad/s, m/s].
+  double t_end = 0.0;                    ///< End time [s], finite and >= 0.
+  /// Output grid step dt [s], >= 0: the observer sees x at t_k = k dt for k = 0, 1, ... while
+  /// t_k <= t_end (a grid point within 1e-9 dt of t_end counts as t_end). 0: no grid output.
+  double output_step = 0.0;
+  /// Diagonal weights w [units^-2], >= 0, of the stop norm ||x||_w = sqrt(sum_j w_j x_j^2).
+  StateVector stop_weights = StateVector::Ones();
+  /// The run ends with numerics::IntegrationStatus::kStopped at the first time ||x(t)||_w >= stop_threshold
+  /// (> 0; infinity: never). CVODE locates that time by root finding; RK45 tests it at the end of
+  /// every accepted step and the exact propagator at the end of every step of length h.
+  double stop_threshold = std::numeric_limits<double>::infinity();
+
+  /// Throws std::invalid_argument("<caller>: t_end must be finite and >= 0, got -1") for the first bad
+  /// field; `caller` names the function that received the problem.
+  void validate(const char* caller) const;
+  /// ||x||_w with the stop weights.
+  double stop_norm(const StateVector& x) const { return std::sqrt(x.cwiseAbs2().dot(stop_weights)); }
+};
+
+/// Called with (t [s], x(t)) at every output grid point; returns false to stop the run (kStopped).
+using LtiObserver = std::function<bool(double t, const StateVector& x)>;
+
+/// Outcome of one integration of an LtiProblem.
+struct LtiResult {
+  numerics::IntegrationSummary summary;       ///< Status, counters, t_final, message.
+  StateVector x_final = StateVector::Zero();  ///< State at summary.t_final.
+};
+
+}  // namespace liftdyn

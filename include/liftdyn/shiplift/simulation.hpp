@@ -1,0 +1,44 @@
+#pragma once
+/// \file simulation.hpp
+/// Time response of the lift model X' = A X (paper 1, Sec. 4): the initial disturbance of Sec. 4 and
+/// the response sampled on a regular grid.
+
+#include <vector>
+
+#include "liftdyn/shiplift/integrator.hpp"
+#include "liftdyn/shiplift/types.hpp"
+
+namespace liftdyn {
+
+/// Initial pitch angle of the chamber alpha0 = 0.24 deg [rad], paper 1, Sec. 4.
+inline constexpr double kPaperInitialAlpha = 0.24 * kPi / 180.0;
+/// Initial angle of the sloshing free surface theta0 = 0.2 deg [rad], paper 1, Sec. 4.
+inline constexpr double kPaperInitialTheta = 0.2 * kPi / 180.0;
+/// Simulated time of paper 1, Sec. 4 [s].
+inline constexpr double kPaperSimulationTime = 500.0;
+
+/// The state of Eq. (15) with positions q0 [rad, m] and velocities v0 [rad/s, m/s] (Dof order).
+StateVector initial_state(const DofVector& q0, const DofVector& v0 = DofVector::Zero());
+/// Paper 1, Sec. 4: alpha0 = 0.24 deg, theta0 = 0.2 deg, phi1 = phi2 = y1 = y2 = y3 = 0, at rest.
+StateVector paper_initial_state();
+
+/// Output grid and integrator of simulate().
+struct SimulationOptions {
+  double t_end = kPaperSimulationTime;  ///< End time [s], finite and > 0.
+  double dt = 0.1;                      ///< Output step [s], finite and > 0 (rows at 0, dt, 2 dt, ...).
+  IntegratorOptions integrator;         ///< Integrator and its tolerances.
+};
+
+/// The sampled response x(t_k) at t_k = k dt <= t_end; shorter than the grid when the integrator
+/// failed (summary says why).
+struct Simulation {
+  std::vector<double> t;                 ///< [s]
+  std::vector<StateVector> x;            ///< State of Eq. (15) at t[k].
+  numerics::IntegrationSummary summary;  ///< Status, counters and message of the integrator.
+};
+
+/// Integrates X' = A X from x0 over [0, t_end] and samples it every dt. Throws std::invalid_argument
+/// ("simulate: dt must be finite and > 0, got 0") for bad options.
+Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options = {});
+
+}  // namespace liftdyn

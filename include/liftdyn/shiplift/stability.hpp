@@ -1,0 +1,119 @@
+#pragma once
+/// \file stability.hpp
+/// Stability of the state matrix A of paper 1, Eq. (14): eigenvalues, modal table, the monic
+/// characteristic polynomial b0..b14 of Eq. (16), Descartes' sign changes (Eq. 17) and the
+/// Hurwitz determinants Delta_1..Delta_13 of Eq. (21).
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "liftdyn/shiplift/types.hpp"
+
+namespace liftdyn {
+
+/// Diagonal similarity D^-1 A D with powers of two (Parlett-Reinsch balancing, as LAPACK's
+/// dgebal without permutation): exact in floating point, eigenvalues unchanged, and row and column
+/// norms equalised so the eigen decomposition of a matrix mixing rad, m and 1/s is accurate.
+StateMatrix balance(const StateMatrix& A);
+
+/// The 14 eigenvalues of A [1/s], computed from the balanced matrix, sorted by decreasing real part
+/// (ties by decreasing imaginary part). Throws std::invalid_argument when A has a non-finite entry.
+ComplexStateVector eigenvalues(const StateMatrix& A);
+
+/// Spectral abscissa max Re(lambda_i) [1/s].
+double spectral_abscissa(const ComplexStateVector& lambda);
+
+/// One mode of A: a real eigenvalue or one of a complex-conjugate pair (the one with Im > 0).
+struct Mode {
+  std::complex<double> eigenvalue;  ///< lambda [1/s].
+  double natural_frequency = 0.0;   ///< |lambda| [rad/s].
+  double damping_ratio = 0.0;       ///< -Re(lambda) / |lambda| [-]; negative for a growing mode.
+  Dof dominant_dof = Dof::kPhi1;    ///< Degree of freedom with the largest scaled amplitude.
+};
+
+/// Modal table of A: one row per real eigenvalue and per complex pair, ordered by increasing
+/// natural frequency. The dominant degree of freedom is the one whose position amplitude in the
+/// eigenvector, scaled by the square root of its diagonal mass (so rad and m compare as energy), is
+/// largest.
+std::vector<Mode> modal_table(const StateMatrix& A, const DofVector& mass_diagonal);
+
+/// Coefficients b0 = 1, b1..b14 of det(r I - A) = sum_i b_i r^(14-i) (Eq. 16), from the expansion of
+/// prod_i (r - lambda_i) over the eigenvalues (reliable where Faddeev-LeVerrier is not).
+PolynomialCoefficients characteristic_polynomial(const ComplexStateVector& lambda);
+
+/// Coefficients of prod_i (r + |lambda_i|): the natural size of each b_i (|b_i| never exceeds it),
+/// against which a computed b_i is judged to be zero.
+PolynomialCoefficients coefficient_scales(const ComplexStateVector& lambda);
+
+/// Relative error assumed for each computed coefficient, |db_i| <= ratio * scale_i (the expansion over
+/// 14 eigenvalues rounds to a few ulps of the scale; 1e-12 leaves a margin of about 1e3), and the size
+/// below which a coefficient counts as zero.
+inline constexpr double kCoefficientZeroRatio = 1e-12;
+
+/// Descartes' count of sign changes in b0..b14, Eq. (17): an upper bound on the number of positive
+/// real roots of Eq. (16); 0 is necessary for stability. Coefficients with |b_i| <= kCoefficientZeroRatio
+/// * scales(i) are skipped as zeros (pass zero scales to skip exact zeros only).
+int descartes_sign_changes(const PolynomialCoefficients& b,
+                           const PolynomialCoefficients& scales = PolynomialCoefficients::Zero());
+
+/// A real number too large for double kept as sign * 10^log10_abs.
+struct ScaledValue {
+  int sign = 0;            ///< -1, 0 or +1.
+  double log10_abs = 0.0;  ///< log10 of the absolute value (meaningless when sign == 0).
+  /// The value as double: +-inf when it overflows.
+  double value() const;
+};
+
+/// Hurwitz determinants Delta_k, k = 1..13, of the polynomial b (Eq. 21), computed without overflow:
+/// the polynomial is scaled r -> s r with s = |b14|^(1/14) (roots of order one), each k x k Hurwitz
+/// matrix is LU-factorised with partial pivoting in log form, and Delta_k(b) = Delta_k(scaled) *
+/// s^(k(k+1)/2).
+struct HurwitzDeterminants {
+  std::array<ScaledValue, kPolynomialDegree - 1> delta;  ///< delta[k-1] = Delta_k.
+  /// First-order bound on |dDelta_k / Delta_k| when every b_i carries an error of
+  /// kCoefficientZeroRatio * scales(i): sum_ij |(H^-1)_ji| |dH_ij| (Jacobi's formula). At 1 or more
+  /// the computed sign of Delta_k cannot be trusted and the determinant counts as zero.
+  std::array<double, kPolynomialDegree - 1> relative_uncertainty{};
+  bool all_positive = false;  ///< Every computed Delta_k > 0 (the contract's `hurwitz_positive`).
+};
+HurwitzDeterminants hurwitz_determinants(
+    const PolynomialCoefficients& b, const PolynomialCoefficients& scales = PolynomialCoefficients::Zero());
+
+/// Relative band around Re = 0, in units of the spectral radius, inside which the spectral abscissa
+/// counts as zero (marginal): about 1e4 times the backward error of the QR algorithm.
+inline constexpr double kMarginalRelativeTolerance = 1e-10;
+
+/// Half-width of the band around Re = 0 inside which the spectral abscissa counts as zero [1/s]:
+/// kMarginalRelativeTolerance * max(1, max |lambda|).
+double marginal_band(const ComplexStateVector& lambda);
+
+enum class Verdict { kStable, kMarginal, kUnstable };
+const char* verdict_name(Verdict verdict);
+
+/// Verdict from the eigenvalues: unstable when max Re > tol, marginal when |max Re| <= tol, stable
+/// otherwise, with tol = marginal_band(lambda).
+Verdict spectral_verdict(const ComplexStateVector& lambda);
+/// Verdict from the Routh-Hurwitz criterion: stable when b1..b14 > 0 and every Delta_k > 0; marginal
+/// when none is negative but some is zero (b_i relative to `scales`, Delta_k when its sign is
+/// indeterminate: relative_uncertainty >= 1); unstable otherwise.
+Verdict hurwitz_verdict(const PolynomialCoefficients& b, const PolynomialCoefficients& scales,
+                        const HurwitzDeterminants& h);
+
+/// Everything the `stability` command reports for one state matrix.
+struct StabilityReport {
+  ComplexStateVector eigenvalues;
+  double spectral_abscissa = 0.0;       ///< [1/s]
+  PolynomialCoefficients coefficients;  ///< b0..b14
+  /// |b14 - det(-A)| / |det(-A)|: the expansion over the eigenvalues checked against an LU
+  /// determinant (b14 = det(-A) = prod(-lambda_i)).
+  double b14_determinant_mismatch = 0.0;
+  int sign_changes = 0;
+  HurwitzDeterminants hurwitz;
+  Verdict verdict = Verdict::kUnstable;  ///< The spectral verdict (eigenvalues are the reference).
+  Verdict hurwitz_verdict = Verdict::kUnstable;
+  bool verdicts_agree = false;  ///< The Routh-Hurwitz verdict equals the spectral verdict.
+};
+StabilityReport analyze_stability(const StateMatrix& A);
+
+}  // namespace liftdyn

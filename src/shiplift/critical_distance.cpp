@@ -1,0 +1,81 @@
+#include "liftdyn/shiplift/critical_distance.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/LU>
+
+#include "liftdyn/shiplift/stability.hpp"
+
+namespace liftdyn {
+namespace {
+
+CriticalDistance from_search(const numerics::RootSearchResult& r, const numerics::RootSearchOptions& o,
+                             const char* criterion) {
+  CriticalDistance c;
+  c.evaluations = r.evaluations;
+  switch (r.status) {
+    case numerics::RootStatus::kConverged:
+      c.status = CriticalStatus::kFound;
+      c.a_cr = r.root;
+      c.message = fmt::format("{}: a_cr = {:.6f} m", criterion, r.root);
+      break;
+    case numerics::RootStatus::kNoSignChange:
+      c.status = CriticalStatus::kNoCrossing;
+      c.message = fmt::format("{}: stable on the whole range [{:g}, {:g}] m, no critical distance", criterion,
+                              o.a_min, o.a_max);
+      break;
+    case numerics::RootStatus::kBadEndpoint:
+      c.status = CriticalStatus::kUnstableAtMaximum;
+      c.message = fmt::format("{}: not stable at a = {:g} m, no critical distance in (0, {:g}] m", criterion,
+                              o.a_max, o.a_max);
+      break;
+    case numerics::RootStatus::kNonFinite:
+      c.status = CriticalStatus::kFailed;
+      c.message = fmt::format("{}: non-finite value near a = {:g} m", criterion, r.lower);
+      break;
+    case numerics::RootStatus::kMaxIterations:
+      c.status = CriticalStatus::kFailed;
+      c.message = fmt::format("{}: root finder did not converge (best a = {:g} m)", criterion, r.root);
+      break;
+  }
+  return c;
+}
+
+}  // namespace
+
+const char* critical_status_name(CriticalStatus status) {
+  switch (status) {
+    case CriticalStatus::kFound:
+      return "found";
+    case CriticalStatus::kNoCrossing:
+      return "no_crossing";
+    case CriticalStatus::kUnstableAtMaximum:
+      return "unstable_at_maximum";
+    case CriticalStatus::kFailed:
+      return "failed";
+  }
+  return "?";
+}
+
+CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOptions& options) {
+  p.validate();
+  // g < 0 where det S > 0 (stable side, large a): the sign convention of numerics::find_largest_root().
+  auto g = [&](double a) { return -assemble_second_order(p, a, options.variant).S.determinant(); };
+  return from_search(numerics::find_largest_root(g, options.search), options.search, "det S(a) = 0");
+}
+
+CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options) {
+  p.validate();
+  const bool undamped = p.gamma1 == 0.0 && p.gamma2 == 0.0 && p.gamma3 == 0.0;
+  auto g = [&](double a) {
+    const ComplexStateVector lambda = eigenvalues(state_matrix(p, a, options.variant));
+    const double sigma = spectral_abscissa(lambda);
+    if (!undamped) return sigma;
+    // The stable undamped model is marginal: accept Re <= tol, the band of spectral_verdict().
+    return sigma - marginal_band(lambda);
+  };
+  return from_search(numerics::find_largest_root(g, options.search), options.search,
+                     undamped ? "max Re(lambda) <= tol (undamped)" : "max Re(lambda) = 0");
+}
+
+}  // namespace liftdyn

@@ -1,0 +1,34 @@
+// The time-domain method of critical_distance.hpp (paper 1, Sec. 4).
+#include <fmt/format.h>
+
+#include "liftdyn/shiplift/critical_distance.hpp"
+
+namespace liftdyn {
+
+CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOptions& options) {
+  p.validate();
+  const DivergenceBisection b = bisect_divergence(
+      [&](double a) { return state_matrix(p, a, options.variant); }, options.x0, p.a0, options.bisection);
+  CriticalDistance c;
+  c.a_cr = b.a_cr;
+  c.evaluations = b.runs;
+  c.message = fmt::format("time domain ({} s, growth factor {:g}): {}", options.bisection.rule.t_end,
+                          options.bisection.rule.growth_factor, b.message);
+  switch (b.status) {
+    case BisectionStatus::kFound:
+      c.status = CriticalStatus::kFound;
+      break;
+    case BisectionStatus::kNoDivergence:
+      c.status = CriticalStatus::kNoCrossing;
+      break;
+    case BisectionStatus::kDivergingAtMaximum:
+      c.status = CriticalStatus::kUnstableAtMaximum;
+      break;
+    case BisectionStatus::kFailed:
+      c.status = CriticalStatus::kFailed;
+      break;
+  }
+  return c;
+}
+
+}  // namespace liftdyn

@@ -1,0 +1,235 @@
+#include "liftdyn/shiplift/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <fmt/format.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cstdlib>
+#include <stdexcept>
+
+namespace liftdyn {
+
+const char* cvode_method_name(CvodeMethod method) { return method == CvodeMethod::kBdf ? "bdf" : "adams"; }
+
+CvodeMethod parse_cvode_method(const std::string& text) {
+  if (text == "bdf") return CvodeMethod::kBdf;
+  if (text == "adams") return CvodeMethod::kAdams;
+  throw std::invalid_argument(fmt::format("parse_cvode_method: expected bdf or adams, got '{}'", text));
+}
+
+void CvodeOptions::validate() const {
+  auto fail = [](const char* what, double value) {
+    throw std::invalid_argument(fmt::format("CvodeOptions: {}, got {}", what, value));
+  };
+  if (!(rtol >= 0.0) || !std::isfinite(rtol)) fail("rtol must be finite and >= 0", rtol);
+  if (!(atol > 0.0) || !std::isfinite(atol)) fail("atol must be finite and > 0", atol);
+  if (!(max_steps > 0)) fail("max_steps must be > 0", static_cast<double>(max_steps));
+  if (!(initial_step >= 0.0) || !std::isfinite(initial_step))
+    fail("initial_step must be finite and >= 0", initial_step);
+  if (!(min_step >= 0.0) || !std::isfinite(min_step)) fail("min_step must be finite and >= 0", min_step);
+  if (!(max_step >= 0.0) || !std::isfinite(max_step)) fail("max_step must be finite and >= 0", max_step);
+  if (max_order < 0) fail("max_order must be >= 0", max_order);
+}
+
+namespace {
+
+// What CVODE's callbacks see through user_data.
+struct CallbackData {
+  const LtiProblem* problem = nullptr;
+  std::string last_error;  // CVODE's last error message, captured instead of printed
+};
+
+int rhs(sunrealtype, N_Vector y, N_Vector ydot, void* user_data) {
+  const auto* data = static_cast<const CallbackData*>(user_data);
+  Eigen::Map<const StateVector> x(N_VGetArrayPointer(y));
+  Eigen::Map<StateVector> dxdt(N_VGetArrayPointer(ydot));
+  dxdt.noalias() = data->problem->A * x;
+  return dxdt.allFinite() ? 0 : 1;  // > 0: recoverable, CVODE retries with a smaller step
+}
+
+// The exact Jacobian of X' = A X is A (SUNDenseMatrix stores columns contiguously, like Eigen).
+int jacobian(sunrealtype, N_Vector, N_Vector, SUNMatrix J, void* user_data, N_Vector, N_Vector, N_Vector) {
+  const auto* data = static_cast<const CallbackData*>(user_data);
+  Eigen::Map<StateMatrix>(SUNDenseMatrix_Data(J)) = data->problem->A;
+  return 0;
+}
+
+// g = ||x||_w^2 / threshold^2 - 1 changes sign upwards when the stop norm reaches the threshold.
+int root(sunrealtype, N_Vector y, sunrealtype* g, void* user_data) {
+  const auto* data = static_cast<const CallbackData*>(user_data);
+  Eigen::Map<const StateVector> x(N_VGetArrayPointer(y));
+  const double ratio = data->problem->stop_norm(x) / data->problem->stop_threshold;
+  g[0] = ratio * ratio - 1.0;
+  return 0;
+}
+
+void error_handler(int, const char*, const char* function, char* message, void* user_data) {
+  static_cast<CallbackData*>(user_data)->last_error = fmt::format("{}: {}", function, message);
+}
+
+// Owns the SUNDIALS objects of one run.
+struct CvodeSession {
+  SUNContext context = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver solver = nullptr;
+  void* memory = nullptr;
+
+  CvodeSession() = default;
+  CvodeSession(const CvodeSession&) = delete;
+  CvodeSession& operator=(const CvodeSession&) = delete;
+  ~CvodeSession() {
+    if (memory != nullptr) CVodeFree(&memory);
+    if (solver != nullptr) SUNLinSolFree(solver);
+    if (matrix != nullptr) SUNMatDestroy(matrix);
+    if (y != nullptr) N_VDestroy(y);
+    if (context != nullptr) SUNContext_Free(&context);
+  }
+};
+
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
+  std::string text = name != nullptr ? name : fmt::format("flag {}", flag);
+  std::free(name);
+  return text;
+}
+
+numerics::IntegrationStatus status_of_flag(int flag) {
+  switch (flag) {
+    case CV_TOO_MUCH_WORK:
+      return numerics::IntegrationStatus::kMaxSteps;
+    case CV_RHSFUNC_FAIL:
+    case CV_FIRST_RHSFUNC_ERR:
+    case CV_REPTD_RHSFUNC_ERR:
+    case CV_UNREC_RHSFUNC_ERR:
+      return numerics::IntegrationStatus::kNonFiniteState;
+    default:
+      return numerics::IntegrationStatus::kSolverFailure;
+  }
+}
+
+}  // namespace
+
+LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options,
+                          const LtiObserver& observer) {
+  problem.validate("cvode_integrate");
+  options.validate();
+  LtiResult result;
+  numerics::IntegrationSummary& summary = result.summary;
+  result.x_final = problem.x0;
+  CallbackData data;
+  data.problem = &problem;
+  CvodeSession session;
+
+  auto collect_counters = [&]() {
+    if (session.memory == nullptr) return;
+    long value = 0;
+    if (CVodeGetNumSteps(session.memory, &value) == CV_SUCCESS) summary.steps = value;
+    if (CVodeGetNumErrTestFails(session.memory, &value) == CV_SUCCESS) summary.rejected_steps = value;
+    if (CVodeGetNumRhsEvals(session.memory, &value) == CV_SUCCESS) summary.rhs_evaluations = value;
+  };
+  auto finish = [&](numerics::IntegrationStatus status, double t, std::string message) {
+    collect_counters();
+    summary.status = status;
+    summary.t_final = t;
+    summary.message = std::move(message);
+    return result;
+  };
+  // A failed SUNDIALS set-up call is a solver failure with CVODE's message.
+  auto setup_failed = [&](const char* call, int flag) {
+    return finish(numerics::IntegrationStatus::kSolverFailure, 0.0,
+                  fmt::format("CVODE set-up failed in {} ({}){}{}", call, flag_name(flag),
+                              data.last_error.empty() ? "" : ": ", data.last_error));
+  };
+
+  if (!problem.x0.allFinite())
+    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
+  const bool grid = problem.output_step > 0.0 && observer;
+  if (grid && !observer(0.0, problem.x0))
+    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
+  if (problem.stop_norm(problem.x0) >= problem.stop_threshold)
+    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stop threshold reached at t = 0");
+  if (problem.t_end == 0.0)
+    return finish(numerics::IntegrationStatus::kSuccess, 0.0, "nothing to do: t_end = 0");
+
+  if (SUNContext_Create(nullptr, &session.context) != 0)
+    return finish(numerics::IntegrationStatus::kSolverFailure, 0.0, "SUNContext_Create failed");
+  session.y = N_VNew_Serial(kNumStates, session.context);
+  session.matrix = SUNDenseMatrix(kNumStates, kNumStates, session.context);
+  if (session.y == nullptr || session.matrix == nullptr)
+    return finish(numerics::IntegrationStatus::kSolverFailure, 0.0,
+                  "SUNDIALS could not allocate the state vector or matrix");
+  Eigen::Map<StateVector> y(N_VGetArrayPointer(session.y));
+  y = problem.x0;
+  session.solver = SUNLinSol_Dense(session.y, session.matrix, session.context);
+  session.memory = CVodeCreate(options.method == CvodeMethod::kBdf ? CV_BDF : CV_ADAMS, session.context);
+  if (session.solver == nullptr || session.memory == nullptr)
+    return finish(numerics::IntegrationStatus::kSolverFailure, 0.0,
+                  "SUNDIALS could not create the linear solver or CVODE");
+
+  void* memory = session.memory;
+  int flag = CVodeSetErrHandlerFn(memory, error_handler, &data);
+  if (flag != CV_SUCCESS) return setup_failed("CVodeSetErrHandlerFn", flag);
+  if ((flag = CVodeInit(memory, rhs, 0.0, session.y)) != CV_SUCCESS) return setup_failed("CVodeInit", flag);
+  if ((flag = CVodeSetUserData(memory, &data)) != CV_SUCCESS) return setup_failed("CVodeSetUserData", flag);
+  if ((flag = CVodeSStolerances(memory, options.rtol, options.atol)) != CV_SUCCESS)
+    return setup_failed("CVodeSStolerances", flag);
+  if ((flag = CVodeSetLinearSolver(memory, session.solver, session.matrix)) != CV_SUCCESS)
+    return setup_failed("CVodeSetLinearSolver", flag);
+  if ((flag = CVodeSetJacFn(memory, jacobian)) != CV_SUCCESS) return setup_failed("CVodeSetJacFn", flag);
+  if ((flag = CVodeSetMaxNumSteps(memory, options.max_steps)) != CV_SUCCESS)
+    return setup_failed("CVodeSetMaxNumSteps", flag);
+  if ((flag = CVodeSetStopTime(memory, problem.t_end)) != CV_SUCCESS)
+    return setup_failed("CVodeSetStopTime", flag);
+  if (options.initial_step > 0.0 && (flag = CVodeSetInitStep(memory, options.initial_step)) != CV_SUCCESS)
+    return setup_failed("CVodeSetInitStep", flag);
+  if (options.min_step > 0.0 && (flag = CVodeSetMinStep(memory, options.min_step)) != CV_SUCCESS)
+    return setup_failed("CVodeSetMinStep", flag);
+  if (options.max_step > 0.0 && (flag = CVodeSetMaxStep(memory, options.max_step)) != CV_SUCCESS)
+    return setup_failed("CVodeSetMaxStep", flag);
+  if (options.max_order > 0 && (flag = CVodeSetMaxOrd(memory, options.max_order)) != CV_SUCCESS)
+    return setup_failed("CVodeSetMaxOrd", flag);
+  if (std::isfinite(problem.stop_threshold)) {
+    if ((flag = CVodeRootInit(memory, 1, root)) != CV_SUCCESS) return setup_failed("CVodeRootInit", flag);
+    if ((flag = CVodeSetNoInactiveRootWarn(memory)) != CV_SUCCESS)
+      return setup_failed("CVodeSetNoInactiveRootWarn", flag);
+  }
+
+  const long points = grid ? numerics::time_grid_size(problem.t_end, problem.output_step) : 1;
+  double t = 0.0;
+  for (long k = 1; k <= points; ++k) {
+    const bool on_grid = grid && k < points;
+    const double t_out =
+        on_grid ? numerics::time_grid_point(k, problem.t_end, problem.output_step) : problem.t_end;
+    if (t_out <= t) break;  // the last grid point was t_end
+    flag = CVode(memory, t_out, session.y, &t, CV_NORMAL);
+    if (flag < 0) {
+      if (y.allFinite()) result.x_final = y;  // CVODE returns the last successful state
+      return finish(status_of_flag(flag), t,
+                    fmt::format("CVODE {} at t = {} s{}{}", flag_name(flag), t,
+                                data.last_error.empty() ? "" : ": ", data.last_error));
+    }
+    if (!y.allFinite())
+      return finish(numerics::IntegrationStatus::kNonFiniteState, t,
+                    fmt::format("non-finite state at t = {} s", t));
+    result.x_final = y;
+    if (flag == CV_ROOT_RETURN)
+      return finish(
+          numerics::IntegrationStatus::kStopped, t,
+          fmt::format("stop threshold {:g} reached at t = {} s (CVODE root)", problem.stop_threshold, t));
+    if (on_grid && !observer(t, result.x_final))
+      return finish(numerics::IntegrationStatus::kStopped, t,
+                    fmt::format("stopped by the observer at t = {} s", t));
+  }
+  collect_counters();
+  return finish(
+      numerics::IntegrationStatus::kSuccess, t,
+      fmt::format("reached t = {} s in {} CVODE {} steps ({} error-test failures, {} rhs evaluations)", t,
+                  summary.steps, cvode_method_name(options.method), summary.rejected_steps,
+                  summary.rhs_evaluations));
+}
+
+}  // namespace liftdyn

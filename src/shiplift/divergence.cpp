@@ -1,0 +1,168 @@
+#include "liftdyn/shiplift/divergence.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "internal/argument_checks.hpp"
+
+namespace liftdyn {
+
+StateVector pitch_norm_weights() {
+  StateVector w = StateVector::Zero();
+  w(position_index(Dof::kAlpha)) = 1.0;
+  w(position_index(Dof::kTheta)) = 1.0;
+  return w;
+}
+
+void DivergenceRule::validate() const {
+  detail::require_positive("DivergenceRule", "t_end", t_end);
+  if (!std::isfinite(growth_factor) || !(growth_factor > 1.0))
+    throw std::invalid_argument(
+        fmt::format("DivergenceRule: growth_factor must be > 1, got {}", growth_factor));
+  detail::require_positive("DivergenceRule", "sample_step", sample_step);
+  if (!weights.allFinite() || !(weights.array() >= 0.0).all())
+    throw std::invalid_argument("DivergenceRule: weights must be finite and >= 0");
+}
+
+const char* run_verdict_name(RunVerdict verdict) {
+  switch (verdict) {
+    case RunVerdict::kDiverging:
+      return "diverging";
+    case RunVerdict::kConverging:
+      return "converging";
+    case RunVerdict::kBounded:
+      return "bounded";
+    case RunVerdict::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+const char* bisection_status_name(BisectionStatus status) {
+  switch (status) {
+    case BisectionStatus::kFound:
+      return "found";
+    case BisectionStatus::kNoDivergence:
+      return "no-divergence";
+    case BisectionStatus::kDivergingAtMaximum:
+      return "diverging-at-maximum";
+    case BisectionStatus::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+DivergenceRun classify_run(const StateMatrix& A, const StateVector& x0, const DivergenceRule& rule,
+                           const IntegratorOptions& integrator) {
+  rule.validate();
+  LtiProblem problem;
+  problem.A = A;
+  problem.x0 = x0;
+  problem.t_end = rule.t_end;
+  problem.output_step = rule.sample_step;
+  problem.stop_weights = rule.weights;
+  const double norm0 = problem.stop_norm(x0);
+  if (!std::isfinite(norm0) || !(norm0 > 0.0))
+    throw std::invalid_argument(
+        fmt::format("classify_run: the initial norm ||x0||_w must be finite and > 0, got {}", norm0));
+  problem.stop_threshold = rule.growth_factor * norm0;
+
+  // Largest norm on the first and on the last fifth of the run.
+  const double early_end = 0.2 * rule.t_end;
+  const double late_begin = 0.8 * rule.t_end;
+  double early_max = 0.0;
+  double late_max = 0.0;
+  DivergenceRun run;
+  run.integration = integrate_lti(problem, integrator, [&](double t, const StateVector& x) {
+    const double norm = problem.stop_norm(x);
+    if (t <= early_end) early_max = std::max(early_max, norm);
+    if (t >= late_begin) late_max = std::max(late_max, norm);
+    run.max_growth = std::max(run.max_growth, norm / norm0);
+    return true;
+  });
+  const numerics::IntegrationSummary& summary = run.integration.summary;
+  const double final_growth = problem.stop_norm(run.integration.x_final) / norm0;
+  run.max_growth = std::max(run.max_growth, final_growth);
+  if (summary.failed()) {
+    run.verdict = RunVerdict::kFailed;
+  } else if (summary.status == numerics::IntegrationStatus::kStopped) {
+    run.verdict = RunVerdict::kDiverging;
+  } else {
+    run.verdict = late_max < 0.5 * early_max ? RunVerdict::kConverging : RunVerdict::kBounded;
+  }
+  return run;
+}
+
+DivergenceBisection bisect_divergence(const std::function<StateMatrix(double a)>& state_matrix_at,
+                                      const StateVector& x0, double a_start,
+                                      const DivergenceBisectionOptions& options) {
+  if (!std::isfinite(options.tolerance) || !(options.tolerance > 0.0))
+    throw std::invalid_argument(
+        fmt::format("bisect_divergence: tolerance must be finite and > 0, got {}", options.tolerance));
+  if (!(options.a_min > 0.0) || !(options.a_max > options.a_min) || !std::isfinite(options.a_max))
+    throw std::invalid_argument(fmt::format("bisect_divergence: need 0 < a_min < a_max < inf, got [{}, {}]",
+                                            options.a_min, options.a_max));
+  if (!std::isfinite(a_start) || !(a_start >= options.a_min && a_start <= options.a_max))
+    throw std::invalid_argument(
+        fmt::format("bisect_divergence: a_start must lie in [a_min, a_max], got {}", a_start));
+  options.rule.validate();
+
+  DivergenceBisection result;
+  double a_diverging = 0.0;
+  double a_stable = std::numeric_limits<double>::infinity();
+  std::string failure;
+  // Runs at a; returns diverging / not, or leaves `failure` set.
+  auto diverges = [&](double a) {
+    const DivergenceRun run = classify_run(state_matrix_at(a), x0, options.rule, options.integrator);
+    ++result.runs;
+    result.rhs_evaluations += run.integration.summary.rhs_evaluations;
+    if (run.verdict == RunVerdict::kFailed)
+      failure = fmt::format("run at a = {} m failed: {}", a, run.integration.summary.message);
+    const bool diverging = run.verdict == RunVerdict::kDiverging;
+    if (failure.empty() && diverging) a_diverging = std::max(a_diverging, a);
+    if (failure.empty() && !diverging) a_stable = std::min(a_stable, a);
+    if (options.progress) options.progress(result.runs, a_diverging, a_stable);
+    return diverging;
+  };
+  auto fail = [&](BisectionStatus status, std::string message) {
+    result.status = status;
+    result.a_diverging = a_diverging;
+    result.a_cr = std::isfinite(a_stable) ? a_stable : 0.0;
+    result.message = std::move(message);
+    return result;
+  };
+
+  // Bracket: a diverging run below a stable one.
+  double a = a_start;
+  if (diverges(a)) {
+    while (failure.empty() && a < options.a_max && diverges(a = std::min(2.0 * a, options.a_max))) {
+    }
+  } else {
+    while (failure.empty() && a > options.a_min && !diverges(a = std::max(0.5 * a, options.a_min))) {
+    }
+  }
+  if (!failure.empty()) return fail(BisectionStatus::kFailed, failure);
+  if (!std::isfinite(a_stable))
+    return fail(BisectionStatus::kDivergingAtMaximum,
+                fmt::format("runs diverge up to a_max = {} m", options.a_max));
+  if (a_diverging == 0.0)
+    return fail(BisectionStatus::kNoDivergence,
+                fmt::format("no run diverges down to a_min = {} m", options.a_min));
+
+  while (a_stable - a_diverging > options.tolerance) {
+    diverges(0.5 * (a_diverging + a_stable));
+    if (!failure.empty()) return fail(BisectionStatus::kFailed, failure);
+  }
+  result.status = BisectionStatus::kFound;
+  result.a_cr = a_stable;
+  result.a_diverging = a_diverging;
+  result.message = fmt::format(
+      "a_cr = {:.4f} m: diverging at {:.4f} m, not at {:.4f} m ({} runs of {} s, {})", a_stable, a_diverging,
+      a_stable, result.runs, options.rule.t_end, integrator_kind_name(options.integrator.kind));
+  return result;
+}
+
+}  // namespace liftdyn

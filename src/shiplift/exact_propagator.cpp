@@ -1,0 +1,76 @@
+#include "liftdyn/shiplift/exact_propagator.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "internal/argument_checks.hpp"
+
+namespace liftdyn {
+
+void ExactPropagatorOptions::validate() const {
+  detail::require_positive("ExactPropagatorOptions", "step", step);
+}
+
+LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOptions& options,
+                          const LtiObserver& observer) {
+  problem.validate("propagate_exact");
+  options.validate();
+  LtiResult result;
+  numerics::IntegrationSummary& summary = result.summary;
+  StateVector& x = result.x_final;
+  x = problem.x0;
+  auto finish = [&](numerics::IntegrationStatus status, double t, std::string message) {
+    summary.status = status;
+    summary.t_final = t;
+    summary.message = std::move(message);
+    return result;
+  };
+  if (!x.allFinite())
+    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
+  const bool grid = problem.output_step > 0.0 && observer;
+  const double h = problem.output_step > 0.0 ? problem.output_step : options.step;
+  if (grid && !observer(0.0, x))
+    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
+  if (problem.stop_norm(x) >= problem.stop_threshold)
+    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stop threshold reached at t = 0");
+
+  const StateMatrix phi = (problem.A * h).exp();
+  if (!phi.allFinite())
+    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0,
+                  fmt::format("exp(A h) is not finite for h = {} s", h));
+  const long full_steps = numerics::time_grid_size(problem.t_end, h) - 1;
+  StateVector next;
+  double t = 0.0;
+  for (long k = 1; k <= full_steps + 1; ++k) {
+    const bool remainder = k > full_steps;
+    const double t_prev = t;
+    if (remainder) {
+      const double rest = problem.t_end - t;
+      if (rest <= 1e-9 * h) break;
+      next.noalias() = (problem.A * rest).exp() * x;
+      t = problem.t_end;
+    } else {
+      next.noalias() = phi * x;
+      t = numerics::time_grid_point(k, problem.t_end, h);
+    }
+    ++summary.steps;
+    if (!next.allFinite())
+      return finish(numerics::IntegrationStatus::kNonFiniteState, t_prev,
+                    fmt::format("non-finite state at t = {} s", t));
+    x = next;
+    if (grid && !remainder && !observer(t, x))
+      return finish(numerics::IntegrationStatus::kStopped, t,
+                    fmt::format("stopped by the observer at t = {} s", t));
+    if (problem.stop_norm(x) >= problem.stop_threshold)
+      return finish(numerics::IntegrationStatus::kStopped, t,
+                    fmt::format("stop threshold {:g} reached at t = {} s after {} steps",
+                                problem.stop_threshold, t, summary.steps));
+  }
+  return finish(
+      numerics::IntegrationStatus::kSuccess, problem.t_end,
+      fmt::format("reached t = {} s in {} steps of exp(A h), h = {} s", problem.t_end, summary.steps, h));
+}
+
+}  // namespace liftdyn

@@ -1,0 +1,273 @@
+#include "liftdyn/shiplift/stability.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "liftdyn/numerics/hessenberg_qr-inl.hpp"
+
+namespace liftdyn {
+namespace {
+
+/// Balances A in place (Parlett & Reinsch 1969, as EISPACK balanc) and returns the scaling d with
+/// A_balanced = diag(d)^-1 A diag(d).
+StateVector balance_in_place(StateMatrix& A) {
+  constexpr double kRadix = 2.0;
+  StateVector d = StateVector::Ones();
+  bool converged = false;
+  for (int sweep = 0; sweep < 100 && !converged; ++sweep) {
+    converged = true;
+    for (int i = 0; i < kNumStates; ++i) {
+      double c = A.col(i).cwiseAbs().sum() - std::abs(A(i, i));
+      double r = A.row(i).cwiseAbs().sum() - std::abs(A(i, i));
+      if (c == 0.0 || r == 0.0) continue;
+      const double s = c + r;
+      double f = 1.0;
+      double g = r / kRadix;
+      while (c < g) {
+        f *= kRadix;
+        c *= kRadix * kRadix;
+      }
+      g = r * kRadix;
+      while (c > g) {
+        f /= kRadix;
+        c /= kRadix * kRadix;
+      }
+      if ((c + r) / f < 0.95 * s) {
+        converged = false;
+        A.row(i) /= f;
+        A.col(i) *= f;
+        d(i) *= f;
+      }
+    }
+  }
+  return d;
+}
+
+void sort_eigenvalues(ComplexStateVector& lambda) {
+  std::sort(lambda.data(), lambda.data() + kNumStates,
+            [](const std::complex<double>& x, const std::complex<double>& y) {
+              if (x.real() != y.real()) return x.real() > y.real();
+              return x.imag() > y.imag();
+            });
+}
+
+}  // namespace
+
+PolynomialCoefficients coefficient_scales(const ComplexStateVector& lambda) {
+  PolynomialCoefficients e = PolynomialCoefficients::Zero();
+  e(0) = 1.0;
+  for (int i = 0; i < kNumStates; ++i) {
+    const double m = std::abs(lambda(i));
+    for (int k = i + 1; k >= 1; --k) e(k) += m * e(k - 1);
+  }
+  return e;
+}
+
+namespace {
+
+int coefficient_sign(double b, double scale) {
+  if (std::abs(b) <= kCoefficientZeroRatio * scale || b == 0.0) return 0;
+  return b > 0.0 ? 1 : -1;
+}
+
+}  // namespace
+
+StateMatrix balance(const StateMatrix& A) {
+  StateMatrix B = A;
+  balance_in_place(B);
+  return B;
+}
+
+ComplexStateVector eigenvalues(const StateMatrix& A) {
+  if (!A.allFinite()) throw std::invalid_argument("eigenvalues: the state matrix has non-finite entries");
+  StateMatrix B = A;
+  balance_in_place(B);
+  ComplexStateVector lambda;
+  if (!numerics::hessenberg_qr_eigenvalues(B, lambda)) {
+    lambda = Eigen::EigenSolver<StateMatrix>(B, /*computeEigenvectors=*/false).eigenvalues();
+  }
+  sort_eigenvalues(lambda);
+  return lambda;
+}
+
+double spectral_abscissa(const ComplexStateVector& lambda) { return lambda.real().maxCoeff(); }
+
+std::vector<Mode> modal_table(const StateMatrix& A, const DofVector& mass_diagonal) {
+  if (!A.allFinite()) throw std::invalid_argument("modal_table: the state matrix has non-finite entries");
+  StateMatrix B = A;
+  const StateVector d = balance_in_place(B);
+  Eigen::EigenSolver<StateMatrix> solver(B, /*computeEigenvectors=*/true);
+  const ComplexStateVector lambda = solver.eigenvalues();
+  const auto vectors = solver.eigenvectors();
+  std::vector<Mode> modes;
+  for (int k = 0; k < kNumStates; ++k) {
+    const std::complex<double> l = lambda(k);
+    const double magnitude = std::abs(l);
+    const bool is_real = std::abs(l.imag()) <= 1e-12 * std::max(magnitude, 1e-300);
+    if (!is_real && l.imag() < 0.0) continue;  // report each conjugate pair once
+    Mode mode;
+    mode.eigenvalue = is_real ? std::complex<double>(l.real(), 0.0) : l;
+    mode.natural_frequency = magnitude;
+    mode.damping_ratio = magnitude > 0.0 ? -l.real() / magnitude : 0.0;
+    double best = -1.0;
+    for (int i = 0; i < kNumDof; ++i) {
+      const int q = position_index(static_cast<Dof>(i));
+      const double amplitude = std::abs(vectors(q, k)) * d(q) * std::sqrt(mass_diagonal(i));
+      if (amplitude > best) {
+        best = amplitude;
+        mode.dominant_dof = static_cast<Dof>(i);
+      }
+    }
+    modes.push_back(mode);
+  }
+  std::sort(modes.begin(), modes.end(),
+            [](const Mode& x, const Mode& y) { return x.natural_frequency < y.natural_frequency; });
+  return modes;
+}
+
+PolynomialCoefficients characteristic_polynomial(const ComplexStateVector& lambda) {
+  Eigen::Matrix<std::complex<double>, kPolynomialDegree + 1, 1> c;
+  c.setZero();
+  c(0) = 1.0;
+  for (int i = 0; i < kNumStates; ++i) {
+    for (int k = i + 1; k >= 1; --k) c(k) -= lambda(i) * c(k - 1);
+  }
+  return c.real();
+}
+
+int descartes_sign_changes(const PolynomialCoefficients& b, const PolynomialCoefficients& scales) {
+  int changes = 0;
+  int previous = 0;
+  for (int i = 0; i <= kPolynomialDegree; ++i) {
+    const int s = coefficient_sign(b(i), scales(i));
+    if (s == 0) continue;
+    if (previous != 0 && s != previous) ++changes;
+    previous = s;
+  }
+  return changes;
+}
+
+double ScaledValue::value() const {
+  if (sign == 0) return 0.0;
+  if (log10_abs > std::numeric_limits<double>::max_exponent10) {
+    return sign * std::numeric_limits<double>::infinity();
+  }
+  return sign * std::pow(10.0, log10_abs);
+}
+
+HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b,
+                                         const PolynomialCoefficients& scales) {
+  constexpr int n = kPolynomialDegree;
+  double s = std::pow(std::abs(b(n)), 1.0 / n);
+  if (!(s > 0.0) || !std::isfinite(s)) s = 1.0;
+  PolynomialCoefficients c, c_error;
+  for (int i = 0; i <= n; ++i) {
+    c(i) = b(i) / std::pow(s, i);
+    c_error(i) = kCoefficientZeroRatio * scales(i) / std::pow(s, i);
+  }
+  auto entry = [&](const PolynomialCoefficients& v, int i, int j) {
+    const int index = 2 * (j + 1) - (i + 1);  // Eq. (21): H_ij = b_(2j - i), 1-based
+    return (index < 0 || index > n) ? 0.0 : v(index);
+  };
+
+  HurwitzDeterminants h;
+  h.all_positive = true;
+  for (int k = 1; k <= n - 1; ++k) {
+    Eigen::MatrixXd H(k, k), dH(k, k);
+    for (int i = 0; i < k; ++i) {
+      for (int j = 0; j < k; ++j) {
+        H(i, j) = entry(c, i, j);
+        dH(i, j) = entry(c_error, i, j);
+      }
+    }
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu(H);
+    const Eigen::MatrixXd& U = lu.matrixLU();
+    int sign = lu.permutationP().determinant();
+    double log_abs = 0.0;
+    for (int i = 0; i < k; ++i) {
+      const double u = U(i, i);
+      if (u == 0.0) {
+        sign = 0;
+        break;
+      }
+      if (u < 0.0) sign = -sign;
+      log_abs += std::log10(std::abs(u));
+    }
+    ScaledValue& delta = h.delta[k - 1];
+    delta.sign = sign;
+    delta.log10_abs = sign == 0 ? 0.0 : log_abs + 0.5 * k * (k + 1) * std::log10(s);
+    // Jacobi: dDelta / Delta = trace(H^-1 dH); bound it by the absolute values.
+    h.relative_uncertainty[k - 1] = sign == 0 ? std::numeric_limits<double>::infinity()
+                                              : (lu.inverse().transpose().cwiseAbs().cwiseProduct(dH)).sum();
+    if (sign <= 0) h.all_positive = false;
+  }
+  return h;
+}
+
+const char* verdict_name(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kStable:
+      return "stable";
+    case Verdict::kMarginal:
+      return "marginal";
+    case Verdict::kUnstable:
+      return "unstable";
+  }
+  return "?";
+}
+
+double marginal_band(const ComplexStateVector& lambda) {
+  return kMarginalRelativeTolerance * std::max(1.0, lambda.cwiseAbs().maxCoeff());
+}
+
+Verdict spectral_verdict(const ComplexStateVector& lambda) {
+  const double tol = marginal_band(lambda);
+  const double sigma = spectral_abscissa(lambda);
+  if (sigma > tol) return Verdict::kUnstable;
+  if (sigma >= -tol) return Verdict::kMarginal;
+  return Verdict::kStable;
+}
+
+Verdict hurwitz_verdict(const PolynomialCoefficients& b, const PolynomialCoefficients& scales,
+                        const HurwitzDeterminants& h) {
+  bool zero_seen = false;
+  for (int i = 1; i <= kPolynomialDegree; ++i) {
+    const int s = coefficient_sign(b(i), scales(i));
+    if (s < 0) return Verdict::kUnstable;
+    if (s == 0) zero_seen = true;
+  }
+  for (int k = 0; k < kPolynomialDegree - 1; ++k) {
+    const bool is_zero = h.delta[k].sign == 0 || !(h.relative_uncertainty[k] < 1.0);
+    if (is_zero) {
+      zero_seen = true;
+    } else if (h.delta[k].sign < 0) {
+      return Verdict::kUnstable;
+    }
+  }
+  return zero_seen ? Verdict::kMarginal : Verdict::kStable;
+}
+
+StabilityReport analyze_stability(const StateMatrix& A) {
+  StabilityReport report;
+  report.eigenvalues = eigenvalues(A);
+  report.spectral_abscissa = spectral_abscissa(report.eigenvalues);
+  report.coefficients = characteristic_polynomial(report.eigenvalues);
+  const PolynomialCoefficients scales = coefficient_scales(report.eigenvalues);
+  const double det_minus_a = (-A).partialPivLu().determinant();
+  report.b14_determinant_mismatch =
+      det_minus_a == 0.0
+          ? std::abs(report.coefficients(kPolynomialDegree))
+          : std::abs(report.coefficients(kPolynomialDegree) - det_minus_a) / std::abs(det_minus_a);
+  report.sign_changes = descartes_sign_changes(report.coefficients, scales);
+  report.hurwitz = hurwitz_determinants(report.coefficients, scales);
+  report.verdict = spectral_verdict(report.eigenvalues);
+  report.hurwitz_verdict = hurwitz_verdict(report.coefficients, scales, report.hurwitz);
+  report.verdicts_agree = report.verdict == report.hurwitz_verdict;
+  return report;
+}
+
+}  // namespace liftdyn

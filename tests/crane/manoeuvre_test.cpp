@@ -1,0 +1,124 @@
+// Tests of the manoeuvre layer of the crane module (manoeuvre.hpp).
+#include "liftdyn/crane/manoeuvre.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "crane/crane_test_support.hpp"
+#include "crane/paper2_tables.hpp"
+#include "liftdyn/numerics/rk45.hpp"
+
+namespace liftdyn::crane {
+namespace {
+
+using test::expect_throws_with;
+using test::kExactTolerance;
+using test::kResidualTolerance;
+using test::pendulum;
+
+// ---- manoeuvres ------------------------------------------------------------------------------
+
+ManoeuvreRequest request(Method method, double L, double V, std::optional<double> T = {}) {
+  ManoeuvreRequest r;
+  r.method = method;
+  r.pendulum.L = L;
+  r.V = V;
+  r.T = T;
+  return r;
+}
+
+TEST(Manoeuvre, OptimalIsCheapestAtTheSameTime) {
+  for (const double L : paper2::kLengths) {
+    const Pendulum p = pendulum(L);
+    const ManoeuvreSummary adaptive =
+        summarize(plan_manoeuvre(request(Method::kAdaptive, L, 1.05)), TrolleyData{});
+    const ManoeuvreSummary digital =
+        summarize(plan_manoeuvre(request(Method::kDigital, L, 1.05)), TrolleyData{});
+    const ManoeuvreSummary opt1 =
+        summarize(plan_manoeuvre(request(Method::kOptimal, L, 1.05, p.period())), TrolleyData{});
+    const ManoeuvreSummary opt2 =
+        summarize(plan_manoeuvre(request(Method::kOptimal, L, 1.05, 0.75 * p.period())), TrolleyData{});
+    EXPECT_NEAR(adaptive.T, opt1.T, kExactTolerance);
+    EXPECT_NEAR(digital.T, opt2.T, kExactTolerance);
+    EXPECT_LE(opt1.cost, adaptive.cost);
+    EXPECT_LE(opt2.cost, digital.cost);
+    for (const ManoeuvreSummary& s : {adaptive, digital, opt1, opt2}) {
+      EXPECT_LT(std::abs(s.residual_psi), kResidualTolerance);
+      EXPECT_LT(std::abs(s.residual_psi_dot), kResidualTolerance);
+    }
+  }
+}
+
+TEST(Manoeuvre, TrajectorySamplesAndPeaks) {
+  const Manoeuvre m = plan_manoeuvre(request(Method::kAdaptive, 7.0, 1.05));
+  const std::vector<MotionPoint> points = sample_manoeuvre(m, TrolleyData{}, 0.01);
+  ASSERT_GE(points.size(), 2u);
+  EXPECT_EQ(points.front().t, 0.0);
+  EXPECT_EQ(points.back().t, m.T);
+  EXPECT_NEAR(points.front().v, 1.05, kExactTolerance);
+  EXPECT_NEAR(points.back().v, 0.0, kExactTolerance);
+  // Eq. (17): psi = V (cos kt - 1) / (g T) has the peak 2 V / (g T) at kt = pi (a sampled point).
+  const ManoeuvreSummary s = summarize(m, TrolleyData{});
+  EXPECT_NEAR(s.psi_max, 2.0 * 1.05 / (9.80665 * m.T), 1e-12);
+  EXPECT_NEAR(s.u_peak, 1.05 / m.T, kExactTolerance);
+  EXPECT_GT(s.F_max, motion_resistance(TrolleyData{}));
+}
+
+TEST(Manoeuvre, RobustnessCurveIsZeroAtTheExactLength) {
+  for (const Method method :
+       {Method::kAdaptive, Method::kDigital, Method::kOptimal, Method::kZv, Method::kZvd}) {
+    const Manoeuvre m = plan_manoeuvre(request(method, 7.0, 1.05, 5.0));
+    EXPECT_LT(residual_sway(m, 0.0), kResidualTolerance) << method_name(method);
+    EXPECT_GT(residual_sway(m, 0.2), 1e-4) << method_name(method);
+  }
+}
+
+TEST(Manoeuvre, OptimalRobustnessMatchesIntegration) {
+  // The coupled 8x8 exponential against RK45 on the actual pendulum driven by the planned u(t).
+  const Manoeuvre m = plan_manoeuvre(request(Method::kOptimal, 7.0, 1.05, 5.0));
+  const Pendulum actual = pendulum(7.0 * 1.15);
+  Eigen::Matrix<double, 8, 1> z;
+  z << m.optimal.initial, 0.0, 0.0;
+  const CostateMatrix A = state_costate_matrix(m.request.pendulum);
+  const ControlRow c = control_row(m.request.pendulum);
+  const auto rhs = [&](double, const Eigen::Matrix<double, 8, 1>& x, Eigen::Matrix<double, 8, 1>& dx) {
+    dx.head<6>() = A * x.head<6>();
+    dx[6] = x[7];
+    dx[7] = -(actual.g / actual.L) * x[6] - c.dot(x.head<6>()) / actual.L;
+  };
+  numerics::Rk45Options options;
+  options.rtol = 1e-12;
+  options.atol = 1e-14;
+  ASSERT_EQ(numerics::rk45_integrate(rhs, 0.0, m.T, z, options).status,
+            numerics::IntegrationStatus::kSuccess);
+  const SwayState end = terminal_state(m, actual);
+  EXPECT_NEAR(end[0], z[6], 1e-10);
+  EXPECT_NEAR(end[1], z[7], 1e-10);
+}
+
+TEST(Manoeuvre, BadRequestsNameTheValue) {
+  expect_throws_with([] { plan_manoeuvre(request(Method::kAdaptive, -1.0, 1.0)); },
+                     "L must be finite and > 0, got -1");
+  expect_throws_with([] { plan_manoeuvre(request(Method::kAdaptive, 7.0, -0.5)); },
+                     "V must be finite and >= 0, got -0.5");
+  expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0)); }, "needs T");
+  expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, -3.0)); },
+                     "T must be finite and > 0, got -3");
+  expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, 0.05)); },
+                     "T = 0.05 s is too short");
+  expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, 300.0)); },
+                     "T = 300 s is too long");
+  expect_throws_with([] { parse_method("fast"); }, "unknown method 'fast'");
+  ManoeuvreRequest r = request(Method::kOptimal, 7.0, 1.05, 5.3);
+  r.u_max = 0.05;
+  expect_throws_with([&] { plan_manoeuvre(r); }, "u_max = 0.05");
+}
+
+}  // namespace
+}  // namespace liftdyn::crane

@@ -1,0 +1,25 @@
+// Tests of the integration summary shared by every integrator
+// (include/liftdyn/numerics/integration_summary.hpp).
+#include "liftdyn/numerics/integration_summary.hpp"
+
+#include <gtest/gtest.h>
+
+namespace liftdyn::numerics {
+namespace {
+
+TEST(IntegrationSummary, FailedMeansTheIntegratorCouldNotGoOn) {
+  IntegrationSummary summary;
+  EXPECT_FALSE(summary.failed());
+  summary.status = IntegrationStatus::kStopped;
+  EXPECT_FALSE(summary.failed());
+  for (IntegrationStatus status : {IntegrationStatus::kStepSizeUnderflow, IntegrationStatus::kMaxSteps,
+                                   IntegrationStatus::kNonFiniteState, IntegrationStatus::kSolverFailure}) {
+    summary.status = status;
+    EXPECT_TRUE(summary.failed()) << integration_status_name(status);
+  }
+  EXPECT_STREQ(integration_status_name(IntegrationStatus::kSolverFailure), "solver-failure");
+  EXPECT_STREQ(integration_status_name(IntegrationStatus::kMaxSteps), "max-steps");
+}
+
+}  // namespace
+}  // namespace liftdyn::numerics

@@ -1,0 +1,153 @@
+// Tests of coefficient_search.hpp: the even-quadratic structure of b_i(a), NLopt minima against a dense
+// scan, the root of b14 against a_cr_static, bad input and thread independence.
+#include "liftdyn/shiplift/coefficient_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <stdexcept>
+
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/stability.hpp"
+#include "support/test_utils.hpp"
+
+namespace liftdyn {
+namespace {
+
+using test::RelNear;
+
+// Each computed b_i carries an error of about kCoefficientZeroRatio (1e-12) of its scale; the quadratic
+// fit through two points amplifies it by (a3^2 + a^2) / (a2^2 - a1^2) < 10 here: 1e-10 of the scale.
+constexpr double kStructureTolerance = 1e-10;
+// NLopt's minimum may not be worse than the best of the scan by more than the coefficients' own error.
+constexpr double kMinimumTolerance = 1e-10;
+// Brent stops at relative 1e-13 on both searches; 1e-10 leaves the rounding of det S and b14 room.
+constexpr double kRootTolerance = 1e-10;
+
+TEST(CoefficientSearch, EveryCoefficientIsAnEvenQuadraticInA) {
+  for (const ModelVariant variant : {ModelVariant::kEq12, ModelVariant::kAppendixA}) {
+    const LiftParameters p = test::goupitan();
+    const PolynomialCoefficients b1 = coefficients_at(p, 5.0, variant),
+                                 b2 = coefficients_at(p, 15.0, variant);
+    const PolynomialCoefficients b3 = coefficients_at(p, 40.0, variant);
+    const PolynomialCoefficients scale = coefficient_scales(eigenvalues(state_matrix(p, 40.0, variant)));
+    for (int i = 1; i <= kPolynomialDegree; ++i) {
+      const double q = (b2(i) - b1(i)) / (15.0 * 15.0 - 5.0 * 5.0);
+      const double predicted = b1(i) + q * (40.0 * 40.0 - 5.0 * 5.0);
+      EXPECT_LE(std::abs(b3(i) - predicted), kStructureTolerance * scale(i)) << "b" << i;
+    }
+  }
+}
+
+TEST(CoefficientSearch, StiffnessDeterminantIsTheEvenQuadratic) {
+  const LiftParameters p = test::goupitan();
+  const EvenQuadratic q = stiffness_determinant_quadratic(p);
+  for (const double a : {3.0, 18.0, 150.0}) {
+    const double det = assemble_second_order(p, a).S.partialPivLu().determinant();
+    // Two sampled LU determinants carry about 1e-15 relative error each; |c0| + |c2| a^2 bounds the size.
+    EXPECT_LE(std::abs(q(a) - det), kStructureTolerance * (std::abs(q.c0) + std::abs(q.c2) * a * a)) << a;
+  }
+  EXPECT_EQ((EvenQuadratic{1.0, 2.0}.positive_root()), std::nullopt);
+  EXPECT_EQ((EvenQuadratic{-8.0, 2.0}.positive_root()), 2.0);
+}
+
+TEST(CoefficientSearch, MinimaAgreeWithADenseScan) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    const LiftParameters& p = record.parameters;
+    for (const auto& [a_min, a_max] : {std::pair{0.0, 200.0}, std::pair{10.0, 30.0}}) {
+      CoefficientSearchOptions o;
+      o.a_min = a_min;
+      o.a_max = a_max;
+      const auto minima = minimize_coefficients(p, o);
+      ASSERT_EQ(minima.size(), 5u);
+      constexpr int kScan = 401;
+      const double lower = std::max(a_min, kSmallestDistance);
+      PolynomialCoefficients scan_min =
+          PolynomialCoefficients::Constant(std::numeric_limits<double>::infinity());
+      for (int k = 0; k < kScan; ++k) {
+        scan_min = scan_min.cwiseMin(coefficients_at(p, lower + (a_max - lower) * k / (kScan - 1.0)));
+      }
+      for (const CoefficientMinimum& m : minima) {
+        EXPECT_LE(m.min, scan_min(m.i) + kMinimumTolerance * m.scale) << p.name << " b" << m.i;
+        EXPECT_GE(m.argmin, lower);
+        EXPECT_LE(m.argmin, a_max);
+        EXPECT_NEAR(m.min, coefficients_at(p, m.argmin)(m.i), kMinimumTolerance * m.scale);
+        EXPECT_NE(m.summary.status, numerics::SearchStatus::kFailed) << m.summary.brief_report();
+      }
+    }
+  }
+}
+
+TEST(CoefficientSearch, B14RootIsTheStaticCriticalDistance) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    for (const ModelVariant variant : {ModelVariant::kEq12, ModelVariant::kAppendixA}) {
+      const LiftParameters& p = record.parameters;
+      CoefficientSearchOptions o;
+      o.variant = variant;
+      const numerics::RootSearchResult root = b14_root(p, o);
+      ASSERT_EQ(root.status, numerics::RootStatus::kConverged) << p.name;
+      CriticalDistanceOptions c;
+      c.variant = variant;
+      const CriticalDistance s = a_cr_static(p, c);
+      ASSERT_EQ(s.status, CriticalStatus::kFound);
+      EXPECT_TRUE(RelNear(root.root, s.a_cr, kRootTolerance)) << p.name;
+      const auto closed = a_cr_static_closed_form(p, variant);
+      ASSERT_TRUE(closed.has_value());
+      EXPECT_TRUE(RelNear(*closed, s.a_cr, kRootTolerance)) << p.name;
+      EXPECT_LT(coefficients_at(p, 0.99 * root.root, variant)(kPolynomialDegree), 0.0);
+      EXPECT_GT(coefficients_at(p, 1.01 * root.root, variant)(kPolynomialDegree), 0.0);
+    }
+  }
+}
+
+TEST(CoefficientSearch, CurveStartsAtZeroAndMatchesPointEvaluations) {
+  const LiftParameters p = test::goupitan();
+  const CoefficientCurve c = coefficient_curve(p, 0.0, 30.0, 31);
+  ASSERT_EQ(c.a.size(), 31u);
+  EXPECT_EQ(c.a.front(), 0.0);
+  EXPECT_EQ(c.a.back(), 30.0);
+  EXPECT_EQ(c.b[0], coefficients_at(p, kSmallestDistance));
+  EXPECT_EQ(c.b[10], coefficients_at(p, 10.0));
+  const CoefficientCurve serial = coefficient_curve(p, 0.0, 30.0, 31, ModelVariant::kEq12, 1);
+  for (std::size_t k = 0; k < c.a.size(); ++k) EXPECT_EQ(c.b[k], serial.b[k]);
+}
+
+TEST(CoefficientSearch, ResultDoesNotDependOnThreads) {
+  const LiftParameters p = test::goupitan();
+  CoefficientSearchOptions one, many;
+  one.threads = 1;
+  many.threads = 5;
+  const auto a = minimize_coefficients(p, one), b = minimize_coefficients(p, many);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].min, b[k].min);
+    EXPECT_EQ(a[k].argmin, b[k].argmin);
+  }
+}
+
+TEST(CoefficientSearch, RejectsBadIntervals) {
+  const LiftParameters p = test::goupitan();
+  CoefficientSearchOptions o;
+  o.a_min = -1.0;
+  EXPECT_THROW(minimize_coefficients(p, o), std::invalid_argument);
+  o.a_min = 50.0;
+  o.a_max = 10.0;
+  EXPECT_THROW(minimize_coefficients(p, o), std::invalid_argument);
+  EXPECT_THROW(b14_root(p, o), std::invalid_argument);
+  o.a_min = 10.0;
+  o.a_max = 10.0;
+  EXPECT_THROW(minimize_coefficients(p, o), std::invalid_argument);
+  o.a_max = std::nan("");
+  EXPECT_THROW(minimize_coefficients(p, o), std::invalid_argument);
+  o = {};
+  o.threads = -1;
+  EXPECT_THROW(minimize_coefficients(p, o), std::invalid_argument);
+  EXPECT_THROW(coefficient_curve(p, 0.0, 30.0, 1), std::invalid_argument);
+  EXPECT_THROW(coefficient_curve(p, 30.0, 0.0, 10), std::invalid_argument);
+  LiftParameters bad = p;
+  bad.K = -1.0;
+  EXPECT_THROW(minimize_coefficients(bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace liftdyn

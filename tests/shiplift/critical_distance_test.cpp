@@ -1,0 +1,109 @@
+#include "liftdyn/shiplift/critical_distance.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+
+#include "liftdyn/shiplift/stability.hpp"
+#include "support/test_utils.hpp"
+
+namespace liftdyn {
+namespace {
+
+/// The agreement target between the two matrix criteria.
+constexpr double kMethodAgreement = 1e-6;
+
+TEST(CriticalDistance, StaticAndEigenAgreeOnEveryBundledLift) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    for (ModelVariant variant : {ModelVariant::kEq12, ModelVariant::kAppendixA}) {
+      CriticalDistanceOptions options;
+      options.variant = variant;
+      const CriticalDistance s = a_cr_static(record.parameters, options);
+      const CriticalDistance e = a_cr_eigen(record.parameters, options);
+      ASSERT_EQ(s.status, CriticalStatus::kFound) << record.parameters.name << ": " << s.message;
+      ASSERT_EQ(e.status, CriticalStatus::kFound) << record.parameters.name << ": " << e.message;
+      EXPECT_TRUE(test::RelNear(e.a_cr, s.a_cr, kMethodAgreement)) << record.parameters.name;
+    }
+  }
+}
+
+TEST(CriticalDistance, UndampedEigenCriterionMatchesStatic) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    const CriticalDistance s = a_cr_static(record.parameters);
+    const CriticalDistance e = a_cr_eigen(record.parameters.undamped());
+    ASSERT_EQ(e.status, CriticalStatus::kFound) << e.message;
+    EXPECT_TRUE(test::RelNear(e.a_cr, s.a_cr, kMethodAgreement)) << record.parameters.name;
+  }
+}
+
+TEST(CriticalDistance, StabilityChangesAcrossTheRoot) {
+  const LiftParameters p = test::goupitan();
+  const double a_cr = a_cr_eigen(p).a_cr;
+  EXPECT_EQ(spectral_verdict(eigenvalues(state_matrix(p, a_cr * (1 + 1e-4)))), Verdict::kStable);
+  EXPECT_EQ(spectral_verdict(eigenvalues(state_matrix(p, a_cr * (1 - 1e-4)))), Verdict::kUnstable);
+  EXPECT_GT(assemble_second_order(p, a_cr * 1.01).S.determinant(), 0.0);
+  EXPECT_LT(assemble_second_order(p, a_cr * 0.99).S.determinant(), 0.0);
+}
+
+TEST(CriticalDistance, ReportsWhenNoCrossingExists) {
+  // Stiff enough ropes: stable at every a down to 1 mm is impossible (a -> 0 loses the rope torque),
+  // so shrink the probed range instead: above a_cr only.
+  const LiftParameters p = test::goupitan();
+  CriticalDistanceOptions options;
+  options.search.a_min = 25.0;
+  const CriticalDistance c = a_cr_static(p, options);
+  EXPECT_EQ(c.status, CriticalStatus::kNoCrossing) << c.message;
+  options.search.a_min = 1e-3;
+  options.search.a_max = 10.0;  // unstable at the largest probed a
+  EXPECT_EQ(a_cr_eigen(p, options).status, CriticalStatus::kUnstableAtMaximum);
+  EXPECT_EQ(a_cr_static(p, options).status, CriticalStatus::kUnstableAtMaximum);
+}
+
+TEST(CriticalDistance, IndependentOfCounterweightRopeStiffnessUnlikeEq18) {
+  // Statically the counterweights follow their ropes (y2 = -R phi1, y3 = -R phi2), so t2 K drops out
+  // of det S(a) = 0, and the divergence boundary of A with it; Eq. (18) depends on t2 (docs/model.md).
+  LiftParameters p = test::goupitan();
+  const double base_static = a_cr_static(p).a_cr;
+  const double base_eigen = a_cr_eigen(p).a_cr;
+  for (double t2 : {0.5, 2.0, 8.0}) {
+    p.t2 = t2;
+    EXPECT_TRUE(test::RelNear(a_cr_static(p).a_cr, base_static, 1e-10)) << "t2 = " << t2;
+    EXPECT_TRUE(test::RelNear(a_cr_eigen(p).a_cr, base_eigen, 1e-8)) << "t2 = " << t2;
+  }
+}
+
+TEST(CriticalDistance, GrowsWithOverturningStiffness) {
+  LiftParameters p = test::goupitan();
+  const double base = a_cr_static(p).a_cr;
+  p.Cs *= 1.2;
+  EXPECT_GT(a_cr_static(p).a_cr, base);
+}
+
+TEST(CriticalDistance, TimeMethodMatchesEigenForBothModelVariants) {
+  const LiftParameters p = test::goupitan();
+  for (ModelVariant variant : {ModelVariant::kEq12, ModelVariant::kAppendixA}) {
+    TimeCriticalDistanceOptions time;
+    time.variant = variant;
+    time.bisection.integrator.kind = IntegratorKind::kExact;
+    CriticalDistanceOptions eigen_options;
+    eigen_options.variant = variant;
+    const CriticalDistance t = a_cr_time(p, time);
+    ASSERT_EQ(t.status, CriticalStatus::kFound) << t.message;
+    EXPECT_TRUE(test::RelNear(t.a_cr, a_cr_eigen(p, eigen_options).a_cr, 2e-3))
+        << model_variant_name(variant);
+    EXPECT_GT(t.evaluations, 10);  // bracket search + bisection from a0 to 1 mm: 17 runs of 500 s
+    EXPECT_NE(t.message.find("time domain"), std::string::npos) << t.message;
+  }
+}
+
+TEST(CriticalDistance, TimeMethodReportsARunFailure) {
+  TimeCriticalDistanceOptions time;
+  time.bisection.integrator.kind = IntegratorKind::kCvode;
+  time.bisection.integrator.cvode.max_steps = 5;
+  const CriticalDistance t = a_cr_time(test::goupitan(), time);
+  EXPECT_EQ(t.status, CriticalStatus::kFailed);
+  EXPECT_NE(t.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << t.message;
+}
+
+}  // namespace
+}  // namespace liftdyn

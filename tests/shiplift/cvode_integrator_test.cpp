@@ -1,0 +1,108 @@
+// Tests of the CVODE wrapper (include/liftdyn/cvode_integrator.hpp).
+#include "liftdyn/shiplift/cvode_integrator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+
+#include "support/lti_test_systems.hpp"
+
+namespace liftdyn {
+namespace {
+
+class CvodeMethods : public ::testing::TestWithParam<CvodeMethod> {};
+
+TEST_P(CvodeMethods, MatchesClosedFormToTolerance) {
+  CvodeOptions options;
+  options.method = GetParam();
+  options.rtol = 1e-9;
+  options.atol = 1e-11;
+  double worst = 0.0;
+  long samples = 0;
+  const LtiResult result =
+      cvode_integrate(test::oscillator_problem(30.0, 0.5), options, [&](double t, const StateVector& x) {
+        worst =
+            std::max(worst, (x - test::oscillator_solution(t, test::oscillator_q0())).cwiseAbs().maxCoeff());
+        ++samples;
+        return true;
+      });
+  ASSERT_EQ(result.summary.status, numerics::IntegrationStatus::kSuccess) << result.summary.message;
+  EXPECT_EQ(samples, 61);
+  EXPECT_GT(result.summary.steps, 0);
+  EXPECT_GT(result.summary.rhs_evaluations, 0);
+  // Global error of a multistep method over ~60 periods of the fastest mode: a few thousand rtol.
+  constexpr double kGlobalTolerance = 1e-5;
+  EXPECT_LT(worst, kGlobalTolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(BdfAndAdams, CvodeMethods,
+                         ::testing::Values(CvodeMethod::kBdf, CvodeMethod::kAdams));
+
+TEST(Cvode, RootStopsRunAtThreshold) {
+  const LtiProblem problem = test::cosh_threshold_problem();
+  CvodeOptions options;
+  options.rtol = 1e-10;
+  options.atol = 1e-12;
+  const LtiResult result = cvode_integrate(problem, options);
+  EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kStopped) << result.summary.message;
+  constexpr double kRootTolerance = 1e-6;  // CVODE's root location, far tighter than the rtol-driven steps
+  EXPECT_NEAR(result.summary.t_final, std::acosh(10.0), kRootTolerance);
+  EXPECT_NEAR(result.x_final(position_index(Dof::kAlpha)), 10.0, 1e-5);
+}
+
+TEST(Cvode, TooFewStepsIsReportedNotPrinted) {
+  CvodeOptions options;
+  options.max_steps = 5;
+  testing::internal::CaptureStderr();
+  const LtiResult result = cvode_integrate(test::oscillator_problem(100.0, 0.0), options);
+  const std::string printed = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kMaxSteps);
+  EXPECT_TRUE(result.summary.failed());
+  EXPECT_NE(result.summary.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << result.summary.message;
+  EXPECT_LT(result.summary.t_final, 100.0);
+  EXPECT_TRUE(printed.empty()) << printed;
+}
+
+TEST(Cvode, TooMuchAccuracyIsASolverFailure) {
+  CvodeOptions options;
+  options.rtol = 0.0;
+  options.atol = 1e-300;  // below what double precision can deliver: CV_TOO_MUCH_ACC
+  testing::internal::CaptureStderr();
+  const LtiResult result = cvode_integrate(test::oscillator_problem(10.0, 0.0), options);
+  testing::internal::GetCapturedStderr();
+  EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kSolverFailure) << result.summary.message;
+  EXPECT_NE(result.summary.message.find("CVODE"), std::string::npos);
+}
+
+TEST(Cvode, NonFiniteInitialStateIsReported) {
+  LtiProblem problem = test::oscillator_problem(1.0, 0.0);
+  problem.x0(0) = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(cvode_integrate(problem, {}).summary.status, numerics::IntegrationStatus::kNonFiniteState);
+}
+
+TEST(Cvode, ObserverStopsRun) {
+  long calls = 0;
+  const LtiResult result = cvode_integrate(test::oscillator_problem(10.0, 1.0), {},
+                                           [&](double, const StateVector&) { return ++calls < 3; });
+  EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kStopped);
+  EXPECT_EQ(calls, 3);
+  EXPECT_DOUBLE_EQ(result.summary.t_final, 2.0);
+}
+
+TEST(Cvode, OptionsAndNamesAreChecked) {
+  CvodeOptions bad;
+  bad.atol = -1.0;
+  try {
+    bad.validate();
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("CvodeOptions: atol"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(parse_cvode_method("adams"), CvodeMethod::kAdams);
+  EXPECT_STREQ(cvode_method_name(CvodeMethod::kBdf), "bdf");
+  EXPECT_THROW(parse_cvode_method("rk4"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace liftdyn

@@ -1,0 +1,80 @@
+#include "liftdyn/shiplift/lift_parameters.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "support/test_utils.hpp"
+
+namespace liftdyn {
+namespace {
+
+TEST(LiftParameters, BundledGouPitanIsValid) { EXPECT_NO_THROW(test::goupitan().validate()); }
+
+TEST(LiftParameters, ErrorNamesFieldAndValue) {
+  LiftParameters p = test::goupitan();
+  p.K = -3e7;
+  try {
+    p.validate();
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("K must be > 0, got -3e+07"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("GouPitan2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LiftParameters, RejectsEveryNonFiniteOrOutOfRangeField) {
+  for (const char* field : {"a0", "L", "h", "m1", "m2", "J1", "J2", "J3", "Js", "Cs", "K", "C", "R"}) {
+    LiftParameters p = test::goupitan();
+    set_parameter_value(p, field, 0.0);
+    EXPECT_THROW(p.validate(), std::invalid_argument) << field << " = 0";
+    set_parameter_value(p, field, std::numeric_limits<double>::quiet_NaN());
+    EXPECT_THROW(p.validate(), std::invalid_argument) << field << " = NaN";
+  }
+  for (const char* field : {"t1", "t2", "gamma1", "gamma2", "gamma3"}) {
+    LiftParameters p = test::goupitan();
+    set_parameter_value(p, field, 0.0);
+    EXPECT_NO_THROW(p.validate()) << field << " = 0 is allowed";
+    set_parameter_value(p, field, -1.0);
+    EXPECT_THROW(p.validate(), std::invalid_argument) << field << " = -1";
+    set_parameter_value(p, field, std::numeric_limits<double>::infinity());
+    EXPECT_THROW(p.validate(), std::invalid_argument) << field << " = inf";
+  }
+  LiftParameters p = test::goupitan();
+  p.d = -0.01;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+TEST(LiftParameters, UndampedZeroesOnlyTheGammas) {
+  const LiftParameters p = test::goupitan();
+  ASSERT_GT(p.gamma1, 0.0);
+  const LiftParameters u = p.undamped();
+  EXPECT_EQ(u.gamma1, 0.0);
+  EXPECT_EQ(u.gamma2, 0.0);
+  EXPECT_EQ(u.gamma3, 0.0);
+  EXPECT_EQ(u.K, p.K);
+  EXPECT_EQ(u.Cs, p.Cs);
+}
+
+TEST(LiftParameters, NamedAccessRoundTripsAndRejectsUnknownNames) {
+  LiftParameters p = test::goupitan();
+  EXPECT_EQ(parameter_value(p, "K"), p.K);
+  set_parameter_value(p, "t2", 3.5);
+  EXPECT_EQ(p.t2, 3.5);
+  EXPECT_EQ(parameter_value(p, "H"), 113.0);
+  EXPECT_TRUE(is_parameter_name("gamma3"));
+  EXPECT_FALSE(is_parameter_name("Kx"));
+  EXPECT_THROW(parameter_value(p, "Kx"), std::invalid_argument);
+  EXPECT_THROW(set_parameter_value(p, "Kx", 1.0), std::invalid_argument);
+  p.B.reset();
+  EXPECT_THROW(parameter_value(p, "B"), std::invalid_argument);
+}
+
+TEST(LiftParameters, SloshingTermOfEq5) {
+  const LiftParameters p = test::goupitan();
+  EXPECT_NEAR(p.sloshing_omega_squared(), 10.0 * 9.80665 * 2.5 / (71.0 * 71.0), 1e-15);
+}
+
+}  // namespace
+}  // namespace liftdyn

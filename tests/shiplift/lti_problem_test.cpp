@@ -1,0 +1,43 @@
+// Tests of the LTI problem description (include/liftdyn/shiplift/lti_problem.hpp).
+#include "liftdyn/shiplift/lti_problem.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+
+namespace liftdyn {
+namespace {
+
+TEST(LtiProblem, StopNormUsesTheWeights) {
+  LtiProblem problem;
+  problem.stop_weights = StateVector::Zero();
+  problem.stop_weights(1) = 4.0;
+  StateVector x = StateVector::Ones();
+  x(1) = 3.0;
+  EXPECT_DOUBLE_EQ(problem.stop_norm(x), 6.0);  // sqrt(4 * 3^2)
+}
+
+TEST(LtiProblem, ValidateNamesCallerAndField) {
+  LtiProblem problem;
+  problem.t_end = 1.0;
+  EXPECT_NO_THROW(problem.validate("f"));
+  problem.stop_threshold = 0.0;
+  try {
+    problem.validate("my_integrator");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("my_integrator: stop_threshold must be > 0, got 0"),
+              std::string::npos)
+        << e.what();
+  }
+  problem.stop_threshold = 1.0;
+  problem.A(3, 4) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(problem.validate("f"), std::invalid_argument);
+  problem.A.setZero();
+  problem.stop_weights(0) = -1.0;
+  EXPECT_THROW(problem.validate("f"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace liftdyn
