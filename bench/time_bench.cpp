@@ -26,7 +26,7 @@ void BM_TimeBisection(benchmark::State& state) {
     benchmark::DoNotOptimize(c);
   }
   state.counters["runs"] = runs;
-  state.SetLabel(liftdyn::integrator_kind_name(options.bisection.integrator.kind));
+  state.SetLabel(enum_name(options.bisection.integrator.kind));
 }
 BENCHMARK(BM_TimeBisection)
     ->Arg(static_cast<int>(liftdyn::IntegratorKind::kRk45))
@@ -47,7 +47,7 @@ void BM_Run500s(benchmark::State& state) {
         liftdyn::classify_run(A, liftdyn::paper_initial_state(), rule, options);
     benchmark::DoNotOptimize(run);
   }
-  state.SetLabel(liftdyn::integrator_kind_name(options.kind));
+  state.SetLabel(enum_name(options.kind));
 }
 BENCHMARK(BM_Run500s)
     ->Arg(static_cast<int>(liftdyn::IntegratorKind::kRk45))

@@ -10,7 +10,7 @@ namespace {
 
 TEST(Umbrella, ExposesShipLiftAndCraneModules) {
   EXPECT_EQ(kNumStates, 14);
-  EXPECT_STREQ(model_variant_name(ModelVariant::kEq12), "eq12");
+  EXPECT_STREQ(enum_name(ModelVariant::kEq12), "eq12");
   EXPECT_NEAR(crane::Pendulum{7.0}.period(), 2.0 * kPi * std::sqrt(7.0 / kStandardGravity), 1e-12);
 }
 

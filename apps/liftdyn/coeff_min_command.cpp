@@ -46,7 +46,7 @@ void run(const CoeffMinCommand& command) {
                             {"min", m.min},
                             {"argmin", m.argmin},
                             {"scale", m.scale},
-                            {"status", numerics::search_status_name(m.summary.status)},
+                            {"status", enum_name(m.summary.status)},
                             {"evaluations", m.summary.global_evaluations + m.summary.local_evaluations}};
       if (m.i == kPolynomialDegree) {
         row["root"] = json_number(b14_zero);
@@ -62,7 +62,7 @@ void run(const CoeffMinCommand& command) {
   table.columns = {"i", "min", "argmin", "scale", "status"};
   for (const CoefficientMinimum& m : minima) {
     table.rows.push_back({std::to_string(m.i), format_number(m.min), format_number(m.argmin),
-                          format_number(m.scale), numerics::search_status_name(m.summary.status)});
+                          format_number(m.scale), enum_name(m.summary.status)});
   }
   if (command.format == "csv") {
     emit(render_csv(table));

@@ -64,7 +64,7 @@ void run(const CriticalCommand& command) {
                        {"model", command.lift.model},
                        {"damped", !command.undamped},
                        {"a_cr", json_number(a_cr)},
-                       {"status", critical_status_name(c.status)},
+                       {"status", enum_name(c.status)},
                        {"evaluations", c.evaluations},
                        {"integrator", command.method == "time" ? nlohmann::json(command.integrator.integrator)
                                                                : nlohmann::json(nullptr)},

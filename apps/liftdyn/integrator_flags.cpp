@@ -6,15 +6,15 @@ namespace liftdyn::cli {
 
 IntegratorOptions IntegratorFlags::options() const {
   IntegratorOptions options;
-  options.kind = parse_integrator_kind(integrator);
+  options.kind = parse_enum<IntegratorKind>(integrator);
   options.rk45.rtol = options.cvode.rtol = rtol;
   options.rk45.atol = options.cvode.atol = atol;
-  options.cvode.method = parse_cvode_method(cvode_method);
+  options.cvode.method = parse_enum<CvodeMethod>(cvode_method);
   return options;
 }
 
 void add_integrator_flags(CLI::App* command, IntegratorFlags& flags, IntegratorKind default_kind) {
-  flags.integrator = integrator_kind_name(default_kind);
+  flags.integrator = enum_name(default_kind);
   command
       ->add_option("--integrator", flags.integrator,
                    "rk45 (Dormand-Prince), cvode (SUNDIALS) or exact (exp(A h))")

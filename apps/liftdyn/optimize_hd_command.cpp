@@ -28,7 +28,7 @@ nlohmann::json optimum_json(const HdOptimum& o) {
     const HdVariableKkt& v = o.kkt[static_cast<std::size_t>(k)];
     if (v.at_lower || v.at_upper) active.push_back(std::string(name) + (v.at_lower ? "_min" : "_max"));
   }
-  return {{"criterion", hd_criterion_name(o.criterion)},
+  return {{"criterion", enum_name(o.criterion)},
           {"active_bounds", active},
           {"H", o.H},
           {"d", o.d},
@@ -36,7 +36,7 @@ nlohmann::json optimum_json(const HdOptimum& o) {
           {"K", o.K},
           {"R", o.R},
           {"kkt", {{"H", kkt_json(o.kkt[0])}, {"d", kkt_json(o.kkt[1])}}},
-          {"status", numerics::search_status_name(o.summary.status)},
+          {"status", enum_name(o.summary.status)},
           {"evaluations", o.summary.global_evaluations + o.summary.local_evaluations}};
 }
 
@@ -64,12 +64,12 @@ void run(const OptimizeHdCommand& command) {
   table.columns = {"criterion", "H",       "d",    "a_min", "K",     "R",     "H bound",
                    "mu_H",      "d bound", "mu_d", "da/dH", "da/dd", "status"};
   for (const HdOptimum* o : {&design.eq18, &design.exact}) {
-    table.rows.push_back({hd_criterion_name(o->criterion), format_number(o->H), format_number(o->d),
+    table.rows.push_back({enum_name(o->criterion), format_number(o->H), format_number(o->d),
                           format_number(o->a_min), format_number(o->K), format_number(o->R),
                           active_bound(o->kkt[0]), format_number(o->kkt[0].multiplier),
                           active_bound(o->kkt[1]), format_number(o->kkt[1].multiplier),
                           format_number(o->kkt[0].derivative), format_number(o->kkt[1].derivative),
-                          numerics::search_status_name(o->summary.status)});
+                          enum_name(o->summary.status)});
   }
   emit(render_table(table) +
        fmt::format(

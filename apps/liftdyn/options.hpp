@@ -16,7 +16,7 @@ struct LiftsFileOptions {
   std::string lifts_file;  ///< Empty: the bundled data/ship_lifts.csv.
   std::string model = "eq12";
   LiftTable load() const;
-  ModelVariant variant() const { return parse_model_variant(model); }
+  ModelVariant variant() const { return parse_enum<ModelVariant>(model); }
 };
 
 /// --lift NAME plus the LiftsFileOptions.

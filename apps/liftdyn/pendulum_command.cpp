@@ -82,7 +82,7 @@ void run_constants(const ConstantsCommand& c) {
           "ill-conditioned (condition number above {:.0e})",
           c.T_factor, T, L, kMaxBoundaryConditionNumber));
     for (const double V : kTableSpeeds) {
-      const IntegrationConstants C = integration_constants(p, parse_task(c.task), V, T);
+      const IntegrationConstants C = integration_constants(p, parse_enum<crane::Task>(c.task), V, T);
       std::vector<std::string> row{format_number(L), format_number(V)};
       for (int i = 0; i < 6; ++i) row.push_back(format_number(C[i]));
       table.rows.push_back(row);
@@ -119,7 +119,7 @@ nlohmann::json optimal_details(const Manoeuvre& m) {
           {"constants", std::vector<double>(C.data(), C.data() + 6)},
           {"closed_form_max_deviation", closed_form_deviation},
           {"shooting",
-           {{"status", numerics::shooting_status_name(shot.report.status)},
+           {{"status", enum_name(shot.report.status)},
             {"iterations", shot.report.iterations},
             {"flow_evaluations", shot.report.flow_evaluations},
             {"residual_norm", shot.report.residual_norm},
@@ -128,7 +128,7 @@ nlohmann::json optimal_details(const Manoeuvre& m) {
 }
 
 void run_manoeuvre(const ManoeuvreCommand& c) {
-  const Method method = parse_method(c.method);
+  const Method method = parse_enum<crane::Method>(c.method);
   const Manoeuvre m = plan_manoeuvre(make_request(c.options, c.task, method));
   const TrolleyData& trolley = c.options.trolley;
   if (c.options.format == "csv") {
@@ -141,8 +141,8 @@ void run_manoeuvre(const ManoeuvreCommand& c) {
   }
   const ManoeuvreSummary s = summarize(m, trolley);
   if (c.options.format == "json") {
-    nlohmann::json j{{"task", task_name(c.task)},
-                     {"method", method_name(method)},
+    nlohmann::json j{{"task", enum_name(c.task)},
+                     {"method", enum_name(method)},
                      {"L", c.options.L},
                      {"V", c.options.V},
                      {"u_max", json_number(c.options.u_max)},
@@ -168,8 +168,8 @@ void run_manoeuvre(const ManoeuvreCommand& c) {
                    {"residual_psi", format_number(s.residual_psi), "rad"},
                    {"residual_psi_dot", format_number(s.residual_psi_dot), "rad/s"},
                    {"F_max", format_number(s.F_max), "N"}}};
-  emit(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s\n", task_name(c.task),
-                   method_name(method), format_number(c.options.L), format_number(c.options.V)) +
+  emit(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s\n", enum_name(c.task), enum_name(method),
+                   format_number(c.options.L), format_number(c.options.V)) +
        render_table(table));
 }
 
@@ -186,7 +186,7 @@ struct StudyCommand {
 /// `also_digital_time`, a second optimal plan at T = (3 pi/2) sqrt(L/g) (Table 2's T), so each
 /// paper method has an optimal plan of its own duration beside it.
 std::vector<Manoeuvre> plan_all(const StudyCommand& c, bool also_digital_time) {
-  const Task task = parse_task(c.task);
+  const Task task = parse_enum<crane::Task>(c.task);
   ManoeuvreOptions o = c.options;
   const bool default_time = !o.T;
   if (default_time) o.T = Pendulum{o.L}.period();
@@ -207,7 +207,7 @@ void run_robustness(const StudyCommand& c) {
     throw std::invalid_argument(fmt::format("pendulum robustness: --steps must be >= 2, got {}", c.steps));
   const std::vector<Manoeuvre> plans = plan_all(c, false);
   TextTable table{{"length_error", "L_true"}, {}};
-  for (const Method method : kAllMethods) table.columns.push_back(method_name(method));
+  for (const Method method : kAllMethods) table.columns.push_back(enum_name(method));
   for (int i = 0; i < c.steps; ++i) {
     const double e = numerics::grid_point(-c.error_max, c.error_max, i, c.steps);
     std::vector<std::string> row{format_number(e), format_number(c.options.L * (1.0 + e))};
@@ -227,10 +227,10 @@ void run_compare(const StudyCommand& c) {
     const ManoeuvreSummary s = summarize(m, trolley);
     const double minus = residual_sway(m, -0.1);
     const double plus = residual_sway(m, 0.1);
-    table.rows.push_back({method_name(m.request.method), format_number(s.T), format_number(s.u_peak),
+    table.rows.push_back({enum_name(m.request.method), format_number(s.T), format_number(s.u_peak),
                           format_number(s.psi_max), format_number(s.cost), format_number(s.F_max),
                           format_number(minus), format_number(plus)});
-    j.push_back({{"method", method_name(m.request.method)},
+    j.push_back({{"method", enum_name(m.request.method)},
                  {"T", s.T},
                  {"u_peak", s.u_peak},
                  {"psi_max", s.psi_max},
@@ -272,7 +272,7 @@ void register_pendulum_command(CLI::App& app) {
     auto command = std::make_shared<ManoeuvreCommand>();
     command->task = task;
     sub =
-        pendulum->add_subcommand(task_name(task), task == Task::kBrake ? "brake from V to rest (Eq. 7)"
+        pendulum->add_subcommand(enum_name(task), task == Task::kBrake ? "brake from V to rest (Eq. 7)"
                                                                        : "accelerate from rest to V (Eq. 6)");
     sub->add_option("--method", command->method, "adaptive, digital, optimal, zv, zvd or ei")->required();
     add_manoeuvre_options(sub, command->options,

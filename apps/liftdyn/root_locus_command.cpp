@@ -51,7 +51,7 @@ void run(const RootLocusCommand& command) {
                            {"a", c.a},
                            {"direction", c.direction > 0 ? "destabilising" : "stabilising"},
                            {"eigenvalue", {c.eigenvalue.real(), c.eigenvalue.imag()}},
-                           {"dominant_dof", dof_name(c.dominant_dof)},
+                           {"dominant_dof", enum_name(c.dominant_dof)},
                            {"brent_evaluations", c.refinement.evaluations}});
     }
     nlohmann::json branches = nlohmann::json::array();
@@ -76,7 +76,7 @@ void run(const RootLocusCommand& command) {
   for (const auto& c : locus.crossings) {
     table.rows.push_back(
         {std::to_string(c.branch), format_number(c.a), c.direction > 0 ? "destabilising" : "stabilising",
-         format_number(c.eigenvalue.real()), format_number(c.eigenvalue.imag()), dof_name(c.dominant_dof)});
+         format_number(c.eigenvalue.real()), format_number(c.eigenvalue.imag()), enum_name(c.dominant_dof)});
   }
   emit(fmt::format("lift {}, model {}: {} values of a in [{}, {}] m, {} crossing(s) of Re = 0\n\n", p.name,
                    command.lift.model, locus.a.size(), format_number(options.from), format_number(options.to),

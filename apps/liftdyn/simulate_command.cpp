@@ -30,9 +30,9 @@ void run(const SimulateCommand& command) {
   const Simulation s =
       simulate(state_matrix(p, command.a, command.lift.variant()), initial_state(command.q0), options);
   if (s.summary.failed()) {
-    throw std::runtime_error(
-        fmt::format("simulate: {} integrator failed ({}): {}", command.integrator.integrator,
-                    numerics::integration_status_name(s.summary.status), s.summary.message));
+    throw std::runtime_error(fmt::format("simulate: {} integrator failed ({}): {}",
+                                         command.integrator.integrator, enum_name(s.summary.status),
+                                         s.summary.message));
   }
   TextTable table;
   table.columns = {"t", "phi1", "phi2", "alpha", "theta", "y1", "y2", "y3"};
@@ -68,7 +68,7 @@ void register_simulate_command(CLI::App& app) {
   command->q0(static_cast<int>(Dof::kAlpha)) = kPaperInitialAlpha;
   command->q0(static_cast<int>(Dof::kTheta)) = kPaperInitialTheta;
   for (int i = 0; i < kNumDof; ++i) {
-    const std::string name = dof_name(static_cast<Dof>(i));
+    const std::string name = enum_name(static_cast<Dof>(i));
     sub->add_option("--" + name + "0", command->q0(i),
                     "initial " + name + (i < static_cast<int>(Dof::kY1) ? " [rad]" : " [m]") + ", at rest")
         ->capture_default_str();

@@ -43,7 +43,7 @@ void run(const StabilityCommand& command) {
       mode_rows.push_back({{"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
                            {"natural_frequency", m.natural_frequency},
                            {"damping_ratio", m.damping_ratio},
-                           {"dominant_dof", dof_name(m.dominant_dof)}});
+                           {"dominant_dof", enum_name(m.dominant_dof)}});
     }
     nlohmann::json matrix = nlohmann::json::array();
     for (int i = 0; i < kNumStates; ++i) {
@@ -62,8 +62,8 @@ void run(const StabilityCommand& command) {
                                 {"sign_changes", report.sign_changes},
                                 {"hurwitz_positive", report.hurwitz.all_positive},
                                 {"hurwitz_determinants", hurwitz},
-                                {"verdict", verdict_name(report.verdict)},
-                                {"hurwitz_verdict", verdict_name(report.hurwitz_verdict)},
+                                {"verdict", enum_name(report.verdict)},
+                                {"hurwitz_verdict", enum_name(report.hurwitz_verdict)},
                                 {"verdicts_agree", report.verdicts_agree},
                                 {"modes", mode_rows},
                                 {"state_matrix", matrix}};
@@ -78,7 +78,7 @@ void run(const StabilityCommand& command) {
     const Mode& m = modes[i];
     mode_table.rows.push_back({std::to_string(i + 1), format_number(m.eigenvalue.real()),
                                format_number(m.eigenvalue.imag()), format_number(m.natural_frequency),
-                               format_number(m.damping_ratio), dof_name(m.dominant_dof)});
+                               format_number(m.damping_ratio), enum_name(m.dominant_dof)});
   }
   text += render_table(mode_table);
   text +=
@@ -100,7 +100,7 @@ void run(const StabilityCommand& command) {
       "{:.2e}\n"
       "verdict: {} (eigenvalues); Routh-Hurwitz: {}{}\n",
       report.sign_changes, report.hurwitz.all_positive ? "yes" : "no", report.b14_determinant_mismatch,
-      verdict_name(report.verdict), verdict_name(report.hurwitz_verdict),
+      enum_name(report.verdict), enum_name(report.hurwitz_verdict),
       report.verdicts_agree ? "" : "  (DISAGREE: the eigenvalue verdict is reported)");
   emit(text);
 }

@@ -10,5 +10,6 @@
 #include "liftdyn/numerics/integration_summary.hpp"
 #include "liftdyn/numerics/parallel_for.hpp"
 #include "liftdyn/numerics/rk45.hpp"
+#include "liftdyn/numerics/rk45_options.hpp"
 #include "liftdyn/numerics/root_finding.hpp"
 #include "liftdyn/numerics/shooting.hpp"

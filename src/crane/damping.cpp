@@ -121,20 +121,6 @@ PiecewiseControl shaped_command(Shaper shaper, const Pendulum& pendulum, double 
   return shape_ramp(shaper_impulses(shaper, pendulum), dv, t_ramp);
 }
 
-const char* stage_solve_status_name(StageSolveStatus status) {
-  switch (status) {
-    case StageSolveStatus::kConverged:
-      return "converged";
-    case StageSolveStatus::kMaxIterations:
-      return "max-iterations";
-    case StageSolveStatus::kSingularJacobian:
-      return "singular-jacobian";
-    case StageSolveStatus::kNonPositiveStage:
-      return "non-positive-stage";
-  }
-  return "unknown";
-}
-
 Eigen::Vector2d stage_equation_residual(double x, double y, double K) {
   const double t3 = K * x;
   return {K * std::cos(x + y + t3) - K * std::cos(y + t3) + std::cos(t3) - 1.0,

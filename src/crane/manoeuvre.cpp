@@ -12,31 +12,6 @@
 
 namespace liftdyn::crane {
 
-const char* method_name(Method method) {
-  switch (method) {
-    case Method::kAdaptive:
-      return "adaptive";
-    case Method::kDigital:
-      return "digital";
-    case Method::kOptimal:
-      return "optimal";
-    case Method::kZv:
-      return "zv";
-    case Method::kZvd:
-      return "zvd";
-    case Method::kEi:
-      return "ei";
-  }
-  return "unknown";
-}
-
-Method parse_method(const std::string& text) {
-  for (const Method method : kAllMethods)
-    if (text == method_name(method)) return method;
-  throw std::invalid_argument("parse_method: unknown method '" + text +
-                              "' (expected adaptive, digital, optimal, zv, zvd or ei)");
-}
-
 namespace {
 
 // Number of sampling points for a span of `duration` seconds: kSummaryPointsPerPeriod intervals per

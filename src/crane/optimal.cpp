@@ -7,6 +7,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "internal/argument_checks.hpp"
+#include "liftdyn/numerics/rk45.hpp"
 
 namespace liftdyn::crane {
 

@@ -16,14 +16,6 @@ double Pendulum::omega() const { return std::sqrt(g / L); }
 
 double Pendulum::period() const { return 2.0 * kPi * std::sqrt(L / g); }
 
-const char* task_name(Task task) { return task == Task::kBrake ? "brake" : "accelerate"; }
-
-Task parse_task(const std::string& text) {
-  if (text == "brake") return Task::kBrake;
-  if (text == "accelerate") return Task::kAccelerate;
-  throw std::invalid_argument("parse_task: unknown task '" + text + "' (expected brake or accelerate)");
-}
-
 VelocityChange velocity_change(Task task, double V) {
   detail::require_non_negative("velocity_change", "V", V);
   return task == Task::kBrake ? VelocityChange{V, 0.0} : VelocityChange{0.0, V};

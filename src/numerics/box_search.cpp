@@ -77,22 +77,8 @@ nlopt_result run(nlopt_opt opt, ScaledProblem& problem, std::vector<double>& u) 
 
 }  // namespace
 
-const char* search_status_name(SearchStatus status) {
-  switch (status) {
-    case SearchStatus::kConverged:
-      return "converged";
-    case SearchStatus::kEvaluationLimit:
-      return "evaluation_limit";
-    case SearchStatus::kRoundoffLimited:
-      return "roundoff_limited";
-    case SearchStatus::kFailed:
-      return "failed";
-  }
-  return "?";
-}
-
 std::string SearchSummary::brief_report() const {
-  return fmt::format("{} after {} + {} evaluations (DIRECT-L: {}; polish: {})", search_status_name(status),
+  return fmt::format("{} after {} + {} evaluations (DIRECT-L: {}; polish: {})", enum_name(status),
                      global_evaluations, local_evaluations, global_result, local_result);
 }
 

@@ -43,20 +43,6 @@ CriticalDistance from_search(const numerics::RootSearchResult& r, const numerics
 
 }  // namespace
 
-const char* critical_status_name(CriticalStatus status) {
-  switch (status) {
-    case CriticalStatus::kFound:
-      return "found";
-    case CriticalStatus::kNoCrossing:
-      return "no_crossing";
-    case CriticalStatus::kUnstableAtMaximum:
-      return "unstable_at_maximum";
-    case CriticalStatus::kFailed:
-      return "failed";
-  }
-  return "?";
-}
-
 CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOptions& options) {
   p.validate();
   // g < 0 where det S > 0 (stable side, large a): the sign convention of numerics::find_largest_root().

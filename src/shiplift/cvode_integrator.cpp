@@ -10,15 +10,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "internal/lti_run_start.hpp"
+
 namespace liftdyn {
-
-const char* cvode_method_name(CvodeMethod method) { return method == CvodeMethod::kBdf ? "bdf" : "adams"; }
-
-CvodeMethod parse_cvode_method(const std::string& text) {
-  if (text == "bdf") return CvodeMethod::kBdf;
-  if (text == "adams") return CvodeMethod::kAdams;
-  throw std::invalid_argument(fmt::format("parse_cvode_method: expected bdf or adams, got '{}'", text));
-}
 
 void CvodeOptions::validate() const {
   auto fail = [](const char* what, double value) {
@@ -115,8 +109,8 @@ numerics::IntegrationStatus status_of_flag(int flag) {
 
 LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options,
                           const LtiObserver& observer) {
-  problem.validate("cvode_integrate");
   options.validate();
+  if (auto finished = detail::start_lti_run(problem, observer, "cvode_integrate")) return *finished;
   LtiResult result;
   numerics::IntegrationSummary& summary = result.summary;
   result.x_final = problem.x0;
@@ -145,15 +139,7 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
                               data.last_error.empty() ? "" : ": ", data.last_error));
   };
 
-  if (!problem.x0.allFinite())
-    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
   const bool grid = problem.output_step > 0.0 && observer;
-  if (grid && !observer(0.0, problem.x0))
-    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
-  if (problem.stop_norm(problem.x0) >= problem.stop_threshold)
-    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stop threshold reached at t = 0");
-  if (problem.t_end == 0.0)
-    return finish(numerics::IntegrationStatus::kSuccess, 0.0, "nothing to do: t_end = 0");
 
   if (SUNContext_Create(nullptr, &session.context) != 0)
     return finish(numerics::IntegrationStatus::kSolverFailure, 0.0, "SUNContext_Create failed");
@@ -228,8 +214,7 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
   return finish(
       numerics::IntegrationStatus::kSuccess, t,
       fmt::format("reached t = {} s in {} CVODE {} steps ({} error-test failures, {} rhs evaluations)", t,
-                  summary.steps, cvode_method_name(options.method), summary.rejected_steps,
-                  summary.rhs_evaluations));
+                  summary.steps, enum_name(options.method), summary.rejected_steps, summary.rhs_evaluations));
 }
 
 }  // namespace liftdyn

@@ -27,34 +27,6 @@ void DivergenceRule::validate() const {
     throw std::invalid_argument("DivergenceRule: weights must be finite and >= 0");
 }
 
-const char* run_verdict_name(RunVerdict verdict) {
-  switch (verdict) {
-    case RunVerdict::kDiverging:
-      return "diverging";
-    case RunVerdict::kConverging:
-      return "converging";
-    case RunVerdict::kBounded:
-      return "bounded";
-    case RunVerdict::kFailed:
-      return "failed";
-  }
-  return "unknown";
-}
-
-const char* bisection_status_name(BisectionStatus status) {
-  switch (status) {
-    case BisectionStatus::kFound:
-      return "found";
-    case BisectionStatus::kNoDivergence:
-      return "no-divergence";
-    case BisectionStatus::kDivergingAtMaximum:
-      return "diverging-at-maximum";
-    case BisectionStatus::kFailed:
-      return "failed";
-  }
-  return "unknown";
-}
-
 DivergenceRun classify_run(const StateMatrix& A, const StateVector& x0, const DivergenceRule& rule,
                            const IntegratorOptions& integrator) {
   rule.validate();
@@ -159,9 +131,9 @@ DivergenceBisection bisect_divergence(const std::function<StateMatrix(double a)>
   result.status = BisectionStatus::kFound;
   result.a_cr = a_stable;
   result.a_diverging = a_diverging;
-  result.message = fmt::format(
-      "a_cr = {:.4f} m: diverging at {:.4f} m, not at {:.4f} m ({} runs of {} s, {})", a_stable, a_diverging,
-      a_stable, result.runs, options.rule.t_end, integrator_kind_name(options.integrator.kind));
+  result.message =
+      fmt::format("a_cr = {:.4f} m: diverging at {:.4f} m, not at {:.4f} m ({} runs of {} s, {})", a_stable,
+                  a_diverging, a_stable, result.runs, options.rule.t_end, enum_name(options.integrator.kind));
   return result;
 }
 

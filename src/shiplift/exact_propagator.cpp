@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "internal/argument_checks.hpp"
+#include "internal/lti_run_start.hpp"
 
 namespace liftdyn {
 
@@ -15,8 +16,8 @@ void ExactPropagatorOptions::validate() const {
 
 LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOptions& options,
                           const LtiObserver& observer) {
-  problem.validate("propagate_exact");
   options.validate();
+  if (auto finished = detail::start_lti_run(problem, observer, "propagate_exact")) return *finished;
   LtiResult result;
   numerics::IntegrationSummary& summary = result.summary;
   StateVector& x = result.x_final;
@@ -27,14 +28,8 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
     summary.message = std::move(message);
     return result;
   };
-  if (!x.allFinite())
-    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
   const bool grid = problem.output_step > 0.0 && observer;
   const double h = problem.output_step > 0.0 ? problem.output_step : options.step;
-  if (grid && !observer(0.0, x))
-    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
-  if (problem.stop_norm(x) >= problem.stop_threshold)
-    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stop threshold reached at t = 0");
 
   const StateMatrix phi = (problem.A * h).exp();
   if (!phi.allFinite())

@@ -104,10 +104,6 @@ HdOptimum minimize(const LiftParameters& base, HdCriterion criterion, const HdDe
 
 }  // namespace
 
-const char* hd_criterion_name(HdCriterion criterion) {
-  return criterion == HdCriterion::kEq18 ? "eq18" : "static";
-}
-
 LiftParameters hd_lift(const LiftParameters& base, double H, double d, const HdDesignOptions& options) {
   LiftParameters p = base;
   apply_design(p, H, d, options);

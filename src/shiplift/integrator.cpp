@@ -4,45 +4,18 @@
 
 #include <stdexcept>
 
+#include "internal/lti_run_start.hpp"
+#include "liftdyn/numerics/rk45.hpp"
+
 namespace liftdyn {
-
-const char* integrator_kind_name(IntegratorKind kind) {
-  switch (kind) {
-    case IntegratorKind::kRk45:
-      return "rk45";
-    case IntegratorKind::kCvode:
-      return "cvode";
-    case IntegratorKind::kExact:
-      return "exact";
-  }
-  return "unknown";
-}
-
-IntegratorKind parse_integrator_kind(const std::string& text) {
-  if (text == "rk45") return IntegratorKind::kRk45;
-  if (text == "cvode") return IntegratorKind::kCvode;
-  if (text == "exact") return IntegratorKind::kExact;
-  throw std::invalid_argument(
-      fmt::format("parse_integrator_kind: expected rk45, cvode or exact, got '{}'", text));
-}
 
 LtiResult rk45_integrate_lti(const LtiProblem& problem, const numerics::Rk45Options& options,
                              const LtiObserver& observer) {
-  problem.validate("rk45_integrate_lti");
+  if (auto finished = detail::start_lti_run(problem, observer, "rk45_integrate_lti")) return *finished;
   LtiResult result;
   StateVector& x = result.x_final;
   x = problem.x0;
   const bool grid = problem.output_step > 0.0 && observer;
-  if (grid && !observer(0.0, x)) {
-    result.summary.status = numerics::IntegrationStatus::kStopped;
-    result.summary.message = "stopped by the observer at t = 0";
-    return result;
-  }
-  if (x.allFinite() && problem.stop_norm(x) >= problem.stop_threshold) {
-    result.summary.status = numerics::IntegrationStatus::kStopped;
-    result.summary.message = "stop threshold reached at t = 0";
-    return result;
-  }
   const StateMatrix& A = problem.A;
   auto rhs = [&A](double, const StateVector& state, StateVector& dxdt) { dxdt.noalias() = A * state; };
   const long points = grid ? numerics::time_grid_size(problem.t_end, problem.output_step) : 0;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "internal/argument_checks.hpp"
+#include "internal/lti_run_start.hpp"
 
 namespace liftdyn {
 
@@ -20,4 +21,28 @@ void LtiProblem::validate(const char* caller) const {
         fmt::format("{}: stop_threshold must be > 0, got {}", caller, stop_threshold));
 }
 
+namespace detail {
+
+std::optional<LtiResult> start_lti_run(const LtiProblem& problem, const LtiObserver& observer,
+                                       const char* caller) {
+  problem.validate(caller);
+  LtiResult result;
+  result.x_final = problem.x0;
+  auto finished = [&](numerics::IntegrationStatus status, const char* message) {
+    result.summary.status = status;
+    result.summary.message = message;
+    return std::optional<LtiResult>(result);
+  };
+  if (!problem.x0.allFinite())
+    return finished(numerics::IntegrationStatus::kNonFiniteState, "non-finite initial state at t = 0");
+  if (problem.output_step > 0.0 && observer && !observer(0.0, problem.x0))
+    return finished(numerics::IntegrationStatus::kStopped, "stopped by the observer at t = 0");
+  if (problem.stop_norm(problem.x0) >= problem.stop_threshold)
+    return finished(numerics::IntegrationStatus::kStopped, "stop threshold reached at t = 0");
+  if (problem.t_end == 0.0)
+    return finished(numerics::IntegrationStatus::kSuccess, "nothing to do: t_end = 0");
+  return std::nullopt;
+}
+
+}  // namespace detail
 }  // namespace liftdyn

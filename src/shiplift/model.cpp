@@ -15,17 +15,6 @@ constexpr int idx(Dof d) { return static_cast<int>(d); }
 
 }  // namespace
 
-const char* model_variant_name(ModelVariant variant) {
-  return variant == ModelVariant::kEq12 ? "eq12" : "appendix-a";
-}
-
-ModelVariant parse_model_variant(const std::string& text) {
-  if (text == "eq12") return ModelVariant::kEq12;
-  if (text == "appendix-a") return ModelVariant::kAppendixA;
-  throw std::invalid_argument("parse_model_variant: unknown model '" + text +
-                              "' (expected eq12 or appendix-a)");
-}
-
 SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, ModelVariant variant) {
   p.validate();
   detail::require_positive("assemble_second_order", "a", a);

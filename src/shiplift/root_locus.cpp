@@ -15,6 +15,13 @@
 namespace liftdyn {
 namespace {
 
+// Crossing refinement: Brent on Re(lambda(a)) of one branch. Each probe is a full eigen decomposition,
+// whose eigenvalues carry a backward error of about 1e-15 |A|; a relative bracket of 1e-12 m/m is
+// well above that noise and far below any physical tolerance on a. Brent needs about 10 iterations
+// here; 200 is a cap that only a pathological branch reaches (kMaxIterations is then reported).
+constexpr double kCrossingTolerance = 1e-12;
+constexpr int kCrossingIterations = 200;
+
 constexpr int n = kNumStates;
 using CostMatrix = Eigen::Matrix<double, n, n>;
 
@@ -133,7 +140,7 @@ RootLocus root_locus(const LiftParameters& p, const RootLocusOptions& o) {
       c.step = static_cast<int>(k);
       c.direction = s1 - s0 > 0 ? 1 : -1;
       c.refinement = numerics::brent([&](double a) { return on_branch(a).real(); }, a0, a1, l0.real(),
-                                     l1.real(), 1e-12, 200);
+                                     l1.real(), kCrossingTolerance, kCrossingIterations);
       c.a = c.refinement.root;
       c.eigenvalue = on_branch(c.a);
       const SecondOrderSystem system = assemble_second_order(p, c.a, o.variant);

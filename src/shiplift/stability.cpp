@@ -208,18 +208,6 @@ HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b,
   return h;
 }
 
-const char* verdict_name(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::kStable:
-      return "stable";
-    case Verdict::kMarginal:
-      return "marginal";
-    case Verdict::kUnstable:
-      return "unstable";
-  }
-  return "?";
-}
-
 double marginal_band(const ComplexStateVector& lambda) {
   return kMarginalRelativeTolerance * std::max(1.0, lambda.cwiseAbs().maxCoeff());
 }

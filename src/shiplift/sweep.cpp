@@ -72,7 +72,7 @@ SweepRow evaluate_row(const LiftParameters& base, const SweepOptions& o, double 
         "(static, eigen undefined)");
   } else {
     const CriticalDistance s0 = a_cr_static(no_counterweight_ropes, critical);
-    if (!found(s0)) reasons.push_back(std::string("static at t2 -> 0: ") + critical_status_name(s0.status));
+    if (!found(s0)) reasons.push_back(std::string("static at t2 -> 0: ") + enum_name(s0.status));
     row.xi_static = ratio(found(s0), row.a_dprime_eq29);
     if (p.t2 == 0.0) {
       reasons.emplace_back(
@@ -80,11 +80,11 @@ SweepRow evaluate_row(const LiftParameters& base, const SweepOptions& o, double 
     } else {
       const CriticalDistance s = a_cr_static(p, critical);
       row.a_cr_static = found(s);
-      if (!row.a_cr_static) reasons.push_back(std::string("static: ") + critical_status_name(s.status));
+      if (!row.a_cr_static) reasons.push_back(std::string("static: ") + enum_name(s.status));
       row.eta_static = ratio(row.a_cr_static, found(s0));
       const CriticalDistance e = a_cr_eigen(p, critical);
       row.a_cr_eigen = found(e);
-      if (!row.a_cr_eigen) reasons.push_back(std::string("eigen: ") + critical_status_name(e.status));
+      if (!row.a_cr_eigen) reasons.push_back(std::string("eigen: ") + enum_name(e.status));
     }
   }
 

@@ -105,7 +105,7 @@ TEST(DigitalStages, EqualStagesRecoverPiOverTwo) {
   const Pendulum p = pendulum(7.0);
   const double k = p.omega();
   const DigitalStages s = solve_digital_stages(p, 1.0, 1.2 / k, 1.2 / k);
-  ASSERT_EQ(s.status, StageSolveStatus::kConverged) << stage_solve_status_name(s.status);
+  ASSERT_EQ(s.status, StageSolveStatus::kConverged) << enum_name(s.status);
   EXPECT_NEAR(k * s.t1, kPi / 2.0, kExactTolerance);
   EXPECT_NEAR(k * s.t2, kPi / 2.0, kExactTolerance);
   EXPECT_NEAR(k * s.t3, kPi / 2.0, kExactTolerance);
@@ -119,7 +119,7 @@ TEST(DigitalStages, OtherRatioSolvesEq20AndDampsTheSway) {
   const double k = p.omega();
   const double K = 2.0 / 3.0;
   const DigitalStages s = solve_digital_stages(p, K, 7.5 / k, 5.5 / k);
-  ASSERT_EQ(s.status, StageSolveStatus::kConverged) << stage_solve_status_name(s.status);
+  ASSERT_EQ(s.status, StageSolveStatus::kConverged) << enum_name(s.status);
   EXPECT_LE(stage_equation_residual(k * s.t1, k * s.t2, K).norm(), 1e-12);
   EXPECT_NEAR(k * s.t1, 6.0 * std::acos(0.25), 1e-10);
   EXPECT_NEAR(s.t3, K * s.t1, kExactTolerance);

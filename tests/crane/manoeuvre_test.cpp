@@ -74,8 +74,8 @@ TEST(Manoeuvre, RobustnessCurveIsZeroAtTheExactLength) {
   for (const Method method :
        {Method::kAdaptive, Method::kDigital, Method::kOptimal, Method::kZv, Method::kZvd}) {
     const Manoeuvre m = plan_manoeuvre(request(method, 7.0, 1.05, 5.0));
-    EXPECT_LT(residual_sway(m, 0.0), kResidualTolerance) << method_name(method);
-    EXPECT_GT(residual_sway(m, 0.2), 1e-4) << method_name(method);
+    EXPECT_LT(residual_sway(m, 0.0), kResidualTolerance) << enum_name(method);
+    EXPECT_GT(residual_sway(m, 0.2), 1e-4) << enum_name(method);
   }
 }
 
@@ -114,7 +114,7 @@ TEST(Manoeuvre, BadRequestsNameTheValue) {
                      "T = 0.05 s is too short");
   expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, 300.0)); },
                      "T = 300 s is too long");
-  expect_throws_with([] { parse_method("fast"); }, "unknown method 'fast'");
+  expect_throws_with([] { parse_enum<crane::Method>("fast"); }, "unknown method 'fast'");
   ManoeuvreRequest r = request(Method::kOptimal, 7.0, 1.05, 5.3);
   r.u_max = 0.05;
   expect_throws_with([&] { plan_manoeuvre(r); }, "u_max = 0.05");

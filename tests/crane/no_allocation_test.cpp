@@ -25,7 +25,7 @@ TEST(NoAllocation, ResidualSwayOfEveryMethod) {
     const long before = test::g_allocations.load();
     double sum = 0.0;
     for (int j = 0; j < 10; ++j) sum += residual_sway(m, -0.2 + 0.04 * j);
-    EXPECT_EQ(test::g_allocations.load() - before, 0) << method_name(method);
+    EXPECT_EQ(test::g_allocations.load() - before, 0) << enum_name(method);
     EXPECT_GT(sum, 0.0);
   }
 }

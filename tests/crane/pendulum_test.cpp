@@ -31,7 +31,7 @@ TEST(Pendulum, RejectsBadLength) {
   expect_throws_with([] { pendulum(-2.5).validate(); }, "got -2.5");
   expect_throws_with([] { velocity_change(Task::kBrake, -1.0); },
                      "velocity_change: V must be finite and >= 0, got -1");
-  expect_throws_with([] { parse_task("stop"); }, "'stop'");
+  expect_throws_with([] { parse_enum<crane::Task>("stop"); }, "'stop'");
 }
 
 TEST(Pendulum, ConstantAccelerationMatchesRk45) {

@@ -15,10 +15,10 @@ TEST(IntegrationSummary, FailedMeansTheIntegratorCouldNotGoOn) {
   for (IntegrationStatus status : {IntegrationStatus::kStepSizeUnderflow, IntegrationStatus::kMaxSteps,
                                    IntegrationStatus::kNonFiniteState, IntegrationStatus::kSolverFailure}) {
     summary.status = status;
-    EXPECT_TRUE(summary.failed()) << integration_status_name(status);
+    EXPECT_TRUE(summary.failed()) << enum_name(status);
   }
-  EXPECT_STREQ(integration_status_name(IntegrationStatus::kSolverFailure), "solver-failure");
-  EXPECT_STREQ(integration_status_name(IntegrationStatus::kMaxSteps), "max-steps");
+  EXPECT_STREQ(enum_name(IntegrationStatus::kSolverFailure), "solver-failure");
+  EXPECT_STREQ(enum_name(IntegrationStatus::kMaxSteps), "max-steps");
 }
 
 }  // namespace

@@ -269,9 +269,9 @@ TEST(Rk45, CallerMistakesThrow) {
 }
 
 TEST(Rk45, StatusNamesAreDistinct) {
-  EXPECT_STREQ(integration_status_name(IntegrationStatus::kSuccess), "success");
-  EXPECT_STREQ(integration_status_name(IntegrationStatus::kStepSizeUnderflow), "step-size-underflow");
-  EXPECT_STREQ(integration_status_name(IntegrationStatus::kNonFiniteState), "non-finite-state");
+  EXPECT_STREQ(enum_name(IntegrationStatus::kSuccess), "success");
+  EXPECT_STREQ(enum_name(IntegrationStatus::kStepSizeUnderflow), "step-size-underflow");
+  EXPECT_STREQ(enum_name(IntegrationStatus::kNonFiniteState), "non-finite-state");
 }
 
 }  // namespace

@@ -89,8 +89,7 @@ TEST(CriticalDistance, TimeMethodMatchesEigenForBothModelVariants) {
     eigen_options.variant = variant;
     const CriticalDistance t = a_cr_time(p, time);
     ASSERT_EQ(t.status, CriticalStatus::kFound) << t.message;
-    EXPECT_TRUE(test::RelNear(t.a_cr, a_cr_eigen(p, eigen_options).a_cr, 2e-3))
-        << model_variant_name(variant);
+    EXPECT_TRUE(test::RelNear(t.a_cr, a_cr_eigen(p, eigen_options).a_cr, 2e-3)) << enum_name(variant);
     EXPECT_GT(t.evaluations, 10);  // bracket search + bisection from a0 to 1 mm: 17 runs of 500 s
     EXPECT_NE(t.message.find("time domain"), std::string::npos) << t.message;
   }

@@ -99,9 +99,9 @@ TEST(Cvode, OptionsAndNamesAreChecked) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("CvodeOptions: atol"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(parse_cvode_method("adams"), CvodeMethod::kAdams);
-  EXPECT_STREQ(cvode_method_name(CvodeMethod::kBdf), "bdf");
-  EXPECT_THROW(parse_cvode_method("rk4"), std::invalid_argument);
+  EXPECT_EQ(parse_enum<CvodeMethod>("adams"), CvodeMethod::kAdams);
+  EXPECT_STREQ(enum_name(CvodeMethod::kBdf), "bdf");
+  EXPECT_THROW(parse_enum<CvodeMethod>("rk4"), std::invalid_argument);
 }
 
 }  // namespace

@@ -34,18 +34,18 @@ TEST(Divergence, VerdictsOfTheSyntheticFamily) {
   for (IntegratorKind kind : {IntegratorKind::kRk45, IntegratorKind::kCvode, IntegratorKind::kExact}) {
     const DivergenceRun bounded =
         classify_run(test::synthetic_family(3.0, 0.0), pitch_disturbance(), rule, with(kind));
-    EXPECT_EQ(bounded.verdict, RunVerdict::kBounded) << integrator_kind_name(kind);
+    EXPECT_EQ(bounded.verdict, RunVerdict::kBounded) << enum_name(kind);
     EXPECT_EQ(bounded.integration.summary.t_final, rule.t_end);
     const DivergenceRun converging =
         classify_run(test::synthetic_family(3.0, 1.0), pitch_disturbance(), rule, with(kind));
-    EXPECT_EQ(converging.verdict, RunVerdict::kConverging) << integrator_kind_name(kind);
+    EXPECT_EQ(converging.verdict, RunVerdict::kConverging) << enum_name(kind);
     // q'' = q: ||x||_w = cosh t reaches 2 ||x0||_w at acosh 2 = 1.32 s; the run stops there.
     const DivergenceRun diverging =
         classify_run(test::synthetic_family(1.0, 0.0), pitch_disturbance(), rule, with(kind));
-    EXPECT_EQ(diverging.verdict, RunVerdict::kDiverging) << integrator_kind_name(kind);
+    EXPECT_EQ(diverging.verdict, RunVerdict::kDiverging) << enum_name(kind);
     EXPECT_EQ(diverging.integration.summary.status, numerics::IntegrationStatus::kStopped);
     EXPECT_GE(diverging.max_growth, rule.growth_factor);
-    EXPECT_LT(diverging.integration.summary.t_final, 1.32 + rule.sample_step) << integrator_kind_name(kind);
+    EXPECT_LT(diverging.integration.summary.t_final, 1.32 + rule.sample_step) << enum_name(kind);
   }
 }
 
@@ -82,7 +82,7 @@ TEST(Divergence, TimeDomainCriticalDistanceMatchesEigenOnEveryLift) {
                                                         paper_initial_state(), p.a0, options);
         ASSERT_EQ(b.status, BisectionStatus::kFound) << p.name << ": " << b.message;
         EXPECT_TRUE(test::RelNear(b.a_cr, eigen.a_cr, kTimeVsEigen))
-            << p.name << (undamped ? " undamped " : " damped ") << integrator_kind_name(kind);
+            << p.name << (undamped ? " undamped " : " damped ") << enum_name(kind);
       }
     }
   }
@@ -102,7 +102,7 @@ TEST(Divergence, CvodeClassifiesEveryLiftWithinTheAgreementBand) {
                                                paper_initial_state(), rule, with(IntegratorKind::kCvode));
       EXPECT_EQ(below.verdict, RunVerdict::kDiverging) << p.name << ": " << below.integration.summary.message;
       EXPECT_TRUE(above.verdict == RunVerdict::kConverging || above.verdict == RunVerdict::kBounded)
-          << p.name << ": " << run_verdict_name(above.verdict);
+          << p.name << ": " << enum_name(above.verdict);
     }
   }
 }
@@ -142,7 +142,7 @@ TEST(Divergence, DivergingLiftRunStopsEarlyAndSaysSo) {
         classify_run(state_matrix(p, a), paper_initial_state(), DivergenceRule{}, with(kind));
     EXPECT_EQ(run.verdict, RunVerdict::kDiverging);
     EXPECT_EQ(run.integration.summary.status, numerics::IntegrationStatus::kStopped);
-    EXPECT_LT(run.integration.summary.t_final, 0.5 * kPaperSimulationTime) << integrator_kind_name(kind);
+    EXPECT_LT(run.integration.summary.t_final, 0.5 * kPaperSimulationTime) << enum_name(kind);
     EXPECT_NE(run.integration.summary.message.find("threshold"), std::string::npos)
         << run.integration.summary.message;
   }

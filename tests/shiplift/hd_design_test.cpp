@@ -60,11 +60,11 @@ void expect_kkt(const HdOptimum& o, const HdBox& box) {
   for (int k = 0; k < 2; ++k) {
     const HdVariableKkt& v = o.kkt[static_cast<std::size_t>(k)];
     if (v.at_lower || v.at_upper) {
-      EXPECT_GE(v.multiplier, 0.0) << hd_criterion_name(o.criterion) << " variable " << k;
+      EXPECT_GE(v.multiplier, 0.0) << enum_name(o.criterion) << " variable " << k;
     } else {
       EXPECT_EQ(v.multiplier, 0.0);
       EXPECT_LE(std::abs(v.derivative) * width[k] / o.a_min, kStationarity)
-          << hd_criterion_name(o.criterion) << " variable " << k;
+          << enum_name(o.criterion) << " variable " << k;
     }
   }
 }
@@ -79,8 +79,8 @@ void expect_matches_grid(const HdOptimum& o, const HdGrid& g,
       at = k;
     }
   }
-  EXPECT_LE(o.a_min, best * (1.0 + kNotWorseThanGrid)) << hd_criterion_name(o.criterion);
-  EXPECT_GE(o.a_min, best * (1.0 - kGridResolution)) << hd_criterion_name(o.criterion);
+  EXPECT_LE(o.a_min, best * (1.0 + kNotWorseThanGrid)) << enum_name(o.criterion);
+  EXPECT_GE(o.a_min, best * (1.0 - kGridResolution)) << enum_name(o.criterion);
   const std::size_t nd = g.d.size();
   EXPECT_NEAR(o.H, g.H[at / nd], g.H[1] - g.H[0]);
   EXPECT_NEAR(o.d, g.d[at % nd], g.d[1] - g.d[0]);

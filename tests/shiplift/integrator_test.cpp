@@ -97,7 +97,7 @@ TEST(Integrator, EnergyDriftIsBoundedOnTheUndampedLift) {
       return true;
     });
     ASSERT_EQ(result.summary.status, numerics::IntegrationStatus::kSuccess) << result.summary.message;
-    EXPECT_LT(drift, c.bound) << integrator_kind_name(c.kind);
+    EXPECT_LT(drift, c.bound) << enum_name(c.kind);
   }
 }
 
@@ -117,18 +117,6 @@ TEST(Integrator, Rk45OnTheOscillatorsMatchesClosedForm) {
   ASSERT_EQ(result.summary.status, numerics::IntegrationStatus::kSuccess);
   constexpr double kGlobalTolerance = 1e-6;  // dense output of order 4 at rtol 1e-9
   EXPECT_LT(worst, kGlobalTolerance);
-}
-
-TEST(Integrator, KindsParseAndPrint) {
-  for (IntegratorKind kind : {IntegratorKind::kRk45, IntegratorKind::kCvode, IntegratorKind::kExact})
-    EXPECT_EQ(parse_integrator_kind(integrator_kind_name(kind)), kind);
-  try {
-    parse_integrator_kind("euler");
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("parse_integrator_kind"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("euler"), std::string::npos);
-  }
 }
 
 TEST(Integrator, InvalidProblemThrowsWithCallerName) {

@@ -155,9 +155,9 @@ TEST(Model, RejectsBadDistanceAndParameters) {
 }
 
 TEST(Model, VariantNamesRoundTrip) {
-  EXPECT_EQ(parse_model_variant("eq12"), ModelVariant::kEq12);
-  EXPECT_EQ(parse_model_variant(model_variant_name(ModelVariant::kAppendixA)), ModelVariant::kAppendixA);
-  EXPECT_THROW(parse_model_variant("eq13"), std::invalid_argument);
+  EXPECT_EQ(parse_enum<ModelVariant>("eq12"), ModelVariant::kEq12);
+  EXPECT_EQ(parse_enum<ModelVariant>(enum_name(ModelVariant::kAppendixA)), ModelVariant::kAppendixA);
+  EXPECT_THROW(parse_enum<ModelVariant>("eq13"), std::invalid_argument);
 }
 
 }  // namespace

@@ -136,8 +136,8 @@ TEST(Verdict, HurwitzAgreesWithSpectralAbscissaOverASeededSweep) {
     const double a = distance(rng);
     if (std::abs(a - a_cr) < 1e-6 * a_cr) continue;  // the marginal point itself
     const StabilityReport report = analyze_stability(state_matrix(p, a));
-    EXPECT_TRUE(report.verdicts_agree) << "a = " << a << ": spectral " << verdict_name(report.verdict)
-                                       << ", Hurwitz " << verdict_name(report.hurwitz_verdict);
+    EXPECT_TRUE(report.verdicts_agree) << "a = " << a << ": spectral " << enum_name(report.verdict)
+                                       << ", Hurwitz " << enum_name(report.hurwitz_verdict);
     EXPECT_EQ(report.verdict, a > a_cr ? Verdict::kStable : Verdict::kUnstable) << "a = " << a;
     EXPECT_EQ(report.sign_changes == 0, a > a_cr) << "a = " << a;
     (a > a_cr ? stable : unstable)++;

@@ -18,9 +18,9 @@ TEST(Types, StateOrderOfEq15InterleavesVelocityAndPosition) {
 
 TEST(Types, DofNamesAreDistinct) {
   std::set<std::string> names;
-  for (int i = 0; i < kNumDof; ++i) names.insert(dof_name(static_cast<Dof>(i)));
+  for (int i = 0; i < kNumDof; ++i) names.insert(enum_name(static_cast<Dof>(i)));
   EXPECT_EQ(names.size(), static_cast<std::size_t>(kNumDof));
-  EXPECT_STREQ(dof_name(Dof::kAlpha), "alpha");
+  EXPECT_STREQ(enum_name(Dof::kAlpha), "alpha");
 }
 
 }  // namespace

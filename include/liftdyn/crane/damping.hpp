@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "liftdyn/crane/pendulum.hpp"
+#include "liftdyn/enum_names.hpp"
 
 namespace liftdyn::crane {
 
@@ -86,9 +87,6 @@ enum class StageSolveStatus {
   kNonPositiveStage,  ///< Converged to a root with t_I <= 0 or t_II < 0.
 };
 
-/// "converged", "max-iterations", "singular-jacobian" or "non-positive-stage".
-const char* stage_solve_status_name(StageSolveStatus status);
-
 /// Options of the stage-equation solver (Gauss-Newton on Eq. 20 in the phases k t).
 struct StageSolveOptions {
   int max_iterations = 50;
@@ -122,3 +120,27 @@ DigitalStages solve_digital_stages(const Pendulum& pendulum, double K, double t1
                                    const StageSolveOptions& options = {});
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+/// Names of crane::Shaper (enum_names.hpp).
+template <>
+struct EnumNames<crane::Shaper> {
+  static constexpr const char* kWhat = "shaper";
+  static constexpr std::array kEntries{std::pair{crane::Shaper::kZv, "zv"},
+                                       std::pair{crane::Shaper::kZvd, "zvd"},
+                                       std::pair{crane::Shaper::kEi, "ei"}};
+};
+
+/// Names of crane::StageSolveStatus (enum_names.hpp).
+template <>
+struct EnumNames<crane::StageSolveStatus> {
+  static constexpr const char* kWhat = "stage-solve status";
+  static constexpr std::array kEntries{
+      std::pair{crane::StageSolveStatus::kConverged, "converged"},
+      std::pair{crane::StageSolveStatus::kMaxIterations, "max-iterations"},
+      std::pair{crane::StageSolveStatus::kSingularJacobian, "singular-jacobian"},
+      std::pair{crane::StageSolveStatus::kNonPositiveStage, "non-positive-stage"}};
+};
+
+}  // namespace liftdyn

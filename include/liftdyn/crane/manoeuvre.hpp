@@ -12,6 +12,7 @@
 #include "liftdyn/crane/damping.hpp"
 #include "liftdyn/crane/optimal.hpp"
 #include "liftdyn/crane/pendulum.hpp"
+#include "liftdyn/enum_names.hpp"
 
 namespace liftdyn::crane {
 
@@ -28,11 +29,6 @@ enum class Method {
 /// All methods in the order above.
 inline constexpr Method kAllMethods[] = {Method::kAdaptive, Method::kDigital, Method::kOptimal,
                                          Method::kZv,       Method::kZvd,     Method::kEi};
-
-/// "adaptive", "digital", "optimal", "zv", "zvd" or "ei".
-const char* method_name(Method method);
-/// Parses a method name; throws std::invalid_argument("parse_method: unknown method 'x' ...").
-Method parse_method(const std::string& text);
 
 /// What to plan.
 struct ManoeuvreRequest {
@@ -108,3 +104,17 @@ inline constexpr int kSummaryPointsPerPeriod = 512;
 ManoeuvreSummary summarize(const Manoeuvre& manoeuvre, const TrolleyData& trolley);
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+/// Names of crane::Method (enum_names.hpp).
+template <>
+struct EnumNames<crane::Method> {
+  static constexpr const char* kWhat = "method";
+  static constexpr std::array kEntries{
+      std::pair{crane::Method::kAdaptive, "adaptive"}, std::pair{crane::Method::kDigital, "digital"},
+      std::pair{crane::Method::kOptimal, "optimal"},   std::pair{crane::Method::kZv, "zv"},
+      std::pair{crane::Method::kZvd, "zvd"},           std::pair{crane::Method::kEi, "ei"}};
+};
+
+}  // namespace liftdyn

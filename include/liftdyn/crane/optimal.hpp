@@ -13,7 +13,8 @@
 #include <Eigen/Core>
 
 #include "liftdyn/crane/pendulum.hpp"
-#include "liftdyn/numerics/rk45.hpp"
+#include "liftdyn/numerics/integration_summary.hpp"
+#include "liftdyn/numerics/rk45_options.hpp"
 #include "liftdyn/numerics/shooting.hpp"
 
 namespace liftdyn::crane {

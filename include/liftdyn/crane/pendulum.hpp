@@ -13,6 +13,7 @@
 #include <string>
 
 #include "liftdyn/constants.hpp"
+#include "liftdyn/enum_names.hpp"
 
 namespace liftdyn::crane {
 
@@ -35,11 +36,6 @@ struct Pendulum {
 /// The two non-stationary regimes of paper 2: braking from V to rest, Eq. (7), and accelerating
 /// from rest to V, Eq. (6). Both start and end with psi = psi' = 0.
 enum class Task { kBrake, kAccelerate };
-
-/// "brake" or "accelerate".
-const char* task_name(Task task);
-/// Parses "brake" / "accelerate"; throws std::invalid_argument naming the text otherwise.
-Task parse_task(const std::string& text);
 
 /// Trolley velocities at the start and the end of a task [m/s], Eqs. (6)-(7).
 struct VelocityChange {
@@ -95,3 +91,15 @@ double resistance_force(const TrolleyData& trolley, double v, double g = kStanda
 double drive_force(const TrolleyData& trolley, const Pendulum& pendulum, const SwayState& x, double u);
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+/// Names of crane::Task (enum_names.hpp).
+template <>
+struct EnumNames<crane::Task> {
+  static constexpr const char* kWhat = "task";
+  static constexpr std::array kEntries{std::pair{crane::Task::kBrake, "brake"},
+                                       std::pair{crane::Task::kAccelerate, "accelerate"}};
+};
+
+}  // namespace liftdyn

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/enum_names.hpp"
+
 namespace liftdyn::numerics {
 
 /// Options of minimize_on_box(). Every pass has an evaluation budget (NLopt's maxeval).
@@ -28,8 +30,6 @@ enum class SearchStatus {
   kRoundoffLimited,  ///< NLopt stopped on round-off; `x` is usable (the best point seen).
   kFailed,           ///< NLopt reported an error or the objective was never finite.
 };
-/// "converged", "evaluation_limit", "roundoff_limited" or "failed".
-const char* search_status_name(SearchStatus status);
 
 /// What a search did: evaluations of each pass and NLopt's result codes as text.
 struct SearchSummary {
@@ -57,3 +57,18 @@ BoxMinimum minimize_on_box(const std::function<double(const std::vector<double>&
                            const BoxSearchOptions& options = {});
 
 }  // namespace liftdyn::numerics
+
+namespace liftdyn {
+
+/// Names of numerics::SearchStatus (enum_names.hpp).
+template <>
+struct EnumNames<numerics::SearchStatus> {
+  static constexpr const char* kWhat = "search status";
+  static constexpr std::array kEntries{
+      std::pair{numerics::SearchStatus::kConverged, "converged"},
+      std::pair{numerics::SearchStatus::kEvaluationLimit, "evaluation-limit"},
+      std::pair{numerics::SearchStatus::kRoundoffLimited, "roundoff-limited"},
+      std::pair{numerics::SearchStatus::kFailed, "failed"}};
+};
+
+}  // namespace liftdyn

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
+
 namespace liftdyn::numerics {
 
 /// How an integration ended.
@@ -16,25 +18,6 @@ enum class IntegrationStatus {
   kNonFiniteState,     ///< The state or its derivative became NaN or infinite.
   kSolverFailure,      ///< A solver library reported an error flag (the message names it).
 };
-
-/// "success", "stopped", "step-size-underflow", "max-steps", "non-finite-state", "solver-failure".
-inline const char* integration_status_name(IntegrationStatus status) {
-  switch (status) {
-    case IntegrationStatus::kSuccess:
-      return "success";
-    case IntegrationStatus::kStopped:
-      return "stopped";
-    case IntegrationStatus::kStepSizeUnderflow:
-      return "step-size-underflow";
-    case IntegrationStatus::kMaxSteps:
-      return "max-steps";
-    case IntegrationStatus::kNonFiniteState:
-      return "non-finite-state";
-    case IntegrationStatus::kSolverFailure:
-      return "solver-failure";
-  }
-  return "unknown";
-}
 
 /// Counters and outcome of one integration run.
 struct IntegrationSummary {
@@ -53,3 +36,20 @@ struct IntegrationSummary {
 };
 
 }  // namespace liftdyn::numerics
+
+namespace liftdyn {
+
+/// Names of numerics::IntegrationStatus (enum_names.hpp).
+template <>
+struct EnumNames<numerics::IntegrationStatus> {
+  static constexpr const char* kWhat = "integration status";
+  static constexpr std::array kEntries{
+      std::pair{numerics::IntegrationStatus::kSuccess, "success"},
+      std::pair{numerics::IntegrationStatus::kStopped, "stopped"},
+      std::pair{numerics::IntegrationStatus::kStepSizeUnderflow, "step-size-underflow"},
+      std::pair{numerics::IntegrationStatus::kMaxSteps, "max-steps"},
+      std::pair{numerics::IntegrationStatus::kNonFiniteState, "non-finite-state"},
+      std::pair{numerics::IntegrationStatus::kSolverFailure, "solver-failure"}};
+};
+
+}  // namespace liftdyn

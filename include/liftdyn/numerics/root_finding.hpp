@@ -8,14 +8,16 @@
 #include <limits>
 #include <utility>
 
+#include "liftdyn/enum_names.hpp"
+
 namespace liftdyn::numerics {
 
 /// Outcome of a bracketed root search.
 enum class RootStatus {
-  kConverged,      ///< |b - a| <= x_tolerance; `root` is the best estimate.
-  kNoSignChange,   ///< g keeps the sign of g(a_max) down to a_min.
-  kBadEndpoint,    ///< g(a_max) is not < 0.
-  kNonFinite,      ///< g returned NaN or inf at a probe.
+  kConverged,     ///< Bracket narrower than relative_tolerance * max(1, |root|); `root` is the best estimate.
+  kNoSignChange,  ///< g keeps the sign of g(a_max) down to a_min.
+  kBadEndpoint,   ///< g(a_max) is not < 0.
+  kNonFinite,     ///< g returned NaN or inf at a probe.
   kMaxIterations,  ///< Brent did not converge in max_iterations; `root` is the best estimate.
 };
 
@@ -26,7 +28,7 @@ struct RootSearchOptions {
   /// Ratio of successive probes a_{k+1} = a_k / step_ratio, > 1. Two roots closer than this ratio
   /// can hide each other (a sign change of g is found only if it is odd between probes).
   double step_ratio = 1.25;
-  /// Brent stops when the bracket is narrower than x_tolerance * max(1, |root|).
+  /// Brent stops when the bracket is narrower than relative_tolerance * max(1, |root|).
   double relative_tolerance = 1e-13;
   int max_iterations = 200;  ///< Brent iterations at most.
 };
@@ -153,3 +155,18 @@ RootSearchResult find_largest_root(Function&& g, const RootSearchOptions& option
 }
 
 }  // namespace liftdyn::numerics
+
+namespace liftdyn {
+
+/// Names of numerics::RootStatus (enum_names.hpp).
+template <>
+struct EnumNames<numerics::RootStatus> {
+  static constexpr const char* kWhat = "root-search status";
+  static constexpr std::array kEntries{std::pair{numerics::RootStatus::kConverged, "converged"},
+                                       std::pair{numerics::RootStatus::kNoSignChange, "no-sign-change"},
+                                       std::pair{numerics::RootStatus::kBadEndpoint, "bad-endpoint"},
+                                       std::pair{numerics::RootStatus::kNonFinite, "non-finite"},
+                                       std::pair{numerics::RootStatus::kMaxIterations, "max-iterations"}};
+};
+
+}  // namespace liftdyn

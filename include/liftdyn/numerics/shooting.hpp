@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
+
 namespace liftdyn::numerics {
 
 /// Outcome of a shooting solve.
@@ -22,23 +24,6 @@ enum class ShootingStatus {
   kFlowFailed,        ///< The flow map (integrator) reported a failure.
   kNoDescent,         ///< Backtracking could not reduce ||r|| (noise floor of the integrator).
 };
-
-/// "converged", "max-iterations", "singular-jacobian", "flow-failed" or "no-descent".
-inline const char* shooting_status_name(ShootingStatus status) {
-  switch (status) {
-    case ShootingStatus::kConverged:
-      return "converged";
-    case ShootingStatus::kMaxIterations:
-      return "max-iterations";
-    case ShootingStatus::kSingularJacobian:
-      return "singular-jacobian";
-    case ShootingStatus::kFlowFailed:
-      return "flow-failed";
-    case ShootingStatus::kNoDescent:
-      return "no-descent";
-  }
-  return "unknown";
-}
 
 /// Options of shoot(); defaults suit O(1) unknowns and an integrator accurate to about 1e-10.
 struct ShootingOptions {
@@ -70,7 +55,7 @@ struct ShootingResult {
   std::string brief_report() const {
     char buffer[160];
     std::snprintf(buffer, sizeof buffer, "shooting: %s after %d iterations (%d flows), |r| = %.2g",
-                  shooting_status_name(status), iterations, flow_evaluations, residual_norm);
+                  enum_name(status), iterations, flow_evaluations, residual_norm);
     return buffer;
   }
 };
@@ -154,3 +139,19 @@ ShootingResult<N, M> shoot(Flow&& flow, InitialState&& initial_state, TerminalRe
 }
 
 }  // namespace liftdyn::numerics
+
+namespace liftdyn {
+
+/// Names of numerics::ShootingStatus (enum_names.hpp).
+template <>
+struct EnumNames<numerics::ShootingStatus> {
+  static constexpr const char* kWhat = "shooting status";
+  static constexpr std::array kEntries{
+      std::pair{numerics::ShootingStatus::kConverged, "converged"},
+      std::pair{numerics::ShootingStatus::kMaxIterations, "max-iterations"},
+      std::pair{numerics::ShootingStatus::kSingularJacobian, "singular-jacobian"},
+      std::pair{numerics::ShootingStatus::kFlowFailed, "flow-failed"},
+      std::pair{numerics::ShootingStatus::kNoDescent, "no-descent"}};
+};
+
+}  // namespace liftdyn

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/numerics/root_finding.hpp"
 #include "liftdyn/shiplift/divergence.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
@@ -22,7 +23,6 @@ enum class CriticalStatus {
   kUnstableAtMaximum,  ///< Not stable even at a = a_max: no critical distance in (0, a_max].
   kFailed,             ///< The root finder did not converge or met a non-finite value.
 };
-const char* critical_status_name(CriticalStatus status);
 
 struct CriticalDistance {
   CriticalStatus status = CriticalStatus::kFailed;
@@ -62,5 +62,19 @@ struct TimeCriticalDistanceOptions {
 /// diverge, bisected to the tolerance from a bracket found from a0 (divergence.hpp states the rule).
 /// Uses the damping of `p` as given (pass p.undamped() for the undamped model). evaluations = runs.
 CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOptions& options = {});
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of CriticalStatus (enum_names.hpp).
+template <>
+struct EnumNames<CriticalStatus> {
+  static constexpr const char* kWhat = "critical-distance status";
+  static constexpr std::array kEntries{std::pair{CriticalStatus::kFound, "found"},
+                                       std::pair{CriticalStatus::kNoCrossing, "no-crossing"},
+                                       std::pair{CriticalStatus::kUnstableAtMaximum, "unstable-at-maximum"},
+                                       std::pair{CriticalStatus::kFailed, "failed"}};
+};
 
 }  // namespace liftdyn

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/shiplift/lti_problem.hpp"
 
 namespace liftdyn {
@@ -15,11 +16,6 @@ enum class CvodeMethod {
   kBdf,    ///< Backward differentiation formulas, orders 1-5 (CV_BDF), for stiff problems.
   kAdams,  ///< Adams-Moulton, orders 1-12 (CV_ADAMS), for non-stiff problems.
 };
-
-/// "bdf" or "adams".
-const char* cvode_method_name(CvodeMethod method);
-/// Parses "bdf" / "adams"; throws std::invalid_argument naming the value otherwise.
-CvodeMethod parse_cvode_method(const std::string& text);
 
 /// Options of cvode_integrate.
 struct CvodeOptions {
@@ -52,5 +48,17 @@ struct CvodeOptions {
 /// evaluations. Invalid problems or options throw std::invalid_argument.
 LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options,
                           const LtiObserver& observer = {});
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of CvodeMethod (enum_names.hpp).
+template <>
+struct EnumNames<CvodeMethod> {
+  static constexpr const char* kWhat = "CVODE method";
+  static constexpr std::array kEntries{std::pair{CvodeMethod::kBdf, "bdf"},
+                                       std::pair{CvodeMethod::kAdams, "adams"}};
+};
 
 }  // namespace liftdyn

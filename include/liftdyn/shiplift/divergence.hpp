@@ -25,6 +25,7 @@
 #include <functional>
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/shiplift/integrator.hpp"
 #include "liftdyn/shiplift/simulation.hpp"
 
@@ -52,8 +53,6 @@ enum class RunVerdict {
   kBounded,     ///< Not diverging and not decaying (the undamped stable model).
   kFailed,      ///< The integrator failed (summary says why); no verdict.
 };
-/// "diverging", "converging", "bounded", "failed".
-const char* run_verdict_name(RunVerdict verdict);
 
 /// One classified run.
 struct DivergenceRun {
@@ -86,8 +85,6 @@ enum class BisectionStatus {
   kDivergingAtMaximum,  ///< Runs diverge up to a_max.
   kFailed,              ///< A run failed (message has the integrator's message).
 };
-/// "found", "no-divergence", "diverging-at-maximum", "failed".
-const char* bisection_status_name(BisectionStatus status);
 
 struct DivergenceBisection {
   BisectionStatus status = BisectionStatus::kFailed;
@@ -104,5 +101,28 @@ struct DivergenceBisection {
 DivergenceBisection bisect_divergence(const std::function<StateMatrix(double a)>& state_matrix_at,
                                       const StateVector& x0, double a_start,
                                       const DivergenceBisectionOptions& options);
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of RunVerdict (enum_names.hpp).
+template <>
+struct EnumNames<RunVerdict> {
+  static constexpr const char* kWhat = "run verdict";
+  static constexpr std::array kEntries{
+      std::pair{RunVerdict::kDiverging, "diverging"}, std::pair{RunVerdict::kConverging, "converging"},
+      std::pair{RunVerdict::kBounded, "bounded"}, std::pair{RunVerdict::kFailed, "failed"}};
+};
+
+/// Names of BisectionStatus (enum_names.hpp).
+template <>
+struct EnumNames<BisectionStatus> {
+  static constexpr const char* kWhat = "bisection status";
+  static constexpr std::array kEntries{
+      std::pair{BisectionStatus::kFound, "found"}, std::pair{BisectionStatus::kNoDivergence, "no-divergence"},
+      std::pair{BisectionStatus::kDivergingAtMaximum, "diverging-at-maximum"},
+      std::pair{BisectionStatus::kFailed, "failed"}};
+};
 
 }  // namespace liftdyn

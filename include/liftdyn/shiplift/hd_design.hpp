@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/numerics/box_search.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
@@ -47,8 +48,6 @@ enum class HdCriterion {
   kEq18,    ///< Eq. (18) as printed (paper 1's choice).
   kStatic,  ///< The engine's exact criterion: the root of det S(a) = 0 (a_cr_static()).
 };
-/// "eq18" or "static".
-const char* hd_criterion_name(HdCriterion criterion);
 
 /// The lift with H [m] and d [m] set, K from Eq. (32) with options.N and options.E, and
 /// R = options.hoist_diameter_ratio * d / 2. Throws std::invalid_argument when H or d is not > 0.
@@ -82,7 +81,7 @@ struct HdOptimum {
   double d = 0.0;                    ///< [m]
   double a_min = 0.0;                ///< a(H, d) at the optimum [m].
   double K = 0.0;                    ///< Eq. (32) at the optimum [N/m].
-  double R = 0.0;                    ///< 33 d [m].
+  double R = 0.0;                    ///< hoist_diameter_ratio d / 2 [m] (33 d with the paper's ratio).
   std::array<HdVariableKkt, 2> kkt;  ///< [0]: H, [1]: d.
   numerics::SearchSummary summary;
 };
@@ -109,5 +108,17 @@ struct HdGrid {
 };
 HdGrid evaluate_hd_grid(const LiftParameters& base, int nH, int nd, const HdDesignOptions& options = {},
                         int threads = 0);
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of HdCriterion (enum_names.hpp).
+template <>
+struct EnumNames<HdCriterion> {
+  static constexpr const char* kWhat = "criterion";
+  static constexpr std::array kEntries{std::pair{HdCriterion::kEq18, "eq18"},
+                                       std::pair{HdCriterion::kStatic, "static"}};
+};
 
 }  // namespace liftdyn

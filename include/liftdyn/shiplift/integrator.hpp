@@ -5,7 +5,8 @@
 
 #include <string>
 
-#include "liftdyn/numerics/rk45.hpp"
+#include "liftdyn/enum_names.hpp"
+#include "liftdyn/numerics/rk45_options.hpp"
 #include "liftdyn/shiplift/cvode_integrator.hpp"
 #include "liftdyn/shiplift/exact_propagator.hpp"
 #include "liftdyn/shiplift/lti_problem.hpp"
@@ -14,11 +15,6 @@ namespace liftdyn {
 
 /// Which integrator integrate_lti uses.
 enum class IntegratorKind { kRk45, kCvode, kExact };
-
-/// "rk45", "cvode" or "exact".
-const char* integrator_kind_name(IntegratorKind kind);
-/// Parses "rk45" / "cvode" / "exact"; throws std::invalid_argument naming the value otherwise.
-IntegratorKind parse_integrator_kind(const std::string& text);
 
 /// The integrator and the options of each; only the options of `kind` are used.
 struct IntegratorOptions {
@@ -44,5 +40,18 @@ LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& opti
 /// RK45 on the problem (numerics::rk45_integrate with X' = A X; grid samples from the dense output).
 LtiResult rk45_integrate_lti(const LtiProblem& problem, const numerics::Rk45Options& options,
                              const LtiObserver& observer = {});
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of IntegratorKind (enum_names.hpp).
+template <>
+struct EnumNames<IntegratorKind> {
+  static constexpr const char* kWhat = "integrator";
+  static constexpr std::array kEntries{std::pair{IntegratorKind::kRk45, "rk45"},
+                                       std::pair{IntegratorKind::kCvode, "cvode"},
+                                       std::pair{IntegratorKind::kExact, "exact"}};
+};
 
 }  // namespace liftdyn

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/types.hpp"
 
@@ -20,11 +21,6 @@ enum class ModelVariant {
   /// 1 + t2 in C4, C5, C7 and a t2 K / 2 in C11, C15).
   kAppendixA,
 };
-
-/// "eq12" or "appendix-a".
-const char* model_variant_name(ModelVariant variant);
-/// Parses "eq12" / "appendix-a"; throws std::invalid_argument naming the value otherwise.
-ModelVariant parse_model_variant(const std::string& text);
 
 /// The second-order form M q'' + D q' + S q = 0, q = [phi1, phi2, alpha, theta, y1, y2, y3].
 struct SecondOrderSystem {
@@ -43,5 +39,17 @@ SecondOrderSystem assemble_second_order(const LiftParameters& p, double a,
 StateMatrix state_matrix(const SecondOrderSystem& system);
 /// Shorthand for state_matrix(assemble_second_order(p, a, variant)).
 StateMatrix state_matrix(const LiftParameters& p, double a, ModelVariant variant = ModelVariant::kEq12);
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of ModelVariant (enum_names.hpp).
+template <>
+struct EnumNames<ModelVariant> {
+  static constexpr const char* kWhat = "model";
+  static constexpr std::array kEntries{std::pair{ModelVariant::kEq12, "eq12"},
+                                       std::pair{ModelVariant::kAppendixA, "appendix-a"}};
+};
 
 }  // namespace liftdyn

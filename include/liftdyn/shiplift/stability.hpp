@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/shiplift/types.hpp"
 
 namespace liftdyn {
@@ -89,7 +90,6 @@ inline constexpr double kMarginalRelativeTolerance = 1e-10;
 double marginal_band(const ComplexStateVector& lambda);
 
 enum class Verdict { kStable, kMarginal, kUnstable };
-const char* verdict_name(Verdict verdict);
 
 /// Verdict from the eigenvalues: unstable when max Re > tol, marginal when |max Re| <= tol, stable
 /// otherwise, with tol = marginal_band(lambda).
@@ -115,5 +115,18 @@ struct StabilityReport {
   bool verdicts_agree = false;  ///< The Routh-Hurwitz verdict equals the spectral verdict.
 };
 StabilityReport analyze_stability(const StateMatrix& A);
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of Verdict (enum_names.hpp).
+template <>
+struct EnumNames<Verdict> {
+  static constexpr const char* kWhat = "verdict";
+  static constexpr std::array kEntries{std::pair{Verdict::kStable, "stable"},
+                                       std::pair{Verdict::kMarginal, "marginal"},
+                                       std::pair{Verdict::kUnstable, "unstable"}};
+};
 
 }  // namespace liftdyn

@@ -6,6 +6,7 @@
 #include <complex>
 
 #include "liftdyn/constants.hpp"
+#include "liftdyn/enum_names.hpp"
 
 namespace liftdyn {
 
@@ -21,9 +22,6 @@ inline constexpr int kPolynomialDegree = kNumStates;
 /// counterweight groups (the paper's nomenclature list names them otherwise; see docs/model.md).
 enum class Dof : int { kPhi1 = 0, kPhi2, kAlpha, kTheta, kY1, kY2, kY3 };
 
-/// Name of a degree of freedom as used in outputs ("phi1", ..., "y3").
-const char* dof_name(Dof dof);
-
 /// Index of the velocity of `dof` in the state vector of Eq. (15): X = [phi1', phi1, phi2', phi2, ...].
 constexpr int velocity_index(Dof dof) { return 2 * static_cast<int>(dof); }
 /// Index of the position of `dof` in the state vector of Eq. (15).
@@ -36,5 +34,19 @@ using StateVector = Eigen::Matrix<double, kNumStates, 1>;
 using ComplexStateVector = Eigen::Matrix<std::complex<double>, kNumStates, 1>;
 /// Coefficients b0..b14 of the monic characteristic polynomial sum_i b_i r^(14-i), Eq. (16).
 using PolynomialCoefficients = Eigen::Matrix<double, kPolynomialDegree + 1, 1>;
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of Dof (enum_names.hpp).
+template <>
+struct EnumNames<Dof> {
+  static constexpr const char* kWhat = "degree of freedom";
+  static constexpr std::array kEntries{std::pair{Dof::kPhi1, "phi1"},   std::pair{Dof::kPhi2, "phi2"},
+                                       std::pair{Dof::kAlpha, "alpha"}, std::pair{Dof::kTheta, "theta"},
+                                       std::pair{Dof::kY1, "y1"},       std::pair{Dof::kY2, "y2"},
+                                       std::pair{Dof::kY3, "y3"}};
+};
 
 }  // namespace liftdyn

@@ -1,0 +1,68 @@
+#pragma once
+/// \file enum_names.hpp
+/// The one vocabulary of names: every enum of liftdyn is paired with its strings in one table, next to
+/// its declaration, and both directions (enum -> name for outputs, name -> enum for options and
+/// files) come from that table (cf. Ceres' types.h, LinearSolverTypeToString / StringToLinearSolverType).
+///
+/// Spelling convention: lower case, words joined by '-' ("no-crossing", "step-size-underflow",
+/// "appendix-a"), the same in tables, CSV, JSON, the command line and Python.
+///
+/// To name an enum E, specialise EnumNames<E> in namespace liftdyn beside E:
+///   template <> struct EnumNames<E> {
+///     static constexpr const char* kWhat = "integrator";             // what a value names
+///     static constexpr std::array kEntries{std::pair{E::kA, "a"}, ...}; // every enumerator once
+///   };
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+
+namespace liftdyn {
+
+/// Specialised for every enum of the engine; see the file comment.
+template <class E>
+struct EnumNames;
+
+/// The name of `value`; "unknown" only for a value outside the enum (a cast from an integer).
+template <class E>
+constexpr const char* enum_name(E value) {
+  for (const auto& [entry, name] : EnumNames<E>::kEntries) {
+    if (entry == value) return name;
+  }
+  return "unknown";
+}
+
+/// The enumerator named `text` (exact, case-sensitive match), or nothing.
+template <class E>
+std::optional<E> find_enum(std::string_view text) {
+  for (const auto& [entry, name] : EnumNames<E>::kEntries) {
+    if (text == name) return entry;
+  }
+  return std::nullopt;
+}
+
+/// Every name of E, "a, b or c".
+template <class E>
+std::string enum_choices() {
+  std::string out;
+  const auto& entries = EnumNames<E>::kEntries;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (i > 0) out += i + 1 == entries.size() ? " or " : ", ";
+    out += entries[i].second;
+  }
+  return out;
+}
+
+/// The enumerator named `text`; throws std::invalid_argument("unknown integrator 'x': expected rk45,
+/// cvode or exact") otherwise.
+template <class E>
+E parse_enum(std::string_view text) {
+  if (const std::optional<E> value = find_enum<E>(text)) return *value;
+  throw std::invalid_argument(std::string("unknown ") + EnumNames<E>::kWhat + " '" + std::string(text) +
+                              "': expected " + enum_choices<E>());
+}
+
+}  // namespace liftdyn

@@ -1,0 +1,73 @@
+// Tests of the one vocabulary of names (include/liftdyn/enum_names.hpp) over every enum of the engine.
+#include "liftdyn/enum_names.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "liftdyn/liftdyn.hpp"
+
+namespace liftdyn {
+namespace {
+
+template <class E>
+void expect_complete_table() {
+  const std::regex convention("[a-z][a-z0-9]*(-[a-z0-9]+)*");
+  std::set<std::string> names;
+  std::set<int> values;
+  for (const auto& [value, name] : EnumNames<E>::kEntries) {
+    EXPECT_TRUE(std::regex_match(name, convention)) << EnumNames<E>::kWhat << ": '" << name << "'";
+    EXPECT_TRUE(names.insert(name).second) << "duplicate name " << name;
+    EXPECT_TRUE(values.insert(static_cast<int>(value)).second) << "duplicate value for " << name;
+    EXPECT_STREQ(enum_name(value), name);
+    EXPECT_EQ(parse_enum<E>(name), value);
+  }
+  // Every enumerator is in the table: they are numbered 0 .. n-1, so n distinct values 0 .. n-1.
+  EXPECT_EQ(*values.begin(), 0) << EnumNames<E>::kWhat;
+  EXPECT_EQ(*values.rbegin(), static_cast<int>(values.size()) - 1) << EnumNames<E>::kWhat;
+  EXPECT_FALSE(find_enum<E>("no-such-name").has_value());
+}
+
+TEST(EnumNames, EveryTableIsCompleteUniqueAndFollowsTheConvention) {
+  expect_complete_table<numerics::IntegrationStatus>();
+  expect_complete_table<numerics::RootStatus>();
+  expect_complete_table<numerics::SearchStatus>();
+  expect_complete_table<numerics::ShootingStatus>();
+  expect_complete_table<Dof>();
+  expect_complete_table<ModelVariant>();
+  expect_complete_table<Verdict>();
+  expect_complete_table<CriticalStatus>();
+  expect_complete_table<IntegratorKind>();
+  expect_complete_table<CvodeMethod>();
+  expect_complete_table<RunVerdict>();
+  expect_complete_table<BisectionStatus>();
+  expect_complete_table<HdCriterion>();
+  expect_complete_table<crane::Task>();
+  expect_complete_table<crane::Method>();
+  expect_complete_table<crane::Shaper>();
+  expect_complete_table<crane::StageSolveStatus>();
+}
+
+TEST(EnumNames, SpellingsThatReachOutputs) {
+  EXPECT_STREQ(enum_name(CriticalStatus::kNoCrossing), "no-crossing");
+  EXPECT_STREQ(enum_name(CriticalStatus::kUnstableAtMaximum), "unstable-at-maximum");
+  EXPECT_STREQ(enum_name(numerics::SearchStatus::kEvaluationLimit), "evaluation-limit");
+  EXPECT_STREQ(enum_name(ModelVariant::kAppendixA), "appendix-a");
+  EXPECT_STREQ(enum_name(numerics::RootStatus::kNoSignChange), "no-sign-change");
+}
+
+TEST(EnumNames, ParseErrorNamesWhatAndTheChoices) {
+  try {
+    parse_enum<IntegratorKind>("euler");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown integrator 'euler': expected rk45, cvode or exact");
+  }
+  EXPECT_EQ(enum_choices<crane::Task>(), "brake or accelerate");
+}
+
+}  // namespace
+}  // namespace liftdyn
