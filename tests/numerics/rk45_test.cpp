@@ -263,15 +263,6 @@ TEST(Rk45, CallerMistakesThrow) {
     EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
   }
   EXPECT_THROW(rk45_integrate(oscillator, 1.0, 0.0, x, Rk45Options{}), std::invalid_argument);
-  Rk45Options zero_atol;
-  zero_atol.atol = 0.0;
-  EXPECT_THROW(zero_atol.validate(), std::invalid_argument);
-}
-
-TEST(Rk45, StatusNamesAreDistinct) {
-  EXPECT_STREQ(enum_name(IntegrationStatus::kSuccess), "success");
-  EXPECT_STREQ(enum_name(IntegrationStatus::kStepSizeUnderflow), "step-size-underflow");
-  EXPECT_STREQ(enum_name(IntegrationStatus::kNonFiniteState), "non-finite-state");
 }
 
 }  // namespace

@@ -1,0 +1,55 @@
+// Tests of the deterministic parallel loop (include/liftdyn/numerics/parallel_for.hpp).
+#include "liftdyn/numerics/parallel_for.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace liftdyn::numerics {
+namespace {
+
+TEST(ParallelFor, EveryIndexOnceWhateverTheThreadCount) {
+  for (const int threads : {1, 2, 3, 7, 64}) {
+    std::vector<int> hits(1000, 0);
+    parallel_for(hits.size(), resolve_threads(threads, hits.size(), "test"),
+                 [&](std::size_t i) { ++hits[i]; });
+    for (int h : hits) ASSERT_EQ(h, 1) << threads << " threads";
+  }
+}
+
+TEST(ParallelFor, BlocksAreContiguousAndFixed) {
+  // Block k of 3 over 10 items is [10 k / 3, 10 (k + 1) / 3): the thread that runs an index is fixed.
+  std::vector<std::thread::id> owner(10);
+  parallel_for(owner.size(), 3, [&](std::size_t i) { owner[i] = std::this_thread::get_id(); });
+  EXPECT_EQ(owner[0], owner[2]);
+  EXPECT_NE(owner[2], owner[3]);
+  EXPECT_EQ(owner[3], owner[5]);
+  EXPECT_NE(owner[5], owner[6]);
+  EXPECT_EQ(owner[6], owner[9]);
+  EXPECT_EQ(owner[0], std::this_thread::get_id());  // the caller runs block 0
+}
+
+TEST(ParallelFor, ExceptionOfTheLowestBlockIsRethrown) {
+  try {
+    parallel_for(100, 4, [](std::size_t i) {
+      if (i == 10 || i == 90) throw std::runtime_error("failed at " + std::to_string(i));
+    });
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "failed at 10");
+  }
+}
+
+TEST(ResolveThreads, ZeroMeansAllCoresAndCountBounds) {
+  EXPECT_GE(resolve_threads(0, 1000, "test"), 1);
+  EXPECT_EQ(resolve_threads(8, 3, "test"), 3);
+  EXPECT_EQ(resolve_threads(8, 0, "test"), 1);
+  EXPECT_THROW(resolve_threads(-1, 10, "test"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace liftdyn::numerics
