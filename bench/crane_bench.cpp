@@ -40,7 +40,7 @@ BENCHMARK(BM_OptimalCost)->Unit(benchmark::kMicrosecond);
 // state.range(0) indexes kAllMethods.
 void BM_RobustnessGrid(benchmark::State& state) {
   const Method method = kAllMethods[state.range(0)];
-  state.SetLabel(enum_name(method));
+  state.SetLabel(liftdyn::enum_name(method));
   constexpr int kLengths = 100;
   constexpr int kErrors = 100;
   for (auto _ : state) {
