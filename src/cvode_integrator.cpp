@@ -8,6 +8,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 namespace liftdyn {
@@ -39,7 +40,10 @@ namespace {
 // What CVODE's callbacks see through user_data.
 struct CallbackData {
   const LtiProblem* problem = nullptr;
-  std::string last_error;  // CVODE's last error message, captured instead of printed
+  const CvodeOptions* options = nullptr;
+  StateMatrix rounding = StateMatrix::Zero();  // gamma_n |A|: |fl(A x) - A x| <= rounding |x|
+  void* memory = nullptr;                      // the CVODE memory, for the current step size
+  std::string last_error;                      // CVODE's last error message, captured instead of printed
 };
 
 int rhs(sunrealtype, N_Vector y, N_Vector ydot, void* user_data) {
@@ -55,6 +59,23 @@ int jacobian(sunrealtype, N_Vector, N_Vector, SUNMatrix J, void* user_data, N_Ve
   const auto* data = static_cast<const CallbackData*>(user_data);
   Eigen::Map<StateMatrix>(SUNDenseMatrix_Data(J)) = data->problem->A;
   return 0;
+}
+
+// Error weights ewt_i = 1 / (atol + rtol |x_i| + h (gamma_n |A| |x|)_i): CVODE's weights plus the
+// rounding floor of rk45_integrate (rk45.hpp): the error estimate of a step of length h carries about
+// h (gamma_n |A| |x|)_i of pure rounding, which no step size removes.
+int error_weights(N_Vector y, N_Vector ewt, void* user_data) {
+  const auto* data = static_cast<const CallbackData*>(user_data);
+  Eigen::Map<const StateVector> x(N_VGetArrayPointer(y));
+  Eigen::Map<StateVector> w(N_VGetArrayPointer(ewt));
+  sunrealtype h = 0.0;
+  if (CVodeGetCurrentStep(data->memory, &h) != CV_SUCCESS) h = 0.0;
+  const StateVector x_abs = x.cwiseAbs();
+  w = (data->options->atol + data->options->rtol * x_abs.array() +
+       std::abs(h) * (data->rounding * x_abs).array())
+          .inverse()
+          .matrix();
+  return w.allFinite() ? 0 : -1;
 }
 
 // g = ||x||_w^2 / threshold^2 - 1 changes sign upwards when the stop norm reaches the threshold.
@@ -122,6 +143,8 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
   result.x_final = problem.x0;
   CallbackData data;
   data.problem = &problem;
+  data.options = &options;
+  data.rounding = problem.rounding_bound();
   CvodeSession session;
 
   auto collect_counters = [&]() {
@@ -170,15 +193,20 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
                   "SUNDIALS could not create the linear solver or CVODE");
 
   void* memory = session.memory;
+  data.memory = memory;
   int flag = CVodeSetErrHandlerFn(memory, error_handler, &data);
   if (flag != CV_SUCCESS) return setup_failed("CVodeSetErrHandlerFn", flag);
   if ((flag = CVodeInit(memory, rhs, 0.0, session.y)) != CV_SUCCESS) return setup_failed("CVodeInit", flag);
   if ((flag = CVodeSetUserData(memory, &data)) != CV_SUCCESS) return setup_failed("CVodeSetUserData", flag);
-  if ((flag = CVodeSStolerances(memory, options.rtol, options.atol)) != CV_SUCCESS)
-    return setup_failed("CVodeSStolerances", flag);
+  if ((flag = CVodeWFtolerances(memory, error_weights)) != CV_SUCCESS)
+    return setup_failed("CVodeWFtolerances", flag);
   if ((flag = CVodeSetLinearSolver(memory, session.solver, session.matrix)) != CV_SUCCESS)
     return setup_failed("CVodeSetLinearSolver", flag);
   if ((flag = CVodeSetJacFn(memory, jacobian)) != CV_SUCCESS) return setup_failed("CVodeSetJacFn", flag);
+  // The Jacobian of X' = A X is the constant A: evaluated once, never again (only I - gamma A is
+  // refactored when the step size changes).
+  if ((flag = CVodeSetJacEvalFrequency(memory, std::numeric_limits<long>::max())) != CV_SUCCESS)
+    return setup_failed("CVodeSetJacEvalFrequency", flag);
   if ((flag = CVodeSetMaxNumSteps(memory, options.max_steps)) != CV_SUCCESS)
     return setup_failed("CVodeSetMaxNumSteps", flag);
   if ((flag = CVodeSetStopTime(memory, problem.t_end)) != CV_SUCCESS)

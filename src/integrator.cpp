@@ -45,6 +45,8 @@ LtiResult rk45_integrate_lti(const LtiProblem& problem, const Rk45Options& optio
   }
   const StateMatrix& A = problem.A;
   auto rhs = [&A](double, const StateVector& state, StateVector& dxdt) { dxdt.noalias() = A * state; };
+  const StateMatrix abs_a = problem.rounding_bound();
+  auto rounding = [&abs_a](const StateVector& x_abs, StateVector& r) { r.noalias() = abs_a * x_abs; };
   const long points = grid ? grid_size(problem.t_end, problem.output_step) : 0;
   long next = 1;
   bool threshold_reached = false;
@@ -61,7 +63,7 @@ LtiResult rk45_integrate_lti(const LtiProblem& problem, const Rk45Options& optio
     threshold_reached = problem.stop_norm(step.x_end()) >= problem.stop_threshold;
     return !threshold_reached;
   };
-  result.summary = rk45_integrate(rhs, 0.0, problem.t_end, x, options, on_step);
+  result.summary = rk45_integrate(rhs, 0.0, problem.t_end, x, options, on_step, rounding);
   if (threshold_reached) {
     result.summary.message =
         fmt::format("stop threshold {:g} reached at t = {} s after {} steps", problem.stop_threshold,

@@ -31,6 +31,13 @@ struct LtiProblem {
   /// Throws std::invalid_argument("<caller>: t_end must be finite and >= 0, got -1") for the first bad
   /// field; `caller` names the function that received the problem.
   void validate(const char* caller) const;
+  /// gamma_n |A| with gamma_n = n u / (1 - n u), n = 14, u = 2^-53: the rounding of the computed product
+  /// A x is at most rounding_bound() |x| componentwise (Higham, Accuracy and Stability of Numerical
+  /// Algorithms, 2nd ed., Eq. 3.11) [1/s]. The integrators keep their error weights above it.
+  StateMatrix rounding_bound() const {
+    constexpr double u = 0.5 * std::numeric_limits<double>::epsilon();
+    return (kNumStates * u / (1.0 - kNumStates * u)) * A.cwiseAbs();
+  }
   /// ||x||_w with the stop weights.
   double stop_norm(const StateVector& x) const { return std::sqrt(x.cwiseAbs2().dot(stop_weights)); }
 };

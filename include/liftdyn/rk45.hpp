@@ -146,12 +146,23 @@ class Rk45Step {
 /// \param options  tolerances and limits, see Rk45Options (validated; invalid options throw).
 /// \param observer callable `bool(const Rk45Step<N>& step)` called after every accepted step; it may
 ///                 sample the step's dense output and returns false to stop the run (kStopped).
+/// \param rounding callable `void(const Vector& x_abs, Vector& r)` writing r_i >= 0, a bound on the
+///                 rounding error of the computed f_i(t, x) for every state with |x_j| <= x_abs_j
+///                 [state units / time unit] (for f = A x: r = gamma_N |A| x_abs, gamma_N = N u / (1 - N u)).
+///                 The error estimate e_i = h sum_j e_j k_j,i then carries up to h E r_i of pure
+///                 rounding (E = sum_j |e_j| = 0.16), which no step size removes faster than the
+///                 truncation error it is meant to measure: a component that is zero in exact arithmetic
+///                 while others grow (a symmetric degree of freedom of a diverging response) would force
+///                 ever smaller steps. The weight of component i is therefore
+///                   atol + rtol * max(|x_i|, |x_new_i|) + h E r_i(max(|x|, |x_new|)),
+///                 so the controller asks only for what double arithmetic can resolve. The overloads
+///                 without it use r = 0 (the plain weights of Rk45Options::rtol).
 /// \return the summary; integration failures are statuses (kStepSizeUnderflow, kMaxSteps,
 ///         kNonFiniteState, the latter also for a non-finite x(t0) or f(t0, x0)), never exceptions.
-///         Exceptions thrown by rhs or observer propagate unchanged.
-template <int N, class Rhs, class Observer>
+///         Exceptions thrown by rhs, observer or rounding propagate unchanged.
+template <int N, class Rhs, class Observer, class RoundingBound>
 IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Matrix<double, N, 1>& x,
-                                  const Rk45Options& options, Observer&& observer) {
+                                  const Rk45Options& options, Observer&& observer, RoundingBound&& rounding) {
   static_assert(N > 0, "rk45_integrate: the state dimension must be fixed and positive");
   using Vector = Eigen::Matrix<double, N, 1>;
   options.validate();
@@ -174,6 +185,8 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
                    a76 = 11.0 / 84;
   constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                    e6 = 22.0 / 525, e7 = -1.0 / 40;
+  constexpr double e_sum =
+      71.0 / 57600 + 71.0 / 16695 + 71.0 / 1920 + 17253.0 / 339200 + 22.0 / 525 + 1.0 / 40;
 
   IntegrationSummary summary;
   char buffer[200];
@@ -225,6 +238,16 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
   }
   h = std::min(h, options.max_step);
 
+  // Error norm of a step of length h from x to x_new: the weights above plus the rounding floor.
+  Vector abs_max, f_rounding;
+  auto error_norm = [&](const Vector& e, double step) {
+    abs_max = x.cwiseAbs().cwiseMax(x_new.cwiseAbs());
+    rounding(static_cast<const Vector&>(abs_max), f_rounding);
+    const Vector scale =
+        (options.atol + options.rtol * abs_max.array() + step * e_sum * f_rounding.array()).matrix();
+    return std::sqrt(e.cwiseQuotient(scale).squaredNorm() / N);
+  };
+
   const double exponent = 0.2 - 0.75 * options.beta;
   double err_old = 1e-4;
   bool rejected_last = false;
@@ -265,7 +288,7 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
     summary.rhs_evaluations += 6;
 
     x_stage = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);  // error estimate
-    const double err = scaled_norm(x_stage, x, x_new);
+    const double err = error_norm(x_stage, h);
     if (!std::isfinite(err) || !x_new.allFinite() || !k2.allFinite()) {
       std::snprintf(buffer, sizeof buffer,
                     "non-finite state or derivative in the step from t = %.9g (h = %.3g)", t, h);
@@ -303,6 +326,15 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
                 summary.steps, summary.rejected_steps, summary.rhs_evaluations);
   summary.message = buffer;
   return finish(IntegrationStatus::kSuccess, t);
+}
+
+/// rk45_integrate without a rounding bound (r = 0).
+template <int N, class Rhs, class Observer>
+IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Matrix<double, N, 1>& x,
+                                  const Rk45Options& options, Observer&& observer) {
+  return rk45_integrate(
+      std::forward<Rhs>(rhs), t0, t_end, x, options, std::forward<Observer>(observer),
+      [](const Eigen::Matrix<double, N, 1>&, Eigen::Matrix<double, N, 1>& r) { r.setZero(); });
 }
 
 /// rk45_integrate without an observer: integrates from t0 to t_end and returns the summary.
