@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "commands.hpp"
@@ -29,11 +30,18 @@ void run(const SimulateCommand& command) {
   options.integrator = command.integrator.options();
   const Simulation s =
       simulate(state_matrix(p, command.a, command.lift.variant()), initial_state(command.q0), options);
+  if (s.summary.status == numerics::IntegrationStatus::kOverflow) {
+    throw std::runtime_error(fmt::format(
+        "simulate: the response diverges beyond the range of double ({}); use --stop-on-divergence or a "
+        "shorter --t-end",
+        s.summary.message));
+  }
   if (s.summary.failed()) {
     throw std::runtime_error(
         fmt::format("simulate: {} integrator failed ({}): {}", command.integrator.integrator,
                     numerics::integration_status_name(s.summary.status), s.summary.message));
   }
+  if (s.stopped_on_divergence) std::fprintf(stderr, "liftdyn: simulate: %s\n", s.summary.message.c_str());
   TextTable table;
   table.columns = {"t", "phi1", "phi2", "alpha", "theta", "y1", "y2", "y3"};
   table.rows.reserve(s.t.size());
@@ -65,6 +73,9 @@ void register_simulate_command(CLI::App& app) {
       ->capture_default_str();
   add_integrator_flags(sub, command->integrator, IntegratorKind::kRk45);
   sub->add_flag("--undamped", command->undamped, "set gamma1 = gamma2 = gamma3 = 0");
+  sub->add_flag("--stop-on-divergence", command->simulation.stop_on_divergence,
+                "stop once sqrt(alpha^2 + theta^2) reaches 2 times its initial value (the divergence rule "
+                "of critical --method time); says where on stderr");
   command->q0(static_cast<int>(Dof::kAlpha)) = kPaperInitialAlpha;
   command->q0(static_cast<int>(Dof::kTheta)) = kPaperInitialTheta;
   for (int i = 0; i < kNumDof; ++i) {

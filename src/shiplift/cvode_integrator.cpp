@@ -43,15 +43,18 @@ struct CallbackData {
   const CvodeOptions* options = nullptr;
   StateMatrix rounding = StateMatrix::Zero();  // gamma_n |A|: |fl(A x) - A x| <= rounding |x|
   void* memory = nullptr;                      // the CVODE memory, for the current step size
+  bool overflow = false;                       // a finite state gave a non-finite value (range of double)
   std::string last_error;                      // CVODE's last error message, captured instead of printed
 };
 
 int rhs(sunrealtype, N_Vector y, N_Vector ydot, void* user_data) {
-  const auto* data = static_cast<const CallbackData*>(user_data);
+  auto* data = static_cast<CallbackData*>(user_data);
   Eigen::Map<const StateVector> x(N_VGetArrayPointer(y));
   Eigen::Map<StateVector> dxdt(N_VGetArrayPointer(ydot));
   dxdt.noalias() = data->problem->A * x;
-  return dxdt.allFinite() ? 0 : 1;  // > 0: recoverable, CVODE retries with a smaller step
+  if (dxdt.allFinite()) return 0;
+  data->overflow = data->overflow || x.allFinite();  // a finite A maps a finite x to a finite A x
+  return 1;                                          // recoverable: CVODE retries with a smaller step
 }
 
 // The exact Jacobian of X' = A X is A (SUNDenseMatrix stores columns contiguously, like Eigen).
@@ -65,7 +68,7 @@ int jacobian(sunrealtype, N_Vector, N_Vector, SUNMatrix J, void* user_data, N_Ve
 // rounding floor of rk45_integrate (rk45.hpp): the error estimate of a step of length h carries about
 // h (gamma_n |A| |x|)_i of pure rounding, which no step size removes.
 int error_weights(N_Vector y, N_Vector ewt, void* user_data) {
-  const auto* data = static_cast<const CallbackData*>(user_data);
+  auto* data = static_cast<CallbackData*>(user_data);
   Eigen::Map<const StateVector> x(N_VGetArrayPointer(y));
   Eigen::Map<StateVector> w(N_VGetArrayPointer(ewt));
   sunrealtype h = 0.0;
@@ -75,7 +78,9 @@ int error_weights(N_Vector y, N_Vector ewt, void* user_data) {
        std::abs(h) * (data->rounding * x_abs).array())
           .inverse()
           .matrix();
-  return w.allFinite() ? 0 : -1;
+  if (w.allFinite() && (w.array() > 0.0).all()) return 0;
+  data->overflow = true;  // (gamma_n |A| |x|)_i or rtol |x_i| left the range of double
+  return -1;
 }
 
 // g = ||x||_w^2 / threshold^2 - 1 changes sign upwards when the stop norm reaches the threshold.
@@ -173,7 +178,7 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
   const bool grid = problem.output_step > 0.0 && observer;
   if (grid && !observer(0.0, problem.x0))
     return finish(numerics::IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
-  if (problem.stop_norm(problem.x0) >= problem.stop_threshold)
+  if (problem.stop_reached(problem.x0))
     return finish(numerics::IntegrationStatus::kStopped, 0.0, "stop threshold reached at t = 0");
   if (problem.t_end == 0.0)
     return finish(numerics::IntegrationStatus::kSuccess, 0.0, "nothing to do: t_end = 0");
@@ -236,13 +241,16 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
     flag = CVode(memory, t_out, session.y, &t, CV_NORMAL);
     if (flag < 0) {
       if (y.allFinite()) result.x_final = y;  // CVODE returns the last successful state
+      if (data.overflow)
+        return finish(numerics::IntegrationStatus::kOverflow, t,
+                      fmt::format("the state overflows the range of double after t = {} s", t));
       return finish(status_of_flag(flag), t,
                     fmt::format("CVODE {} at t = {} s{}{}", flag_name(flag), t,
                                 data.last_error.empty() ? "" : ": ", data.last_error));
     }
     if (!y.allFinite())
-      return finish(numerics::IntegrationStatus::kNonFiniteState, t,
-                    fmt::format("non-finite state at t = {} s", t));
+      return finish(numerics::IntegrationStatus::kOverflow, t,
+                    fmt::format("the state overflows the range of double at t = {} s", t));
     result.x_final = y;
     if (flag == CV_ROOT_RETURN)
       return finish(

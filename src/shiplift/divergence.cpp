@@ -10,13 +10,6 @@
 
 namespace liftdyn {
 
-StateVector pitch_norm_weights() {
-  StateVector w = StateVector::Zero();
-  w(position_index(Dof::kAlpha)) = 1.0;
-  w(position_index(Dof::kTheta)) = 1.0;
-  return w;
-}
-
 void DivergenceRule::validate() const {
   detail::require_positive("DivergenceRule", "t_end", t_end);
   if (!std::isfinite(growth_factor) || !(growth_factor > 1.0))

@@ -28,18 +28,18 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
     return result;
   };
   if (!x.allFinite())
-    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
+    return finish(numerics::IntegrationStatus::kOverflow, 0.0, "non-finite initial state at t = 0");
   const bool grid = problem.output_step > 0.0 && observer;
   const double h = problem.output_step > 0.0 ? problem.output_step : options.step;
   if (grid && !observer(0.0, x))
     return finish(numerics::IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
-  if (problem.stop_norm(x) >= problem.stop_threshold)
+  if (problem.stop_reached(x))
     return finish(numerics::IntegrationStatus::kStopped, 0.0, "stop threshold reached at t = 0");
 
   const StateMatrix phi = (problem.A * h).exp();
   if (!phi.allFinite())
-    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0,
-                  fmt::format("exp(A h) is not finite for h = {} s", h));
+    return finish(numerics::IntegrationStatus::kOverflow, 0.0,
+                  fmt::format("exp(A h) overflows the range of double for h = {} s", h));
   const long full_steps = numerics::time_grid_size(problem.t_end, h) - 1;
   StateVector next;
   double t = 0.0;
@@ -57,13 +57,13 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
     }
     ++summary.steps;
     if (!next.allFinite())
-      return finish(numerics::IntegrationStatus::kNonFiniteState, t_prev,
-                    fmt::format("non-finite state at t = {} s", t));
+      return finish(numerics::IntegrationStatus::kOverflow, t_prev,
+                    fmt::format("the state overflows the range of double after t = {} s", t_prev));
     x = next;
     if (grid && !remainder && !observer(t, x))
       return finish(numerics::IntegrationStatus::kStopped, t,
                     fmt::format("stopped by the observer at t = {} s", t));
-    if (problem.stop_norm(x) >= problem.stop_threshold)
+    if (problem.stop_reached(x))
       return finish(numerics::IntegrationStatus::kStopped, t,
                     fmt::format("stop threshold {:g} reached at t = {} s after {} steps",
                                 problem.stop_threshold, t, summary.steps));

@@ -38,7 +38,7 @@ LtiResult rk45_integrate_lti(const LtiProblem& problem, const numerics::Rk45Opti
     result.summary.message = "stopped by the observer at t = 0";
     return result;
   }
-  if (x.allFinite() && problem.stop_norm(x) >= problem.stop_threshold) {
+  if (x.allFinite() && problem.stop_reached(x)) {
     result.summary.status = numerics::IntegrationStatus::kStopped;
     result.summary.message = "stop threshold reached at t = 0";
     return result;
@@ -60,7 +60,7 @@ LtiResult rk45_integrate_lti(const LtiProblem& problem, const numerics::Rk45Opti
         return false;
       }
     }
-    threshold_reached = problem.stop_norm(step.x_end()) >= problem.stop_threshold;
+    threshold_reached = problem.stop_reached(step.x_end());
     return !threshold_reached;
   };
   result.summary = numerics::rk45_integrate(rhs, 0.0, problem.t_end, x, options, on_step, rounding);
@@ -68,10 +68,28 @@ LtiResult rk45_integrate_lti(const LtiProblem& problem, const numerics::Rk45Opti
     result.summary.message =
         fmt::format("stop threshold {:g} reached at t = {} s after {} steps", problem.stop_threshold,
                     result.summary.t_final, result.summary.steps);
+  } else if (result.summary.status == numerics::IntegrationStatus::kNonFiniteState &&
+             problem.x0.allFinite()) {
+    // A finite A maps a finite state to a finite one unless the values leave the range of double.
+    result.summary.status = numerics::IntegrationStatus::kOverflow;
+    result.summary.message =
+        fmt::format("the state overflows the range of double after t = {} s", result.summary.t_final);
   } else if (observer_stopped) {
     result.summary.message = fmt::format("stopped by the observer at t = {} s", result.summary.t_final);
   }
   return result;
+}
+
+void IntegratorOptions::validate() const {
+  switch (kind) {
+    case IntegratorKind::kRk45:
+      return rk45.validate();
+    case IntegratorKind::kCvode:
+      return cvode.validate();
+    case IntegratorKind::kExact:
+      return exact.validate();
+  }
+  throw std::invalid_argument("IntegratorOptions: unknown integrator kind");
 }
 
 LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& options,

@@ -1,5 +1,8 @@
 #include "liftdyn/shiplift/simulation.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <stdexcept>
 
 #include "internal/argument_checks.hpp"
@@ -22,14 +25,38 @@ StateVector paper_initial_state() {
   return initial_state(q0);
 }
 
+StateVector pitch_norm_weights() {
+  StateVector w = StateVector::Zero();
+  w(position_index(Dof::kAlpha)) = 1.0;
+  w(position_index(Dof::kTheta)) = 1.0;
+  return w;
+}
+
+void SimulationOptions::validate() const {
+  detail::require_positive("simulate", "t_end", t_end);
+  detail::require_positive("simulate", "dt", dt);
+  if (!std::isfinite(divergence_factor) || !(divergence_factor > 1.0))
+    throw std::invalid_argument(
+        fmt::format("simulate: divergence_factor must be finite and > 1, got {}", divergence_factor));
+  integrator.validate();
+}
+
 Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options) {
-  detail::require_positive("simulate", "t_end", options.t_end);
-  detail::require_positive("simulate", "dt", options.dt);
+  options.validate();
   LtiProblem problem;
   problem.A = A;
   problem.x0 = x0;
   problem.t_end = options.t_end;
   problem.output_step = options.dt;
+  if (options.stop_on_divergence) {
+    problem.stop_weights = pitch_norm_weights();
+    const double norm0 = problem.stop_norm(x0);
+    if (!(norm0 > 0.0) || !std::isfinite(norm0))
+      throw std::invalid_argument(
+          "simulate: the stop-on-divergence rule watches sqrt(alpha^2 + theta^2) and needs a non-zero, "
+          "finite initial alpha or theta");
+    problem.stop_threshold = options.divergence_factor * norm0;
+  }
   Simulation simulation;
   const auto points = static_cast<std::size_t>(numerics::time_grid_size(options.t_end, options.dt));
   simulation.t.reserve(points);
@@ -40,6 +67,12 @@ Simulation simulate(const StateMatrix& A, const StateVector& x0, const Simulatio
     return true;
   });
   simulation.summary = result.summary;
+  simulation.stopped_on_divergence =
+      options.stop_on_divergence && result.summary.status == numerics::IntegrationStatus::kStopped;
+  if (simulation.stopped_on_divergence)
+    simulation.summary.message = fmt::format(
+        "stopped on divergence at t = {} s: sqrt(alpha^2 + theta^2) reached {:g} times its initial value",
+        result.summary.t_final, options.divergence_factor);
   return simulation;
 }
 

@@ -2,6 +2,7 @@
 // columns of `batch` (apps/liftdyn/simulate_command.cpp, critical_command.cpp, batch_command.cpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -37,6 +38,21 @@ TEST(SimulateCommand, InitialStateFlagsAndUndamped) {
   const auto lines = test::split_lines(r.out);
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[1], "0,0,0,0,0,0.01,0,0");
+}
+
+TEST(SimulateCommand, StopOnDivergenceSaysWhereOnStderrAndExitsZero) {
+  const auto r = run_cli("simulate --lift GouPitan2 --a 16 --stop-on-divergence --format csv");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("stopped on divergence at t = 26.7"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1 + 268) << "header and rows t = 0 .. 26.7 s";
+  const auto full = run_cli("simulate --lift GouPitan2 --a 16 --format csv");
+  EXPECT_EQ(full.exit_code, 0) << full.err;
+  EXPECT_EQ(std::count(full.out.begin(), full.out.end(), '\n'), 1 + 5001);
+  const auto overflow =
+      run_cli("simulate --lift GouPitan2 --a 1 --alpha0 1e200 --t-end 1000 --integrator exact");
+  EXPECT_NE(overflow.exit_code, 0);
+  EXPECT_TRUE(overflow.out.empty());
+  EXPECT_NE(overflow.err.find("beyond the range of double"), std::string::npos) << overflow.err;
 }
 
 TEST(SimulateCommand, ErrorsAreCleanAndNameTheProblem) {

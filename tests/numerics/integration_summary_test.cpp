@@ -13,12 +13,14 @@ TEST(IntegrationSummary, FailedMeansTheIntegratorCouldNotGoOn) {
   summary.status = IntegrationStatus::kStopped;
   EXPECT_FALSE(summary.failed());
   for (IntegrationStatus status : {IntegrationStatus::kStepSizeUnderflow, IntegrationStatus::kMaxSteps,
-                                   IntegrationStatus::kNonFiniteState, IntegrationStatus::kSolverFailure}) {
+                                   IntegrationStatus::kNonFiniteState, IntegrationStatus::kSolverFailure,
+                                   IntegrationStatus::kOverflow}) {
     summary.status = status;
     EXPECT_TRUE(summary.failed()) << integration_status_name(status);
   }
   EXPECT_STREQ(integration_status_name(IntegrationStatus::kSolverFailure), "solver-failure");
   EXPECT_STREQ(integration_status_name(IntegrationStatus::kMaxSteps), "max-steps");
+  EXPECT_STREQ(integration_status_name(IntegrationStatus::kOverflow), "overflow");
 }
 
 }  // namespace

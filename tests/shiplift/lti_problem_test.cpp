@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -37,6 +38,22 @@ TEST(LtiProblem, ValidateNamesCallerAndField) {
   problem.A.setZero();
   problem.stop_weights(0) = -1.0;
   EXPECT_THROW(problem.validate("f"), std::invalid_argument);
+}
+
+TEST(LtiProblem, StopNormNeitherOverflowsNorStopsOnAnInfiniteThreshold) {
+  LtiProblem problem;
+  StateVector x = StateVector::Zero();
+  x(3) = 1e200;
+  x(5) = -1e200;
+  EXPECT_DOUBLE_EQ(problem.stop_norm(x), std::sqrt(2.0) * 1e200);
+  EXPECT_FALSE(problem.stop_reached(x));
+  x(7) = std::numeric_limits<double>::max();
+  x(8) = std::numeric_limits<double>::max();
+  EXPECT_EQ(problem.stop_norm(x), std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(problem.stop_reached(x)) << "an infinite threshold never stops a run";
+  problem.stop_threshold = 1e300;
+  EXPECT_TRUE(problem.stop_reached(x));
+  EXPECT_EQ(problem.stop_norm(StateVector::Zero()), 0.0);
 }
 
 }  // namespace

@@ -15,9 +15,13 @@ enum class IntegrationStatus {
   kMaxSteps,           ///< The maximum number of attempted steps was reached before the end time.
   kNonFiniteState,     ///< The state or its derivative became NaN or infinite.
   kSolverFailure,      ///< A solver library reported an error flag (the message names it).
+  /// The state, finite until then, grew beyond the range of double (a diverging response run for too
+  /// long); t_final and the final state are the last finite ones.
+  kOverflow,
 };
 
-/// "success", "stopped", "step-size-underflow", "max-steps", "non-finite-state", "solver-failure".
+/// "success", "stopped", "step-size-underflow", "max-steps", "non-finite-state", "solver-failure",
+/// "overflow".
 inline const char* integration_status_name(IntegrationStatus status) {
   switch (status) {
     case IntegrationStatus::kSuccess:
@@ -32,6 +36,8 @@ inline const char* integration_status_name(IntegrationStatus status) {
       return "non-finite-state";
     case IntegrationStatus::kSolverFailure:
       return "solver-failure";
+    case IntegrationStatus::kOverflow:
+      return "overflow";
   }
   return "unknown";
 }
@@ -46,7 +52,7 @@ struct IntegrationSummary {
   std::string message;       ///< One line saying what happened, e.g. "reached t = 500 in 812 steps ...".
 
   /// True for the outcomes that mean the integrator could not go on (underflow, max steps, non-finite
-  /// state, solver failure); false for kSuccess and kStopped.
+  /// state, solver failure, overflow); false for kSuccess and kStopped.
   bool failed() const {
     return status != IntegrationStatus::kSuccess && status != IntegrationStatus::kStopped;
   }

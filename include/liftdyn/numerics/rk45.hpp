@@ -188,6 +188,12 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
   constexpr double e_sum =
       71.0 / 57600 + 71.0 / 16695 + 71.0 / 1920 + 17253.0 / 339200 + 22.0 / 525 + 1.0 / 40;
 
+  // sqrt(sum_i q_i^2 / N), scaled by max |q_i| so that no square overflows.
+  auto rms_without_overflow = [](const Vector& q) {
+    const double largest = q.cwiseAbs().maxCoeff();
+    if (!(largest > 0.0) || !std::isfinite(largest)) return largest;
+    return largest * (q / largest).norm() / std::sqrt(static_cast<double>(N));
+  };
   IntegrationSummary summary;
   char buffer[200];
   auto finish = [&](IntegrationStatus status, double t) {
@@ -199,7 +205,7 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
   auto scaled_norm = [&](const Vector& v, const Vector& xa, const Vector& xb) {
     const Vector scale =
         (options.atol + options.rtol * xa.cwiseAbs().cwiseMax(xb.cwiseAbs()).array()).matrix();
-    return std::sqrt(v.cwiseQuotient(scale).squaredNorm() / N);
+    return rms_without_overflow(v.cwiseQuotient(scale));
   };
 
   double t = t0;
@@ -245,7 +251,7 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
     rounding(static_cast<const Vector&>(abs_max), f_rounding);
     const Vector scale =
         (options.atol + options.rtol * abs_max.array() + step * e_sum * f_rounding.array()).matrix();
-    return std::sqrt(e.cwiseQuotient(scale).squaredNorm() / N);
+    return rms_without_overflow(e.cwiseQuotient(scale));
   };
 
   const double exponent = 0.2 - 0.75 * options.beta;

@@ -46,10 +46,11 @@ struct CvodeOptions {
 };
 
 /// Integrates the problem with CVODE. CVODE's error flags come back as statuses with CVODE's own
-/// message: CV_TOO_MUCH_WORK is kMaxSteps, a non-finite state or derivative is kNonFiniteState, every
-/// other failure (CV_TOO_MUCH_ACC, CV_ERR_FAILURE, CV_CONV_FAILURE, ...) is kSolverFailure; nothing is
-/// printed. Summary: steps = CVODE steps, rejected_steps = error-test failures, rhs_evaluations = f
-/// evaluations. Invalid problems or options throw std::invalid_argument.
+/// message: CV_TOO_MUCH_WORK is kMaxSteps, a state or derivative that leaves the range of double (from a
+/// finite state) is kOverflow, a non-finite x0 kNonFiniteState, every other failure (CV_TOO_MUCH_ACC,
+/// CV_ERR_FAILURE, CV_CONV_FAILURE, ...) is kSolverFailure; nothing is printed. Summary: steps = CVODE steps,
+/// rejected_steps = error-test failures, rhs_evaluations = f evaluations. Invalid problems or options throw
+/// std::invalid_argument.
 LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options,
                           const LtiObserver& observer = {});
 

@@ -30,10 +30,6 @@
 
 namespace liftdyn {
 
-/// Weights of the pitch-angle norm sqrt(alpha^2 + theta^2): 1 on the positions alpha and theta, 0 on
-/// every other state of Eq. (15).
-StateVector pitch_norm_weights();
-
 /// Parameters of the divergence rule (see the file comment).
 struct DivergenceRule {
   double t_end = kPaperSimulationTime;         ///< Simulated time [s], > 0 (paper 1, Sec. 4: 500 s).

@@ -20,8 +20,9 @@ struct ExactPropagatorOptions {
 };
 
 /// Propagates the problem with x_{k+1} = exp(A h) x_k (and one shorter last step to reach t_end).
-/// Summary: steps = propagation steps, rhs_evaluations = 0, rejected_steps = 0. A non-finite exp(A h)
-/// or state gives kNonFiniteState. Invalid problems or options throw std::invalid_argument.
+/// Summary: steps = propagation steps, rhs_evaluations = 0, rejected_steps = 0. A non-finite x0 gives
+/// kNonFiniteState; an exp(A h) or a state that leaves the range of double gives kOverflow (t_final and
+/// x_final: the last finite state). Invalid problems or options throw std::invalid_argument.
 LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOptions& options,
                           const LtiObserver& observer = {});
 

@@ -27,6 +27,9 @@ struct IntegratorOptions {
   CvodeOptions cvode;
   ExactPropagatorOptions exact;
 
+  /// Validates the options of `kind` (the ones integrate_lti uses); throws std::invalid_argument.
+  void validate() const;
+
   /// The same options with another kind.
   IntegratorOptions with_kind(IntegratorKind other) const {
     IntegratorOptions copy = *this;

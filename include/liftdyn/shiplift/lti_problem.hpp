@@ -39,8 +39,19 @@ struct LtiProblem {
     constexpr double u = 0.5 * std::numeric_limits<double>::epsilon();
     return (kNumStates * u / (1.0 - kNumStates * u)) * A.cwiseAbs();
   }
-  /// ||x||_w with the stop weights.
-  double stop_norm(const StateVector& x) const { return std::sqrt(x.cwiseAbs2().dot(stop_weights)); }
+  /// ||x||_w with the stop weights, computed without overflow or underflow (scaled by the largest
+  /// sqrt(w_j) |x_j|): infinite only when the norm itself exceeds the range of double.
+  double stop_norm(const StateVector& x) const {
+    const StateVector scaled = (stop_weights.cwiseSqrt().array() * x.array()).matrix();
+    const double largest = scaled.cwiseAbs().maxCoeff();
+    if (!(largest > 0.0) || !std::isfinite(largest)) return largest;
+    return largest * (scaled / largest).norm();
+  }
+  /// True when the run must stop at x: a finite stop_threshold and ||x||_w >= stop_threshold (an
+  /// infinite threshold never stops a run, not even a state whose norm overflows).
+  bool stop_reached(const StateVector& x) const {
+    return std::isfinite(stop_threshold) && stop_norm(x) >= stop_threshold;
+  }
 };
 
 /// Called with (t [s], x(t)) at every output grid point; returns false to stop the run (kStopped).

@@ -22,23 +22,42 @@ StateVector initial_state(const DofVector& q0, const DofVector& v0 = DofVector::
 /// Paper 1, Sec. 4: alpha0 = 0.24 deg, theta0 = 0.2 deg, phi1 = phi2 = y1 = y2 = y3 = 0, at rest.
 StateVector paper_initial_state();
 
+/// Weights of the pitch-angle norm sqrt(alpha^2 + theta^2) [rad]: 1 on the positions alpha and theta,
+/// 0 on every other state of Eq. (15). The divergence rule of divergence.hpp and the optional early stop
+/// of simulate() watch this norm.
+StateVector pitch_norm_weights();
+
 /// Output grid and integrator of simulate().
 struct SimulationOptions {
   double t_end = kPaperSimulationTime;  ///< End time [s], finite and > 0.
   double dt = 0.1;                      ///< Output step [s], finite and > 0 (rows at 0, dt, 2 dt, ...).
   IntegratorOptions integrator;         ///< Integrator and its tolerances.
+  /// The stop-on-divergence rule (off by default: an unstable design is carried to t_end, as long as
+  /// its state stays within the range of double). On: the run ends at the first time the pitch norm
+  /// sqrt(alpha^2 + theta^2) reaches divergence_factor times its initial value, the rule by which the
+  /// time-domain critical distance calls a run diverging (divergence.hpp); x0 must then have a
+  /// non-zero alpha or theta.
+  bool stop_on_divergence = false;
+  double divergence_factor = 2.0;  ///< Growth factor of the rule [-], finite and > 1.
+
+  /// Throws std::invalid_argument("simulate: dt must be finite and > 0, got 0") for the first bad field
+  /// (the integrator's options included).
+  void validate() const;
 };
 
 /// The sampled response x(t_k) at t_k = k dt <= t_end; shorter than the grid when the integrator
-/// failed (summary says why).
+/// failed or the stop-on-divergence rule ended the run (summary says why and where).
 struct Simulation {
   std::vector<double> t;                 ///< [s]
   std::vector<StateVector> x;            ///< State of Eq. (15) at t[k].
   numerics::IntegrationSummary summary;  ///< Status, counters and message of the integrator.
+  /// The stop-on-divergence rule ended the run at summary.t_final [s] (summary.status kStopped).
+  bool stopped_on_divergence = false;
 };
 
 /// Integrates X' = A X from x0 over [0, t_end] and samples it every dt. Throws std::invalid_argument
-/// ("simulate: dt must be finite and > 0, got 0") for bad options.
+/// for bad options (SimulationOptions::validate) or, with stop_on_divergence, a zero pitch norm of x0.
+/// A state that leaves the range of double ends the run with summary.status kOverflow.
 Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options = {});
 
 }  // namespace liftdyn
