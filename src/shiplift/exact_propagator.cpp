@@ -33,8 +33,8 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
 
   const StateMatrix phi = (problem.A * h).exp();
   if (!phi.allFinite())
-    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0,
-                  fmt::format("exp(A h) is not finite for h = {} s", h));
+    return finish(numerics::IntegrationStatus::kOverflow, 0.0,
+                  fmt::format("exp(A h) overflows the range of double for h = {} s", h));
   const long full_steps = numerics::time_grid_size(problem.t_end, h) - 1;
   StateVector next;
   double t = 0.0;
@@ -52,13 +52,13 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
     }
     ++summary.steps;
     if (!next.allFinite())
-      return finish(numerics::IntegrationStatus::kNonFiniteState, t_prev,
-                    fmt::format("non-finite state at t = {} s", t));
+      return finish(numerics::IntegrationStatus::kOverflow, t_prev,
+                    fmt::format("the state overflows the range of double after t = {} s", t_prev));
     x = next;
     if (grid && !remainder && !observer(t, x))
       return finish(numerics::IntegrationStatus::kStopped, t,
                     fmt::format("stopped by the observer at t = {} s", t));
-    if (problem.stop_norm(x) >= problem.stop_threshold)
+    if (problem.stop_reached(x))
       return finish(numerics::IntegrationStatus::kStopped, t,
                     fmt::format("stop threshold {:g} reached at t = {} s after {} steps",
                                 problem.stop_threshold, t, summary.steps));

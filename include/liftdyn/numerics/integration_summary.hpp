@@ -17,6 +17,9 @@ enum class IntegrationStatus {
   kMaxSteps,           ///< The maximum number of attempted steps was reached before the end time.
   kNonFiniteState,     ///< The state or its derivative became NaN or infinite.
   kSolverFailure,      ///< A solver library reported an error flag (the message names it).
+  /// The state, finite until then, grew beyond the range of double (a diverging response run for too
+  /// long); t_final and the final state are the last finite ones.
+  kOverflow,
 };
 
 /// Counters and outcome of one integration run.
@@ -29,7 +32,7 @@ struct IntegrationSummary {
   std::string message;       ///< One line saying what happened, e.g. "reached t = 500 in 812 steps ...".
 
   /// True for the outcomes that mean the integrator could not go on (underflow, max steps, non-finite
-  /// state, solver failure); false for kSuccess and kStopped.
+  /// state, solver failure, overflow); false for kSuccess and kStopped.
   bool failed() const {
     return status != IntegrationStatus::kSuccess && status != IntegrationStatus::kStopped;
   }
@@ -49,7 +52,8 @@ struct EnumNames<numerics::IntegrationStatus> {
       std::pair{numerics::IntegrationStatus::kStepSizeUnderflow, "step-size-underflow"},
       std::pair{numerics::IntegrationStatus::kMaxSteps, "max-steps"},
       std::pair{numerics::IntegrationStatus::kNonFiniteState, "non-finite-state"},
-      std::pair{numerics::IntegrationStatus::kSolverFailure, "solver-failure"}};
+      std::pair{numerics::IntegrationStatus::kSolverFailure, "solver-failure"},
+      std::pair{numerics::IntegrationStatus::kOverflow, "overflow"}};
 };
 
 }  // namespace liftdyn
