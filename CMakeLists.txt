@@ -3,6 +3,7 @@ project(liftdyn VERSION 0.1.0 DESCRIPTION "Dynamic stability of ship lifts and a
 
 option(LIFTDYN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LIFTDYN_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" OFF)
+option(LIFTDYN_PYTHON "Build the Python module liftdyn (pybind11) under python/" OFF)
 option(LIFTDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -37,6 +38,9 @@ if(LIFTDYN_BUILD_TESTS)
 endif()
 if(LIFTDYN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(LIFTDYN_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---- install and CMake package -------------------------------------------------------------
