@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libsundials-dev libnlopt-cxx-dev libnlopt-dev
   libgtest-dev libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
   clang-format python3 python3-numpy python3-scipy python3-matplotlib
+  python3-dev pybind11-dev python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -46,7 +46,6 @@ from ._liftdyn import (  # noqa: F401  (re-exported)
     coeff_min,
     coefficient_scales,
     coefficients_at,
-    crane,
     descartes_sign_changes,
     deta_dt2_eq25,
     deta_dt2_exact,
@@ -82,6 +81,7 @@ from ._vectorised import (  # noqa: F401
     stable,
 )
 from ._frames import to_dataframe  # noqa: F401
+from . import crane  # noqa: F401
 
 
 def critical(p, method, *, undamped=False, model="eq12", integrator="rk45", **options):

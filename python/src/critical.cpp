@@ -14,6 +14,12 @@ std::string critical_repr(const CriticalDistance& c) {
          "', evaluations=" + std::to_string(c.evaluations) + ")";
 }
 
+/// print(): six significant digits, "a_cr = 18.0224 m (found)", or why there is none.
+std::string critical_str(const CriticalDistance& c) {
+  if (!c.value()) return std::string("no a_cr (") + critical_status_name(c.status) + "): " + c.message;
+  return "a_cr = " + py::str(py::float_(c.a_cr).attr("__format__")(".6g")).cast<std::string>() + " m (found)";
+}
+
 void require(bool ok, const std::string& what, double value) {
   if (!ok) throw py::value_error(what + ", got " + float_repr(value));
 }
@@ -64,7 +70,8 @@ void bind_critical(py::module_& m) {
              if (!c.value()) throw py::value_error("no critical distance: " + c.message);
              return c.a_cr;
            })
-      .def("__repr__", &critical_repr);
+      .def("__repr__", &critical_repr)
+      .def("__str__", &critical_str);
 
   // Design formulas of paper 1 as printed: None where the formula has no real value.
   m.def("a_cr_eq18", &a_cr_eq18, py::arg("p"), "a_cr [m], Eq. (18) as printed; None without a real value.");

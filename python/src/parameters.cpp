@@ -35,6 +35,15 @@ std::vector<std::string> required_fields() {
 /// LiftParameters from a mapping of field name -> value; every required field must be present, an
 /// optional one may be None. Raises TypeError for a missing or unknown field, ValueError (the
 /// library's validate() message) for a value out of range.
+double number(const std::string& field, const py::handle& value) {
+  try {
+    return value.cast<double>();
+  } catch (const py::cast_error&) {
+    throw py::type_error("LiftParameters: " + field + " must be a number, got " +
+                         py::str(py::type::of(value).attr("__name__")).cast<std::string>());
+  }
+}
+
 LiftParameters from_mapping(const py::dict& fields) {
   LiftParameters p;
   for (const auto& item : fields) {
@@ -42,9 +51,9 @@ LiftParameters from_mapping(const py::dict& fields) {
     if (key == "name") {
       p.name = py::str(item.second);
     } else if (is_optional_field(key)) {
-      if (!item.second.is_none()) set_parameter_value(p, key, item.second.cast<double>());
+      if (!item.second.is_none()) set_parameter_value(p, key, number(key, item.second));
     } else if (is_parameter_name(key)) {
-      set_parameter_value(p, key, item.second.cast<double>());
+      set_parameter_value(p, key, number(key, item.second));
     } else {
       throw py::type_error("LiftParameters: unknown field '" + key + "'");
     }
