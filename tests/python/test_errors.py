@@ -56,4 +56,4 @@ def test_numerical_outcomes_are_statuses(lifts):
     r = liftdyn.simulate(p, 18.0, t_end=50.0, rtol=0.0, atol=1e-300, integrator="cvode")
     assert r.status == "solver-failure" and r.summary.failed and "CV_TOO_MUCH_ACC" in r.message
     assert len(r.t) < 501 and r.q.shape == (len(r.t), 7)
-    assert liftdyn.a_cr_eq18(p.replace(C=1.0)) is None
+    assert liftdyn.a_prime_eq23(p.replace(C=1.0)) is None  # K R^2 >= (1 + t1) C
