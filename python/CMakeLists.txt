@@ -10,7 +10,6 @@ set(LIFTDYN_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/liftdyn)
 file(GLOB LIFTDYN_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(liftdyn_python ${LIFTDYN_BINDING_SOURCES})
 target_link_libraries(liftdyn_python PRIVATE liftdyn::liftdyn liftdyn_warnings)
-target_compile_definitions(liftdyn_python PRIVATE LIFTDYN_PYTHON_VERSION="${PROJECT_VERSION}")
 set_target_properties(liftdyn_python PROPERTIES OUTPUT_NAME _liftdyn
   LIBRARY_OUTPUT_DIRECTORY ${LIFTDYN_PYTHON_PACKAGE_DIR})
 

@@ -15,6 +15,7 @@
 namespace liftdyn::python {
 
 namespace py = pybind11;
+using namespace liftdyn::numerics;  // the general layer's types (integration summaries, search options)
 
 void bind_parameters(py::module_& m);
 void bind_stability(py::module_& m);

@@ -28,7 +28,7 @@ PYBIND11_MODULE(_liftdyn, m) {
   namespace py = pybind11;
   using namespace liftdyn::python;
   m.doc() = "liftdyn engine (C++): ship-lift stability (paper 1) and crane anti-sway planning (paper 2)";
-  m.attr("__version__") = LIFTDYN_PYTHON_VERSION;
+  m.attr("__version__") = liftdyn::version();
   py::register_exception<liftdyn::LiftDataError>(m, "LiftDataError", PyExc_ValueError);
   bind_parameters(m);
   bind_stability(m);

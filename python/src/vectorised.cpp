@@ -5,15 +5,7 @@
 #include <limits>
 
 #include "bindings.hpp"
-#if __has_include("liftdyn/numerics/parallel_for.hpp")  // TEMPORARY until the layout commit is merged
 #include "liftdyn/numerics/parallel_for.hpp"
-#else
-#include "../../src/parallel.hpp"
-namespace liftdyn::numerics {
-using detail::parallel_for;
-using detail::resolve_threads;
-}  // namespace liftdyn::numerics
-#endif
 
 namespace liftdyn::python {
 namespace {
