@@ -12,6 +12,10 @@ endif()
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 include(GNUInstallDirs)
+# -DBUILD_SHARED_LIBS=ON builds libliftdyn.so; installed programs then find it next to them.
+if(BUILD_SHARED_LIBS)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -47,6 +51,12 @@ endif()
 install(DIRECTORY include/liftdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES data/ship_lifts.csv data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/liftdyn)
 install(EXPORT liftdynTargets NAMESPACE liftdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
+# What a consumer's find_package(liftdyn) must find: Eigen for the public headers and, for a static
+# library only, the libraries it links privately (a shared library carries them itself).
+set(LIFTDYN_PRIVATE_DEPENDENCIES "")
+if(NOT BUILD_SHARED_LIBS)
+  set(LIFTDYN_PRIVATE_DEPENDENCIES "find_dependency(SUNDIALS 6)\nfind_dependency(NLopt 2.7)\nfind_dependency(fmt)")
+endif()
 configure_package_config_file(cmake/liftdynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/liftdynConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/liftdynConfigVersion.cmake

@@ -22,8 +22,10 @@ target_include_directories(liftdyn PUBLIC
 target_link_libraries(liftdyn
   PUBLIC Eigen3::Eigen
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::sunlinsoldense_shared NLopt::nlopt fmt::fmt nlohmann_json::nlohmann_json
+          SUNDIALS::sunlinsoldense_shared NLopt::nlopt fmt::fmt
           $<BUILD_INTERFACE:liftdyn_warnings>)
-set_target_properties(liftdyn PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(liftdyn PROPERTIES POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS liftdyn EXPORT liftdynTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

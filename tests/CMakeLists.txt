@@ -23,10 +23,16 @@ endforeach()
 # The installed CMake package works for a consumer project (install + find_package + link + run).
 # Not in sanitizer builds: the consumer is not linked with the sanitizer runtime.
 if(NOT LIFTDYN_SANITIZE)
-add_test(NAME packaging.find_package_consumer
-  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
-set_tests_properties(packaging.find_package_consumer PROPERTIES TIMEOUT 300)
+# The static case installs this build tree; the shared one builds the library and program again with
+# -DBUILD_SHARED_LIBS=ON (a few minutes on two cores) and runs the same consumers against it.
+foreach(kind static shared)
+  string(COMPARE EQUAL ${kind} shared shared)
+  add_test(NAME packaging.find_package_consumer_${kind}
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSHARED=${shared}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging_${kind}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
+  set_tests_properties(packaging.find_package_consumer_${kind} PROPERTIES TIMEOUT 1200)
+endforeach()
 endif()
 
 # The bundled lifts file is exactly what its derivation script writes (data/README.md provenance).
