@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the benchmarks and the Python module (Release, build-bench/) and runs every bench/*_bench and
-# the SciPy/NumPy and Python side-by-side comparisons, printing medians. Not part of the test suite (timings are not tests).
+# the SciPy/NumPy and Python side-by-side comparisons, printing medians. Not part of the test suite
+# (timings are not tests).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

@@ -20,11 +20,11 @@ p = liftdyn.bundled_lifts()["GouPitan2"]
 a_cr = liftdyn.a_cr_eigen(p).a_cr
 alpha = liftdyn.DOFS.index("alpha")
 fig, ax = plt.subplots(figsize=(8, 4))
-for a in (0.98 * a_cr, 1.02 * a_cr):
+for a in (0.9995 * a_cr, 1.0005 * a_cr):  # 9 mm either side of a_cr
     r = liftdyn.simulate(p, a, t_end=500.0, dt=0.5, integrator="exact")
     assert r.status == "success", r.message
     ax.plot(r.t, np.degrees(r.q[:, alpha]), lw=0.8,
-            label=f"a = {a:.3f} m ({'stable' if liftdyn.stable(p, a) else 'unstable'})")
+            label=f"a = {a:.4f} m ({'stable' if liftdyn.stable(p, a) else 'unstable'})")
 ax.set_xlabel("t [s]")
 ax.set_ylabel("alpha [deg]")
 ax.set_title(f"GouPitan2, a_cr = {a_cr:.4f} m (max Re(lambda) = 0)")
