@@ -31,8 +31,11 @@ void bind_crane(py::module_& crane);
 IntegratorOptions integrator_options(const std::string& kind, double rtol, double atol,
                                      const std::string& cvode_method, double exact_step);
 
-/// p, or p.undamped() when `undamped`.
-LiftParameters with_damping(const LiftParameters& p, bool undamped);
+/// f(p), or f(p.undamped()) when `undamped`: the copy is made for the undamped model only.
+template <class F>
+decltype(auto) with_damping(const LiftParameters& p, bool undamped, F&& f) {
+  return undamped ? f(p.undamped()) : f(p);
+}
 
 /// max Re(lambda) of A(a) [1/s] for one design, and whether A(a) is stable (spectral verdict).
 double design_spectral_abscissa(const LiftParameters& p, double a, ModelVariant variant);

@@ -109,9 +109,8 @@ void bind_critical(py::module_& m) {
                      double a_max, double step_ratio, double relative_tolerance) {
               const CriticalDistanceOptions o =
                   critical_options(model, a_min, a_max, step_ratio, relative_tolerance);
-              const LiftParameters q = with_damping(p, undamped);
               py::gil_scoped_release release;
-              return method(q, o);
+              return with_damping(p, undamped, [&](const LiftParameters& q) { return method(q, o); });
             },
             py::arg("p"), py::kw_only(), py::arg("model") = "eq12", py::arg("undamped") = false,
             py::arg("a_min") = RootSearchOptions{}.a_min, py::arg("a_max") = RootSearchOptions{}.a_max,
@@ -140,9 +139,8 @@ void bind_critical(py::module_& m) {
         o.bisection.tolerance = tolerance;
         o.bisection.rule.t_end = t_end;
         o.bisection.rule.growth_factor = growth_factor;
-        const LiftParameters q = with_damping(p, undamped);
         py::gil_scoped_release release;
-        return a_cr_time(q, o);
+        return with_damping(p, undamped, [&](const LiftParameters& q) { return a_cr_time(q, o); });
       },
       py::arg("p"), py::kw_only(), py::arg("integrator") = "rk45", py::arg("undamped") = false,
       py::arg("model") = "eq12", py::arg("tolerance") = 1e-3, py::arg("t_end") = kPaperSimulationTime,

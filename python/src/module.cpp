@@ -18,8 +18,6 @@ IntegratorOptions integrator_options(const std::string& kind, double rtol, doubl
   return options;
 }
 
-LiftParameters with_damping(const LiftParameters& p, bool undamped) { return undamped ? p.undamped() : p; }
-
 std::string float_repr(double value) { return py::repr(py::float_(value)).cast<std::string>(); }
 
 }  // namespace liftdyn::python

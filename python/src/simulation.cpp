@@ -95,7 +95,9 @@ void bind_simulation(py::module_& m) {
         const StateVector paper = paper_initial_state();
         DofVector paper_q0;
         for (int i = 0; i < kNumDof; ++i) paper_q0(i) = paper(position_index(static_cast<Dof>(i)));
-        const StateMatrix A = state_matrix(with_damping(p, undamped), a, parse_model_variant(model));
+        const ModelVariant variant = parse_model_variant(model);
+        const StateMatrix A =
+            with_damping(p, undamped, [&](const LiftParameters& q) { return state_matrix(q, a, variant); });
         const StateVector x0 = initial_state(q0.value_or(paper_q0), v0.value_or(DofVector::Zero()));
         Simulation s;
         {

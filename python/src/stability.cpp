@@ -14,8 +14,9 @@ struct Stability {
 };
 
 Stability stability_of(const LiftParameters& p, double a, const std::string& model, bool undamped) {
-  const SecondOrderSystem system =
-      assemble_second_order(with_damping(p, undamped), a, parse_model_variant(model));
+  const SecondOrderSystem system = with_damping(p, undamped, [&](const LiftParameters& q) {
+    return assemble_second_order(q, a, parse_model_variant(model));
+  });
   Stability s;
   s.A = state_matrix(system);
   s.report = analyze_stability(s.A);
@@ -50,7 +51,9 @@ void bind_stability(py::module_& m) {
   m.def(
       "second_order_system",
       [](const LiftParameters& p, double a, const std::string& model, bool undamped) {
-        return assemble_second_order(with_damping(p, undamped), a, parse_model_variant(model));
+        return with_damping(p, undamped, [&](const LiftParameters& q) {
+          return assemble_second_order(q, a, parse_model_variant(model));
+        });
       },
       py::arg("p"), py::arg("a"), py::kw_only(), py::arg("model") = "eq12", py::arg("undamped") = false,
       "M, D and S of Eqs. (12.1)-(12.7) at the distance of the lifting points a [m]. model: 'eq12' or "
@@ -58,7 +61,9 @@ void bind_stability(py::module_& m) {
   m.def(
       "state_matrix",
       [](const LiftParameters& p, double a, const std::string& model, bool undamped) {
-        return state_matrix(with_damping(p, undamped), a, parse_model_variant(model));
+        const ModelVariant variant = parse_model_variant(model);
+        return with_damping(p, undamped,
+                            [&](const LiftParameters& q) { return state_matrix(q, a, variant); });
       },
       py::arg("p"), py::arg("a"), py::kw_only(), py::arg("model") = "eq12", py::arg("undamped") = false,
       "The 14 x 14 state matrix A of Eq. (14) [1/s, ...] at a [m], state order of Eq. (15): "

@@ -96,7 +96,8 @@ py::tuple critical_many(Method method, const char* caller, const std::vector<Col
   std::int8_t* s = status.mutable_data();
   std::int32_t* e = evaluations.mutable_data();
   for_each_design(designs, threads, caller, [&](py::ssize_t i) {
-    const CriticalDistance c = method(with_damping(designs.at(i), undamped), options);
+    const CriticalDistance c =
+        with_damping(designs.at(i), undamped, [&](const LiftParameters& q) { return method(q, options); });
     a[i] = c.value().value_or(std::numeric_limits<double>::quiet_NaN());
     s[i] = static_cast<std::int8_t>(c.status);
     e[i] = c.evaluations;
@@ -116,8 +117,10 @@ py::array_t<T> at_distance_many(Function f, const char* caller, const std::vecto
   py::array_t<T> out(designs.size());
   T* o = out.mutable_data();
   const auto a_at = a.unchecked<1>();
-  for_each_design(designs, threads, caller,
-                  [&](py::ssize_t i) { o[i] = f(with_damping(designs.at(i), undamped), a_at(i), variant); });
+  for_each_design(designs, threads, caller, [&](py::ssize_t i) {
+    o[i] = with_damping(designs.at(i), undamped,
+                        [&](const LiftParameters& q) { return f(q, a_at(i), variant); });
+  });
   return out;
 }
 
@@ -127,13 +130,17 @@ void bind_vectorised(py::module_& m) {
   m.def(
       "_spectral_abscissa",
       [](const LiftParameters& p, double a, const std::string& model, bool undamped) {
-        return design_spectral_abscissa(with_damping(p, undamped), a, parse_model_variant(model));
+        const ModelVariant variant = parse_model_variant(model);
+        return with_damping(p, undamped,
+                            [&](const LiftParameters& q) { return design_spectral_abscissa(q, a, variant); });
       },
       py::arg("p"), py::arg("a"), py::arg("model"), py::arg("undamped"));
   m.def(
       "_stable",
       [](const LiftParameters& p, double a, const std::string& model, bool undamped) {
-        return design_stable(with_damping(p, undamped), a, parse_model_variant(model));
+        const ModelVariant variant = parse_model_variant(model);
+        return with_damping(p, undamped,
+                            [&](const LiftParameters& q) { return design_stable(q, a, variant); });
       },
       py::arg("p"), py::arg("a"), py::arg("model"), py::arg("undamped"));
   const auto critical = [&m](const char* name, CriticalDistance (*method)(const LiftParameters&,

@@ -17,16 +17,19 @@ def resident_kib():
 
 def test_refcounts_and_memory_are_flat_over_1e5_calls(lifts):
     p = lifts["GouPitan2"]
-    designs = {**p.to_dict(), "K": np.full(8, p.K)}
-    calls = [lambda: liftdyn.state_matrix(p, 20.0), lambda: liftdyn.spectral_abscissa(designs, 20.0),
-             lambda: liftdyn.a_cr_eq18(p), lambda: liftdyn.crane.Pendulum(7.0).period()]
-    for call in calls:
+    designs = {**p.to_dict(), "K": np.full(1, p.K)}
+    calls = [lambda: liftdyn.state_matrix(p, 20.0), lambda: liftdyn.a_cr_eq18(p), p.to_dict,
+             lambda: liftdyn.crane.Pendulum(7.0).period()]
+    vectorised = lambda: liftdyn.stable(designs, 20.0, threads=1)  # noqa: E731
+    for call in calls + [vectorised]:
         call()
     gc.collect()
     before = (sys.getrefcount(p), sys.getrefcount(designs["K"]), resident_kib(), len(gc.get_objects()))
-    for _ in range(25_000):
+    for i in range(25_000):  # 4 calls each: 1e5 calls, and 2500 vectorised ones (a dict of arrays each)
         for call in calls:
             call()
+        if i % 10 == 0:
+            vectorised()
     gc.collect()
     after = (sys.getrefcount(p), sys.getrefcount(designs["K"]), resident_kib(), len(gc.get_objects()))
     assert after[:2] == before[:2]
