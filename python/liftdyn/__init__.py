@@ -38,6 +38,7 @@ from ._liftdyn import (  # noqa: F401  (re-exported)
     Stability,
     __version__,
     a_cr_eq18,
+    a_cr_eq18_result,
     a_cr_static_closed_form,
     a_cr_time,
     a_dprime_eq29,
@@ -93,10 +94,10 @@ def critical(p, method, *, undamped=False, model="eq12", integrator="rk45", **op
 
     method: 'eq18' (Eq. 18 as printed), 'static' (det S(a) = 0), 'eigen' (max Re(lambda) = 0) or
     'time' (paper 1, Sec. 4, with ``integrator`` 'rk45' | 'cvode' | 'exact'). Returns a
-    CriticalDistance for 'static', 'eigen' and 'time', and a float or None for 'eq18'.
+    CriticalDistance (a_cr [m], status, evaluations, message).
     """
     if method == "eq18":
-        return a_cr_eq18(p.undamped() if undamped else p)
+        return a_cr_eq18_result(p)
     if method == "static":
         return a_cr_static(p, undamped=undamped, model=model, **options)
     if method == "eigen":

@@ -158,7 +158,9 @@ def stable(p: Designs, a: npt.ArrayLike, *, model: Model = ..., undamped: bool =
 def a_cr_time(p: LiftParameters, *, integrator: Integrator = ..., undamped: bool = ..., model: Model = ..., tolerance: float = ..., t_end: float = ..., growth_factor: float = ..., rtol: float = ..., atol: float = ..., cvode_method: Literal["bdf", "adams"] = ..., step: float = ...) -> CriticalDistance:
     """Time-domain a_cr [m] of paper 1, Sec. 4 (500 s runs from alpha0, theta0), bisected to tolerance [m]."""
 def a_cr_static_closed_form(p: LiftParameters, *, model: Model = ...) -> Optional[float]: ...
-def critical(p: LiftParameters, method: Literal["eq18", "static", "eigen", "time"], *, undamped: bool = ..., model: Model = ..., integrator: Integrator = ..., **options: Any) -> Union[CriticalDistance, Optional[float]]: ...
+def critical(p: LiftParameters, method: Literal["eq18", "static", "eigen", "time"], *, undamped: bool = ..., model: Model = ..., integrator: Integrator = ..., **options: Any) -> CriticalDistance: ...
+def a_cr_eq18_result(p: LiftParameters) -> CriticalDistance:
+    """Eq. (18) as printed as a CriticalDistance [m]."""
 
 def a_cr_eq18(p: LiftParameters) -> Optional[float]:
     """a_cr [m], Eq. (18) as printed."""

@@ -97,6 +97,8 @@ void bind_critical(py::module_& m) {
       .def_readonly("B2", &Eq19Terms::B2)
       .def_readonly("B3", &Eq19Terms::B3);
   m.def("eq19_terms", &eq19_terms, py::arg("p"), "The auxiliary quantities of Eq. (19).");
+  m.def("a_cr_eq18_result", &a_cr_eq18_result, py::arg("p"),
+        "Eq. (18) as printed as a CriticalDistance [m]: 'found', or 'failed' without a real value.");
 
   // The engine's criteria.
   const auto matrix_method =

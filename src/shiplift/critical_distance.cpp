@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 
 namespace liftdyn {
@@ -76,6 +77,15 @@ CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptio
   };
   return from_search(numerics::find_largest_root(g, options.search), options.search,
                      undamped ? "max Re(lambda) <= tol (undamped)" : "max Re(lambda) = 0");
+}
+
+CriticalDistance a_cr_eq18_result(const LiftParameters& p) {
+  CriticalDistance c;
+  const std::optional<double> a = a_cr_eq18(p);
+  c.status = a ? CriticalStatus::kFound : CriticalStatus::kFailed;
+  c.a_cr = a.value_or(0.0);
+  c.message = a ? fmt::format("Eq. (18) as printed: a_cr = {:.6f} m", *a) : "Eq. (18) has no real value";
+  return c;
 }
 
 }  // namespace liftdyn

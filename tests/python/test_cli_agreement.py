@@ -31,11 +31,8 @@ def test_batch_columns(cli_json):
 def test_critical(cli_json, lifts, lift, method):
     out = cli_json("critical", "--lift", lift, "--method", method)
     c = liftdyn.critical(lifts[lift], method)
-    if method == "eq18":
-        assert c == out["a_cr"]
-    else:
-        assert (c.a_cr, c.status, c.evaluations, c.message) == (out["a_cr"], out["status"], out["evaluations"],
-                                                                out["message"])
+    assert (c.a_cr, c.status, c.evaluations, c.message) == (out["a_cr"], out["status"], out["evaluations"],
+                                                            out["message"])
 
 
 @pytest.mark.parametrize("integrator", ["exact", "rk45", "cvode"])

@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "support/test_utils.hpp"
 
@@ -103,6 +104,21 @@ TEST(CriticalDistance, TimeMethodReportsARunFailure) {
   const CriticalDistance t = a_cr_time(test::goupitan(), time);
   EXPECT_EQ(t.status, CriticalStatus::kFailed);
   EXPECT_NE(t.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << t.message;
+}
+
+TEST(CriticalDistance, Eq18ResultCarriesTheFormulaOrItsFailure) {
+  const LiftParameters p = test::bundled_lifts().find("GouPitan2").parameters;
+  const CriticalDistance c = a_cr_eq18_result(p);
+  ASSERT_EQ(c.status, CriticalStatus::kFound);
+  EXPECT_EQ(c.value(), a_cr_eq18(p));
+  EXPECT_EQ(c.message, "Eq. (18) as printed: a_cr = 18.243241 m");
+  LiftParameters q = p;
+  q.t2 = 1e3;  // the radicand of Eq. (18) turns negative
+  ASSERT_FALSE(a_cr_eq18(q));
+  const CriticalDistance none = a_cr_eq18_result(q);
+  EXPECT_EQ(none.status, CriticalStatus::kFailed);
+  EXPECT_FALSE(none.value());
+  EXPECT_EQ(none.message, "Eq. (18) has no real value");
 }
 
 }  // namespace

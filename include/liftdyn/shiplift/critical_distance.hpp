@@ -51,6 +51,10 @@ CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOpti
 /// marginally stable): the largest root of the spectral abscissa on (0, a_max].
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
 
+/// Eq. (18) as printed (design_formulas.hpp) as a CriticalDistance: found with its value, or failed
+/// where the formula has no real value; evaluations = 0. The `eq18` method of `liftdyn critical`.
+CriticalDistance a_cr_eq18_result(const LiftParameters& p);
+
 /// Options of a_cr_time.
 struct TimeCriticalDistanceOptions {
   DivergenceBisectionOptions bisection;  ///< Rule (500 s, growth factor), integrator, 1 mm tolerance.
