@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "argument_checks.hpp"
 #include "liftdyn/design_formulas.hpp"
@@ -56,6 +57,18 @@ std::vector<CoefficientMinimum> minimize_coefficients(const LiftParameters& p,
         m.argmin = best.x[0];
         m.min = best.f * m.scale;
         m.summary = best.summary;
+        // An argmin whose value cannot be told from the value at an end of the interval (within the
+        // coefficients' accuracy) is reported at that end: the requested one, a = a_min even where the
+        // model is evaluated at kSmallestDistance.
+        for (const auto& [evaluated, reported] :
+             {std::pair{lower, options.a_min}, {options.a_max, options.a_max}}) {
+          const double at_end = coefficients_at(p, evaluated, options.variant)(m.i);
+          if (std::abs(at_end - m.min) <= kCoefficientZeroRatio * m.scale) {
+            m.argmin = reported;
+            m.min = std::min(m.min, at_end);
+            break;
+          }
+        }
       });
   return minima;
 }
