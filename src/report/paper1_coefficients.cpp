@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "liftdyn/coefficient_search.hpp"
+#include "liftdyn/shiplift/coefficient_search.hpp"
 #include "report_format.hpp"
 #include "sections.hpp"
 

@@ -6,13 +6,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "liftdyn/coefficient_search.hpp"
-#include "liftdyn/critical_distance.hpp"
-#include "liftdyn/design_formulas.hpp"
-#include "liftdyn/hd_design.hpp"
-#include "liftdyn/root_locus.hpp"
-#include "liftdyn/stability.hpp"
-#include "liftdyn/sweep.hpp"
+#include "liftdyn/shiplift/coefficient_search.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/design_formulas.hpp"
+#include "liftdyn/shiplift/hd_design.hpp"
+#include "liftdyn/shiplift/root_locus.hpp"
+#include "liftdyn/shiplift/stability.hpp"
+#include "liftdyn/shiplift/sweep.hpp"
 #include "report_format.hpp"
 #include "sections.hpp"
 

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "liftdyn/model.hpp"
-#include "liftdyn/stability.hpp"
+#include "liftdyn/shiplift/model.hpp"
+#include "liftdyn/shiplift/stability.hpp"
 #include "report_format.hpp"
 #include "sections.hpp"
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "liftdyn/design_formulas.hpp"
+#include "liftdyn/shiplift/design_formulas.hpp"
 #include "report_format.hpp"
 #include "sections.hpp"
 

@@ -7,10 +7,10 @@
 #include <array>
 #include <cmath>
 
-#include "../parallel.hpp"
-#include "liftdyn/divergence.hpp"
-#include "liftdyn/model.hpp"
-#include "liftdyn/stability.hpp"
+#include "liftdyn/numerics/parallel_for.hpp"
+#include "liftdyn/shiplift/divergence.hpp"
+#include "liftdyn/shiplift/model.hpp"
+#include "liftdyn/shiplift/stability.hpp"
 #include "report_format.hpp"
 #include "sections.hpp"
 
@@ -50,8 +50,8 @@ TemplateValues paper1_time_domain_values(const ReportContext& context) {
   const std::size_t count = lifts.size() * 6;
   // CVODE (BDF with a dense Newton solve per step) costs about 25 times RK45 on this stiff-free problem:
   // it runs on the published lift only, RK45 and the exact propagator on every lift.
-  ::liftdyn::detail::parallel_for(
-      count, ::liftdyn::detail::resolve_threads(0, count, "report"), [&](std::size_t j) {
+  numerics::parallel_for(
+      count, numerics::resolve_threads(0, count, "report"), [&](std::size_t j) {
         const LiftParameters& p = lifts[j / 6].parameters;
         const std::size_t damping = (j % 6) / 3, kind = j % 3;
         if (kKinds[kind] == IntegratorKind::kCvode && p.name != kPublishedLift) return;

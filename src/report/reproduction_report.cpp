@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "../parallel.hpp"
+#include "liftdyn/numerics/parallel_for.hpp"
 #include "sections.hpp"
 
 namespace liftdyn::detail {
@@ -62,7 +62,7 @@ std::string reproduction_report() {
   };
   // The time-domain section dominates (42 bisections, itself parallel); the others run beside it.
   std::vector<std::string> filled(sections.size());
-  ::liftdyn::detail::parallel_for(sections.size(), 2, [&](std::size_t k) {
+  numerics::parallel_for(sections.size(), 2, [&](std::size_t k) {
     const Section& s = sections[k];
     filled[k] = fill_template(s.text, s.values(context), std::string("docs/report/") + s.name + ".md.in");
   });

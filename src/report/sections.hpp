@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "liftdyn/batch.hpp"
-#include "liftdyn/lift_data.hpp"
+#include "liftdyn/shiplift/batch.hpp"
+#include "liftdyn/io/lift_data.hpp"
 #include "liftdyn/report/published_values.hpp"
 #include "liftdyn/report/text_template.hpp"
 

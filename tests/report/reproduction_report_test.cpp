@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "liftdyn/lift_data.hpp"
+#include "liftdyn/io/lift_data.hpp"
 #include "test_utils.hpp"
 
 namespace liftdyn::report {
