@@ -62,7 +62,7 @@ TemplateValues paper1_coefficient_values(const ReportContext& context) {
   double largest = 0.0;
   for (std::size_t k = 0; k < context.lifts.lifts.size(); ++k) {
     const LiftParameters& lift = context.lifts.lifts[k].parameters;
-    const RootSearchResult root = b14_root(lift);
+    const numerics::RootSearchResult root = b14_root(lift);
     const double a_static = context.batch[k].a_cr_static.value().value();
     const double difference = std::abs(root.root - a_static) / a_static;
     largest = std::max(largest, difference);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <tuple>
 
 #include "liftdyn/numerics/parallel_for.hpp"
 #include "liftdyn/shiplift/divergence.hpp"
@@ -50,13 +51,12 @@ TemplateValues paper1_time_domain_values(const ReportContext& context) {
   const std::size_t count = lifts.size() * 6;
   // CVODE (BDF with a dense Newton solve per step) costs about 25 times RK45 on this stiff-free problem:
   // it runs on the published lift only, RK45 and the exact propagator on every lift.
-  numerics::parallel_for(
-      count, numerics::resolve_threads(0, count, "report"), [&](std::size_t j) {
-        const LiftParameters& p = lifts[j / 6].parameters;
-        const std::size_t damping = (j % 6) / 3, kind = j % 3;
-        if (kKinds[kind] == IntegratorKind::kCvode && p.name != kPublishedLift) return;
-        runs[j / 6][damping][kind] = bisect(damping == 0 ? p : p.undamped(), kKinds[kind]);
-      });
+  numerics::parallel_for(count, numerics::resolve_threads(0, count, "report"), [&](std::size_t j) {
+    const LiftParameters& p = lifts[j / 6].parameters;
+    const std::size_t damping = (j % 6) / 3, kind = j % 3;
+    if (kKinds[kind] == IntegratorKind::kCvode && p.name != kPublishedLift) return;
+    runs[j / 6][damping][kind] = bisect(damping == 0 ? p : p.undamped(), kKinds[kind]);
+  });
   for (std::size_t k = 0; k < lifts.size(); ++k) {
     for (const auto& by_damping : runs[k]) {
       for (std::size_t kind = 0; kind < kKinds.size(); ++kind) {
@@ -172,6 +172,13 @@ TemplateValues paper1_time_domain_values(const ReportContext& context) {
   v["gp_spread_undamped"] = mm_fine(spread(gp[1]));
   v["gp_rk45_cvode"] =
       mm_fine(std::max(std::abs(gp[0][0].a_cr - gp[0][1].a_cr), std::abs(gp[1][0].a_cr - gp[1][1].a_cr)));
+  // Figs. 8-9 (scripts/figures.sh): 1 cm below and above the exact propagator's a_cr, rounded to 0.1 mm.
+  for (const auto& [key, lift, b] :
+       {std::tuple{"fig8_verdicts", p, gp[0][2]}, {"fig9_verdicts", p.undamped(), gp[1][2]}}) {
+    const double a_cr = std::round(b.a_cr * 1e4) / 1e4;
+    v[key] = fmt::format("{} below and {} above", run_verdict_name(run_at(lift, a_cr - 0.01).verdict),
+                         run_verdict_name(run_at(lift, a_cr + 0.01).verdict));
+  }
   // The lift that deviates most.
   const LiftParameters& w = lifts[worst].parameters;
   const double w_eigen = context.batch[worst].a_cr_eigen.value().value(),

@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "liftdyn/shiplift/batch.hpp"
 #include "liftdyn/io/lift_data.hpp"
 #include "liftdyn/report/published_values.hpp"
 #include "liftdyn/report/text_template.hpp"
+#include "liftdyn/shiplift/batch.hpp"
 
 namespace liftdyn::report::detail {
 
