@@ -64,11 +64,13 @@ done
 # Figs. 8-9: 500 s responses of GouPitan2 from the paper's disturbance (Sec. 4), damped (Fig. 8) and
 # undamped (Fig. 9), at the paper's a just below / at its critical distance and 1 cm (the paper's
 # bisection step) below / above the engine's time-domain critical distance (rounded to 0.1 mm).
+pub() { grep "^$1," data/published_values.csv | cut -d, -f2; }  # a number printed in the papers
 distances="${DATA}/fig8_9_distances.csv"
 echo "figure,case,a" >"${distances}"
 for figure in 8 9; do
-  if [[ ${figure} == 8 ]]; then flag=(); paper_below=17.17; paper_above=17.18
-  else flag=(--undamped); paper_below=17.13; paper_above=17.14; fi
+  if [[ ${figure} == 8 ]]; then flag=(); damping=damped; else flag=(--undamped); damping=undamped; fi
+  paper_below=$(pub "p1.sec4.a_diverging_${damping}")
+  paper_above=$(pub "p1.sec4.a_cr_${damping}")
   a_cr=$("${LIFTDYN}" critical --lift GouPitan2 --method time --integrator exact "${flag[@]}" --format json |
     "${PYTHON}" -c 'import json, sys; print("%.4f" % json.load(sys.stdin)["a_cr"])')
   engine_below=$("${PYTHON}" -c "print(f'{${a_cr} - 0.01:.4f}')")

@@ -25,6 +25,15 @@ def read_csv(path):
     return rows
 
 
+def published(key):
+    """A number printed in the papers, from data/published_values.csv (key, printed, source)."""
+    path = Path(__file__).resolve().parent.parent / "data" / "published_values.csv"
+    for line in path.read_text().splitlines():
+        if line.startswith(key + ","):
+            return float(line.split(",")[1])
+    raise KeyError(key)
+
+
 def column(rows, name):
     """Values of a numeric column, NaN where the cell is empty (plotted as a gap)."""
     return [float(r[name]) if r[name] != "" else math.nan for r in rows]
@@ -127,6 +136,10 @@ def fig6(data, out):
                    xytext=(-95, -4), fontsize=8)
     right.annotate(f"static min {x['a_min']:.2f} m", (x["d"] * 1e3, x["a_min"]), textcoords="offset points",
                    xytext=(-85, -3), fontsize=8)
+    paper = (published("p1.sec34.d") * 1e3, published("p1.sec34.a_min"))
+    right.plot([paper[0]], [paper[1]], "rX", ms=9)
+    right.annotate(f"paper 1 (Sec. 3.4): {paper[1]:g} m", paper, textcoords="offset points", xytext=(-95, 16),
+                   fontsize=8, color="r", bbox=dict(fc="white", ec="none", alpha=0.85))
     left.set_xlabel("lifting height H [m]")
     right.set_xlabel("rope diameter d [mm]")
     fig.suptitle("Fig. 6 (ShuiKou): K = E pi (d/2)^2 N / H (Eq. 32, N = 48, E = 4.91e10 Pa), R = 33 d", fontsize=11)
@@ -247,8 +260,8 @@ def time_response(data, out, figure, damping):
                 ax.set_title(title, fontsize=10)
     for ax in axes[1]:
         ax.set_xlabel("t [s]")
-    paper = "17.18" if figure == 8 else "17.14"
-    fig.suptitle(f"Fig. {figure} (GouPitan2, {damping}): paper's critical distance {paper} m, engine's "
+    paper = published("p1.sec4.a_cr_damped" if figure == 8 else "p1.sec4.a_cr_undamped")
+    fig.suptitle(f"Fig. {figure} (GouPitan2, {damping}): paper's critical distance {paper:.2f} m, engine's "
                  f"{distances['engine_critical']:.4f} m; alpha0 = 0.24 deg, theta0 = 0.2 deg", fontsize=11)
     save(fig, out, f"fig{figure}_time_response_{damping}.png")
 

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "crane/paper2_tables.hpp"
-#include "test_utils.hpp"
 
 namespace liftdyn::report {
 namespace {

@@ -5,7 +5,6 @@
 #include <string>
 
 #include "liftdyn/io/lift_data.hpp"
-#include "test_utils.hpp"
 
 namespace liftdyn::report {
 namespace {

@@ -4,8 +4,6 @@
 
 #include <stdexcept>
 
-#include "test_utils.hpp"
-
 namespace liftdyn::report {
 namespace {
 
