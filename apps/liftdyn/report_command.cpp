@@ -15,14 +15,18 @@ void register_report_command(CLI::App& app) {
       "report", "the reproduction report docs/reproduction.md: every published number beside the engine's");
   sub->add_option("--output", *output, "write the report to FILE instead of stdout");
   sub->callback([output] {
+    const auto fail = [&] {
+      return std::invalid_argument(fmt::format("--output: cannot write '{}'", *output));
+    };
+    // Fail before the few seconds of computing when the file cannot be opened (append: nothing is lost).
+    if (!output->empty() && !std::ofstream(*output, std::ios::app)) throw fail();
     const std::string report = liftdyn::report::reproduction_report();
     if (output->empty()) {
       emit(report);
       return;
     }
     std::ofstream file(*output, std::ios::binary);
-    if (!(file << report) || !file.flush())
-      throw std::invalid_argument(fmt::format("--output: cannot write '{}'", *output));
+    if (!(file << report) || !file.flush()) throw fail();
   });
 }
 
