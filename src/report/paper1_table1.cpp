@@ -99,7 +99,7 @@ TemplateValues paper1_table1_values(const ReportContext& context) {
   const bool reproduced = v["table1_max_error_prime"] == v["pub_max_error_prime"] &&
                           v["table1_max_error_dprime"] == v["pub_max_error_dprime"];
   v["sec33_verdict"] =
-      reproduced ? ", the paper's numbers: its errors are relative to a_cr" : ", not the paper's numbers";
+      reproduced ? "the paper's numbers, so its errors are relative to a_cr" : "not the paper's numbers";
   MinMax engine_error_prime, engine_error_dprime;
   for (const BatchRow& row : context.batch) {
     engine_error_prime.add((*row.a_cr_eq18 - *row.a_prime_eq23) / *row.a_cr_eq18);

@@ -179,6 +179,15 @@ TemplateValues paper1_time_domain_values(const ReportContext& context) {
     v[key] = fmt::format("{} below and {} above", run_verdict_name(run_at(lift, a_cr - 0.01).verdict),
                          run_verdict_name(run_at(lift, a_cr + 0.01).verdict));
   }
+  for (const auto& [key, lift, damping] :
+       {std::tuple{"fig8_paper_verdicts", p, "damped"}, {"fig9_paper_verdicts", p.undamped(), "undamped"}}) {
+    const auto verdict = [&](const char* which) {
+      return run_verdict_name(
+          run_at(lift, context.pub(fmt::format("p1.sec4.{}_{}", which, damping))).verdict);
+    };
+    const std::string below = verdict("a_diverging"), at = verdict("a_cr");
+    v[key] = below == at ? "both " + below : fmt::format("{} below and {} at the paper's value", below, at);
+  }
   // The lift that deviates most.
   const LiftParameters& w = lifts[worst].parameters;
   const double w_eigen = context.batch[worst].a_cr_eigen.value().value(),
