@@ -48,9 +48,9 @@ double normal_cdf(double z) { return 0.5 * std::erfc(-z / kSqrt2); }
 double normal_quantile(double p) {
   require(p > 0.0 && p < 1.0, fmt::format("normal quantile: p must be in (0, 1), got {}", p));
   const double x = acklam_quantile(p);
-  // One Halley step on Phi(x) - p (the upper tail through 1 - Phi(x) keeps its relative accuracy).
+  // One Halley step on e = Phi(x) - p; above the median as (1 - p) - (1 - Phi(x)), the upper tail.
   const double e = x > 0.0 ? (1.0 - p) - 0.5 * std::erfc(x / kSqrt2) : normal_cdf(x) - p;
-  const double u = (x > 0.0 ? -e : e) * kSqrt2Pi * std::exp(0.5 * x * x);
+  const double u = e * kSqrt2Pi * std::exp(0.5 * x * x);
   return x - u / (1.0 + 0.5 * x * u);
 }
 
