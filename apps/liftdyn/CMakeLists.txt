@@ -3,4 +3,17 @@ add_executable(liftdyn_cli ${LIFTDYN_APP_SOURCES})
 set_target_properties(liftdyn_cli PROPERTIES OUTPUT_NAME liftdyn)
 target_link_libraries(liftdyn_cli PRIVATE liftdyn::liftdyn CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
   liftdyn_warnings)
+# MPI (Open MPI from Debian's libopenmpi-dev) where CMake finds it: uncertainty, sobol and sweep then
+# shard their work over the ranks of mpirun; without it the program is the same with one rank.
+option(LIFTDYN_WITH_MPI "Build the program with MPI when CMake finds it" ON)
+if(LIFTDYN_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(liftdyn_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(liftdyn_cli PRIVATE LIFTDYN_WITH_MPI=1)
+  message(STATUS "liftdyn: building with MPI ${MPI_CXX_VERSION}")
+endif()
+set(LIFTDYN_MPIEXEC "${MPIEXEC_EXECUTABLE}" PARENT_SCOPE)
+set(LIFTDYN_HAVE_MPI "${MPI_CXX_FOUND}" PARENT_SCOPE)
 install(TARGETS liftdyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,8 +8,15 @@
 #include <string>
 
 #include "commands.hpp"
+#include "distributed.hpp"
 
 int main(int argc, char** argv) {
+  const liftdyn::cli::DistributedSession session(argc, argv);  // MPI only when started by mpirun
+  // Under mpirun every rank meets the same bad input; rank 0 alone says so.
+  auto error = [](const char* text) {
+    if (liftdyn::cli::is_root_process()) std::fprintf(stderr, "liftdyn: error: %s\n", text);
+    return 2;
+  };
   CLI::App app{
       "liftdyn: dynamic stability of fully balanced hoist vertical ship lifts and anti-sway "
       "planning of crane trolleys"};
@@ -24,6 +31,7 @@ int main(int argc, char** argv) {
   liftdyn::cli::register_optimize_hd_command(app);
   liftdyn::cli::register_sweep_command(app);
   liftdyn::cli::register_root_locus_command(app);
+  liftdyn::cli::register_uncertainty_command(app);
   try {
     const auto commands = app.get_subcommands({});
     const bool known_command =
@@ -32,8 +40,7 @@ int main(int argc, char** argv) {
     if (argc > 1 && argv[1][0] != '-' && !known_command) {
       std::string known;
       for (const CLI::App* command : commands) known += (known.empty() ? "" : ", ") + command->get_name();
-      std::fprintf(stderr, "liftdyn: error: unknown command '%s' (commands: %s)\n", argv[1], known.c_str());
-      return 2;
+      return error(("unknown command '" + std::string(argv[1]) + "' (commands: " + known + ")").c_str());
     }
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -41,11 +48,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "liftdyn: error: %s\n", e.what());
-    return 2;
+    return error(e.what());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "liftdyn: error: %s\n", e.what());
-    return 2;
+    return error(e.what());
   }
   return 0;
 }

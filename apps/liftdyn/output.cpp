@@ -1,5 +1,7 @@
 #include "output.hpp"
 
+#include "distributed.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -67,6 +69,7 @@ nlohmann::json json_number(const std::optional<double>& value) {
 }
 
 void emit(const std::string& text) {
+  if (!is_root_process()) return;  // under mpirun rank 0 prints
   std::fwrite(text.data(), 1, text.size(), stdout);
   std::fflush(stdout);
 }

@@ -11,29 +11,33 @@ namespace liftdyn::numerics {
 namespace {
 
 constexpr double kSqrt2 = 1.41421356237309504880;
-constexpr double kSqrt2Pi = 2.50662827463100050242;
 
-/// Acklam's rational approximation of Phi^-1 (relative error < 1.15e-9).
-double acklam_quantile(double p) {
-  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
-                                 1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
-  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
-                                 6.680131188771972e+01, -1.328068155288572e+01};
-  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                                 -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
-  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
-                                 3.754408661907416e+00};
-  constexpr double kLow = 0.02425;
-  auto tail = [&](double q) {
-    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
-  };
-  if (p < kLow) return tail(std::sqrt(-2.0 * std::log(p)));
-  if (p > 1.0 - kLow) return -tail(std::sqrt(-2.0 * std::log1p(-p)));
-  const double q = p - 0.5, r = q * q;
-  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
+/// Horner evaluation of c[0] + c[1] x + ... + c[7] x^7.
+double polynomial(const double (&c)[8], double x) {
+  double v = c[7];
+  for (int i = 6; i >= 0; --i) v = v * x + c[i];
+  return v;
 }
+
+// Wichura (1988), Algorithm AS 241 (PPND16), Applied Statistics 37, 477-484: the coefficients as published.
+constexpr double kA[8] = {3.3871328727963666080e0, 1.3314166789178437745e+2, 1.9715909503065514427e+3,
+                          1.3731693765509461125e+4, 4.5921953931549871457e+4, 6.7265770927008700853e+4,
+                          3.3430575583588128105e+4, 2.5090809287301226727e+3};
+constexpr double kB[8] = {1.0, 4.2313330701600911252e+1, 6.8718700749205790830e+2, 5.3941960214247511077e+3,
+                          2.1213794301586595867e+4, 3.9307895800092710610e+4, 2.8729085735721942674e+4,
+                          5.2264952788528545610e+3};
+constexpr double kC[8] = {1.42343711074968357734e0, 4.63033784615654529590e0, 5.76949722146069140550e0,
+                          3.64784832476320460504e0, 1.27045825245236838258e0, 2.41780725177450611770e-1,
+                          2.27238449892691845833e-2, 7.74545014278341407640e-4};
+constexpr double kD[8] = {1.0, 2.05319162663775882187e0, 1.67638483018380384940e0, 6.89767334985100004550e-1,
+                          1.48103976427480074590e-1, 1.51986665636164571966e-2, 5.47593808499534494600e-4,
+                          1.05075007164441684324e-9};
+constexpr double kE[8] = {6.65790464350110377720e0, 5.46378491116411436990e0, 1.78482653991729133580e0,
+                          2.96560571828504891230e-1, 2.65321895265761230930e-2, 1.24266094738807843860e-3,
+                          2.71155556874348757815e-5, 2.01033439929228813265e-7};
+constexpr double kF[8] = {1.0, 5.99832206555887937690e-1, 1.36929880922735805310e-1, 1.48753612908506148525e-2,
+                          7.86869131145613259100e-4, 1.84631831751005468180e-5, 1.42151175831644588870e-7,
+                          2.04426310338993978564e-15};
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
@@ -46,12 +50,18 @@ bool finite(double x) { return std::isfinite(x); }
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / kSqrt2); }
 
 double normal_quantile(double p) {
-  require(p > 0.0 && p < 1.0, fmt::format("normal quantile: p must be in (0, 1), got {}", p));
-  const double x = acklam_quantile(p);
-  // One Halley step on e = Phi(x) - p; above the median as (1 - p) - (1 - Phi(x)), the upper tail.
-  const double e = x > 0.0 ? (1.0 - p) - 0.5 * std::erfc(x / kSqrt2) : normal_cdf(x) - p;
-  const double u = e * kSqrt2Pi * std::exp(0.5 * x * x);
-  return x - u / (1.0 + 0.5 * x * u);
+  if (!(p > 0.0 && p < 1.0)) {
+    throw std::invalid_argument(fmt::format("normal quantile: p must be in (0, 1), got {}", p));
+  }
+  const double q = p - 0.5;
+  if (std::abs(q) <= 0.425) {
+    const double r = 0.180625 - q * q;
+    return q * polynomial(kA, r) / polynomial(kB, r);
+  }
+  const double r = std::sqrt(-std::log(q < 0.0 ? p : 1.0 - p));
+  const double x = r <= 5.0 ? polynomial(kC, r - 1.6) / polynomial(kD, r - 1.6)
+                            : polynomial(kE, r - 5.0) / polynomial(kF, r - 5.0);
+  return q < 0.0 ? -x : x;
 }
 
 const char* distribution_kind_name(DistributionKind kind) {
@@ -178,7 +188,11 @@ std::string Distribution::describe() const {
   std::string text = kind_ == DistributionKind::kTriangular
                          ? fmt::format("triangular({:g}, {:g}, {:g})", p1_, p2_, p3_)
                          : fmt::format("{}({:g}, {:g})", distribution_kind_name(kind_), p1_, p2_);
-  if (cdf_lower_ > 0.0 || cdf_upper_ < 1.0) text += fmt::format(" truncated to [{:g}, {:g}]", lower_, upper_);
+  // Truncation that removes less than 1e-12 of the probability (e.g. a normal K at K > 0) is not shown.
+  const bool lower_cut = cdf_lower_ > 1e-12, upper_cut = cdf_upper_ < 1.0 - 1e-12;
+  if (lower_cut && upper_cut) text += fmt::format(" truncated to [{:g}, {:g}]", lower_, upper_);
+  if (lower_cut && !upper_cut) text += fmt::format(" truncated to >= {:g}", lower_);
+  if (!lower_cut && upper_cut) text += fmt::format(" truncated to <= {:g}", upper_);
   return text;
 }
 

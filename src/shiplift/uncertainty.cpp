@@ -98,7 +98,8 @@ Estimate wilson(std::uint64_t k, std::uint64_t n) {
   const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn, z2 = kZ95 * kZ95;
   const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);
   const double half = kZ95 * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn)) / (1.0 + z2 / nn);
-  return {p, std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 (k = n) the interval's lower (upper) end is 0 (1) exactly; rounding would leave 1e-22.
+  return {p, k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 /// a_cr at the (real) rank r in [0, n] of the found samples, log-interpolated inside its fine bin;

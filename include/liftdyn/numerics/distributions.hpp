@@ -12,8 +12,8 @@ namespace liftdyn::numerics {
 
 /// Standard normal CDF Phi(z) = erfc(-z / sqrt 2) / 2.
 double normal_cdf(double z);
-/// Standard normal quantile Phi^-1(p), p in (0, 1): Acklam's rational approximation (relative error
-/// 1.2e-9) refined by one Halley step on Phi, to about 1e-15. Throws std::invalid_argument outside (0, 1).
+/// Standard normal quantile Phi^-1(p), p in (0, 1): Wichura's AS 241 (PPND16), relative error about
+/// 1e-16, rational functions and one log, no iteration. Throws std::invalid_argument outside (0, 1).
 double normal_quantile(double p);
 
 enum class DistributionKind { kNormal, kLognormal, kUniform, kTriangular };
