@@ -19,5 +19,6 @@ void register_optimize_hd_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
 void register_root_locus_command(CLI::App& app);
 void register_uncertainty_command(CLI::App& app);
+void register_sobol_command(CLI::App& app);
 
 }  // namespace liftdyn::cli

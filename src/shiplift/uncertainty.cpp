@@ -20,12 +20,9 @@ constexpr double kZ95 = 1.959963984540054;  // Phi^-1(0.975)
 constexpr double kQuantileProbabilities[] = {0.01, 0.05, 0.5, 0.95, 0.99};
 constexpr int kDisplayBins = 40;
 
-struct Outcome {
-  CriticalStatus status = CriticalStatus::kFailed;
-  double a_cr = 0.0;
-};
+}  // namespace
 
-Outcome evaluate(const UncertaintyProblem& problem, const ModelInputs<double>& x) {
+CriterionValue evaluate_criterion(const UncertaintyProblem& problem, const ModelInputs<double>& x) {
   switch (problem.criterion) {
     case UncertaintyCriterion::kStatic: {
       const StaticCriticalDistance s = static_critical_distance(x);
@@ -39,11 +36,13 @@ Outcome evaluate(const UncertaintyProblem& problem, const ModelInputs<double>& x
     }
     case UncertaintyCriterion::kEq18: {
       const auto a = a_cr_eq18(with_model_inputs(problem.nominal, x));
-      return a ? Outcome{CriticalStatus::kFound, *a} : Outcome{};
+      return a ? CriterionValue{CriticalStatus::kFound, *a} : CriterionValue{};
     }
   }
   return {};
 }
+
+namespace {
 
 /// Histogram bin of a_cr: 0 below the range, kHistogramBins + 1 above it.
 std::size_t bin_of(double a_cr, double reference) {
@@ -62,9 +61,9 @@ double bin_edge(std::size_t b, double reference) {
 void accumulate(const UncertaintyProblem& problem, std::uint64_t j, UncertaintyChunkSums& s,
                 std::vector<std::uint64_t>& histogram) {
   const ModelInputs<double> x = sample_inputs(problem, j);
-  Outcome o;
+  CriterionValue o;
   try {
-    o = evaluate(problem, x);
+    o = evaluate_criterion(problem, x);
   } catch (const std::exception&) {
     o = {};  // e.g. a sample so extreme that the matrices overflow: a failed sample, not an abort
   }
@@ -177,7 +176,7 @@ UncertaintyProblem make_uncertainty_problem(const LiftParameters& nominal, std::
   problem.seed = seed;
   problem.n_required = n_required;
   problem.reference_a_cr = 1.0;
-  const Outcome o = evaluate(problem, model_inputs(nominal));
+  const CriterionValue o = evaluate_criterion(problem, model_inputs(nominal));
   // The histogram's centre: the nominal a_cr, or a'' = sqrt(2 Cs / K) (Eq. 29) when it has none.
   problem.reference_a_cr = o.status == CriticalStatus::kFound ? o.a_cr : a_dprime_eq29(nominal);
   return problem;

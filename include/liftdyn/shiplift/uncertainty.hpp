@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/critical_distance.hpp"
 #include "liftdyn/lift_parameters.hpp"
 #include "liftdyn/model.hpp"
 #include "liftdyn/numerics/distributions.hpp"
@@ -57,6 +58,13 @@ struct UncertaintyProblem {
 UncertaintyProblem make_uncertainty_problem(const LiftParameters& nominal, std::vector<UncertainInput> inputs,
                                             UncertaintyCriterion criterion, ModelVariant variant,
                                             std::uint64_t samples, std::uint64_t seed, double n_required);
+
+/// The chosen criterion's a_cr for inputs x (static: the closed form, no message built).
+struct CriterionValue {
+  CriticalStatus status = CriticalStatus::kFailed;
+  double a_cr = 0.0;  ///< [m] when status == kFound.
+};
+CriterionValue evaluate_criterion(const UncertaintyProblem& problem, const ModelInputs<double>& x);
 
 /// The inputs of sample j.
 ModelInputs<double> sample_inputs(const UncertaintyProblem& problem, std::uint64_t j);
