@@ -20,5 +20,6 @@ void register_sweep_command(CLI::App& app);
 void register_root_locus_command(CLI::App& app);
 void register_uncertainty_command(CLI::App& app);
 void register_sobol_command(CLI::App& app);
+void register_sensitivity_command(CLI::App& app);
 
 }  // namespace liftdyn::cli

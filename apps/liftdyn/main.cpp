@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   liftdyn::cli::register_root_locus_command(app);
   liftdyn::cli::register_uncertainty_command(app);
   liftdyn::cli::register_sobol_command(app);
+  liftdyn::cli::register_sensitivity_command(app);
   try {
     const auto commands = app.get_subcommands({});
     const bool known_command =

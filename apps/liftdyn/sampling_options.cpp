@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "liftdyn/io/uncertainty_spec.hpp"
+#include "liftdyn/version.hpp"
 #include "threads_option.hpp"
 
 namespace liftdyn::cli {
@@ -29,7 +30,7 @@ void add_sampling_options(CLI::App* command, SamplingOptions& options) {
 nlohmann::json sampling_header(const SamplingOptions& options, const UncertaintyProblem& problem) {
   nlohmann::json inputs = nlohmann::json::object();
   for (const UncertainInput& in : problem.inputs) inputs[model_input_name(in.input)] = in.distribution.describe();
-  return {{"lift", problem.nominal.name}, {"model", options.lift.model},
+  return {{"version", version()}, {"lift", problem.nominal.name}, {"model", options.lift.model},
           {"criterion", uncertainty_criterion_name(problem.criterion)},
           {"spec", options.spec}, {"samples", problem.samples}, {"seed", problem.seed}, {"inputs", inputs}};
 }

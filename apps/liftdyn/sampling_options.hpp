@@ -26,7 +26,7 @@ struct SamplingOptions {
 
 void add_sampling_options(CLI::App* command, SamplingOptions& options);
 
-/// JSON keys lift, model, criterion, spec, samples, seed, inputs (parameter -> distribution text).
+/// JSON keys version, lift, model, criterion, spec, samples, seed, inputs (parameter -> distribution text).
 nlohmann::json sampling_header(const SamplingOptions& options, const UncertaintyProblem& problem);
 /// The same as text lines for the table format.
 std::string sampling_summary(const SamplingOptions& options, const UncertaintyProblem& problem);

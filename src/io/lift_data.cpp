@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "internal/csv_fields.hpp"
 
 namespace liftdyn {
 namespace detail {
@@ -26,43 +26,6 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string trim(const std::string& s) {
-  const auto begin = s.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return "";
-  const auto end = s.find_last_not_of(" \t\r");
-  return s.substr(begin, end - begin + 1);
-}
-
-/// Splits one CSV line; fields may be double-quoted ("" inside quotes is a quote).
-std::vector<std::string> split_csv(const std::string& line, const std::string& where) {
-  std::vector<std::string> fields;
-  std::string field;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.push_back(trim(field));
-      field.clear();
-    } else {
-      field += c;
-    }
-  }
-  if (quoted) throw LiftDataError(where + ": unterminated quoted field");
-  fields.push_back(trim(field));
-  return fields;
-}
-
 class RowParser {
  public:
   RowParser(const std::string& file, int line, const std::vector<std::string>& header,
@@ -75,14 +38,8 @@ class RowParser {
   }
 
   double number(std::size_t column) const {
-    const std::string& text = fields_[column];
-    if (text.empty()) fail(column, "empty cell, a number is required");
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size()) fail(column, fmt::format("cannot parse '{}' as a number", text));
-    if (!std::isfinite(value) || errno == ERANGE)
-      fail(column, fmt::format("'{}' is not a finite number", text));
+    double value = 0.0;
+    if (const auto problem = detail::parse_number(fields_[column], value)) fail(column, *problem);
     return value;
   }
 
@@ -123,10 +80,9 @@ LiftTable parse_lift_table(std::istream& in, const std::string& file_label) {
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
-    const std::string content = trim(line);
-    if (content.empty() || content[0] == '#') continue;
+    if (detail::is_blank_or_comment(line)) continue;
     const std::string where = fmt::format("{}:{}", file_label, line_number);
-    std::vector<std::string> fields = split_csv(line, where);
+    std::vector<std::string> fields = detail::split_csv<LiftDataError>(line, where);
     if (header.empty()) {
       header = fields;
       for (std::size_t i = 0; i < header.size(); ++i) {

@@ -9,7 +9,7 @@
 #include <limits>
 #include <optional>
 
-#include "../internal/csv_fields.hpp"
+#include "internal/csv_fields.hpp"
 
 namespace liftdyn {
 namespace {

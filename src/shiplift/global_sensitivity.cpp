@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "../parallel.hpp"
+#include "liftdyn/numerics/parallel_for.hpp"
 
 namespace liftdyn {
 
@@ -38,7 +38,7 @@ std::vector<numerics::SobolBlockSums> run_sobol_blocks(const UncertaintyProblem&
   };
   const auto count = static_cast<std::size_t>(end - first);
   std::vector<numerics::SobolBlockSums> blocks(count);
-  detail::parallel_for(count, detail::resolve_threads(threads, count, "sobol"),
+  numerics::parallel_for(count, numerics::resolve_threads(threads, count, "sobol"),
                        [&](std::size_t b) { blocks[b] = numerics::sobol_block(plan, model, first + b); });
   return blocks;
 }

@@ -7,9 +7,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "../parallel.hpp"
-#include "liftdyn/critical_distance.hpp"
-#include "liftdyn/design_formulas.hpp"
+#include "liftdyn/numerics/parallel_for.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/numerics/counter_rng.hpp"
 #include "liftdyn/shiplift/static_criterion.hpp"
 
@@ -217,10 +217,10 @@ UncertaintyPartial run_uncertainty_chunks(const UncertaintyProblem& problem, std
   partial.first_chunk = first;
   partial.chunks.resize(end - first);
   const auto count = static_cast<std::size_t>(end - first);
-  const int workers = detail::resolve_threads(threads, count, "uncertainty");
+  const int workers = numerics::resolve_threads(threads, count, "uncertainty");
   std::vector<std::vector<std::uint64_t>> histograms(static_cast<std::size_t>(workers),
                                                      std::vector<std::uint64_t>(kHistogramBins + 2, 0));
-  detail::parallel_for(static_cast<std::size_t>(workers), workers, [&](std::size_t w) {
+  numerics::parallel_for(static_cast<std::size_t>(workers), workers, [&](std::size_t w) {
     const std::size_t begin = count * w / static_cast<std::size_t>(workers);
     const std::size_t stop = count * (w + 1) / static_cast<std::size_t>(workers);
     for (std::size_t c = begin; c < stop; ++c) {

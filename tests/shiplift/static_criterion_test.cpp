@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "liftdyn/critical_distance.hpp"
-#include "liftdyn/design_formulas.hpp"
-#include "test_utils.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/design_formulas.hpp"
+#include "support/test_utils.hpp"
 
 namespace liftdyn {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "liftdyn/numerics/distributions.hpp"
 #include "liftdyn/shiplift/static_criterion.hpp"
-#include "test_utils.hpp"
+#include "support/test_utils.hpp"
 
 namespace liftdyn {
 namespace {

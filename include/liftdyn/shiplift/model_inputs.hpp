@@ -7,7 +7,7 @@
 
 #include <array>
 
-#include "liftdyn/lift_parameters.hpp"
+#include "liftdyn/shiplift/lift_parameters.hpp"
 
 namespace liftdyn {
 

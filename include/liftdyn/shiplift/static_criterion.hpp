@@ -16,9 +16,9 @@
 
 #include <cmath>
 
-#include "liftdyn/critical_distance.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/model_inputs.hpp"
-#include "liftdyn/types.hpp"
+#include "liftdyn/shiplift/types.hpp"
 
 namespace liftdyn {
 

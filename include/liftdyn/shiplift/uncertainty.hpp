@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "liftdyn/critical_distance.hpp"
-#include "liftdyn/lift_parameters.hpp"
-#include "liftdyn/model.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/lift_parameters.hpp"
+#include "liftdyn/shiplift/model.hpp"
 #include "liftdyn/numerics/distributions.hpp"
 #include "liftdyn/shiplift/model_inputs.hpp"
 
