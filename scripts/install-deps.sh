@@ -6,6 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libsundials-dev libnlopt-cxx-dev libnlopt-dev
   libgtest-dev libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
   clang-format python3 python3-numpy python3-scipy python3-matplotlib
 )
 missing=()

@@ -51,3 +51,13 @@ endforeach()
 # The layering rule (numerics knows no physics, crane knows no ship lift) and the 400-line limit.
 add_test(NAME layout.include_rule_and_file_size
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.cmake)
+
+# Byte-identical outputs under mpirun for 1, 2 and 4 ranks (the program is built with MPI where CMake
+# finds it). Leak checking is off there: Open MPI keeps its own allocations until exit.
+if(LIFTDYN_HAVE_MPI AND LIFTDYN_MPIEXEC)
+  add_test(NAME cli.mpi_identical_outputs
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:liftdyn_cli> -DMPIEXEC=${LIFTDYN_MPIEXEC}
+            -DSPEC=${PROJECT_SOURCE_DIR}/data/uncertainty_example.csv
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_identical_outputs.cmake)
+  set_tests_properties(cli.mpi_identical_outputs PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()

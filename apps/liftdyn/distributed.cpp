@@ -33,7 +33,8 @@ DistributedSession::~DistributedSession() {
 std::vector<char> gather_bytes(const std::vector<char>& mine) {
   if (!g_active || g_size == 1) return mine;
   const int count = static_cast<int>(mine.size());
-  if (mine.size() > static_cast<std::size_t>(INT32_MAX)) throw std::length_error("gather: more than 2 GB per rank");
+  if (mine.size() > static_cast<std::size_t>(INT32_MAX))
+    throw std::length_error("gather: more than 2 GB per rank");
   std::vector<int> counts(static_cast<std::size_t>(g_size)), offsets(static_cast<std::size_t>(g_size));
   // Two calls of one collective pattern: sizes, then the bytes.
   MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -54,7 +55,8 @@ std::vector<char> gather_bytes(const std::vector<char>& mine) {
 std::vector<std::uint64_t> sum_counts(const std::vector<std::uint64_t>& mine) {
   if (!g_active || g_size == 1) return mine;
   std::vector<std::uint64_t> total(g_rank == 0 ? mine.size() : 0);
-  MPI_Reduce(mine.data(), total.data(), static_cast<int>(mine.size()), MPI_UINT64_T, MPI_SUM, 0, MPI_COMM_WORLD);
+  MPI_Reduce(mine.data(), total.data(), static_cast<int>(mine.size()), MPI_UINT64_T, MPI_SUM, 0,
+             MPI_COMM_WORLD);
   return total;
 }
 

@@ -1,12 +1,12 @@
 #include "output.hpp"
 
-#include "distributed.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include "distributed.hpp"
 
 namespace liftdyn::cli {
 

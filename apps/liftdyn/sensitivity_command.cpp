@@ -15,13 +15,19 @@ struct SensitivityCommand {
   std::string format;
 };
 
-const std::vector<std::string> kColumns = {"parameter",       "value",           "d_a_cr_static",
-                                           "elasticity_static", "elasticity_static_eigen", "elasticity_eq18",
-                                           "elasticity_eq23", "elasticity_eq29", "d_sigma"};
+const std::vector<std::string> kColumns = {"parameter",
+                                           "value",
+                                           "d_a_cr_static",
+                                           "elasticity_static",
+                                           "elasticity_static_eigen",
+                                           "elasticity_eq18",
+                                           "elasticity_eq23",
+                                           "elasticity_eq29",
+                                           "d_sigma"};
 
 std::vector<std::optional<double>> values(const ParameterSensitivity& r) {
-  return {r.value, r.d_static, r.elasticity_static, r.elasticity_static_eigen, r.elasticity_eq18,
-          r.elasticity_eq23, r.elasticity_eq29, r.d_sigma};
+  return {r.value,           r.d_static,        r.elasticity_static, r.elasticity_static_eigen,
+          r.elasticity_eq18, r.elasticity_eq23, r.elasticity_eq29,   r.d_sigma};
 }
 
 void run(const SensitivityCommand& command) {
@@ -37,9 +43,15 @@ void run(const SensitivityCommand& command) {
     }
     emit(nlohmann::json{{"version", version()},
                         {"units",
-                         {{"a", "m"}, {"a_cr_static", "m"}, {"a_cr_eq18", "m"}, {"a_prime_eq23", "m"},
-                          {"a_dprime_eq29", "m"}, {"spectral_abscissa", "1/s"}, {"value", "SI unit of the parameter"},
-                          {"d_a_cr_static", "m per unit of the parameter"}, {"elasticity", "1"},
+                         {{"a", "m"},
+                          {"a_cr_static", "m"},
+                          {"a_cr_eq18", "m"},
+                          {"a_prime_eq23", "m"},
+                          {"a_dprime_eq29", "m"},
+                          {"spectral_abscissa", "1/s"},
+                          {"value", "SI unit of the parameter"},
+                          {"d_a_cr_static", "m per unit of the parameter"},
+                          {"elasticity", "1"},
                           {"d_sigma", "1/s per unit of the parameter"}}},
                         {"lift", r.lift},
                         {"model", command.lift.model},
@@ -69,11 +81,12 @@ void run(const SensitivityCommand& command) {
   emit(fmt::format("lift {} (model {}): a_cr_static {} m, Eq. (18) {} m, Eq. (23) {} m, Eq. (29) {} m; "
                    "spectral abscissa {} 1/s at a = {} m; {}\n\n",
                    r.lift, command.lift.model, format_number(r.a_cr_static), format_number(r.a_cr_eq18),
-                   format_number(r.a_prime_eq23), format_number(r.a_dprime_eq29), format_number(r.spectral_abscissa),
-                   format_number(r.a), r.status) +
+                   format_number(r.a_prime_eq23), format_number(r.a_dprime_eq29),
+                   format_number(r.spectral_abscissa), format_number(r.a), r.status) +
        render_table(table) +
        "\nelasticity = (p / a) da/dp by forward AD: static = root of det S = 0 (implicit differentiation),\n"
-       "static_eigen = the same via -(dlambda/dp)/(dlambda/da) of the critical eigenvalue, eq18/23/29 as printed;\n"
+       "static_eigen = the same via -(dlambda/dp)/(dlambda/da) of the critical eigenvalue, eq18/23/29 as "
+       "printed;\n"
        "d_sigma = d(max Re lambda)/dp at a (left and right eigenvectors).\n");
 }
 
@@ -81,7 +94,8 @@ void run(const SensitivityCommand& command) {
 
 void register_sensitivity_command(CLI::App& app) {
   auto command = std::make_shared<SensitivityCommand>();
-  CLI::App* sub = app.add_subcommand("sensitivity", "exact local sensitivities of a_cr to every parameter (forward AD)");
+  CLI::App* sub =
+      app.add_subcommand("sensitivity", "exact local sensitivities of a_cr to every parameter (forward AD)");
   add_lift_options(sub, command->lift);
   sub->add_option("--a", command->a, "distance [m] where d(max Re lambda)/dp is evaluated (default a0)")
       ->check(positive_finite());

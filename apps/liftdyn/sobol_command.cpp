@@ -37,7 +37,8 @@ std::vector<numerics::SobolBlockSums> unflatten(const std::vector<double>& flat,
     b.sum_a2 = flat[at + 3];
     b.sum_b = flat[at + 4];
     b.sum_b2 = flat[at + 5];
-    b.first.assign(flat.begin() + static_cast<std::ptrdiff_t>(at + 6), flat.begin() + static_cast<std::ptrdiff_t>(at + 6 + k));
+    b.first.assign(flat.begin() + static_cast<std::ptrdiff_t>(at + 6),
+                   flat.begin() + static_cast<std::ptrdiff_t>(at + 6 + k));
     b.total.assign(flat.begin() + static_cast<std::ptrdiff_t>(at + 6 + k),
                    flat.begin() + static_cast<std::ptrdiff_t>(at + stride));
     blocks.push_back(b);
@@ -46,8 +47,8 @@ std::vector<numerics::SobolBlockSums> unflatten(const std::vector<double>& flat,
 }
 
 void print(const SobolCommand& command, const UncertaintyProblem& problem, const numerics::SobolResult& r) {
-  const std::vector<std::string> columns = {"parameter", "S1", "S1_ci95_lower", "S1_ci95_upper",
-                                            "ST", "ST_ci95_lower", "ST_ci95_upper"};
+  const std::vector<std::string> columns = {
+      "parameter", "S1", "S1_ci95_lower", "S1_ci95_upper", "ST", "ST_ci95_lower", "ST_ci95_upper"};
   auto values = [&](std::size_t i) {
     return std::vector<std::optional<double>>{r.first[i].estimate, r.first[i].lower, r.first[i].upper,
                                               r.total[i].estimate, r.total[i].lower, r.total[i].upper};
@@ -89,14 +90,17 @@ void print(const SobolCommand& command, const UncertaintyProblem& problem, const
     return;
   }
   std::string text = sampling_summary(command.sampling, problem);
-  text += fmt::format("Saltelli sampling: {} rows x {} model evaluations, {} excluded (no a_cr); {} bootstrap "
-                      "replicates over {} blocks\n",
-                      r.rows + r.excluded, problem.inputs.size() + 2, r.excluded, command.bootstrap,
-                      numerics::sobol_block_count(problem.samples));
-  text += r.ok ? fmt::format("mean a_cr {} m, variance {} m^2\n\n", format_number(r.mean), format_number(r.variance))
+  text += fmt::format(
+      "Saltelli sampling: {} rows x {} model evaluations, {} excluded (no a_cr); {} bootstrap "
+      "replicates over {} blocks\n",
+      r.rows + r.excluded, problem.inputs.size() + 2, r.excluded, command.bootstrap,
+      numerics::sobol_block_count(problem.samples));
+  text += r.ok ? fmt::format("mean a_cr {} m, variance {} m^2\n\n", format_number(r.mean),
+                             format_number(r.variance))
                : "no variance: the indices are undefined\n\n";
   text += render_table(table);
-  text += "\nS1: first-order index (Saltelli 2010); ST: total index (Jansen); 95 % block-bootstrap intervals.\n";
+  text +=
+      "\nS1: first-order index (Saltelli 2010); ST: total index (Jansen); 95 % block-bootstrap intervals.\n";
   emit(text);
 }
 
@@ -114,9 +118,11 @@ void run(const SobolCommand& command) {
 
 void register_sobol_command(CLI::App& app) {
   auto command = std::make_shared<SobolCommand>();
-  CLI::App* sub = app.add_subcommand("sobol", "first-order and total Sobol indices of a_cr over the spec's inputs");
+  CLI::App* sub =
+      app.add_subcommand("sobol", "first-order and total Sobol indices of a_cr over the spec's inputs");
   add_sampling_options(sub, command->sampling);
-  sub->add_option("--bootstrap", command->bootstrap, "bootstrap replicates for the intervals (>= 10, default 1000)")
+  sub->add_option("--bootstrap", command->bootstrap,
+                  "bootstrap replicates for the intervals (>= 10, default 1000)")
       ->check(CLI::Range(10, 100000));
   add_format_option(sub, command->format, {"table", "csv", "json"});
   sub->callback([command] { run(*command); });

@@ -23,8 +23,8 @@ class SpecRow {
       : file_(file), line_(line), fields_(fields) {}
 
   [[noreturn]] void fail(std::size_t column, const std::string& problem) const {
-    throw UncertaintySpecError(
-        fmt::format("{}:{}: column '{}' (field {}): {}", file_, line_, kColumns[column], column + 1, problem));
+    throw UncertaintySpecError(fmt::format("{}:{}: column '{}' (field {}): {}", file_, line_,
+                                           kColumns[column], column + 1, problem));
   }
   const std::string& text(std::size_t column) const { return fields_[column]; }
   double number(std::size_t column) const {
@@ -69,8 +69,9 @@ numerics::Distribution distribution_of(const SpecRow& row) {
     const double low = row.number(kP1), mode = row.number(kP2), high = row.number(kP3);
     return build(kP2, [&] { return numerics::Distribution::triangular(low, mode, high); });
   }
-  row.fail(kDistribution,
-           fmt::format("unknown distribution '{}' (expected normal, lognormal, uniform or triangular)", kind));
+  row.fail(
+      kDistribution,
+      fmt::format("unknown distribution '{}' (expected normal, lognormal, uniform or triangular)", kind));
 }
 
 }  // namespace
@@ -88,18 +89,22 @@ std::vector<UncertainInput> parse_uncertainty_spec(std::istream& in, const std::
     const auto fields = detail::split_csv<UncertaintySpecError>(line, where);
     if (!have_header) {
       if (fields != kColumns) {
-        throw UncertaintySpecError(fmt::format("{}: the header must be '{}'", where, fmt::join(kColumns, ",")));
+        throw UncertaintySpecError(
+            fmt::format("{}: the header must be '{}'", where, fmt::join(kColumns, ",")));
       }
       have_header = true;
       continue;
     }
     if (fields.size() != kColumns.size()) {
-      throw UncertaintySpecError(fmt::format("{}: {} fields, the header has {}", where, fields.size(), kColumns.size()));
+      throw UncertaintySpecError(
+          fmt::format("{}: {} fields, the header has {}", where, fields.size(), kColumns.size()));
     }
     const SpecRow row(file_label, line_number, fields);
-    UncertainInput input{model_input_index(row.text(kParameter).c_str()), numerics::Distribution::uniform(0, 1)};
+    UncertainInput input{model_input_index(row.text(kParameter).c_str()),
+                         numerics::Distribution::uniform(0, 1)};
     if (input.input < 0) {
-      row.fail(kParameter, fmt::format("'{}' is not a numeric column of the lifts file", row.text(kParameter)));
+      row.fail(kParameter,
+               fmt::format("'{}' is not a numeric column of the lifts file", row.text(kParameter)));
     }
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       if (inputs[i].input == input.input) {
@@ -111,7 +116,8 @@ std::vector<UncertainInput> parse_uncertainty_spec(std::istream& in, const std::
     if (lower || upper) {
       const double lo = lower.value_or(-std::numeric_limits<double>::infinity());
       const double hi = upper.value_or(std::numeric_limits<double>::infinity());
-      if (!(lo < hi)) row.fail(kUpper, fmt::format("upper must be > lower, got lower = {}, upper = {}", lo, hi));
+      if (!(lo < hi))
+        row.fail(kUpper, fmt::format("upper must be > lower, got lower = {}, upper = {}", lo, hi));
       try {
         input.distribution = input.distribution.truncated(lo, hi);
       } catch (const std::invalid_argument& e) {
@@ -132,7 +138,8 @@ std::vector<UncertainInput> read_uncertainty_spec(const std::string& path) {
     throw UncertaintySpecError(fmt::format("{}: cannot open spec file (it is a directory)", path));
   }
   std::ifstream in(path);
-  if (!in) throw UncertaintySpecError(fmt::format("{}: cannot open spec file ({})", path, std::strerror(errno)));
+  if (!in)
+    throw UncertaintySpecError(fmt::format("{}: cannot open spec file ({})", path, std::strerror(errno)));
   return parse_uncertainty_spec(in, path);
 }
 

@@ -132,7 +132,8 @@ SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSum
     SobolBlockSums resample;
     for (std::uint64_t d = 0; d < nb; ++d) {
       const double u = rng.uniform(static_cast<std::uint64_t>(r) * nb + d, static_cast<std::uint32_t>(2 * k));
-      resample.add(blocks[std::min<std::uint64_t>(nb - 1, static_cast<std::uint64_t>(u * static_cast<double>(nb)))]);
+      resample.add(
+          blocks[std::min<std::uint64_t>(nb - 1, static_cast<std::uint64_t>(u * static_cast<double>(nb)))]);
     }
     const Indices e = estimate(resample, plan.reference);
     if (!e.ok) continue;

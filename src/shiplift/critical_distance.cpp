@@ -140,7 +140,8 @@ CriticalDistance a_cr_eigen_search(const LiftParameters& p, const CriticalDistan
   p.validate();
   const bool undamped = is_undamped(p);
   auto g = [&](double a) { return stability_margin(p, a, options.variant, undamped); };
-  return from_search(numerics::find_largest_root(g, options.search), options.search, eigen_criterion(undamped));
+  return from_search(numerics::find_largest_root(g, options.search), options.search,
+                     eigen_criterion(undamped));
 }
 
 }  // namespace liftdyn

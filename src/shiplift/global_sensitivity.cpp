@@ -27,7 +27,8 @@ std::vector<numerics::SobolBlockSums> run_sobol_blocks(const UncertaintyProblem&
   }
   const numerics::SobolModel model = [&problem](const std::vector<double>& u, double& value) {
     ModelInputs<double> x = model_inputs(problem.nominal);
-    for (std::size_t k = 0; k < u.size(); ++k) x[problem.inputs[k].input] = problem.inputs[k].distribution.sample(u[k]);
+    for (std::size_t k = 0; k < u.size(); ++k)
+      x[problem.inputs[k].input] = problem.inputs[k].distribution.sample(u[k]);
     try {
       const CriterionValue c = evaluate_criterion(problem, x);
       value = c.a_cr;
@@ -39,7 +40,7 @@ std::vector<numerics::SobolBlockSums> run_sobol_blocks(const UncertaintyProblem&
   const auto count = static_cast<std::size_t>(end - first);
   std::vector<numerics::SobolBlockSums> blocks(count);
   numerics::parallel_for(count, numerics::resolve_threads(threads, count, "sobol"),
-                       [&](std::size_t b) { blocks[b] = numerics::sobol_block(plan, model, first + b); });
+                         [&](std::size_t b) { blocks[b] = numerics::sobol_block(plan, model, first + b); });
   return blocks;
 }
 

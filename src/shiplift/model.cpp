@@ -53,7 +53,8 @@ StateMatrix state_matrix(const SecondOrderSystem& system) {
   const auto a = state_matrix_of(arrays);
   StateMatrix A;
   for (int i = 0; i < kNumStates; ++i) {
-    for (int j = 0; j < kNumStates; ++j) A(i, j) = a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    for (int j = 0; j < kNumStates; ++j)
+      A(i, j) = a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
   }
   return A;
 }

@@ -5,9 +5,9 @@
 namespace liftdyn {
 namespace {
 
-constexpr const char* kNames[kNumModelInputs] = {"a0", "L",  "h", "m1", "m2", "J1",     "J2",     "J3",
-                                                 "Js", "Cs", "K", "C",  "R",  "t1",     "t2",     "gamma1",
-                                                 "gamma2", "gamma3"};
+constexpr const char* kNames[kNumModelInputs] = {"a0", "L",  "h",  "m1",     "m2",     "J1",
+                                                 "J2", "J3", "Js", "Cs",     "K",      "C",
+                                                 "R",  "t1", "t2", "gamma1", "gamma2", "gamma3"};
 constexpr int kFirstMayBeZero = 13;  // t1
 
 }  // namespace
@@ -24,8 +24,8 @@ int model_input_index(const char* name) {
 bool model_input_may_be_zero(int k) { return k >= kFirstMayBeZero; }
 
 ModelInputs<double> model_inputs(const LiftParameters& p) {
-  return {p.a0, p.L, p.h,  p.m1, p.m2, p.J1,     p.J2,     p.J3,    p.Js,
-          p.Cs, p.K, p.C,  p.R,  p.t1, p.t2,     p.gamma1, p.gamma2, p.gamma3};
+  return {p.a0, p.L, p.h, p.m1, p.m2, p.J1, p.J2,     p.J3,     p.Js,
+          p.Cs, p.K, p.C, p.R,  p.t1, p.t2, p.gamma1, p.gamma2, p.gamma3};
 }
 
 LiftParameters with_model_inputs(const LiftParameters& base, const ModelInputs<double>& x) {

@@ -31,7 +31,8 @@ DistanceGradient from_dual(const D18& a) {
   DistanceGradient g;
   if (!std::isfinite(a.v)) return g;
   g.value = a.v;
-  for (int k = 0; k < kInputs; ++k) g.derivative[static_cast<std::size_t>(k)] = a.d[static_cast<std::size_t>(k)];
+  for (int k = 0; k < kInputs; ++k)
+    g.derivative[static_cast<std::size_t>(k)] = a.d[static_cast<std::size_t>(k)];
   return g;
 }
 
@@ -47,16 +48,18 @@ EigenvalueGradient eigenvalue_gradient(const numerics::SquareArray<numerics::Dua
                                        bool nearest_zero) {
   StateMatrix A;
   for (int i = 0; i < kNumStates; ++i)
-    for (int j = 0; j < kNumStates; ++j) A(i, j) = dual_A[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].v;
+    for (int j = 0; j < kNumStates; ++j)
+      A(i, j) = dual_A[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].v;
   const Eigen::EigenSolver<StateMatrix> solver(A, true);
   const auto& lambda = solver.eigenvalues();
   const Eigen::Matrix<std::complex<double>, kNumStates, kNumStates> V = solver.eigenvectors();
   const Eigen::Matrix<std::complex<double>, kNumStates, kNumStates> W = V.inverse();  // rows: left vectors
   int pick = 0;
   for (int i = 1; i < kNumStates; ++i) {
-    const bool better = nearest_zero ? std::abs(lambda(i)) < std::abs(lambda(pick))
-                                     : lambda(i).real() > lambda(pick).real() ||
-                                           (lambda(i).real() == lambda(pick).real() && lambda(i).imag() > lambda(pick).imag());
+    const bool better =
+        nearest_zero ? std::abs(lambda(i)) < std::abs(lambda(pick))
+                     : lambda(i).real() > lambda(pick).real() || (lambda(i).real() == lambda(pick).real() &&
+                                                                  lambda(i).imag() > lambda(pick).imag());
     if (better) pick = i;
   }
   EigenvalueGradient g;
@@ -65,17 +68,21 @@ EigenvalueGradient eigenvalue_gradient(const numerics::SquareArray<numerics::Dua
     std::complex<double> d = 0.0;
     for (int i = 0; i < kNumStates; ++i) {
       for (int j = 0; j < kNumStates; ++j) {
-        const double dA = dual_A[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].d[static_cast<std::size_t>(k)];
+        const double dA =
+            dual_A[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].d[static_cast<std::size_t>(k)];
         if (dA != 0.0) d += W(pick, i) * dA * V(j, pick);
       }
     }
-    if (k < kInputs) g.derivative[static_cast<std::size_t>(k)] = d;
-    else g.d_da = d;
+    if (k < kInputs)
+      g.derivative[static_cast<std::size_t>(k)] = d;
+    else
+      g.d_da = d;
   }
   return g;
 }
 
-EigenvalueGradient eigen_gradient_at(const LiftParameters& p, double a, ModelVariant variant, bool nearest_zero) {
+EigenvalueGradient eigen_gradient_at(const LiftParameters& p, double a, ModelVariant variant,
+                                     bool nearest_zero) {
   p.validate();
   detail::require_positive("sensitivity", "a", a);
   const ModelInputs<D19> x = dual_inputs<D19>(p);
@@ -100,9 +107,15 @@ DistanceGradient static_distance_gradient(const LiftParameters& p, ModelVariant 
   return from_dual(numerics::sqrt(-1.0 * c0 / c2));
 }
 
-DistanceGradient eq18_gradient(const LiftParameters& p) { return from_squared(eq18_squared(dual_inputs<D18>(p))); }
-DistanceGradient eq23_gradient(const LiftParameters& p) { return from_squared(eq23_squared(dual_inputs<D18>(p))); }
-DistanceGradient eq29_gradient(const LiftParameters& p) { return from_squared(eq29_squared(dual_inputs<D18>(p))); }
+DistanceGradient eq18_gradient(const LiftParameters& p) {
+  return from_squared(eq18_squared(dual_inputs<D18>(p)));
+}
+DistanceGradient eq23_gradient(const LiftParameters& p) {
+  return from_squared(eq23_squared(dual_inputs<D18>(p)));
+}
+DistanceGradient eq29_gradient(const LiftParameters& p) {
+  return from_squared(eq29_squared(dual_inputs<D18>(p)));
+}
 
 EigenvalueGradient abscissa_eigenvalue_gradient(const LiftParameters& p, double a, ModelVariant variant) {
   return eigen_gradient_at(p, a, variant, false);

@@ -132,10 +132,18 @@ std::vector<SweepRow> run_sweep(const LiftParameters& base, const SweepOptions& 
   if (options.parameter == "d") required(p.H, p, "H", "d");
 
   const auto n = static_cast<std::size_t>(options.steps);
-  std::vector<SweepRow> rows(n);
-  numerics::parallel_for(n, numerics::resolve_threads(options.threads, n, "run_sweep"), [&](std::size_t k) {
-    rows[k] = evaluate_row(p, options, numerics::grid_point(options.from, options.to, k, n));
-  });
+  const int end_row = options.end_row < 0 ? options.steps : options.end_row;
+  if (options.first_row < 0 || options.first_row > end_row || end_row > options.steps) {
+    throw std::invalid_argument(fmt::format("run_sweep: rows [{}, {}) are not within the {} steps",
+                                            options.first_row, end_row, options.steps));
+  }
+  const auto first = static_cast<std::size_t>(options.first_row);
+  const std::size_t count = static_cast<std::size_t>(end_row) - first;
+  std::vector<SweepRow> rows(count);
+  numerics::parallel_for(
+      count, numerics::resolve_threads(options.threads, count, "run_sweep"), [&](std::size_t k) {
+        rows[k] = evaluate_row(p, options, numerics::grid_point(options.from, options.to, first + k, n));
+      });
   return rows;
 }
 

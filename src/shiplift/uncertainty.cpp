@@ -7,10 +7,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "liftdyn/numerics/counter_rng.hpp"
 #include "liftdyn/numerics/parallel_for.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/design_formulas.hpp"
-#include "liftdyn/numerics/counter_rng.hpp"
 #include "liftdyn/shiplift/static_criterion.hpp"
 
 namespace liftdyn {
@@ -49,7 +49,8 @@ std::size_t bin_of(double a_cr, double reference) {
   const double t = std::log(a_cr / reference) / std::log(kHistogramSpan);  // [-1, 1) inside
   if (!(t >= -1.0)) return 0;
   if (!(t < 1.0)) return kHistogramBins + 1;
-  return 1 + std::min<std::size_t>(kHistogramBins - 1, static_cast<std::size_t>((t + 1.0) * 0.5 * kHistogramBins));
+  return 1 + std::min<std::size_t>(kHistogramBins - 1,
+                                   static_cast<std::size_t>((t + 1.0) * 0.5 * kHistogramBins));
 }
 
 /// Lower edge of fine bin b (1-based), b = kHistogramBins + 1 gives the upper end of the range.
@@ -275,7 +276,8 @@ UncertaintySummary summarize_uncertainty(const UncertaintyProblem& problem, cons
     e.probability = p;
     if (s.found >= 1) {
       const double spread = kZ95 * std::sqrt(n * p * (1.0 - p));
-      e.a_cr = {q.at_rank(p * n), q.at_rank(std::max(0.0, p * n - spread)), q.at_rank(std::min(n, p * n + spread))};
+      e.a_cr = {q.at_rank(p * n), q.at_rank(std::max(0.0, p * n - spread)),
+                q.at_rank(std::min(n, p * n + spread))};
     }
     s.quantiles.push_back(e);
   }
@@ -283,12 +285,14 @@ UncertaintySummary summarize_uncertainty(const UncertaintyProblem& problem, cons
   const auto hi = s.found >= 1 ? q.at_rank(0.995 * n) : std::nullopt;
   if (lo && hi && *hi > *lo) {
     for (int d = 0; d < kDisplayBins; ++d) {
-      s.histogram.push_back({*lo + (*hi - *lo) * d / kDisplayBins, *lo + (*hi - *lo) * (d + 1) / kDisplayBins, 0});
+      s.histogram.push_back(
+          {*lo + (*hi - *lo) * d / kDisplayBins, *lo + (*hi - *lo) * (d + 1) / kDisplayBins, 0});
     }
     std::uint64_t inside = 0;
     for (std::size_t b = 1; b <= static_cast<std::size_t>(kHistogramBins); ++b) {
       if (all.histogram[b] == 0) continue;
-      const double centre = std::sqrt(bin_edge(b, problem.reference_a_cr) * bin_edge(b + 1, problem.reference_a_cr));
+      const double centre =
+          std::sqrt(bin_edge(b, problem.reference_a_cr) * bin_edge(b + 1, problem.reference_a_cr));
       const double t = (centre - *lo) / (*hi - *lo) * kDisplayBins;
       if (t >= 0.0 && t < kDisplayBins) {
         s.histogram[static_cast<std::size_t>(t)].count += all.histogram[b];

@@ -33,8 +33,8 @@ TEST(UncertaintySpec, ReadsTheBundledExample) {
 }
 
 TEST(UncertaintySpec, EveryDistributionAndTruncation) {
-  const auto inputs = parse(
-      "K,normal,3e7,1e6,,,\nC,lognormal,1.5e9,0.1,,,\nR,uniform,2,2.1,,,\nt1,triangular,1,2,3,1.5,\n");
+  const auto inputs =
+      parse("K,normal,3e7,1e6,,,\nC,lognormal,1.5e9,0.1,,,\nR,uniform,2,2.1,,,\nt1,triangular,1,2,3,1.5,\n");
   ASSERT_EQ(inputs.size(), 4u);
   EXPECT_EQ(inputs[3].distribution.kind(), numerics::DistributionKind::kTriangular);
   EXPECT_DOUBLE_EQ(inputs[3].distribution.lower(), 1.5);
@@ -51,7 +51,8 @@ TEST(UncertaintySpec, ErrorsNameLineAndColumn) {
   EXPECT_EQ(error_of("K,gauss,1,2,,,\n"),
             "spec.csv:3: column 'distribution' (field 2): unknown distribution 'gauss' (expected normal, "
             "lognormal, uniform or triangular)");
-  EXPECT_EQ(error_of("K,normal,abc,1,,,\n"), "spec.csv:3: column 'p1' (field 3): cannot parse 'abc' as a number");
+  EXPECT_EQ(error_of("K,normal,abc,1,,,\n"),
+            "spec.csv:3: column 'p1' (field 3): cannot parse 'abc' as a number");
   EXPECT_EQ(error_of("K,normal,1,1,5,,\n"), "spec.csv:3: column 'p3' (field 5): must be empty for normal");
   EXPECT_EQ(error_of("K,normal,1,1,,\n"), "spec.csv:3: 6 fields, the header has 7");
   EXPECT_EQ(error_of("K,uniform,1,2,,3,4\n").rfind("spec.csv:3: column 'lower' (field 6): ", 0), 0u);

@@ -34,7 +34,8 @@ double sample_mean(const Distribution& d, int n) {
 TEST(Distribution, SampleMeansMatchTheClosedForms) {
   const int n = 100000;
   EXPECT_NEAR(sample_mean(Distribution::normal(3.0, 0.5), n), 3.0, 5 * 0.5 / std::sqrt(n));
-  EXPECT_NEAR(sample_mean(Distribution::lognormal(2.0, 0.1), n), 2.0 * std::exp(0.005), 5 * 0.21 / std::sqrt(n));
+  EXPECT_NEAR(sample_mean(Distribution::lognormal(2.0, 0.1), n), 2.0 * std::exp(0.005),
+              5 * 0.21 / std::sqrt(n));
   EXPECT_NEAR(sample_mean(Distribution::uniform(1.0, 3.0), n), 2.0, 5 * 0.58 / std::sqrt(n));
   EXPECT_NEAR(sample_mean(Distribution::triangular(0.0, 1.0, 4.0), n), 5.0 / 3.0, 5 * 0.85 / std::sqrt(n));
   EXPECT_DOUBLE_EQ(Distribution::triangular(0.0, 1.0, 4.0).untruncated_mean(), 5.0 / 3.0);

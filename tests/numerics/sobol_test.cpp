@@ -19,7 +19,8 @@ bool ishigami(const std::vector<double>& u, double& f) {
 
 std::vector<SobolBlockSums> all_blocks(const SobolPlan& plan, const SobolModel& model) {
   std::vector<SobolBlockSums> blocks;
-  for (std::uint64_t b = 0; b < sobol_block_count(plan.samples); ++b) blocks.push_back(sobol_block(plan, model, b));
+  for (std::uint64_t b = 0; b < sobol_block_count(plan.samples); ++b)
+    blocks.push_back(sobol_block(plan, model, b));
   return blocks;
 }
 

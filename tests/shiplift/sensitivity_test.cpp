@@ -26,7 +26,8 @@ double central_difference(const LiftParameters& p, int k, double h, F&& f) {
 /// |a - b| <= rel * scale, scale the largest derivative of the gradient (a zero derivative is exact).
 ::testing::AssertionResult Close(double a, double b, double rel, double scale) {
   if (std::abs(a - b) <= rel * scale) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << a << " vs " << b << ", difference " << std::abs(a - b) << " > " << rel * scale;
+  return ::testing::AssertionFailure()
+         << a << " vs " << b << ", difference " << std::abs(a - b) << " > " << rel * scale;
 }
 
 double largest(const std::array<double, kNumModelInputs>& g, const ModelInputs<double>& x) {
@@ -74,7 +75,8 @@ TEST(Sensitivity, StaticGradientMatchesClosedFormFiniteDifferencesAndComplexStep
       numerics::determinant(assemble_model(xc, std::complex<double>(a), ModelVariant::kEq12).S).imag() / h;
   ModelInputs<numerics::Dual<1>> x1 = convert_inputs<numerics::Dual<1>>(x);
   x1.K.d[0] = 1.0;
-  const double dual = numerics::determinant(assemble_model(x1, numerics::Dual<1>(a), ModelVariant::kEq12).S).d[0];
+  const double dual =
+      numerics::determinant(assemble_model(x1, numerics::Dual<1>(a), ModelVariant::kEq12).S).d[0];
   EXPECT_TRUE(test::RelNear(dual, complex_step, 1e-12));
 }
 
@@ -82,7 +84,8 @@ TEST(Sensitivity, LongDoubleAssemblyConfirmsTheDoubleDeterminants) {
   const ModelInputs<double> x = model_inputs(test::goupitan());
   const auto xl = convert_inputs<long double>(x);
   for (double a : {0.0, 10.0, 18.0, 30.0}) {
-    const long double ext = numerics::determinant(assemble_model(xl, static_cast<long double>(a), ModelVariant::kEq12).S);
+    const long double ext =
+        numerics::determinant(assemble_model(xl, static_cast<long double>(a), ModelVariant::kEq12).S);
     const double dbl = numerics::determinant(assemble_model(x, a, ModelVariant::kEq12).S);
     const auto q = stiffness_determinant_coefficients(xl);
     EXPECT_NEAR(static_cast<double>((ext - (q.c0 + q.c2 * a * a)) / q.c0), 0.0, 1e-15) << a;
@@ -110,7 +113,8 @@ TEST(Sensitivity, PrintedFormulaGradientsMatchFiniteDifferences) {
   // Eq. (29): elasticities 1/2 for Cs and -1/2 for K exactly; J3, Js, h, L cancel out of Eq. (18).
   EXPECT_NEAR(*eq29_gradient(p).elasticity(x, model_input_index("Cs")), 0.5, 1e-15);
   EXPECT_NEAR(*eq29_gradient(p).elasticity(x, model_input_index("K")), -0.5, 1e-15);
-  for (const char* name : {"J3", "Js", "h", "L"}) EXPECT_NEAR(*eq18_gradient(p).elasticity(x, model_input_index(name)), 0.0, 1e-12);
+  for (const char* name : {"J3", "Js", "h", "L"})
+    EXPECT_NEAR(*eq18_gradient(p).elasticity(x, model_input_index(name)), 0.0, 1e-12);
 }
 
 TEST(Sensitivity, EigenvalueDerivativesMatchFiniteDifferencesAndTheStaticRoute) {
@@ -120,7 +124,8 @@ TEST(Sensitivity, EigenvalueDerivativesMatchFiniteDifferencesAndTheStaticRoute) 
   const EigenvalueGradient g = abscissa_eigenvalue_gradient(p, a);
   EXPECT_NEAR(g.lambda.real(), spectral_abscissa(eigenvalues(state_matrix(p, a))), 1e-9 * std::abs(g.lambda));
   double scale = 0.0;
-  for (int k = 0; k < kNumModelInputs; ++k) scale = std::max(scale, std::abs(g.derivative[static_cast<std::size_t>(k)].real() * x[k]));
+  for (int k = 0; k < kNumModelInputs; ++k)
+    scale = std::max(scale, std::abs(g.derivative[static_cast<std::size_t>(k)].real() * x[k]));
   for (int k = 0; k < kNumModelInputs; ++k) {
     SCOPED_TRACE(model_input_name(k));
     const double fd = central_difference(p, k, 1e-6, [&](const LiftParameters& q) {
@@ -140,8 +145,10 @@ TEST(Sensitivity, EigenvalueDerivativesMatchFiniteDifferencesAndTheStaticRoute) 
   // Closed form of the model's elasticities with X = K R^2 / ((2 + t1) C): Cs 1/2, K -1/(2(1+X)), R X/(1+X).
   const double X = p.K * p.R * p.R / ((2 + p.t1) * p.C);
   EXPECT_NEAR(*r.rows[static_cast<std::size_t>(model_input_index("Cs"))].elasticity_static, 0.5, 1e-12);
-  EXPECT_NEAR(*r.rows[static_cast<std::size_t>(model_input_index("K"))].elasticity_static, -0.5 / (1 + X), 1e-12);
-  EXPECT_NEAR(*r.rows[static_cast<std::size_t>(model_input_index("R"))].elasticity_static, X / (1 + X), 1e-12);
+  EXPECT_NEAR(*r.rows[static_cast<std::size_t>(model_input_index("K"))].elasticity_static, -0.5 / (1 + X),
+              1e-12);
+  EXPECT_NEAR(*r.rows[static_cast<std::size_t>(model_input_index("R"))].elasticity_static, X / (1 + X),
+              1e-12);
   EXPECT_NEAR(*r.rows[static_cast<std::size_t>(model_input_index("t2"))].elasticity_static, 0.0, 1e-12);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "support/test_utils.hpp"
@@ -33,7 +35,8 @@ TEST(StaticCriterion, ClosedFormAgreesWithTheBracketingSearch) {
     ASSERT_EQ(search.status, CriticalStatus::kFound);
     EXPECT_TRUE(test::RelNear(c.a_cr, search.a_cr, 2e-13));
     // a_cr = a'' sqrt(1 + K R^2 / ((2 + t1) C)) with a'' of Eq. (29).
-    EXPECT_TRUE(test::RelNear(c.a_cr, a_dprime_eq29(p) * std::sqrt(1.0 + p.K * p.R * p.R / ((2.0 + p.t1) * p.C)), 1e-15));
+    EXPECT_TRUE(test::RelNear(
+        c.a_cr, a_dprime_eq29(p) * std::sqrt(1.0 + p.K * p.R * p.R / ((2.0 + p.t1) * p.C)), 1e-15));
     EXPECT_EQ(a_cr_static(p).a_cr, c.a_cr);
   }
 }

@@ -32,8 +32,8 @@ TEST(Uncertainty, MeanQuantilesAndProbabilitiesMatchClosedForms) {
   // Cs ~ U(lo, hi) alone: a_cr = c sqrt(Cs), so E[a_cr] = c (2/3) (hi^1.5 - lo^1.5) / (hi - lo) and the
   // q-quantile is c sqrt(lo + q (hi - lo)). a0 ~ N(mu, sd): P(a0 <= a_cr) is Phi((a_cr - mu) / sd) averaged.
   const double lo = 4.0e9, hi = 5.5e9;
-  const UncertaintyProblem problem = problem_with(
-      {{model_input_index("Cs"), numerics::Distribution::uniform(lo, hi)}}, 200000);
+  const UncertaintyProblem problem =
+      problem_with({{model_input_index("Cs"), numerics::Distribution::uniform(lo, hi)}}, 200000);
   const UncertaintySummary s = run_all(problem, 2);
   ModelInputs<double> x = model_inputs(test::goupitan());
   x.Cs = 1.0;

@@ -12,7 +12,7 @@ namespace liftdyn::numerics {
 
 template <int N>
 struct Dual {
-  double v = 0.0;            ///< Value.
+  double v = 0.0;             ///< Value.
   std::array<double, N> d{};  ///< Partial derivatives d v / d x_k, k = 0..N-1.
 
   Dual() = default;

@@ -27,8 +27,8 @@ struct SobolPlan {
   std::uint64_t samples = 0;  ///< N base rows, >= 2.
   int dimensions = 0;         ///< k >= 1.
   std::uint64_t seed = 0;
-  int bootstrap = 1000;       ///< Bootstrap replicates, >= 10.
-  double reference = 0.0;     ///< Subtracted from f before summing (e.g. f at the nominal point).
+  int bootstrap = 1000;    ///< Bootstrap replicates, >= 10.
+  double reference = 0.0;  ///< Subtracted from f before summing (e.g. f at the nominal point).
 };
 
 /// Blocks of a plan with N rows: min(N, 256); block b holds rows [b N / B, (b + 1) N / B).

@@ -69,8 +69,8 @@ SecondOrderArrays<T> assemble_model(const ModelInputs<T>& x, const T& a, ModelVa
   constexpr auto al = static_cast<std::size_t>(Dof::kAlpha), th = static_cast<std::size_t>(Dof::kTheta);
   constexpr auto y1 = static_cast<std::size_t>(Dof::kY1), y2 = static_cast<std::size_t>(Dof::kY2);
   constexpr auto y3 = static_cast<std::size_t>(Dof::kY3);
-  const T J = x.J1 + x.J2;                                  // hoist + pulley inertia, Eqs. (12.1)-(12.2)
-  const T Jc = x.J3 + 2.0 * x.Js;                           // chamber pitch inertia with the sloshing water
+  const T J = x.J1 + x.J2;                                    // hoist + pulley inertia, Eqs. (12.1)-(12.2)
+  const T Jc = x.J3 + 2.0 * x.Js;                             // chamber pitch inertia with the sloshing water
   const T ws2 = 10.0 * kStandardGravity * x.h / (x.L * x.L);  // 10 g h / L^2, Eq. (5)
   const T &K = x.K, &R = x.R, &C = x.C, &t2 = x.t2, &Cs = x.Cs;
   // Appendix A lets the counterweight ropes stretch with the pitch too: t2 K (R phi + y -/+ a alpha / 2).
@@ -122,7 +122,8 @@ SecondOrderArrays<T> assemble_model(const ModelInputs<T>& x, const T& a, ModelVa
 
 /// The state matrix of Eq. (14) over any scalar, X ordered as Eq. (15).
 template <class T>
-numerics::SquareArray<T, static_cast<std::size_t>(kNumStates)> state_matrix_of(const SecondOrderArrays<T>& s) {
+numerics::SquareArray<T, static_cast<std::size_t>(kNumStates)> state_matrix_of(
+    const SecondOrderArrays<T>& s) {
   numerics::SquareArray<T, static_cast<std::size_t>(kNumStates)> A;
   for (auto& row : A) row.fill(T(0.0));
   for (std::size_t i = 0; i < static_cast<std::size_t>(kNumDof); ++i) {

@@ -25,9 +25,9 @@ struct ModelInputs {
  private:
   static const std::array<T ModelInputs::*, kNumModelInputs>& members() {
     static const std::array<T ModelInputs::*, kNumModelInputs> m = {
-        &ModelInputs::a0, &ModelInputs::L,  &ModelInputs::h,  &ModelInputs::m1,     &ModelInputs::m2,
-        &ModelInputs::J1, &ModelInputs::J2, &ModelInputs::J3, &ModelInputs::Js,     &ModelInputs::Cs,
-        &ModelInputs::K,  &ModelInputs::C,  &ModelInputs::R,  &ModelInputs::t1,     &ModelInputs::t2,
+        &ModelInputs::a0,     &ModelInputs::L,      &ModelInputs::h,     &ModelInputs::m1, &ModelInputs::m2,
+        &ModelInputs::J1,     &ModelInputs::J2,     &ModelInputs::J3,    &ModelInputs::Js, &ModelInputs::Cs,
+        &ModelInputs::K,      &ModelInputs::C,      &ModelInputs::R,     &ModelInputs::t1, &ModelInputs::t2,
         &ModelInputs::gamma1, &ModelInputs::gamma2, &ModelInputs::gamma3};
     return m;
   }

@@ -27,14 +27,15 @@ namespace liftdyn {
 
 /// d a / dp [m per unit of p] and elasticity [-] of one critical distance for the 18 inputs.
 struct DistanceGradient {
-  std::optional<double> value;                 ///< a [m]; empty where it has no real value.
+  std::optional<double> value;                       ///< a [m]; empty where it has no real value.
   std::array<double, kNumModelInputs> derivative{};  ///< d a / dp_k (meaningful only with a value).
   /// (p_k / a) d a / dp_k, or empty without a value.
   std::optional<double> elasticity(const ModelInputs<double>& x, int k) const;
 };
 
 /// The model's a_cr = root of det S(a) = 0 with its gradient from dual determinants of the assembled S.
-DistanceGradient static_distance_gradient(const LiftParameters& p, ModelVariant variant = ModelVariant::kEq12);
+DistanceGradient static_distance_gradient(const LiftParameters& p,
+                                          ModelVariant variant = ModelVariant::kEq12);
 /// Eqs. (18), (23), (29) as printed with their gradients.
 DistanceGradient eq18_gradient(const LiftParameters& p);
 DistanceGradient eq23_gradient(const LiftParameters& p);
@@ -42,9 +43,9 @@ DistanceGradient eq29_gradient(const LiftParameters& p);
 
 /// One eigenvalue and its derivatives.
 struct EigenvalueGradient {
-  std::complex<double> lambda;                                   ///< [1/s]
+  std::complex<double> lambda;                                     ///< [1/s]
   std::array<std::complex<double>, kNumModelInputs> derivative{};  ///< d lambda / dp_k
-  std::complex<double> d_da;                                     ///< d lambda / da [1/(s m)]
+  std::complex<double> d_da;                                       ///< d lambda / da [1/(s m)]
 };
 /// The eigenvalue of A(a) with the largest real part (the spectral abscissa; of a complex pair the one
 /// with Im >= 0). Throws std::invalid_argument for an invalid lift or a not > 0.
@@ -56,8 +57,8 @@ EigenvalueGradient critical_eigenvalue_gradient(const LiftParameters& p, double 
 
 /// One row of `liftdyn sensitivity`.
 struct ParameterSensitivity {
-  std::string parameter;  ///< Column name ("K", ...).
-  double value = 0.0;     ///< p [its unit]
+  std::string parameter;                              ///< Column name ("K", ...).
+  double value = 0.0;                                 ///< p [its unit]
   std::optional<double> d_static, elasticity_static;  ///< d a_cr / dp [m/unit], elasticity [-]
   std::optional<double> elasticity_static_eigen;      ///< Via -(d lambda/dp)/(d lambda/da) at a_cr (damped)
   std::optional<double> elasticity_eq18, elasticity_eq23, elasticity_eq29;
@@ -68,7 +69,7 @@ struct SensitivityReport {
   std::string lift;
   double a = 0.0;  ///< Where the spectral abscissa is differentiated [m].
   std::optional<double> a_cr_static, a_cr_eq18, a_prime_eq23, a_dprime_eq29;  ///< [m]
-  double spectral_abscissa = 0.0;  ///< At a [1/s]
+  double spectral_abscissa = 0.0;                                             ///< At a [1/s]
   std::vector<ParameterSensitivity> rows;  ///< The 18 inputs in file order.
   std::string status;                      ///< "ok" or what is missing and why.
 };

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/numerics/distributions.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
-#include "liftdyn/numerics/distributions.hpp"
 #include "liftdyn/shiplift/model_inputs.hpp"
 
 namespace liftdyn {
@@ -46,10 +46,10 @@ struct UncertaintyProblem {
   std::vector<UncertainInput> inputs;  ///< Distinct inputs.
   UncertaintyCriterion criterion = UncertaintyCriterion::kStatic;
   ModelVariant variant = ModelVariant::kEq12;
-  std::uint64_t samples = 0;     ///< N >= 1.
-  std::uint64_t seed = 0;        ///< Key of the generator.
-  double n_required = 1.0;       ///< Required safety factor for P(a0 / a_cr < n_required), > 0.
-  double reference_a_cr = 0.0;   ///< Centre of the histogram and of the sums [m] (set by make_).
+  std::uint64_t samples = 0;    ///< N >= 1.
+  std::uint64_t seed = 0;       ///< Key of the generator.
+  double n_required = 1.0;      ///< Required safety factor for P(a0 / a_cr < n_required), > 0.
+  double reference_a_cr = 0.0;  ///< Centre of the histogram and of the sums [m] (set by make_).
 };
 
 /// Validates and completes a problem: each distribution truncated to its input's valid range (> 0,
@@ -119,14 +119,14 @@ struct HistogramBin {
 
 struct UncertaintySummary {
   std::uint64_t samples = 0, found = 0, no_crossing = 0, unstable_at_maximum = 0, failed = 0;
-  Estimate mean, sd;                         ///< Of a_cr over found samples [m]; normal-theory intervals.
-  std::vector<QuantileEstimate> quantiles;   ///< 1, 5, 50, 95, 99 %.
+  Estimate mean, sd;                        ///< Of a_cr over found samples [m]; normal-theory intervals.
+  std::vector<QuantileEstimate> quantiles;  ///< 1, 5, 50, 95, 99 %.
   std::uint64_t unstable_at_a0 = 0, below_required = 0;
-  std::uint64_t decided = 0;                 ///< samples - failed: the count behind both probabilities.
-  Estimate p_unstable;                       ///< P(a0 <= a_cr), Wilson score interval.
-  Estimate p_below_required;                 ///< P(a0 / a_cr < n_required), Wilson score interval.
-  std::vector<HistogramBin> histogram;       ///< 40 bins from the 0.5 % to the 99.5 % quantile.
-  std::uint64_t outside_histogram = 0;       ///< Found samples outside those 40 bins.
+  std::uint64_t decided = 0;            ///< samples - failed: the count behind both probabilities.
+  Estimate p_unstable;                  ///< P(a0 <= a_cr), Wilson score interval.
+  Estimate p_below_required;            ///< P(a0 / a_cr < n_required), Wilson score interval.
+  std::vector<HistogramBin> histogram;  ///< 40 bins from the 0.5 % to the 99.5 % quantile.
+  std::uint64_t outside_histogram = 0;  ///< Found samples outside those 40 bins.
 };
 
 /// The summary of all chunks (partial.first_chunk == 0 and every chunk present).
