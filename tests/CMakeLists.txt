@@ -72,3 +72,13 @@ if(LIFTDYN_PYTHON3)
     COMMAND bash -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/figures && bash ${PROJECT_SOURCE_DIR}/scripts/figures.sh --out ${CMAKE_CURRENT_BINARY_DIR}/figures $<TARGET_FILE:liftdyn_cli> && test $(ls ${CMAKE_CURRENT_BINARY_DIR}/figures/*.png | wc -l) -eq $(ls ${PROJECT_SOURCE_DIR}/docs/figures/*.png | wc -l)")
   set_tests_properties(docs.figure_data_is_current docs.figures_script_draws_every_figure PROPERTIES TIMEOUT 300)
 endif()
+
+# Byte-identical outputs under mpirun for 1, 2 and 4 ranks (the program is built with MPI where CMake
+# finds it). Leak checking is off there: Open MPI keeps its own allocations until exit.
+if(LIFTDYN_HAVE_MPI AND LIFTDYN_MPIEXEC)
+  add_test(NAME cli.mpi_identical_outputs
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:liftdyn_cli> -DMPIEXEC=${LIFTDYN_MPIEXEC}
+            -DSPEC=${PROJECT_SOURCE_DIR}/data/uncertainty_example.csv
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_identical_outputs.cmake)
+  set_tests_properties(cli.mpi_identical_outputs PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()

@@ -142,7 +142,7 @@ void bind_crane(py::module_& m) {
 
   py::class_<Manoeuvre>(m, "Manoeuvre", "A planned braking or acceleration manoeuvre of the trolley.")
       .def_readonly("T", &Manoeuvre::T, "Duration [s].")
-      .def_property_readonly("task", [](const Manoeuvre& x) { return task_name(x.request.task); })
+      .def_property_readonly("task", [](const Manoeuvre& x) { return enum_name(x.request.task); })
       .def_property_readonly("method", [](const Manoeuvre& x) { return method_name(x.request.method); })
       .def_property_readonly("L", [](const Manoeuvre& x) { return x.request.pendulum.L; })
       .def_property_readonly("V", [](const Manoeuvre& x) { return x.request.V; })

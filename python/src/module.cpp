@@ -10,10 +10,10 @@ namespace liftdyn::python {
 IntegratorOptions integrator_options(const std::string& kind, double rtol, double atol,
                                      const std::string& cvode_method, double exact_step) {
   IntegratorOptions options;
-  options.kind = parse_integrator_kind(kind);
+  options.kind = parse_enum<IntegratorKind>(kind);
   options.rk45.rtol = options.cvode.rtol = rtol;
   options.rk45.atol = options.cvode.atol = atol;
-  options.cvode.method = parse_cvode_method(cvode_method);
+  options.cvode.method = parse_enum<CvodeMethod>(cvode_method);
   options.exact.step = exact_step;
   return options;
 }

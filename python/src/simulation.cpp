@@ -44,7 +44,7 @@ void bind_simulation(py::module_& m) {
       .value("solver_failure", IntegrationStatus::kSolverFailure);
   py::class_<IntegrationSummary>(m, "IntegrationSummary", "Outcome and counters of one integration run.")
       .def_property_readonly(
-          "status", [](const IntegrationSummary& s) { return integration_status_name(s.status); },
+          "status", [](const IntegrationSummary& s) { return enum_name(s.status); },
           "'success', 'stopped', 'step-size-underflow', 'max-steps', 'non-finite-state', 'solver-failure'.")
       .def_readonly("steps", &IntegrationSummary::steps)
       .def_readonly("rejected_steps", &IntegrationSummary::rejected_steps)
@@ -53,7 +53,7 @@ void bind_simulation(py::module_& m) {
       .def_readonly("message", &IntegrationSummary::message)
       .def_property_readonly("failed", &IntegrationSummary::failed)
       .def("__repr__", [](const IntegrationSummary& s) {
-        return std::string("IntegrationSummary(status='") + integration_status_name(s.status) +
+        return std::string("IntegrationSummary(status='") + enum_name(s.status) +
                "', t_final=" + float_repr(s.t_final) + ", steps=" + std::to_string(s.steps) + ")";
       });
 
@@ -63,17 +63,16 @@ void bind_simulation(py::module_& m) {
       .def_readonly("q", &SimulationResult::q,
                     "Coordinates (n, 7): phi1, phi2, alpha, theta [rad], y1, y2, y3 [m] (DOFS order).")
       .def_readonly("summary", &SimulationResult::summary, "Status, counters and message of the integrator.")
-      .def_property_readonly(
-          "status", [](const SimulationResult& r) { return integration_status_name(r.summary.status); })
+      .def_property_readonly("status", [](const SimulationResult& r) { return enum_name(r.summary.status); })
       .def_property_readonly("message", [](const SimulationResult& r) { return r.summary.message; })
       .def("__len__", [](const SimulationResult& r) { return r.t.size(); })
       .def("__repr__", [](const SimulationResult& r) {
         return "Simulation(" + std::to_string(r.t.size()) + " samples, status='" +
-               integration_status_name(r.summary.status) + "')";
+               enum_name(r.summary.status) + "')";
       });
 
   py::tuple dofs(kNumDof);
-  for (int i = 0; i < kNumDof; ++i) dofs[static_cast<std::size_t>(i)] = dof_name(static_cast<Dof>(i));
+  for (int i = 0; i < kNumDof; ++i) dofs[static_cast<std::size_t>(i)] = enum_name(static_cast<Dof>(i));
   m.attr("DOFS") = dofs;
   m.attr("PAPER_INITIAL_ALPHA") = kPaperInitialAlpha;
   m.attr("PAPER_INITIAL_THETA") = kPaperInitialTheta;
@@ -95,7 +94,7 @@ void bind_simulation(py::module_& m) {
         const StateVector paper = paper_initial_state();
         DofVector paper_q0;
         for (int i = 0; i < kNumDof; ++i) paper_q0(i) = paper(position_index(static_cast<Dof>(i)));
-        const ModelVariant variant = parse_model_variant(model);
+        const ModelVariant variant = parse_enum<ModelVariant>(model);
         const StateMatrix A =
             with_damping(p, undamped, [&](const LiftParameters& q) { return state_matrix(q, a, variant); });
         const StateVector x0 = initial_state(q0.value_or(paper_q0), v0.value_or(DofVector::Zero()));

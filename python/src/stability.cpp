@@ -15,7 +15,7 @@ struct Stability {
 
 Stability stability_of(const LiftParameters& p, double a, const std::string& model, bool undamped) {
   const SecondOrderSystem system = with_damping(p, undamped, [&](const LiftParameters& q) {
-    return assemble_second_order(q, a, parse_model_variant(model));
+    return assemble_second_order(q, a, parse_enum<ModelVariant>(model));
   });
   Stability s;
   s.A = state_matrix(system);
@@ -52,7 +52,7 @@ void bind_stability(py::module_& m) {
       "second_order_system",
       [](const LiftParameters& p, double a, const std::string& model, bool undamped) {
         return with_damping(p, undamped, [&](const LiftParameters& q) {
-          return assemble_second_order(q, a, parse_model_variant(model));
+          return assemble_second_order(q, a, parse_enum<ModelVariant>(model));
         });
       },
       py::arg("p"), py::arg("a"), py::kw_only(), py::arg("model") = "eq12", py::arg("undamped") = false,
@@ -61,7 +61,7 @@ void bind_stability(py::module_& m) {
   m.def(
       "state_matrix",
       [](const LiftParameters& p, double a, const std::string& model, bool undamped) {
-        const ModelVariant variant = parse_model_variant(model);
+        const ModelVariant variant = parse_enum<ModelVariant>(model);
         return with_damping(p, undamped,
                             [&](const LiftParameters& q) { return state_matrix(q, a, variant); });
       },
@@ -83,11 +83,11 @@ void bind_stability(py::module_& m) {
       .def_readonly("natural_frequency", &Mode::natural_frequency, "|lambda| [rad/s].")
       .def_readonly("damping_ratio", &Mode::damping_ratio, "-Re(lambda) / |lambda| [-].")
       .def_property_readonly(
-          "dominant_dof", [](const Mode& mode) { return dof_name(mode.dominant_dof); },
+          "dominant_dof", [](const Mode& mode) { return enum_name(mode.dominant_dof); },
           "Degree of freedom with the largest mass-scaled amplitude ('phi1', ..., 'y3').")
       .def("__repr__", [](const Mode& mode) {
         return "Mode(eigenvalue=" + py::repr(py::cast(mode.eigenvalue)).cast<std::string>() +
-               ", dominant_dof='" + dof_name(mode.dominant_dof) + "')";
+               ", dominant_dof='" + enum_name(mode.dominant_dof) + "')";
       });
 
   py::class_<Stability>(m, "Stability", "The stability of A(a): what `liftdyn stability` reports.")
@@ -134,16 +134,16 @@ void bind_stability(py::module_& m) {
           },
           "First-order bound on |dDelta_k / Delta_k| [-]; >= 1: sign indeterminate.")
       .def_property_readonly(
-          "verdict", [](const Stability& s) { return verdict_name(s.report.verdict); },
+          "verdict", [](const Stability& s) { return enum_name(s.report.verdict); },
           "'stable', 'marginal' or 'unstable' from the eigenvalues.")
       .def_property_readonly(
-          "hurwitz_verdict", [](const Stability& s) { return verdict_name(s.report.hurwitz_verdict); },
+          "hurwitz_verdict", [](const Stability& s) { return enum_name(s.report.hurwitz_verdict); },
           "The Routh-Hurwitz verdict.")
       .def_property_readonly("verdicts_agree", [](const Stability& s) { return s.report.verdicts_agree; })
       .def_readonly("modes", &Stability::modes, "Modal table, by increasing natural frequency.")
       .def_readonly("state_matrix", &Stability::A, "The state matrix A analysed.")
       .def("__repr__", [](const Stability& s) {
-        return std::string("Stability(verdict='") + verdict_name(s.report.verdict) +
+        return std::string("Stability(verdict='") + enum_name(s.report.verdict) +
                "', spectral_abscissa=" + float_repr(s.report.spectral_abscissa) + ")";
       });
   m.def("stability", &stability_of, py::arg("p"), py::arg("a"), py::kw_only(), py::arg("model") = "eq12",

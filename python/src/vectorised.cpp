@@ -113,7 +113,7 @@ py::array_t<T> at_distance_many(Function f, const char* caller, const std::vecto
   const Designs designs(required, optional);
   if (a.ndim() != 1 || a.shape(0) != designs.size())
     throw py::value_error(std::string(caller) + ": a must be a number or an array of one value per design");
-  const ModelVariant variant = parse_model_variant(model);
+  const ModelVariant variant = parse_enum<ModelVariant>(model);
   py::array_t<T> out(designs.size());
   T* o = out.mutable_data();
   const auto a_at = a.unchecked<1>();
@@ -130,7 +130,7 @@ void bind_vectorised(py::module_& m) {
   m.def(
       "_spectral_abscissa",
       [](const LiftParameters& p, double a, const std::string& model, bool undamped) {
-        const ModelVariant variant = parse_model_variant(model);
+        const ModelVariant variant = parse_enum<ModelVariant>(model);
         return with_damping(p, undamped,
                             [&](const LiftParameters& q) { return design_spectral_abscissa(q, a, variant); });
       },
@@ -138,7 +138,7 @@ void bind_vectorised(py::module_& m) {
   m.def(
       "_stable",
       [](const LiftParameters& p, double a, const std::string& model, bool undamped) {
-        const ModelVariant variant = parse_model_variant(model);
+        const ModelVariant variant = parse_enum<ModelVariant>(model);
         return with_damping(p, undamped,
                             [&](const LiftParameters& q) { return design_stable(q, a, variant); });
       },
