@@ -8,6 +8,7 @@
 
 #include "argument_checks.hpp"
 #include "liftdyn/design_formulas.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
 #include "liftdyn/stability.hpp"
 #include "parallel.hpp"
 
@@ -64,8 +65,7 @@ CoefficientCurve coefficient_curve(const LiftParameters& p, double a_from, doubl
                                    ModelVariant variant, int threads) {
   p.validate();
   checked_lower_end("coefficient_curve", a_from, a_to);
-  if (steps < 2)
-    throw std::invalid_argument(fmt::format("coefficient_curve: steps must be >= 2, got {}", steps));
+  numerics::require_grid_points("steps", steps);
   CoefficientCurve curve;
   const auto n = static_cast<std::size_t>(steps);
   curve.a.resize(n);

@@ -88,8 +88,8 @@ SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, Model
   s.S(y3, al) = 0.5 * a * t2 * K * cw_pitch;
   s.S(y3, y3) = t2 * K;
   if (!s.S.allFinite() || !s.D.allFinite() || !s.M.allFinite()) {
-    throw std::invalid_argument(fmt::format(
-        "assemble_second_order: a = {:g} m makes the model matrices overflow (non-finite entries)", a));
+    throw std::invalid_argument(
+        fmt::format("a = {:g} m makes the model matrices overflow (non-finite entries)", a));
   }
   return s;
 }

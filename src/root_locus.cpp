@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "liftdyn/numerics/work_limits.hpp"
 #include "liftdyn/stability.hpp"
 #include "parallel.hpp"
 
@@ -91,8 +92,7 @@ RootLocus root_locus(const LiftParameters& p, const RootLocusOptions& o) {
     throw std::invalid_argument(fmt::format(
         "root_locus: the range of a [{}, {}] m must be finite, > 0 and not empty or inverted", o.from, o.to));
   }
-  if (o.steps < 2)
-    throw std::invalid_argument(fmt::format("root_locus: steps must be >= 2, got {}", o.steps));
+  numerics::require_grid_points("steps", o.steps);
   const auto steps = static_cast<std::size_t>(o.steps);
   RootLocus locus;
   locus.a.resize(steps);

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "argument_checks.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
 
 namespace liftdyn {
 
@@ -25,6 +26,7 @@ StateVector paper_initial_state() {
 Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options) {
   detail::require_positive("simulate", "t_end", options.t_end);
   detail::require_positive("simulate", "dt", options.dt);
+  numerics::require_simulation_samples(options.t_end, options.dt);
   LtiProblem problem;
   problem.A = A;
   problem.x0 = x0;

@@ -7,6 +7,7 @@
 
 #include "liftdyn/critical_distance.hpp"
 #include "liftdyn/design_formulas.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
 #include "parallel.hpp"
 
 namespace liftdyn {
@@ -65,26 +66,32 @@ SweepRow evaluate_row(const LiftParameters& base, const SweepOptions& o, double 
   row.eta_eq24 = eta_eq24(p, p.t2);
   if (!row.eta_eq24) reasons.emplace_back("eq24: no real value");
 
-  if (p.t1 == 0.0) {
-    reasons.emplace_back(
-        "t1 = 0: no motor stiffness, the lift moves vertically as a rigid body and det S(a) = 0 for every a "
-        "(static, eigen undefined)");
-  } else {
-    const CriticalDistance s0 = a_cr_static(no_counterweight_ropes, critical);
-    if (!found(s0)) reasons.push_back(std::string("static at t2 -> 0: ") + critical_status_name(s0.status));
-    row.xi_static = ratio(found(s0), row.a_dprime_eq29);
-    if (p.t2 == 0.0) {
+  // A value that makes the model matrices overflow (t2 = 1e300) is that row's status, like a value
+  // that fails validation: the other rows are still computed.
+  try {
+    if (p.t1 == 0.0) {
       reasons.emplace_back(
-          "t2 = 0: the counterweights are free, det S(a) = 0 for every a (static, eigen undefined)");
+          "t1 = 0: no motor stiffness, the lift moves vertically as a rigid body and det S(a) = 0 "
+          "for every a (static, eigen undefined)");
     } else {
-      const CriticalDistance s = a_cr_static(p, critical);
-      row.a_cr_static = found(s);
-      if (!row.a_cr_static) reasons.push_back(std::string("static: ") + critical_status_name(s.status));
-      row.eta_static = ratio(row.a_cr_static, found(s0));
-      const CriticalDistance e = a_cr_eigen(p, critical);
-      row.a_cr_eigen = found(e);
-      if (!row.a_cr_eigen) reasons.push_back(std::string("eigen: ") + critical_status_name(e.status));
+      const CriticalDistance s0 = a_cr_static(no_counterweight_ropes, critical);
+      if (!found(s0)) reasons.push_back(std::string("static at t2 -> 0: ") + critical_status_name(s0.status));
+      row.xi_static = ratio(found(s0), row.a_dprime_eq29);
+      if (p.t2 == 0.0) {
+        reasons.emplace_back(
+            "t2 = 0: the counterweights are free, det S(a) = 0 for every a (static, eigen undefined)");
+      } else {
+        const CriticalDistance s = a_cr_static(p, critical);
+        row.a_cr_static = found(s);
+        if (!row.a_cr_static) reasons.push_back(std::string("static: ") + critical_status_name(s.status));
+        row.eta_static = ratio(row.a_cr_static, found(s0));
+        const CriticalDistance e = a_cr_eigen(p, critical);
+        row.a_cr_eigen = found(e);
+        if (!row.a_cr_eigen) reasons.push_back(std::string("eigen: ") + critical_status_name(e.status));
+      }
     }
+  } catch (const std::invalid_argument& e) {
+    reasons.push_back(std::string("model: ") + e.what());
   }
 
   for (const auto& reason : reasons) row.status += (row.status.empty() ? "" : "; ") + reason;
@@ -120,9 +127,7 @@ std::vector<SweepRow> run_sweep(const LiftParameters& base, const SweepOptions& 
     throw std::invalid_argument(fmt::format("run_sweep: the range [{}, {}] of {} is empty or inverted",
                                             options.from, options.to, options.parameter));
   }
-  if (options.steps < 2) {
-    throw std::invalid_argument(fmt::format("run_sweep: steps must be >= 2, got {}", options.steps));
-  }
+  numerics::require_grid_points("steps", options.steps);
   LiftParameters p = base;
   for (const auto& [name, value] : options.fixed) p = with_parameter(p, name, value);
   p.validate();

@@ -35,3 +35,13 @@ if(LIFTDYN_PYTHON3)
   add_test(NAME data.derivation_reproduces_ship_lifts_csv
     COMMAND bash -c "${LIFTDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/data/derive_ship_lifts.py | diff - ${PROJECT_SOURCE_DIR}/data/ship_lifts.csv")
 endif()
+
+# The hostile-input suite (tests/hostile/, docs/reliability.md): one ctest per group of cases.
+if(LIFTDYN_PYTHON3)
+  foreach(group structure column name flag io reproducer)
+    add_test(NAME hostile.${group}
+      COMMAND ${LIFTDYN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_cases.py $<TARGET_FILE:liftdyn_cli>
+              --group ${group} --timeout 20)
+    set_tests_properties(hostile.${group} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()

@@ -1,15 +1,20 @@
 /// The `liftdyn` command-line program: parses, calls the library, formats. Errors go to stderr as
-/// one line "liftdyn: error: ..." with exit code 2 (bad usage or input) and nothing on stdout.
+/// one line "liftdyn: error: ..." with exit code 2 (bad usage or input) and nothing on stdout; a
+/// command that printed every row but failed on some (RowsFailed) exits with its own code.
+/// run() is the whole program; main() only calls it, so the fuzz harness (tests/fuzz/) calls run()
+/// too, compiling this file with LIFTDYN_CLI_NO_MAIN.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 
 #include "commands.hpp"
+#include "liftdyn/lift_data.hpp"
 
-int main(int argc, char** argv) {
+int liftdyn::cli::run(int argc, char** argv) {
   CLI::App app{
       "liftdyn: dynamic stability of fully balanced hoist vertical ship lifts and anti-sway "
       "planning of crane trolleys"};
@@ -32,7 +37,8 @@ int main(int argc, char** argv) {
     if (argc > 1 && argv[1][0] != '-' && !known_command) {
       std::string known;
       for (const CLI::App* command : commands) known += (known.empty() ? "" : ", ") + command->get_name();
-      std::fprintf(stderr, "liftdyn: error: unknown command '%s' (commands: %s)\n", argv[1], known.c_str());
+      std::fprintf(stderr, "liftdyn: error: unknown command '%s' (commands: %s)\n",
+                   liftdyn::escape_for_message(argv[1]).c_str(), known.c_str());
       return 2;
     }
     app.parse(argc, argv);
@@ -40,8 +46,14 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const liftdyn::cli::RowsFailed& e) {
+    std::fprintf(stderr, "liftdyn: error: %s\n", e.what());
+    return e.exit_code;
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "liftdyn: error: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "liftdyn: error: out of memory\n");
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "liftdyn: error: %s\n", e.what());
@@ -49,3 +61,7 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+#ifndef LIFTDYN_CLI_NO_MAIN
+int main(int argc, char** argv) { return liftdyn::cli::run(argc, argv); }
+#endif

@@ -1,17 +1,21 @@
 #include "options.hpp"
 
 #include <cmath>
+#include <iostream>
 
 namespace liftdyn::cli {
 
 LiftTable LiftsFileOptions::load() const {
-  return lifts_file.empty() ? bundled_lift_table() : read_lift_table(lifts_file);
+  if (!lifts_file) return bundled_lift_table();
+  if (*lifts_file == "-") return parse_lift_table(std::cin, "standard input");
+  return read_lift_table(*lifts_file);
 }
 
 LiftRecord LiftOptions::load_lift() const { return load().find(lift); }
 
 void add_lifts_file_options(CLI::App* command, LiftsFileOptions& options) {
-  command->add_option("--lifts", options.lifts_file, "lifts file (default: the bundled data/ship_lifts.csv)");
+  command->add_option("--lifts", options.lifts_file,
+                      "lifts file, - for standard input (default: the bundled data/ship_lifts.csv)");
   command->add_option("--model", options.model, "model variant: eq12 (Eqs. 12, default) or appendix-a")
       ->check(CLI::IsMember({"eq12", "appendix-a"}));
 }

@@ -3,6 +3,7 @@
 /// Options shared by the subcommands: lift selection (--lift, --lifts, --model) and --format.
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,8 @@ namespace liftdyn::cli {
 
 /// --lifts FILE and --model eq12|appendix-a.
 struct LiftsFileOptions {
-  std::string lifts_file;  ///< Empty: the bundled data/ship_lifts.csv.
+  /// Not given: the bundled data/ship_lifts.csv; "-": standard input; "" is refused.
+  std::optional<std::string> lifts_file;
   std::string model = "eq12";
   LiftTable load() const;
   ModelVariant variant() const { return parse_model_variant(model); }

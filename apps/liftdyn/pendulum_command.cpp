@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "liftdyn/crane/manoeuvre.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
 #include "options.hpp"
 #include "output.hpp"
 
@@ -202,8 +203,7 @@ void run_robustness(const StudyCommand& c) {
   if (!(std::isfinite(c.error_max) && c.error_max > 0.0 && c.error_max < 1.0))
     throw std::invalid_argument(
         fmt::format("pendulum robustness: --error-max must be in (0, 1), got {}", c.error_max));
-  if (c.steps < 2)
-    throw std::invalid_argument(fmt::format("pendulum robustness: --steps must be >= 2, got {}", c.steps));
+  numerics::require_grid_points("--steps", c.steps);
   const std::vector<Manoeuvre> plans = plan_all(c, false);
   TextTable table{{"length_error", "L_true"}, {}};
   for (const Method method : kAllMethods) table.columns.push_back(method_name(method));
