@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package liftdyn needs to build, test, benchmark and draw its figures.
+# Installs every Debian 12 package liftdyn needs to build, test (clang-14 and libclang-rt-14-dev: the
+# libFuzzer harnesses), benchmark and draw its figures.
 # Idempotent: packages already present are left as they are. Run as root (or with sudo).
 set -euo pipefail
 packages=(
@@ -7,6 +8,7 @@ packages=(
   libeigen3-dev libsundials-dev libnlopt-cxx-dev libnlopt-dev
   libgtest-dev libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
   clang-format python3 python3-numpy python3-scipy python3-matplotlib
+  ccache clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -16,13 +16,14 @@ namespace liftdyn {
 namespace {
 
 /// Lower end actually evaluated, after checking the interval.
-double checked_lower_end(const char* caller, double a_min, double a_max) {
-  detail::require_non_negative(caller, "a_min", a_min);
+double checked_lower_end(double a_min, double a_max) {
+  detail::require_non_negative("a_min", a_min);
   const double lower = std::max(a_min, kSmallestDistance);
   if (!std::isfinite(a_max) || !(a_max > lower)) {
     throw std::invalid_argument(fmt::format(
-        "{}: the interval [{}, {}] m is empty or inverted (a_max must be finite and > max(a_min, {}))",
-        caller, a_min, a_max, kSmallestDistance));
+        "the interval a_min = {} to a_max = {} m is empty or inverted (a_max must be finite and > max(a_min, "
+        "{}))",
+        a_min, a_max, kSmallestDistance));
   }
   return lower;
 }
@@ -40,7 +41,7 @@ PolynomialCoefficients coefficients_at(const LiftParameters& p, double a, ModelV
 std::vector<CoefficientMinimum> minimize_coefficients(const LiftParameters& p,
                                                       const CoefficientSearchOptions& options) {
   p.validate();
-  const double lower = checked_lower_end("minimize_coefficients", options.a_min, options.a_max);
+  const double lower = checked_lower_end(options.a_min, options.a_max);
   const PolynomialCoefficients scales =
       coefficient_scales(eigenvalues(state_matrix(p, 0.5 * (lower + options.a_max), options.variant)));
   constexpr int count = kLastSearchedCoefficient - kFirstSearchedCoefficient + 1;
@@ -64,7 +65,7 @@ std::vector<CoefficientMinimum> minimize_coefficients(const LiftParameters& p,
 CoefficientCurve coefficient_curve(const LiftParameters& p, double a_from, double a_to, int steps,
                                    ModelVariant variant, int threads) {
   p.validate();
-  checked_lower_end("coefficient_curve", a_from, a_to);
+  checked_lower_end(a_from, a_to);
   numerics::require_grid_points("steps", steps);
   CoefficientCurve curve;
   const auto n = static_cast<std::size_t>(steps);
@@ -98,7 +99,7 @@ std::optional<double> a_cr_static_closed_form(const LiftParameters& p, ModelVari
 RootSearchResult b14_root(const LiftParameters& p, const CoefficientSearchOptions& options) {
   p.validate();
   RootSearchOptions search;
-  search.a_min = checked_lower_end("b14_root", options.a_min, options.a_max);
+  search.a_min = checked_lower_end(options.a_min, options.a_max);
   search.a_max = options.a_max;
   // find_largest_root() wants g < 0 on the stable side (large a, b14 > 0).
   return find_largest_root(

@@ -17,12 +17,12 @@ const char* cvode_method_name(CvodeMethod method) { return method == CvodeMethod
 CvodeMethod parse_cvode_method(const std::string& text) {
   if (text == "bdf") return CvodeMethod::kBdf;
   if (text == "adams") return CvodeMethod::kAdams;
-  throw std::invalid_argument(fmt::format("parse_cvode_method: expected bdf or adams, got '{}'", text));
+  throw std::invalid_argument(fmt::format("expected bdf or adams, got '{}'", text));
 }
 
 void CvodeOptions::validate() const {
   auto fail = [](const char* what, double value) {
-    throw std::invalid_argument(fmt::format("CvodeOptions: {}, got {}", what, value));
+    throw std::invalid_argument(fmt::format("{}, got {}", what, value));
   };
   if (!(rtol >= 0.0) || !std::isfinite(rtol)) fail("rtol must be finite and >= 0", rtol);
   if (!(atol > 0.0) || !std::isfinite(atol)) fail("atol must be finite and > 0", atol);

@@ -122,7 +122,7 @@ std::optional<double> dxi_dC_eq31(const LiftParameters& p) {
 double rope_stiffness_eq32(double E, double d, double N, double H) {
   for (const auto& [name, value] :
        {std::pair{"E", E}, std::pair{"d", d}, std::pair{"N", N}, std::pair{"H", H}}) {
-    detail::require_positive("rope_stiffness_eq32", name, value);
+    detail::require_positive(name, value);
   }
   return E * M_PI * (0.5 * d) * (0.5 * d) * N / H;
 }

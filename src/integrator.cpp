@@ -22,8 +22,7 @@ IntegratorKind parse_integrator_kind(const std::string& text) {
   if (text == "rk45") return IntegratorKind::kRk45;
   if (text == "cvode") return IntegratorKind::kCvode;
   if (text == "exact") return IntegratorKind::kExact;
-  throw std::invalid_argument(
-      fmt::format("parse_integrator_kind: expected rk45, cvode or exact, got '{}'", text));
+  throw std::invalid_argument(fmt::format("expected rk45, cvode or exact, got '{}'", text));
 }
 
 LtiResult rk45_integrate_lti(const LtiProblem& problem, const Rk45Options& options,
@@ -82,7 +81,7 @@ LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& opti
     case IntegratorKind::kExact:
       return propagate_exact(problem, options.exact, observer);
   }
-  throw std::invalid_argument("integrate_lti: unknown integrator kind");
+  throw std::invalid_argument("unknown integrator kind");
 }
 
 }  // namespace liftdyn

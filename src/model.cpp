@@ -22,13 +22,12 @@ const char* model_variant_name(ModelVariant variant) {
 ModelVariant parse_model_variant(const std::string& text) {
   if (text == "eq12") return ModelVariant::kEq12;
   if (text == "appendix-a") return ModelVariant::kAppendixA;
-  throw std::invalid_argument("parse_model_variant: unknown model '" + text +
-                              "' (expected eq12 or appendix-a)");
+  throw std::invalid_argument("unknown model '" + text + "' (expected eq12 or appendix-a)");
 }
 
 SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, ModelVariant variant) {
   p.validate();
-  detail::require_positive("assemble_second_order", "a", a);
+  detail::require_positive("a", a);
   const double J = p.J1 + p.J2;                   // hoist + pulley inertia, Eqs. (12.1)-(12.2)
   const double Jc = p.J3 + 2.0 * p.Js;            // chamber pitch inertia with the sloshing water, Eq. (12.3)
   const double ws2 = p.sloshing_omega_squared();  // 10 g h / L^2, Eq. (5)

@@ -89,8 +89,9 @@ std::complex<double> nearest(const ComplexStateVector& lambda, const std::comple
 RootLocus root_locus(const LiftParameters& p, const RootLocusOptions& o) {
   p.validate();
   if (!std::isfinite(o.from) || !std::isfinite(o.to) || !(o.from > 0.0) || !(o.from < o.to)) {
-    throw std::invalid_argument(fmt::format(
-        "root_locus: the range of a [{}, {}] m must be finite, > 0 and not empty or inverted", o.from, o.to));
+    throw std::invalid_argument(
+        fmt::format("the range of a from = {} to = {} m is empty or inverted (both finite, 0 < from < to)",
+                    o.from, o.to));
   }
   numerics::require_grid_points("steps", o.steps);
   const auto steps = static_cast<std::size_t>(o.steps);

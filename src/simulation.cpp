@@ -24,8 +24,8 @@ StateVector paper_initial_state() {
 }
 
 Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options) {
-  detail::require_positive("simulate", "t_end", options.t_end);
-  detail::require_positive("simulate", "dt", options.dt);
+  detail::require_positive("t_end", options.t_end);
+  detail::require_positive("dt", options.dt);
   numerics::require_simulation_samples(options.t_end, options.dt);
   LtiProblem problem;
   problem.A = A;

@@ -17,7 +17,7 @@ double required(const std::optional<double>& v, const LiftParameters& p, const c
                 const char* needed_by) {
   if (!v) {
     throw std::invalid_argument(
-        fmt::format("with_parameter: {} recomputes K by Eq. (32) and needs {}, which lift {} does not have "
+        fmt::format("{} recomputes K by Eq. (32) and needs {}, which lift {} does not have "
                     "(set it first)",
                     needed_by, name, p.name));
   }
@@ -103,7 +103,7 @@ SweepRow evaluate_row(const LiftParameters& base, const SweepOptions& o, double 
 
 LiftParameters with_parameter(const LiftParameters& p, const std::string& name, double value) {
   if (!is_parameter_name(name)) {
-    throw std::invalid_argument("with_parameter: unknown parameter '" + name + "'");
+    throw std::invalid_argument("unknown parameter '" + name + "'");
   }
   if (name == "H") {
     LiftParameters q = p;
@@ -120,12 +120,13 @@ LiftParameters with_parameter(const LiftParameters& p, const std::string& name, 
 
 std::vector<SweepRow> run_sweep(const LiftParameters& base, const SweepOptions& options) {
   if (!is_parameter_name(options.parameter)) {
-    throw std::invalid_argument("run_sweep: unknown parameter '" + options.parameter +
+    throw std::invalid_argument("unknown parameter '" + options.parameter +
                                 "' (any numeric column of the lifts file, e.g. K, C, R, t1, t2, H, d)");
   }
   if (!std::isfinite(options.from) || !std::isfinite(options.to) || !(options.from < options.to)) {
-    throw std::invalid_argument(fmt::format("run_sweep: the range [{}, {}] of {} is empty or inverted",
-                                            options.from, options.to, options.parameter));
+    throw std::invalid_argument(
+        fmt::format("the range from = {} to = {} of {} is empty or inverted (both finite, from < to)",
+                    options.from, options.to, options.parameter));
   }
   numerics::require_grid_points("steps", options.steps);
   LiftParameters p = base;

@@ -11,6 +11,9 @@ function(liftdyn_add_test source)
   target_compile_definitions(${name} PRIVATE
     LIFTDYN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     LIFTDYN_CLI="$<TARGET_FILE:liftdyn_cli>")
+  if(LIFTDYN_SANITIZE)
+    target_compile_definitions(${name} PRIVATE LIFTDYN_SANITIZE_BUILD)
+  endif()
   add_dependencies(${name} liftdyn_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

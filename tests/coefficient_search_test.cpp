@@ -127,6 +127,7 @@ TEST(CoefficientSearch, ResultDoesNotDependOnThreads) {
 
 TEST(CoefficientSearch, RejectsBadIntervals) {
   const LiftParameters p = test::goupitan();
+  EXPECT_THROW(coefficient_curve(p, 0.0, 30.0, 2'000'000'000), std::invalid_argument);
   CoefficientSearchOptions o;
   o.a_min = -1.0;
   EXPECT_THROW(minimize_coefficients(p, o), std::invalid_argument);

@@ -33,5 +33,7 @@ void add_lift_options(CLI::App* command, LiftOptions& options);
 void add_format_option(CLI::App* command, std::string& format, const std::vector<std::string>& allowed);
 /// A required finite number > 0 (e.g. --a): CLI11 validator with the option's name in the message.
 CLI::Validator positive_finite();
+/// Any finite number (e.g. an initial displacement): refuses nan, inf and text.
+CLI::Validator finite_number();
 
 }  // namespace liftdyn::cli

@@ -38,7 +38,7 @@ struct Simulation {
 };
 
 /// Integrates X' = A X from x0 over [0, t_end] and samples it every dt. Throws std::invalid_argument
-/// ("simulate: dt must be finite and > 0, got 0") for bad options.
+/// ("dt must be finite and > 0, got 0") for bad options.
 Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options = {});
 
 }  // namespace liftdyn

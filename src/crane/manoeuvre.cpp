@@ -32,7 +32,7 @@ const char* method_name(Method method) {
 Method parse_method(const std::string& text) {
   for (const Method method : kAllMethods)
     if (text == method_name(method)) return method;
-  throw std::invalid_argument("parse_method: unknown method '" + text +
+  throw std::invalid_argument("unknown method '" + text +
                               "' (expected adaptive, digital, optimal, zv, zvd or ei)");
 }
 
@@ -72,7 +72,7 @@ MotionPoint make_point(const Manoeuvre& m, const TrolleyData& trolley, double t,
 Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request) {
   request.pendulum.validate();
   const VelocityChange bc = velocity_change(request.task, request.V);
-  if (request.u_max) detail::require_positive("plan_manoeuvre", "u_max", *request.u_max);
+  if (request.u_max) detail::require_positive("u_max", *request.u_max);
   Manoeuvre m;
   m.request = request;
   m.start = SwayState(0.0, 0.0, bc.v_start);
@@ -95,23 +95,23 @@ Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request) {
       m.stages = shaped_command(Shaper::kEi, p, dv, request.u_max);
       break;
     case Method::kOptimal: {
-      if (!request.T) throw std::invalid_argument("plan_manoeuvre: the optimal method needs T");
-      detail::require_positive("plan_manoeuvre", "T", *request.T);
+      if (!request.T) throw std::invalid_argument("the optimal method needs T");
+      detail::require_positive("T", *request.T);
       m.optimal = solve_optimal_exact(p, request.task, request.V, *request.T);
       if (!m.optimal.well_conditioned)
-        throw std::invalid_argument(fmt::format(
-            "plan_manoeuvre: T = {} s is too {} for L = {} m: the boundary-value problem is ill-conditioned "
-            "(condition number {:.3g} > {:.0e})",
-            *request.T, *request.T < p.period() ? "short" : "long", p.L, m.optimal.condition_number,
-            kMaxBoundaryConditionNumber));
+        throw std::invalid_argument(
+            fmt::format("T = {} s is too {} for L = {} m: the boundary-value problem is ill-conditioned "
+                        "(condition number {:.3g} > {:.0e})",
+                        *request.T, *request.T < p.period() ? "short" : "long", p.L,
+                        m.optimal.condition_number, kMaxBoundaryConditionNumber));
       m.T = *request.T;
       if (request.u_max) {
         const double peak = summarize(m, TrolleyData{}).u_peak;
         if (peak > *request.u_max)
-          throw std::invalid_argument(fmt::format(
-              "plan_manoeuvre: the optimal control for T = {} s peaks at |u| = {:.6g} m/s^2 > u_max = {} "
-              "m/s^2 (a longer T lowers the peak)",
-              m.T, peak, *request.u_max));
+          throw std::invalid_argument(
+              fmt::format("the optimal control for T = {} s peaks at |u| = {:.6g} m/s^2 > u_max = {} "
+                          "m/s^2 (a longer T lowers the peak)",
+                          m.T, peak, *request.u_max));
       }
       return m;
     }
@@ -139,12 +139,11 @@ MotionPoint motion_at(const Manoeuvre& m, const TrolleyData& trolley, double t) 
 }
 
 std::vector<MotionPoint> sample_manoeuvre(const Manoeuvre& m, const TrolleyData& trolley, double dt) {
-  detail::require_positive("sample_manoeuvre", "dt", dt);
+  detail::require_positive("dt", dt);
   const double count = std::ceil(m.T / dt);
   if (count >= kMaxSamples)
     throw std::invalid_argument(
-        fmt::format("sample_manoeuvre: dt = {} s gives {} points over T = {} s (at most {})", dt, count, m.T,
-                    kMaxSamples));
+        fmt::format("dt = {} s gives {} points over T = {} s (at most {})", dt, count, m.T, kMaxSamples));
   std::vector<MotionPoint> points;
   // Relative margin so that a T that is a multiple of dt up to rounding is not sampled twice.
   for (long i = 0; i * dt < m.T * (1.0 - 1e-12); ++i) points.push_back(motion_at(m, trolley, i * dt));
@@ -171,8 +170,7 @@ SwayState terminal_state(const Manoeuvre& m, const Pendulum& actual) {
 
 double residual_sway(const Manoeuvre& m, double length_error) {
   if (!(std::isfinite(length_error) && length_error > -1.0))
-    throw std::invalid_argument(
-        fmt::format("residual_sway: length_error must be > -1, got {}", length_error));
+    throw std::invalid_argument(fmt::format("length_error must be > -1, got {}", length_error));
   Pendulum actual = m.request.pendulum;
   actual.L *= 1.0 + length_error;
   return sway_amplitude(actual, terminal_state(m, actual));

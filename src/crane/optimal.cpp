@@ -37,16 +37,16 @@ ControlRow control_row(const Pendulum& pendulum) {
 
 namespace {
 
-void check_task(const char* where, double V, double T) {
-  detail::require_non_negative(where, "V", V);
-  detail::require_positive(where, "T", T);
+void check_task(double V, double T) {
+  detail::require_non_negative("V", V);
+  detail::require_positive("T", T);
 }
 
 }  // namespace
 
 OptimalSolution solve_optimal_exact(const Pendulum& pendulum, Task task, double V, double T) {
   pendulum.validate();
-  check_task("solve_optimal_exact", V, T);
+  check_task(V, T);
   const VelocityChange bc = velocity_change(task, V);
   const CostateMatrix Phi = (state_costate_matrix(pendulum) * T).exp();
   const Eigen::Matrix3d Phi_yl = Phi.block<3, 3>(0, 3);
@@ -135,7 +135,7 @@ Eigen::Matrix<double, 4, 6> closed_form_basis(const Pendulum& pendulum, const Cl
 
 IntegrationConstants integration_constants(const Pendulum& pendulum, Task task, double V, double T) {
   pendulum.validate();
-  check_task("integration_constants", V, T);
+  check_task(V, T);
   const VelocityChange bc = velocity_change(task, V);
   const ClosedFormCoefficients cf = closed_form_coefficients(pendulum);
   Eigen::Matrix<double, 6, 6> M;
@@ -156,7 +156,7 @@ Rk45Options optimal_shooting_rk45_options() {
 OptimalShooting solve_optimal_shooting(const Pendulum& pendulum, Task task, double V, double T,
                                        const Rk45Options& rk45, const ShootingOptions& options) {
   pendulum.validate();
-  check_task("solve_optimal_shooting", V, T);
+  check_task(V, T);
   const VelocityChange bc = velocity_change(task, V);
   const CostateMatrix A = state_costate_matrix(pendulum);
   OptimalShooting out;

@@ -8,8 +8,8 @@
 namespace liftdyn::crane {
 
 void Pendulum::validate() const {
-  detail::require_positive("Pendulum", "L", L);
-  detail::require_positive("Pendulum", "g", g);
+  detail::require_positive("L", L);
+  detail::require_positive("g", g);
 }
 
 double Pendulum::omega() const { return std::sqrt(g / L); }
@@ -21,11 +21,11 @@ const char* task_name(Task task) { return task == Task::kBrake ? "brake" : "acce
 Task parse_task(const std::string& text) {
   if (text == "brake") return Task::kBrake;
   if (text == "accelerate") return Task::kAccelerate;
-  throw std::invalid_argument("parse_task: unknown task '" + text + "' (expected brake or accelerate)");
+  throw std::invalid_argument("unknown task '" + text + "' (expected brake or accelerate)");
 }
 
 VelocityChange velocity_change(Task task, double V) {
-  detail::require_non_negative("velocity_change", "V", V);
+  detail::require_non_negative("V", V);
   return task == Task::kBrake ? VelocityChange{V, 0.0} : VelocityChange{0.0, V};
 }
 
@@ -63,14 +63,14 @@ double sway_amplitude(const Pendulum& pendulum, const SwayState& x) {
 }
 
 void TrolleyData::validate() const {
-  detail::require_positive("TrolleyData", "m1", m1);
-  detail::require_positive("TrolleyData", "m2", m2);
-  detail::require_non_negative("TrolleyData", "m_w", m_w);
-  detail::require_positive("TrolleyData", "r_w", r_w);
-  detail::require_non_negative("TrolleyData", "d", d);
-  detail::require_non_negative("TrolleyData", "mu", mu);
-  detail::require_non_negative("TrolleyData", "f", f);
-  detail::require_non_negative("TrolleyData", "beta", beta);
+  detail::require_positive("m1", m1);
+  detail::require_positive("m2", m2);
+  detail::require_non_negative("m_w", m_w);
+  detail::require_positive("r_w", r_w);
+  detail::require_non_negative("d", d);
+  detail::require_non_negative("mu", mu);
+  detail::require_non_negative("f", f);
+  detail::require_non_negative("beta", beta);
 }
 
 double motion_resistance(const TrolleyData& trolley, double g) {

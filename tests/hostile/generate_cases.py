@@ -53,6 +53,12 @@ def join(cells):
     return ",".join(cells)
 
 
+def with_cell(row, column, value):
+    cells = split_row(row)
+    cells[HEADER.index(column)] = value
+    return join(cells)
+
+
 def lifts_with(column, value, reference=True):
     cells = split_row(GOU)
     cells[HEADER.index(column)] = value
@@ -105,9 +111,10 @@ NAMES = {"cr": "Gou\rPitan", "nul": "Gou\x00Pitan", "ansi": "Gou\x1b[31mPitan", 
          "semicolon": "Gou;Pitan", "slash": "Gou/Pitan", "tab": "Gou\tPitan", "empty": "",
          "utf8": "Gou\u00e9Pitan", "long": "G" * 65, "del": "Gou\x7fPitan"}
 for label, name in NAMES.items():
-    case(f"name.{label}", BATCH, "error", r"lifts\.csv:2: column 'name' \(field 1\): (empty )?lift name",
-         lifts=lifts_with("name", name, reference=False))
-case("name.duplicate-case-insensitive", BATCH, "error", r"lifts\.csv:3: .*duplicate lift name 'REFERENCE'",
+    # A CR inside a name ends the line (CR-only line endings are accepted): the row is cut short.
+    field = r"lifts\.csv:2: 1 fields" if label == "cr" else r"lifts\.csv:2: column 'name' \(field 1\): (empty )?lift name"
+    case(f"name.{label}", BATCH, "error", field, lifts=lifts_with("name", name, reference=False))
+case("name.duplicate-case-insensitive", BATCH, "error", r"lifts\.csv:4: column 'name' \(field 1\): duplicate lift name 'REFERENCE' \(first on line 3\)",
      lifts=lifts_with("a0", "36.2") + join(["REFERENCE"] + split_row(GOU)[1:]) + "\n")
 case("name.valid-punctuation", BATCH, "result", lifts=lifts_with("name", "Three-Gorges_2.0+", False))
 case("name.unknown-lift-escaped", ["stability", "--lift", "No\x1b[2JSuch", "--a", "10"], "error",
@@ -130,9 +137,11 @@ STRUCTURE = {
     "missing-field": (H + "\n" + R.rsplit(",", 1)[0] + "\n", "error", r"lifts\.csv:2: 29 fields"),
     "duplicate-column": (H + ",K\n" + R + ",1\n", "error", r"lifts\.csv:1: column 'K' appears twice"),
     "empty-header-field": (H + ",\n" + R + ",\n", "error", r"header field 31 is empty"),
-    "unterminated-quote": (H + "\n" + R[:-1] + "\n", "error", r"lifts\.csv:2: unterminated quoted field"),
-    "quote-in-number": (H + "\n" + R.replace(",3.0e7,", ',3"0e7,', 1) + "\n", "error", r"quote inside"),
-    "quoted-number": (H + "\n" + R.replace(",71,", ',"71",', 1) + "\n", "result", None),
+    "unterminated-quote": (H + "\n" + R.replace(",paper 1", ',"paper 1', 1) + "\n", "error",
+                           r"lifts\.csv:2: unterminated quoted field"),
+    "quote-in-number": (H + "\n" + with_cell(R, "K", '3"0e7') + "\n", "error", r"lifts\.csv:2: a quote inside"),
+    "quoted-number": (H + "\n" + with_cell(R, "L", '"71"') + "\n", "result", None),
+    "quoted-field-with-comma": (H + "\n" + R.replace(",paper 1", ',"paper, 1"', 1) + "\n", "result", None),
     "binary-garbage": (bytes(range(256)).decode("latin-1") * 4, "error", r"lifts\.csv:"),
     "nul-bytes": ("\x00" * 1000 + "\n", "error", r"lifts\.csv:1:"),
     "long-line-100k": (H + "\n# " + "x" * 100_000 + "\n" + R + "\n", "error",
@@ -141,7 +150,7 @@ STRUCTURE = {
     "many-rows": (H + "\n" + "".join(f"L{i}" + R[R.index(","):] + "\n" for i in range(5000)), "result", None),
     "spaces-around-cells": (H + "\n" + R.replace(",", " , ", 5) + "\n", "result", None),
     "comment-between-rows": (H + "\n# x\n" + R + "\n# y\n", "result", None),
-    "header-not-first": (R + "\n" + H + "\n", "error", r"lifts\.csv:1: missing required column"),
+    "header-not-first": (R + "\n" + H + "\n", "error", r"lifts\.csv:1: (missing required column|column .* twice)"),
     "ansi-in-header": (H.replace("K,", "K\x1b[0m,", 1) + "\n" + R + "\n", "error",
                        r"missing required column 'K'"),
 }
@@ -209,7 +218,7 @@ FLAGS = [
     (["optimize-hd"] + G, "--H-max", "-1", "1e300", "error-or-result", "numfix"),
     (["optimize-hd"] + G, "--d-min", "-1", "1e300", "error-or-result", None),
     (["optimize-hd"] + G, "--d-max", "-1", "1e300", "error-or-result", None),
-    (["sweep"] + G + ["--param", "K", "--to", "5e7", "--steps", "3"], "--from", "-1e300", "1e300", "error", None),
+    (["sweep"] + G + ["--param", "K", "--to", "5e7", "--steps", "3"], "--from", "6e7", "1e300", "error", None),
     (["sweep"] + G + ["--param", "K", "--from", "1e7", "--steps", "3"], "--to", "-1", "1e300", "rows", None),
     (["sweep"] + G + ["--param", "K", "--from", "1e7", "--to", "5e7"], "--steps", "1", "2147483647", "error", None),
     (["sweep"] + G + ["--param", "K", "--from", "1e7", "--to", "5e7", "--steps", "3"], "--threads", "-1",
@@ -258,6 +267,9 @@ for prefix, flag, bad, huge, huge_expect, huge_pending in FLAGS:
              pending="numfix" if flag in ("--tolerance", "--rtol", "--atol") else None)
         case(f"{base}.inf", prefix + [flag, "inf"], "error", field_regex(flag), group="flag",
              pending="numfix" if flag in ("--tolerance", "--rtol", "--atol") else None)
+
+case("flag.sweep-K.from-negative-points", ["sweep"] + G + ["--param", "K", "--from", "-1e300", "--to", "5e7",
+                                                            "--steps", "3", "--format", "csv"], "result")
 
 # ---- the reproducers of the reliability issue ------------------------------------------------------
 case("reproducer.batch-a0-1001", ["batch", "--format", "csv", "--lifts", "{lifts}"], "result",

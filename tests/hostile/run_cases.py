@@ -31,7 +31,7 @@ SANITIZER = re.compile(rb"AddressSanitizer|LeakSanitizer|runtime error:|Undefine
 
 
 def run_case(program, case, timeout):
-    with tempfile.TemporaryDirectory(prefix="liftdyn_hostile_") as tmp:
+    with tempfile.TemporaryDirectory(prefix="liftdynhostile") as tmp:
         lifts = os.path.join(tmp, "lifts.csv")
         io = case["io"]
         writer = None

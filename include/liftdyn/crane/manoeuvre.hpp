@@ -31,7 +31,7 @@ inline constexpr Method kAllMethods[] = {Method::kAdaptive, Method::kDigital, Me
 
 /// "adaptive", "digital", "optimal", "zv", "zvd" or "ei".
 const char* method_name(Method method);
-/// Parses a method name; throws std::invalid_argument("parse_method: unknown method 'x' ...").
+/// Parses a method name; throws std::invalid_argument("unknown method 'x' ...").
 Method parse_method(const std::string& text);
 
 /// What to plan.
