@@ -98,12 +98,15 @@ for column in REQUIRED_POSITIVE + REQUIRED_NON_NEGATIVE + OPTIONAL_POSITIVE + PU
         elif column in PUBLISHED:
             expect, field = "result", None
             # 100 (x - p) / p overflows for p = 1e308 and 4.9e-324: the deviation must be empty, not inf.
-            if label in ("1e308", "subnormal"):
+            if label in ("1e308", "subnormal") and column in ("pub_a_cr", "pub_a_prime", "pub_a_dprime"):
                 pending = "outputs"
         elif label in ("negative",) or (label in ("zero", "negzero") and column not in REQUIRED_NON_NEGATIVE):
             expect, field = "error", where
         else:
             expect, field = "rows", None
+            # Eq. (23) overflows to inf and dev_a_prime_pct, formatted with {:.2f}, prints it.
+            if (column, label) in (("Cs", "1e308"), ("K", "subnormal")):
+                pending = "outputs"
         case(f"column.{column}.{label}", BATCH, expect, field, lifts=lifts_with(column, value), pending=pending)
 
 # ---- lift names ----------------------------------------------------------------------------------
@@ -141,7 +144,7 @@ STRUCTURE = {
                            r"lifts\.csv:2: unterminated quoted field"),
     "quote-in-number": (H + "\n" + with_cell(R, "K", '3"0e7') + "\n", "error", r"lifts\.csv:2: a quote inside"),
     "quoted-number": (H + "\n" + with_cell(R, "L", '"71"') + "\n", "result", None),
-    "quoted-field-with-comma": (H + "\n" + R.replace(",paper 1", ',"paper, 1"', 1) + "\n", "result", None),
+    "quoted-field-with-comma": (H + "\n" + with_cell(R, "source", '"paper, 1"') + "\n", "result", None),
     "binary-garbage": (bytes(range(256)).decode("latin-1") * 4, "error", r"lifts\.csv:"),
     "nul-bytes": ("\x00" * 1000 + "\n", "error", r"lifts\.csv:1:"),
     "long-line-100k": (H + "\n# " + "x" * 100_000 + "\n" + R + "\n", "error",
@@ -207,15 +210,15 @@ FLAGS = [
     (["simulate"] + G + ["--a", "10", "--t-end", "5"], "--dt", "0", "1e300", "error-or-result", None),
     (["simulate"] + G + ["--a", "10", "--t-end", "5"], "--rtol", "-1", "1e300", "error-or-result", None),
     (["simulate"] + G + ["--a", "10", "--t-end", "5"], "--atol", "-1", "1e300", "error-or-result", None),
-    (["simulate"] + G + ["--a", "10", "--t-end", "5"], "--alpha0", "nan", "1e200", "error-or-result", "numfix"),
-    (["simulate"] + G + ["--a", "10", "--t-end", "5"], "--y10", "inf", "1e308", "error-or-result", "numfix"),
+    (["simulate"] + G + ["--a", "10", "--t-end", "5"], "--alpha0", "nan", "1e200", "error-or-result", None),
+    (["simulate"] + G + ["--a", "10", "--t-end", "5"], "--y10", "inf", "1e308", "error-or-result", None),
     (["coeff-curve"] + G + ["--steps", "5"], "--a-min", "-1", "1e300", "error-or-result", None),
     (["coeff-curve"] + G + ["--steps", "5"], "--a-max", "-1", "1e300", "error-or-result", None),
     (["coeff-curve"] + G, "--steps", "1", "2000000000", "error", None),
     (["coeff-min"] + G, "--a-min", "-1", "1e300", "error-or-result", None),
     (["coeff-min"] + G, "--a-max", "-1", "1e300", "error-or-result", None),
     (["optimize-hd"] + G, "--H-min", "-1", "1e300", "error-or-result", None),
-    (["optimize-hd"] + G, "--H-max", "-1", "1e300", "error-or-result", "numfix"),
+    (["optimize-hd"] + G, "--H-max", "-1", "1e300", "error-or-result", None),
     (["optimize-hd"] + G, "--d-min", "-1", "1e300", "error-or-result", None),
     (["optimize-hd"] + G, "--d-max", "-1", "1e300", "error-or-result", None),
     (["sweep"] + G + ["--param", "K", "--to", "5e7", "--steps", "3"], "--from", "6e7", "1e300", "error", None),
@@ -228,9 +231,9 @@ FLAGS = [
     (["root-locus"] + G + ["--from", "1", "--to", "50"], "--steps", "1", "2000000000", "error", None),
     (["pendulum", "brake", "--method", "adaptive", "--V", "1.05"], "--L", "-6", "1e300", "error-or-result",
      "crane"),
-    (["pendulum", "brake", "--method", "adaptive", "--L", "6"], "--V", "-1", "1e300", "error-or-result", "crane"),
+    (["pendulum", "brake", "--method", "adaptive", "--L", "6"], "--V", "-1", "1e300", "error-or-result", None),
     (["pendulum", "brake", "--method", "optimal", "--L", "6", "--V", "1.05"], "--T", "-5", "1e12",
-     "error-or-result", "crane"),
+     "error-or-result", None),
     (["pendulum", "brake", "--method", "adaptive", "--L", "6", "--V", "1.05"], "--u-max", "-1", "1e300",
      "error-or-result", None),
     (["pendulum", "brake", "--method", "adaptive", "--L", "6", "--V", "1.05"], "--m1", "-1", "1e300",
@@ -239,11 +242,11 @@ FLAGS = [
      "error-or-result", None),
     (["pendulum", "brake", "--method", "adaptive", "--L", "6", "--V", "1.05", "--format", "csv"], "--dt", "0",
      "1e300", "error-or-result", None),
-    (["pendulum", "constants"], "--T-factor", "-1", "1e300", "error-or-result", "crane"),
+    (["pendulum", "constants"], "--T-factor", "-1", "1e300", "error-or-result", None),
     (["pendulum", "robustness", "--L", "6", "--V", "1.05"], "--error-max", "1.5", "1e300", "error", None),
     (["pendulum", "robustness", "--L", "6", "--V", "1.05"], "--steps", "1", "100000000", "error", None),
-    (["pendulum", "compare", "--V", "1.05"], "--L", "0", "1e300", "error-or-result", "crane"),
-    (["pendulum", "compare", "--L", "6", "--V", "1.05"], "--T", "-1", "1e12", "error-or-result", "crane"),
+    (["pendulum", "compare", "--V", "1.05"], "--L", "0", "1e300", "error-or-result", None),
+    (["pendulum", "compare", "--L", "6", "--V", "1.05"], "--T", "-1", "1e12", "error-or-result", None),
 ]
 
 
@@ -264,9 +267,8 @@ for prefix, flag, bad, huge, huge_expect, huge_pending in FLAGS:
     case(f"{base}.non-numeric", prefix + [flag, "abc"], "error", field_regex(flag), group="flag")
     if flag not in ("--steps", "--threads"):
         case(f"{base}.nan", prefix + [flag, "nan"], "error", field_regex(flag), group="flag",
-             pending="numfix" if flag in ("--tolerance", "--rtol", "--atol") else None)
-        case(f"{base}.inf", prefix + [flag, "inf"], "error", field_regex(flag), group="flag",
-             pending="numfix" if flag in ("--tolerance", "--rtol", "--atol") else None)
+             )
+        case(f"{base}.inf", prefix + [flag, "inf"], "error", field_regex(flag), group="flag")
 
 case("flag.sweep-K.from-negative-points", ["sweep"] + G + ["--param", "K", "--from", "-1e300", "--to", "5e7",
                                                             "--steps", "3", "--format", "csv"], "result")
@@ -284,9 +286,13 @@ case("reproducer.simulate-dt-1e-300", ["simulate"] + G + ["--a", "10", "--dt", "
 case("reproducer.critical-tolerance-3e-15", ["critical"] + G + ["--method", "time", "--integrator", "exact",
                                                                 "--tolerance", "3e-15"], "error-or-result",
      pending="numfix")
+# An overflowing run must say so and exit non-zero (today: 6 472 of 10 001 rows and exit 0).
 case("reproducer.simulate-overflow-exact", ["simulate"] + G + ["--a", "1", "--undamped", "--integrator", "exact",
                                                                "--t-end", "1000", "--format", "csv"],
-     "error-or-result", pending="numfix")
+     "error", r"(overflow|non-finite|diverg)", pending="numfix")
+case("reproducer.simulate-alpha0-1e200", ["simulate"] + G + ["--a", "10", "--alpha0", "1e200", "--t-end", "10",
+                                                             "--format", "csv"],
+     "error", r"(overflow|non-finite|diverg)", pending="numfix")
 
 ids = [c["id"] for c in cases]
 assert len(ids) == len(set(ids)), "duplicate case id"
