@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "liftdyn/lift_data.hpp"
+#include "liftdyn/io/lift_data.hpp"
 
 namespace {
 

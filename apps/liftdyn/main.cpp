@@ -12,7 +12,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "liftdyn/lift_data.hpp"
+#include "liftdyn/io/lift_data.hpp"
 
 int liftdyn::cli::run(int argc, char** argv) {
   CLI::App app{

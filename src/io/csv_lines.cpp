@@ -1,4 +1,4 @@
-#include "csv_lines.hpp"
+#include "io/csv_lines.hpp"
 
 #include <fmt/format.h>
 

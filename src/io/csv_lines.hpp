@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "liftdyn/lift_data.hpp"
+#include "liftdyn/io/lift_data.hpp"
 
 namespace liftdyn::detail {
 
