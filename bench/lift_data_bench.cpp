@@ -66,3 +66,4 @@ BENCHMARK(BM_ParseLiftTable)
     ->Complexity(benchmark::oN);
 
 }  // namespace
+BENCHMARK_MAIN();

@@ -36,7 +36,8 @@ def run_case(program, case, timeout):
         io = case["io"]
         writer = None
         if io == "lifts-dir":
-            lifts = tmp
+            lifts = os.path.join(tmp, "lifts.d")
+            os.mkdir(lifts)
         elif io == "lifts-missing":
             lifts = os.path.join(tmp, "missing.csv")
         elif io == "lifts-fifo":
