@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
   clang-format python3 python3-numpy python3-scipy python3-matplotlib
   ccache clang-14 libclang-rt-14-dev libomp-14-dev
+  python3-dev pybind11-dev python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -18,7 +18,7 @@ struct LiftsFileOptions {
   std::optional<std::string> lifts_file;
   std::string model = "eq12";
   LiftTable load() const;
-  ModelVariant variant() const { return parse_model_variant(model); }
+  ModelVariant variant() const { return parse_enum<ModelVariant>(model); }
 };
 
 /// --lift NAME plus the LiftsFileOptions.

@@ -8,17 +8,12 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
+#include "internal/lti_run_start.hpp"
+
 namespace liftdyn {
-
-const char* cvode_method_name(CvodeMethod method) { return method == CvodeMethod::kBdf ? "bdf" : "adams"; }
-
-CvodeMethod parse_cvode_method(const std::string& text) {
-  if (text == "bdf") return CvodeMethod::kBdf;
-  if (text == "adams") return CvodeMethod::kAdams;
-  throw std::invalid_argument(fmt::format("expected bdf or adams, got '{}'", text));
-}
 
 void CvodeOptions::validate() const {
   auto fail = [](const char* what, double value) {
@@ -39,15 +34,21 @@ namespace {
 // What CVODE's callbacks see through user_data.
 struct CallbackData {
   const LtiProblem* problem = nullptr;
-  std::string last_error;  // CVODE's last error message, captured instead of printed
+  const CvodeOptions* options = nullptr;
+  StateMatrix rounding = StateMatrix::Zero();  // gamma_n |A|: |fl(A x) - A x| <= rounding |x|
+  void* memory = nullptr;                      // the CVODE memory, for the current step size
+  bool overflow = false;                       // a finite state gave a non-finite value (range of double)
+  std::string last_error;                      // CVODE's last error message, captured instead of printed
 };
 
 int rhs(sunrealtype, N_Vector y, N_Vector ydot, void* user_data) {
-  const auto* data = static_cast<const CallbackData*>(user_data);
+  auto* data = static_cast<CallbackData*>(user_data);
   Eigen::Map<const StateVector> x(N_VGetArrayPointer(y));
   Eigen::Map<StateVector> dxdt(N_VGetArrayPointer(ydot));
   dxdt.noalias() = data->problem->A * x;
-  return dxdt.allFinite() ? 0 : 1;  // > 0: recoverable, CVODE retries with a smaller step
+  if (dxdt.allFinite()) return 0;
+  data->overflow = data->overflow || x.allFinite();  // a finite A maps a finite x to a finite A x
+  return 1;                                          // recoverable: CVODE retries with a smaller step
 }
 
 // The exact Jacobian of X' = A X is A (SUNDenseMatrix stores columns contiguously, like Eigen).
@@ -55,6 +56,25 @@ int jacobian(sunrealtype, N_Vector, N_Vector, SUNMatrix J, void* user_data, N_Ve
   const auto* data = static_cast<const CallbackData*>(user_data);
   Eigen::Map<StateMatrix>(SUNDenseMatrix_Data(J)) = data->problem->A;
   return 0;
+}
+
+// Error weights ewt_i = 1 / (atol + rtol |x_i| + h (gamma_n |A| |x|)_i): CVODE's weights plus the
+// rounding floor of rk45_integrate (rk45.hpp): the error estimate of a step of length h carries about
+// h (gamma_n |A| |x|)_i of pure rounding, which no step size removes.
+int error_weights(N_Vector y, N_Vector ewt, void* user_data) {
+  auto* data = static_cast<CallbackData*>(user_data);
+  Eigen::Map<const StateVector> x(N_VGetArrayPointer(y));
+  Eigen::Map<StateVector> w(N_VGetArrayPointer(ewt));
+  sunrealtype h = 0.0;
+  if (CVodeGetCurrentStep(data->memory, &h) != CV_SUCCESS) h = 0.0;
+  const StateVector x_abs = x.cwiseAbs();
+  w = (data->options->atol + data->options->rtol * x_abs.array() +
+       std::abs(h) * (data->rounding * x_abs).array())
+          .inverse()
+          .matrix();
+  if (w.allFinite() && (w.array() > 0.0).all()) return 0;
+  data->overflow = true;  // (gamma_n |A| |x|)_i or rtol |x_i| left the range of double
+  return -1;
 }
 
 // g = ||x||_w^2 / threshold^2 - 1 changes sign upwards when the stop norm reaches the threshold.
@@ -115,13 +135,15 @@ numerics::IntegrationStatus status_of_flag(int flag) {
 
 LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options,
                           const LtiObserver& observer) {
-  problem.validate("cvode_integrate");
   options.validate();
+  if (auto finished = detail::start_lti_run(problem, observer, "cvode_integrate")) return *finished;
   LtiResult result;
   numerics::IntegrationSummary& summary = result.summary;
   result.x_final = problem.x0;
   CallbackData data;
   data.problem = &problem;
+  data.options = &options;
+  data.rounding = problem.rounding_bound();
   CvodeSession session;
 
   auto collect_counters = [&]() {
@@ -145,15 +167,7 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
                               data.last_error.empty() ? "" : ": ", data.last_error));
   };
 
-  if (!problem.x0.allFinite())
-    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
   const bool grid = problem.output_step > 0.0 && observer;
-  if (grid && !observer(0.0, problem.x0))
-    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
-  if (problem.stop_norm(problem.x0) >= problem.stop_threshold)
-    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stop threshold reached at t = 0");
-  if (problem.t_end == 0.0)
-    return finish(numerics::IntegrationStatus::kSuccess, 0.0, "nothing to do: t_end = 0");
 
   if (SUNContext_Create(nullptr, &session.context) != 0)
     return finish(numerics::IntegrationStatus::kSolverFailure, 0.0, "SUNContext_Create failed");
@@ -171,15 +185,20 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
                   "SUNDIALS could not create the linear solver or CVODE");
 
   void* memory = session.memory;
+  data.memory = memory;
   int flag = CVodeSetErrHandlerFn(memory, error_handler, &data);
   if (flag != CV_SUCCESS) return setup_failed("CVodeSetErrHandlerFn", flag);
   if ((flag = CVodeInit(memory, rhs, 0.0, session.y)) != CV_SUCCESS) return setup_failed("CVodeInit", flag);
   if ((flag = CVodeSetUserData(memory, &data)) != CV_SUCCESS) return setup_failed("CVodeSetUserData", flag);
-  if ((flag = CVodeSStolerances(memory, options.rtol, options.atol)) != CV_SUCCESS)
-    return setup_failed("CVodeSStolerances", flag);
+  if ((flag = CVodeWFtolerances(memory, error_weights)) != CV_SUCCESS)
+    return setup_failed("CVodeWFtolerances", flag);
   if ((flag = CVodeSetLinearSolver(memory, session.solver, session.matrix)) != CV_SUCCESS)
     return setup_failed("CVodeSetLinearSolver", flag);
   if ((flag = CVodeSetJacFn(memory, jacobian)) != CV_SUCCESS) return setup_failed("CVodeSetJacFn", flag);
+  // The Jacobian of X' = A X is the constant A: evaluated once, never again (only I - gamma A is
+  // refactored when the step size changes).
+  if ((flag = CVodeSetJacEvalFrequency(memory, std::numeric_limits<long>::max())) != CV_SUCCESS)
+    return setup_failed("CVodeSetJacEvalFrequency", flag);
   if ((flag = CVodeSetMaxNumSteps(memory, options.max_steps)) != CV_SUCCESS)
     return setup_failed("CVodeSetMaxNumSteps", flag);
   if ((flag = CVodeSetStopTime(memory, problem.t_end)) != CV_SUCCESS)
@@ -208,13 +227,16 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
     flag = CVode(memory, t_out, session.y, &t, CV_NORMAL);
     if (flag < 0) {
       if (y.allFinite()) result.x_final = y;  // CVODE returns the last successful state
+      if (data.overflow)
+        return finish(numerics::IntegrationStatus::kOverflow, t,
+                      fmt::format("the state overflows the range of double after t = {} s", t));
       return finish(status_of_flag(flag), t,
                     fmt::format("CVODE {} at t = {} s{}{}", flag_name(flag), t,
                                 data.last_error.empty() ? "" : ": ", data.last_error));
     }
     if (!y.allFinite())
-      return finish(numerics::IntegrationStatus::kNonFiniteState, t,
-                    fmt::format("non-finite state at t = {} s", t));
+      return finish(numerics::IntegrationStatus::kOverflow, t,
+                    fmt::format("the state overflows the range of double at t = {} s", t));
     result.x_final = y;
     if (flag == CV_ROOT_RETURN)
       return finish(
@@ -228,8 +250,7 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
   return finish(
       numerics::IntegrationStatus::kSuccess, t,
       fmt::format("reached t = {} s in {} CVODE {} steps ({} error-test failures, {} rhs evaluations)", t,
-                  summary.steps, cvode_method_name(options.method), summary.rejected_steps,
-                  summary.rhs_evaluations));
+                  summary.steps, enum_name(options.method), summary.rejected_steps, summary.rhs_evaluations));
 }
 
 }  // namespace liftdyn

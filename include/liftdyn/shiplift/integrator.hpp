@@ -5,7 +5,8 @@
 
 #include <string>
 
-#include "liftdyn/numerics/rk45.hpp"
+#include "liftdyn/enum_names.hpp"
+#include "liftdyn/numerics/rk45_options.hpp"
 #include "liftdyn/shiplift/cvode_integrator.hpp"
 #include "liftdyn/shiplift/exact_propagator.hpp"
 #include "liftdyn/shiplift/lti_problem.hpp"
@@ -15,17 +16,15 @@ namespace liftdyn {
 /// Which integrator integrate_lti uses.
 enum class IntegratorKind { kRk45, kCvode, kExact };
 
-/// "rk45", "cvode" or "exact".
-const char* integrator_kind_name(IntegratorKind kind);
-/// Parses "rk45" / "cvode" / "exact"; throws std::invalid_argument naming the value otherwise.
-IntegratorKind parse_integrator_kind(const std::string& text);
-
 /// The integrator and the options of each; only the options of `kind` are used.
 struct IntegratorOptions {
   IntegratorKind kind = IntegratorKind::kRk45;
   numerics::Rk45Options rk45;
   CvodeOptions cvode;
   ExactPropagatorOptions exact;
+
+  /// Validates the options of `kind` (the ones integrate_lti uses); throws std::invalid_argument.
+  void validate() const;
 
   /// The same options with another kind.
   IntegratorOptions with_kind(IntegratorKind other) const {
@@ -44,5 +43,18 @@ LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& opti
 /// RK45 on the problem (numerics::rk45_integrate with X' = A X; grid samples from the dense output).
 LtiResult rk45_integrate_lti(const LtiProblem& problem, const numerics::Rk45Options& options,
                              const LtiObserver& observer = {});
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of IntegratorKind (enum_names.hpp).
+template <>
+struct EnumNames<IntegratorKind> {
+  static constexpr const char* kWhat = "integrator";
+  static constexpr std::array kEntries{std::pair{IntegratorKind::kRk45, "rk45"},
+                                       std::pair{IntegratorKind::kCvode, "cvode"},
+                                       std::pair{IntegratorKind::kExact, "exact"}};
+};
 
 }  // namespace liftdyn
