@@ -21,7 +21,8 @@ for harness in lift_data cli pendulum; do
   extra=()
   [ "$harness" = cli ] && extra=(-close_fd_mask=2)  # the program's own error lines
   if build-fuzz/tests/fuzz/${harness}_fuzz "$work" "tests/fuzz/corpus/$harness" -max_total_time="$seconds" \
-      -timeout=25 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 "${extra[@]}" > "$log" 2>&1; then
+      -timeout=25 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 -artifact_prefix=build-fuzz/ "${extra[@]}" \
+      > "$log" 2>&1; then
     verdict=ok
   else
     verdict=FAILED
