@@ -86,7 +86,7 @@ void run(const BatchCommand& command) {
                       {"n_eq18", json_number(row.n_eq18)},
                       {"n_eigen", json_number(row.n_eigen)},
                       {"stable_at_a0", row.stable_at_a0},
-                      {"status", batch_row_status_name(row.status)},
+                      {"status", enum_name(row.status)},
                       {"message", row.message},
                       {"published", published_values}});
     }
@@ -143,7 +143,7 @@ void run(const BatchCommand& command) {
                         percent(deviation_percent(row.a_cr_eq18, pub_a_cr)),
                         percent(deviation_percent(row.a_prime_eq23, pub_a_prime)),
                         percent(deviation_percent(row.a_dprime_eq29, pub_a_dprime)),
-                        batch_row_status_name(row.status),
+                        enum_name(row.status),
                         row.message});
   }
   if (command.format == "csv") {

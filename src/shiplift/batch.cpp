@@ -29,18 +29,6 @@ void note_failed_run(BatchRow& row, const CriticalDistance& c, const char* stage
 
 }  // namespace
 
-const char* batch_row_status_name(BatchRowStatus status) {
-  switch (status) {
-    case BatchRowStatus::kOk:
-      return "ok";
-    case BatchRowStatus::kInvalidInput:
-      return "invalid-input";
-    case BatchRowStatus::kNumericalFailure:
-      return "numerical-failure";
-  }
-  return "unknown";
-}
-
 BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& options) {
   const LiftParameters& p = record.parameters;
   BatchRow row;

@@ -35,7 +35,7 @@ TEST(Batch, RowWhoseDataOverflowsTheModelGetsItsStatusNotAnException) {
   EXPECT_NE(row.message.find("makes the model matrices overflow"), std::string::npos) << row.message;
   EXPECT_EQ(row.message.find("assemble_second_order"), std::string::npos) << row.message;
   EXPECT_FALSE(row.a_cr_static.value() || row.a_cr_eigen.value() || row.a_cr_time_damped);
-  EXPECT_STREQ(batch_row_status_name(row.status), "invalid-input");
+  EXPECT_STREQ(enum_name(row.status), "invalid-input");
   EXPECT_EQ(evaluate_batch_row(test::bundled_lifts().find("GouPitan2")).status, BatchRowStatus::kOk);
 }
 

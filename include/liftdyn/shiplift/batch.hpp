@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/io/lift_data.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 
@@ -24,8 +25,14 @@ enum class BatchRowStatus {
   kInvalidInput,      ///< A stage refused the row's data (e.g. K = 1e308 overflows the model matrices).
   kNumericalFailure,  ///< A time-domain run failed (the integrator gave up).
 };
-/// "ok", "invalid-input", "numerical-failure".
-const char* batch_row_status_name(BatchRowStatus status);
+/// Names of BatchRowStatus (enum_names.hpp): "ok", "invalid-input", "numerical-failure".
+template <>
+struct EnumNames<BatchRowStatus> {
+  static constexpr const char* kWhat = "batch row status";
+  static constexpr std::array kEntries{std::pair{BatchRowStatus::kOk, "ok"},
+                                       std::pair{BatchRowStatus::kInvalidInput, "invalid-input"},
+                                       std::pair{BatchRowStatus::kNumericalFailure, "numerical-failure"}};
+};
 
 struct BatchRow {
   std::string name;
