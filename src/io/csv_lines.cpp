@@ -62,7 +62,11 @@ void LineReader::append(std::string& line, const char* begin, const char* end) c
   line.append(begin, end);
 }
 
-void split_csv(std::string_view line, const std::string& where, std::vector<std::string>& fields) {
+void split_csv(std::string_view line, const std::string& label, int line_number,
+               std::vector<std::string>& fields) {
+  auto fail = [&](const char* problem) {
+    throw LiftDataError(fmt::format("{}:{}: {}", label, line_number, problem));
+  };
   std::size_t count = 0;
   auto next_field = [&]() -> std::string& {
     if (count == fields.size()) fields.emplace_back();
@@ -77,7 +81,7 @@ void split_csv(std::string_view line, const std::string& where, std::vector<std:
     while (i < line.size() && line[i] != ',' && line[i] != '"') ++i;
     if (i < line.size() && line[i] == '"' && trim(line.substr(start, i - start)).empty()) {
       for (++i;; ++i) {
-        if (i >= line.size()) throw LiftDataError(where + ": unterminated quoted field");
+        if (i >= line.size()) fail("unterminated quoted field");
         if (line[i] == '"' && i + 1 < line.size() && line[i + 1] == '"') {
           field += '"';
           ++i;
@@ -89,13 +93,12 @@ void split_csv(std::string_view line, const std::string& where, std::vector<std:
       }
       ++i;
       while (i < line.size() && line[i] != ',') {
-        if (line[i] != ' ' && line[i] != '\t')
-          throw LiftDataError(where + ": text after the closing quote of a quoted field");
+        if (line[i] != ' ' && line[i] != '\t') fail("text after the closing quote of a quoted field");
         ++i;
       }
     } else {
       while (i < line.size() && line[i] != ',') {
-        if (line[i] == '"') throw LiftDataError(where + ": a quote inside an unquoted field");
+        if (line[i] == '"') fail("a quote inside an unquoted field");
         ++i;
       }
       field.assign(trim(line.substr(start, i - start)));

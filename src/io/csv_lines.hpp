@@ -36,8 +36,9 @@ class LineReader {
 };
 
 /// Splits one CSV line into `fields` (reusing their storage). A field may be double-quoted ("" inside
-/// quotes is a quote, blanks around the quotes are ignored); unquoted fields are trimmed. `where`
-/// ("FILE:LINE") prefixes the LiftDataError for an unterminated quote or a stray quote.
-void split_csv(std::string_view line, const std::string& where, std::vector<std::string>& fields);
+/// quotes is a quote, blanks around the quotes are ignored); unquoted fields are trimmed. `label` and
+/// `line_number` prefix the LiftDataError for an unterminated quote or a stray quote ("FILE:LINE: ").
+void split_csv(std::string_view line, const std::string& label, int line_number,
+               std::vector<std::string>& fields);
 
 }  // namespace liftdyn::detail

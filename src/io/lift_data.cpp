@@ -69,15 +69,15 @@ class RowParser {
   double number(std::size_t column) const {
     const std::string& text = fields_[column];
     if (text.empty()) fail(column, "empty cell, a number is required");
-    const std::string shown = escape_for_message(text);
+    auto shown = [&text] { return escape_for_message(text); };  // for messages only
     if (!is_decimal_number(text)) {
       const std::string l = lower(text);
       const std::string_view unsigned_part = std::string_view(l).substr(l[0] == '-' || l[0] == '+');
       if (unsigned_part.rfind("0x", 0) == 0)
-        fail(column, fmt::format("'{}' is a hexadecimal number; write it in decimal", shown));
+        fail(column, fmt::format("'{}' is a hexadecimal number; write it in decimal", shown()));
       if (unsigned_part == "inf" || unsigned_part == "infinity" || unsigned_part == "nan")
-        fail(column, fmt::format("'{}' is not a finite number", shown));
-      fail(column, fmt::format("cannot parse '{}' as a number", shown));
+        fail(column, fmt::format("'{}' is not a finite number", shown()));
+      fail(column, fmt::format("cannot parse '{}' as a number", shown()));
     }
     const char* begin = text.data() + (text[0] == '+');
     double value = 0.0;
@@ -85,13 +85,13 @@ class RowParser {
     if (ec == std::errc::result_out_of_range) {
       // Over the largest double, or nonzero but under the smallest subnormal (it would read as 0).
       if (std::isinf(std::strtod(text.c_str(), nullptr))) {
-        fail(column, fmt::format("'{}' is not a finite number (the largest double is 1.797e308)", shown));
+        fail(column, fmt::format("'{}' is not a finite number (the largest double is 1.797e308)", shown()));
       }
       fail(column,
-           fmt::format("'{}' is below the smallest positive double (4.9e-324) and would read as 0", shown));
+           fmt::format("'{}' is below the smallest positive double (4.9e-324) and would read as 0", shown()));
     }
     if (ec != std::errc() || end != text.data() + text.size())
-      fail(column, fmt::format("cannot parse '{}' as a number", shown));
+      fail(column, fmt::format("cannot parse '{}' as a number", shown()));
     return value;
   }
 
@@ -207,16 +207,15 @@ LiftTable parse_lift_table(std::istream& in, const std::string& file_label, cons
     }
     const std::string_view trimmed = detail::trim(content);
     if (trimmed.empty() || trimmed[0] == '#') continue;
-    const std::string where = fmt::format("{}:{}", file_label, line_number);
-    detail::split_csv(content, where, fields);
+    detail::split_csv(content, file_label, line_number, fields);
     if (header.empty()) {
       header = fields;
-      plan = plan_columns(header, where);
+      plan = plan_columns(header, fmt::format("{}:{}", file_label, line_number));
       continue;
     }
     if (fields.size() != header.size()) {
-      throw LiftDataError(
-          fmt::format("{}: {} fields, the header has {}", where, fields.size(), header.size()));
+      throw LiftDataError(fmt::format("{}:{}: {} fields, the header has {}", file_label, line_number,
+                                      fields.size(), header.size()));
     }
     const RowParser row(file_label, line_number, header, fields);
     LiftRecord record;
