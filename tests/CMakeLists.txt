@@ -11,6 +11,9 @@ function(liftdyn_add_test source)
   target_compile_definitions(${name} PRIVATE
     LIFTDYN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     LIFTDYN_CLI="$<TARGET_FILE:liftdyn_cli>")
+  if(LIFTDYN_SANITIZE)
+    target_compile_definitions(${name} PRIVATE LIFTDYN_SANITIZE_BUILD)
+  endif()
   add_dependencies(${name} liftdyn_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -40,6 +43,16 @@ find_program(LIFTDYN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(LIFTDYN_PYTHON3)
   add_test(NAME data.derivation_reproduces_ship_lifts_csv
     COMMAND bash -c "${LIFTDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/data/derive_ship_lifts.py | diff - ${PROJECT_SOURCE_DIR}/data/ship_lifts.csv")
+endif()
+
+# The hostile-input suite (tests/hostile/, docs/reliability.md): one ctest per group of cases.
+if(LIFTDYN_PYTHON3)
+  foreach(group structure column name flag io reproducer)
+    add_test(NAME hostile.${group}
+      COMMAND ${LIFTDYN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_cases.py $<TARGET_FILE:liftdyn_cli>
+              --group ${group} --timeout 20)
+    set_tests_properties(hostile.${group} PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()
 
 # Golden CLI outputs: every case of tests/cli/golden/commands.txt prints exactly its committed file.

@@ -84,7 +84,7 @@ EigenvalueGradient eigenvalue_gradient(const numerics::SquareArray<numerics::Dua
 EigenvalueGradient eigen_gradient_at(const LiftParameters& p, double a, ModelVariant variant,
                                      bool nearest_zero) {
   p.validate();
-  detail::require_positive("sensitivity", "a", a);
+  detail::require_positive("a", a);
   const ModelInputs<D19> x = dual_inputs<D19>(p);
   const auto A = state_matrix_of(assemble_model(x, D19::variable(a, kInputs), variant));
   return eigenvalue_gradient<kInputs + 1>(A, nearest_zero);

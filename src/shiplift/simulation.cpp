@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "internal/argument_checks.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
 
 namespace liftdyn {
 
@@ -33,11 +34,12 @@ StateVector pitch_norm_weights() {
 }
 
 void SimulationOptions::validate() const {
-  detail::require_positive("simulate", "t_end", t_end);
-  detail::require_positive("simulate", "dt", dt);
+  detail::require_positive("t_end", t_end);
+  detail::require_positive("dt", dt);
+  numerics::require_simulation_samples(t_end, dt);
   if (!std::isfinite(divergence_factor) || !(divergence_factor > 1.0))
     throw std::invalid_argument(
-        fmt::format("simulate: divergence_factor must be finite and > 1, got {}", divergence_factor));
+        fmt::format("divergence_factor must be finite and > 1, got {}", divergence_factor));
   integrator.validate();
 }
 
@@ -53,7 +55,7 @@ Simulation simulate(const StateMatrix& A, const StateVector& x0, const Simulatio
     const double norm0 = problem.stop_norm(x0);
     if (!(norm0 > 0.0) || !std::isfinite(norm0))
       throw std::invalid_argument(
-          "simulate: the stop-on-divergence rule watches sqrt(alpha^2 + theta^2) and needs a non-zero, "
+          "the stop-on-divergence rule watches sqrt(alpha^2 + theta^2) and needs a non-zero, "
           "finite initial alpha or theta");
     problem.stop_threshold = options.divergence_factor * norm0;
   }
