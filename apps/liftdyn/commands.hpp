@@ -18,5 +18,7 @@ void register_coeff_curve_command(CLI::App& app);
 void register_optimize_hd_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
 void register_root_locus_command(CLI::App& app);
+/// `pendulum time-optimal` (registered by register_pendulum_command under `pendulum`).
+void register_pendulum_time_optimal(CLI::App* pendulum);
 
 }  // namespace liftdyn::cli

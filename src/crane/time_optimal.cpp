@@ -68,10 +68,9 @@ PeakBound minimum_peak_acceleration(const Pendulum& pendulum, double V, double T
   detail::require_positive("minimum_peak_acceleration", "T", T);
   const double k = pendulum.omega();
   const double theta = k * T;
-  if (!(theta < 4000.0))
-    throw std::invalid_argument(
-        fmt::format("minimum_peak_acceleration: T must be below 4000 / k = {} s for L = {} m, got {}",
-                    4000.0 / k, pendulum.L, T));
+  if (!(theta < kMaxDualPhase))
+    throw std::invalid_argument(fmt::format("T must be below {} / k = {} s for L = {} m, got {}",
+                                            kMaxDualPhase, kMaxDualPhase / k, pendulum.L, T));
   // Inside the unit disc the integrand is positive and Dk = theta - q . m: start on the circle R = 1.5
   // in the direction m of steepest descent there.
   const Eigen::Vector2d m(std::sin(theta), 1.0 - std::cos(theta));
@@ -119,6 +118,7 @@ double shortest_feasible_time(const Pendulum& pendulum, double V, double u_max) 
   // D(n T_n) = n T_n, so a whole number of periods at least V / u_max long is feasible.
   const double Tn = pendulum.period();
   const double upper = std::ceil(target / Tn * (1.0 + 1e-12)) * Tn;
+  if (!(upper * pendulum.omega() < kMaxDualPhase)) return std::numeric_limits<double>::quiet_NaN();
   const auto g = [&](double T) { return minimum_peak_acceleration(pendulum, V, T).D - target; };
   double lower = upper;
   double g_lower = 0.0;
@@ -141,10 +141,11 @@ TimeOptimal time_optimal(const Pendulum& pendulum, Task task, double V, double u
   const double c = k * V / (2.0 * u_max);
   best.T_min = std::numeric_limits<double>::infinity();
   if (std::abs(std::sin(c)) <= 1e-14) best.T_min = V / u_max;  // N = 0: whole periods of constant u
-  const int n_max = static_cast<int>(std::ceil(V / (u_max * Tn))) + 2;
-  if (n_max > 100000)
-    throw std::invalid_argument(fmt::format(
-        "time_optimal: V / u_max = {} s is more than 100000 natural periods of {} s", V / u_max, Tn));
+  const double periods = V / (u_max * Tn);
+  if (!(periods <= 100000.0) || !std::isfinite(c))
+    throw std::invalid_argument(
+        fmt::format("V / u_max = {} s spans more than 100000 natural periods of {} s", V / u_max, Tn));
+  const int n_max = static_cast<int>(std::ceil(periods)) + 2;
   constexpr int kScan = 256;  // samples of y in (0, pi) per N to bracket the first root
   for (int N = 1; N <= n_max; ++N) {
     const double sign = N % 2 == 1 ? 1.0 : -1.0;

@@ -43,14 +43,17 @@ struct PeakBound {
   DualStatus status = DualStatus::kConverged;
 };
 
+/// Largest phase k T [rad] the dual handles (about 640 natural periods).
+inline constexpr double kMaxDualPhase = 4000.0;
+
 /// |dv| / D(T) for the pendulum, |dv| = V [m/s] >= 0 (braking and acceleration alike) and T [s] > 0.
-/// Throws std::invalid_argument naming the value for a bad pendulum, V or T.
+/// Throws std::invalid_argument naming the value for a bad pendulum, V or T, or k T >= kMaxDualPhase.
 PeakBound minimum_peak_acceleration(const Pendulum& pendulum, double V, double T);
 
 /// Shortest T [s] at which a zero-sway manoeuvre with |dv| = V fits |u| <= u_max: the root of
 /// D(T) = V / u_max by bisection on the dual (relative tolerance 1e-12). Independent of
-/// time_optimal(), which finds the same time from the primal side. Throws like
-/// minimum_peak_acceleration() and for u_max <= 0.
+/// time_optimal(), which finds the same time from the primal side. NaN when that time would exceed
+/// kMaxDualPhase / k. Throws for a bad pendulum, V or u_max.
 double shortest_feasible_time(const Pendulum& pendulum, double V, double u_max);
 
 /// The time-optimal manoeuvre.
@@ -66,7 +69,7 @@ struct TimeOptimal {
 /// Time-optimal braking (Task::kBrake) or acceleration under |u| <= u_max [m/s^2] > 0 for the trolley
 /// speed V [m/s] >= 0 (closed form per N, see the file comment). V = 0 gives T_min = 0 and no stages.
 /// A numerical failure is found = false. Throws std::invalid_argument naming the value for a bad
-/// pendulum, V or u_max.
+/// pendulum, V or u_max, or when V / u_max spans more than 100000 natural periods.
 TimeOptimal time_optimal(const Pendulum& pendulum, Task task, double V, double u_max);
 
 }  // namespace liftdyn::crane
