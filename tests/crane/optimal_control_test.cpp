@@ -112,7 +112,7 @@ TEST(OptimalControl, VaryingLengthTendsToConstantLength) {
 }
 
 TEST(OptimalControl, VaryingLengthRk45AgreesWithCvode) {
-  OptimalControlProblem p = problem(1.05, kDigitalT, 0.45);
+  OptimalControlProblem p = problem(1.05, kDigitalT, 0.4);
   p.model.length = LengthProfile::constant_speed(kPendulum.L, -0.5);
   const OptimalControl rk = solve_optimal_control(p);
   OptimalControlOptions options;
@@ -122,7 +122,7 @@ TEST(OptimalControl, VaryingLengthRk45AgreesWithCvode) {
   ASSERT_EQ(cv.status, OptimalControlStatus::kConverged);
   EXPECT_LT((rk.lambda0 - cv.lambda0).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_NEAR(rk.cost, cv.cost, 1e-8);
-  EXPECT_NEAR(rk.u_peak, 0.45, 1e-12);  // the bound is active
+  EXPECT_NEAR(rk.u_peak, 0.4, 1e-12);  // the bound is active
 }
 
 TEST(OptimalControl, BadProblemsThrow) {
