@@ -3,9 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../argument_checks.hpp"
+#include "internal/argument_checks.hpp"
 
 namespace liftdyn::crane {
+
+using numerics::IntegrationStatus;
+using numerics::IntegrationSummary;
+using numerics::rk45_integrate;
+using numerics::Rk45Options;
+using numerics::Rk45Step;
 
 Rk45Options response_rk45_options() {
   Rk45Options o;

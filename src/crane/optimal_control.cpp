@@ -4,11 +4,17 @@
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "../argument_checks.hpp"
+#include "internal/argument_checks.hpp"
 #include "liftdyn/crane/optimal.hpp"
 #include "liftdyn/crane/time_optimal.hpp"
 
 namespace liftdyn::crane {
+
+using numerics::IntegrationStatus;
+using numerics::IntegrationSummary;
+using numerics::rk45_integrate;
+using numerics::Rk45Options;
+using numerics::Rk45Step;
 
 void OptimalControlProblem::validate() const {
   detail::require_positive("OptimalControlProblem", "g", model.g);
@@ -104,8 +110,9 @@ double linear_peak(const OptimalSolution& linear) {
   return peak;
 }
 
-ShootingResult<7, 3> shoot_problem(const OptimalControlProblem& problem, const Eigen::Vector3d& guess,
-                                   const OptimalControlOptions& options, IntegrationStatus& last) {
+numerics::ShootingResult<7, 3> shoot_problem(const OptimalControlProblem& problem,
+                                             const Eigen::Vector3d& guess,
+                                             const OptimalControlOptions& options, IntegrationStatus& last) {
   const double v_end = velocity_change(problem.task, problem.V).v_end;
   const auto rhs = [&](double t, const ControlState& x, ControlState& dxdt) {
     dxdt = optimal_control_rhs(problem, t, x);
@@ -130,7 +137,7 @@ ShootingResult<7, 3> shoot_problem(const OptimalControlProblem& problem, const E
     return optimal_control_start(problem, lambda0);
   };
   const auto residual = [&](const ControlState& x1) { return Eigen::Vector3d(x1[0], x1[1], x1[2] - v_end); };
-  return shoot<7, 3>(flow, initial_state, residual, guess, options.shooting);
+  return numerics::shoot<7, 3>(flow, initial_state, residual, guess, options.shooting);
 }
 
 }  // namespace
@@ -161,7 +168,7 @@ OptimalControl solve_optimal_control(const OptimalControlProblem& problem,
       if (problem.u_max) sub.u_max = s * (*problem.u_max + (1.0 - s) * std::max(0.0, peak - *problem.u_max));
       if (j > 1) lambda *= s / ((j - 1.0) / n);
       out.report = shoot_problem(sub, lambda, options, out.last_integration);
-      converged = out.report.status == ShootingStatus::kConverged;
+      converged = out.report.status == numerics::ShootingStatus::kConverged;
       lambda = out.report.unknowns;
     }
     if (converged) {

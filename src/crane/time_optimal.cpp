@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 
-#include "../argument_checks.hpp"
-#include "liftdyn/root_finding.hpp"
+#include "internal/argument_checks.hpp"
+#include "liftdyn/numerics/root_finding.hpp"
 
 namespace liftdyn::crane {
+
+using numerics::brent;
 
 const char* dual_status_name(DualStatus status) {
   return status == DualStatus::kConverged ? "converged" : "max-iterations";

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../argument_checks.hpp"
+#include "internal/argument_checks.hpp"
 
 namespace liftdyn::crane {
 namespace {

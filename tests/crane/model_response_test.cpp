@@ -27,7 +27,7 @@ TEST(ModelResponse, PaperModelReproducesTheExactTerminalState) {
   for (const Method method : kAllMethods) {
     const Manoeuvre m = plan(method, 1.05);
     const ModelResponse r = model_response(m, SwayModel::linear(actual));
-    ASSERT_EQ(r.status, IntegrationStatus::kSuccess);
+    ASSERT_EQ(r.status, numerics::IntegrationStatus::kSuccess);
     const SwayState exact = terminal_state(m, actual);
     EXPECT_LT((r.terminal - exact).cwiseAbs().maxCoeff(), 1e-9) << method_name(method);
     EXPECT_NEAR(r.residual, residual_sway(m, 0.1), 1e-9);

@@ -89,7 +89,7 @@ TEST(OptimalControl, NonlinearReachesThirtyDegrees) {
   trace_optimal_control(
       p, c.lambda0, OptimalControlOptions{}.rk45,
       [&](double, const ControlState& X, double) { psi_max = std::max(psi_max, std::abs(X[0])); });
-  EXPECT_GT(psi_max, 30.0 * kPi / 180.0);
+  EXPECT_GT(psi_max, 30.0 * kRadiansPerDegree);
   EXPECT_LT(c.report.residual_norm, 1e-9);
   // The nonlinear optimum costs more than the linear model predicts for the same V and T.
   EXPECT_GT(c.cost, solve_optimal_control(problem(11.0, kDigitalT, {})).cost);

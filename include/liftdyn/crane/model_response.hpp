@@ -14,14 +14,14 @@ namespace liftdyn::crane {
 
 /// The response of a model to a plan.
 struct ModelResponse {
-  IntegrationStatus status = IntegrationStatus::kSuccess;  ///< Of the RK45 run(s).
-  SwayState terminal = SwayState::Zero();                  ///< [psi, psi', v] at t = T.
+  numerics::IntegrationStatus status = numerics::IntegrationStatus::kSuccess;  ///< Of the RK45 run(s).
+  SwayState terminal = SwayState::Zero();                                      ///< [psi, psi', v] at t = T.
   double residual = 0.0;  ///< sway_amplitude() of the terminal state at T [rad].
   double psi_max = 0.0;   ///< Peak |psi| over the RK45 steps and their midpoints [rad].
 };
 
 /// RK45 tolerances of the responses: rtol 1e-11, atol 1e-13.
-Rk45Options response_rk45_options();
+numerics::Rk45Options response_rk45_options();
 
 /// The model driven by the plan's u(t) from [0, 0, v_start]. Calls visit(t, x, u), if given, at t = 0
 /// and at every RK45 step end and midpoint.

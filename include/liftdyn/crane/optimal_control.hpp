@@ -19,11 +19,11 @@
 #include <optional>
 #include <vector>
 
-#include "liftdyn/crane/shooting.hpp"
 #include "liftdyn/crane/sway_model.hpp"
-#include "liftdyn/integration_summary.hpp"
 #include "liftdyn/numerics/cvode_ode.hpp"
-#include "liftdyn/rk45.hpp"
+#include "liftdyn/numerics/integration_summary.hpp"
+#include "liftdyn/numerics/rk45.hpp"
+#include "liftdyn/numerics/shooting.hpp"
 
 namespace liftdyn::crane {
 
@@ -64,14 +64,14 @@ const char* optimal_control_status_name(OptimalControlStatus status);
 /// Options: RK45 tolerances, Newton, and the number of continuation steps tried when Newton from the
 /// linear constant-length solution does not converge directly.
 struct OptimalControlOptions {
-  Rk45Options rk45 = [] {
-    Rk45Options o;
+  numerics::Rk45Options rk45 = [] {
+    numerics::Rk45Options o;
     o.rtol = 1e-10;
     o.atol = 1e-12;
     return o;
   }();
-  ShootingOptions shooting = [] {
-    ShootingOptions o;
+  numerics::ShootingOptions shooting = [] {
+    numerics::ShootingOptions o;
     o.max_iterations = 30;
     o.residual_tolerance = 1e-9;
     return o;
@@ -100,9 +100,9 @@ struct OptimalControl {
   /// Shortest T [s] at which the bound is feasible (kInfeasible, linear constant-length model only;
   /// NaN otherwise).
   double shortest_feasible_T = std::numeric_limits<double>::quiet_NaN();
-  int continuation_steps = 0;   ///< n of the continuation that converged (1: Newton directly).
-  ShootingResult<7, 3> report;  ///< Of the last Newton solve.
-  IntegrationStatus last_integration = IntegrationStatus::kSuccess;
+  int continuation_steps = 0;             ///< n of the continuation that converged (1: Newton directly).
+  numerics::ShootingResult<7, 3> report;  ///< Of the last Newton solve.
+  numerics::IntegrationStatus last_integration = numerics::IntegrationStatus::kSuccess;
 };
 
 /// Solves the problem by shooting (see the file comment); the guess is lambda(0) of the exact linear
@@ -114,8 +114,8 @@ OptimalControl solve_optimal_control(const OptimalControlProblem& problem,
 /// Integrates the state-costate system from [y(0), lambda0, 0] over [0, T], calling
 /// visit(t, X, u) at t = 0 and at every accepted RK45 step end and step midpoint (dense output).
 /// Returns the integration summary.
-IntegrationSummary trace_optimal_control(
-    const OptimalControlProblem& problem, const Eigen::Vector3d& lambda0, const Rk45Options& rk45,
+numerics::IntegrationSummary trace_optimal_control(
+    const OptimalControlProblem& problem, const Eigen::Vector3d& lambda0, const numerics::Rk45Options& rk45,
     const std::function<void(double, const ControlState&, double)>& visit);
 
 /// X(t) of a converged solution for 0 <= t <= T, by RK45 from t = 0 (the default tolerances).

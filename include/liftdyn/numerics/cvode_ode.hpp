@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "liftdyn/integration_summary.hpp"
+#include "liftdyn/numerics/integration_summary.hpp"
 
 namespace liftdyn::numerics {
 
