@@ -154,14 +154,9 @@ void run_manoeuvre(const ManoeuvreCommand& c) {
   check_finite(s, m.request);
   const bool model = c.options.model.any();
   if (c.options.format == "csv") {
-    TextTable table{{"t", "psi", "psi_dot", "v", "u", "F_d"}, {}};
-    const std::vector<MotionPoint> points =
-        model ? sample_response(m, make_sway_model(c.options.model, c.options.L), trolley, c.dt)
-              : sample_manoeuvre(m, trolley, c.dt);
-    for (const MotionPoint& q : points)
-      table.rows.push_back({format_number(q.t), format_number(q.psi), format_number(q.psi_dot),
-                            format_number(q.v), format_number(q.u), format_number(q.F_d)});
-    emit(render_csv(table));
+    emit(trajectory_csv(model
+                            ? sample_response(m, make_sway_model(c.options.model, c.options.L), trolley, c.dt)
+                            : sample_manoeuvre(m, trolley, c.dt)));
     return;
   }
   if (c.options.format == "json") {

@@ -100,6 +100,14 @@ void check_plan(const Manoeuvre& m) {
   }
 }
 
+std::string trajectory_csv(const std::vector<MotionPoint>& points) {
+  TextTable table{{"t", "psi", "psi_dot", "v", "u", "F_d"}, {}};
+  for (const MotionPoint& q : points)
+    table.rows.push_back({format_number(q.t), format_number(q.psi), format_number(q.psi_dot),
+                          format_number(q.v), format_number(q.u), format_number(q.F_d)});
+  return render_csv(table);
+}
+
 void check_finite(const ManoeuvreSummary& s, const ManoeuvreRequest& q) {
   if (!s.finite())
     throw std::invalid_argument(

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/sway_model.hpp"
@@ -40,6 +41,9 @@ nlohmann::json model_response_json(const SwayModelOptions& options, const crane:
 /// Throws std::invalid_argument naming --L, --V, --T and --u-max with their values when the plan's
 /// status is not kPlanned.
 void check_plan(const crane::Manoeuvre& m);
+
+/// The trajectory as CSV, columns t,psi,psi_dot,v,u,F_d.
+std::string trajectory_csv(const std::vector<crane::MotionPoint>& points);
 
 /// Throws std::invalid_argument naming --L and --V when a summary overflowed (extreme inputs).
 void check_finite(const crane::ManoeuvreSummary& s, const crane::ManoeuvreRequest& request);

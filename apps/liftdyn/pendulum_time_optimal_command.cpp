@@ -61,11 +61,7 @@ void run_time_optimal(const TimeOptimalCommand& c) {
   const ManoeuvreSummary s = summarize(m, c.trolley);
   check_finite(s, request);
   if (c.format == "csv") {
-    TextTable table{{"t", "psi", "psi_dot", "v", "u", "F_d"}, {}};
-    for (const MotionPoint& q : sample_manoeuvre(m, c.trolley, c.dt))
-      table.rows.push_back({format_number(q.t), format_number(q.psi), format_number(q.psi_dot),
-                            format_number(q.v), format_number(q.u), format_number(q.F_d)});
-    emit(render_csv(table));
+    emit(trajectory_csv(sample_manoeuvre(m, c.trolley, c.dt)));
     return;
   }
   const TimeOptimal fastest = time_optimal(request.pendulum, task, c.V, c.u_max);

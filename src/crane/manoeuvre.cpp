@@ -13,12 +13,6 @@
 
 namespace liftdyn::crane {
 
-using numerics::IntegrationStatus;
-using numerics::IntegrationSummary;
-using numerics::rk45_integrate;
-using numerics::Rk45Options;
-using numerics::Rk45Step;
-
 const char* method_name(Method method) {
   switch (method) {
     case Method::kAdaptive:
@@ -219,7 +213,7 @@ SwayState terminal_state(const Manoeuvre& m, const Pendulum& actual) {
       dxdt[7] = x[8];
       dxdt[8] = -(actual.g * x[7] + u) / actual.L;
     };
-    rk45_integrate(rhs, 0.0, m.T, z, OptimalControlOptions{}.rk45);
+    numerics::rk45_integrate(rhs, 0.0, m.T, z, OptimalControlOptions{}.rk45);
     return SwayState(z[7], z[8], z[2]);
   }
   // Z = [X, psi_a, psi_a']: the planned state-costate system (13) drives the actual pendulum by u = c X.

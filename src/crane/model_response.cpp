@@ -7,14 +7,12 @@
 
 namespace liftdyn::crane {
 
-using numerics::IntegrationStatus;
 using numerics::IntegrationSummary;
 using numerics::rk45_integrate;
-using numerics::Rk45Options;
 using numerics::Rk45Step;
 
-Rk45Options response_rk45_options() {
-  Rk45Options o;
+numerics::Rk45Options response_rk45_options() {
+  numerics::Rk45Options o;
   o.rtol = 1e-11;
   o.atol = 1e-13;
   return o;
@@ -37,7 +35,7 @@ ModelResponse drive(const Manoeuvre& m, const SwayModel& model, const std::vecto
   const auto emit_sample = [&](double t, const SwayState& x, double u) {
     if (sample) sample(t, x, u);
   };
-  const Rk45Options rk45 = response_rk45_options();
+  const numerics::Rk45Options rk45 = response_rk45_options();
   if (m.request.method != Method::kOptimal) {
     SwayState x = m.start;
     double t0 = 0.0;
