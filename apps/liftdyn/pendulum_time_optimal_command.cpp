@@ -49,7 +49,7 @@ std::optional<double> duration_under_bound(const TimeOptimalCommand& c, Task tas
 
 void run_time_optimal(const TimeOptimalCommand& c) {
   c.trolley.validate();
-  const Task task = parse_task(c.task);
+  const Task task = parse_enum<Task>(c.task);
   ManoeuvreRequest request;
   request.task = task;
   request.method = Method::kTimeOptimal;
@@ -68,7 +68,7 @@ void run_time_optimal(const TimeOptimalCommand& c) {
   const double dual_T = shortest_feasible_time(request.pendulum, c.V, c.u_max);
   const Method others[] = {Method::kAdaptive, Method::kDigital, Method::kZv, Method::kZvd, Method::kEi};
   if (c.format == "json") {
-    nlohmann::json j{{"task", task_name(task)},
+    nlohmann::json j{{"task", enum_name(task)},
                      {"L", c.L},
                      {"V", c.V},
                      {"u_max", c.u_max},
@@ -88,7 +88,7 @@ void run_time_optimal(const TimeOptimalCommand& c) {
     for (const ControlStage& stage : m.stages)
       j["stages"].push_back({{"duration", stage.duration}, {"u", stage.u}});
     for (const Method method : others)
-      j["T_fixed_methods"][method_name(method)] = json_number(duration_under_bound(c, task, method));
+      j["T_fixed_methods"][enum_name(method)] = json_number(duration_under_bound(c, task, method));
     emit(j.dump(2) + "\n");
     return;
   }
@@ -103,8 +103,8 @@ void run_time_optimal(const TimeOptimalCommand& c) {
                    {"residual_psi", format_number(s.residual_psi), "rad"}}};
   for (const Method method : others)
     table.rows.push_back(
-        {std::string("T_") + method_name(method), format_number(duration_under_bound(c, task, method)), "s"});
-  emit(fmt::format("pendulum time-optimal {}, L = {} m, V = {} m/s, u_max = {} m/s^2\n", task_name(task),
+        {std::string("T_") + enum_name(method), format_number(duration_under_bound(c, task, method)), "s"});
+  emit(fmt::format("pendulum time-optimal {}, L = {} m, V = {} m/s, u_max = {} m/s^2\n", enum_name(task),
                    format_number(c.L), format_number(c.V), format_number(c.u_max)) +
        render_table(table));
 }

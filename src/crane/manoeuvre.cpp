@@ -13,48 +13,6 @@
 
 namespace liftdyn::crane {
 
-const char* method_name(Method method) {
-  switch (method) {
-    case Method::kAdaptive:
-      return "adaptive";
-    case Method::kDigital:
-      return "digital";
-    case Method::kOptimal:
-      return "optimal";
-    case Method::kZv:
-      return "zv";
-    case Method::kZvd:
-      return "zvd";
-    case Method::kEi:
-      return "ei";
-    case Method::kTimeOptimal:
-      return "time-optimal";
-  }
-  return "unknown";
-}
-
-Method parse_method(const std::string& text) {
-  for (const Method method : kAllMethods)
-    if (text == method_name(method)) return method;
-  if (text == method_name(Method::kTimeOptimal)) return Method::kTimeOptimal;
-  throw std::invalid_argument("unknown method '" + text +
-                              "' (expected adaptive, digital, optimal, zv, zvd, ei or time-optimal)");
-}
-
-const char* plan_status_name(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::kPlanned:
-      return "planned";
-    case PlanStatus::kIllConditioned:
-      return "ill-conditioned";
-    case PlanStatus::kInfeasible:
-      return "infeasible";
-    case PlanStatus::kNotConverged:
-      return "not-converged";
-  }
-  return "unknown";
-}
-
 bool ManoeuvreSummary::finite() const {
   return std::isfinite(T) && std::isfinite(cost) && std::isfinite(psi_max) && std::isfinite(u_peak) &&
          std::isfinite(F_max) && std::isfinite(residual_psi) && std::isfinite(residual_psi_dot);

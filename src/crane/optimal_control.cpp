@@ -27,18 +27,6 @@ void OptimalControlProblem::validate() const {
         "OptimalControlProblem: the rope length must stay > 0 over T = {} s, reaches {} m", T, L_min));
 }
 
-const char* optimal_control_status_name(OptimalControlStatus status) {
-  switch (status) {
-    case OptimalControlStatus::kConverged:
-      return "converged";
-    case OptimalControlStatus::kInfeasible:
-      return "infeasible";
-    case OptimalControlStatus::kNotConverged:
-      return "not-converged";
-  }
-  return "unknown";
-}
-
 double optimal_control_law(const OptimalControlProblem& problem, double t, const ControlState& X) {
   const double c = problem.model.nonlinear ? std::cos(X[0]) : 1.0;
   const double u = X[5] - X[4] * c / problem.model.length.length(t);

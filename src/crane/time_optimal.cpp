@@ -12,10 +12,6 @@ namespace liftdyn::crane {
 
 using numerics::brent;
 
-const char* dual_status_name(DualStatus status) {
-  return status == DualStatus::kConverged ? "converged" : "max-iterations";
-}
-
 namespace {
 
 // Value, gradient and Hessian of Dk(q) = int_0^theta |1 - q1 cos(tau) - q2 sin(tau)| dtau (tau = k t),

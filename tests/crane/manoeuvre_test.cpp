@@ -75,8 +75,8 @@ TEST(Manoeuvre, RobustnessCurveIsZeroAtTheExactLength) {
   for (const Method method :
        {Method::kAdaptive, Method::kDigital, Method::kOptimal, Method::kZv, Method::kZvd}) {
     const Manoeuvre m = plan_manoeuvre(request(method, 7.0, 1.05, 5.0));
-    EXPECT_LT(residual_sway(m, 0.0), kResidualTolerance) << method_name(method);
-    EXPECT_GT(residual_sway(m, 0.2), 1e-4) << method_name(method);
+    EXPECT_LT(residual_sway(m, 0.0), kResidualTolerance) << enum_name(method);
+    EXPECT_GT(residual_sway(m, 0.2), 1e-4) << enum_name(method);
   }
 }
 
@@ -111,7 +111,7 @@ TEST(Manoeuvre, BadRequestsNameTheValue) {
   expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0)); }, "needs T");
   expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, -3.0)); },
                      "T must be finite and > 0, got -3");
-  expect_throws_with([] { parse_method("fast"); }, "unknown method 'fast'");
+  expect_throws_with([] { parse_enum<crane::Method>("fast"); }, "unknown method 'fast'");
 }
 
 TEST(Manoeuvre, NumericalOutcomesAreStatuses) {

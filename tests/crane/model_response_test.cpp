@@ -29,7 +29,7 @@ TEST(ModelResponse, PaperModelReproducesTheExactTerminalState) {
     const ModelResponse r = model_response(m, SwayModel::linear(actual));
     ASSERT_EQ(r.status, numerics::IntegrationStatus::kSuccess);
     const SwayState exact = terminal_state(m, actual);
-    EXPECT_LT((r.terminal - exact).cwiseAbs().maxCoeff(), 1e-9) << method_name(method);
+    EXPECT_LT((r.terminal - exact).cwiseAbs().maxCoeff(), 1e-9) << enum_name(method);
     EXPECT_NEAR(r.residual, residual_sway(m, 0.1), 1e-9);
   }
 }
@@ -46,7 +46,7 @@ TEST(ModelResponse, NonlinearResidualTendsToTheLinearOne) {
       const Manoeuvre m = plan(method, V);
       const double linear = model_response(m, SwayModel::linear(actual)).residual;
       const double relative = std::abs(model_response(m, nonlinear).residual / linear - 1.0);
-      EXPECT_LT(relative, previous / 3.0) << method_name(method) << " V = " << V;
+      EXPECT_LT(relative, previous / 3.0) << enum_name(method) << " V = " << V;
       previous = relative;
     }
     EXPECT_LT(previous, 5e-3);
@@ -59,7 +59,7 @@ TEST(ModelResponse, ExactLengthNonlinearResidualIsThirdOrderInV) {
   for (const Method method : {Method::kAdaptive, Method::kDigital, Method::kOptimal}) {
     const double r1 = model_response(plan(method, 2.0), nonlinear).residual;
     const double r2 = model_response(plan(method, 1.0), nonlinear).residual;
-    EXPECT_NEAR(r1 / r2, 8.0, 0.5) << method_name(method);
+    EXPECT_NEAR(r1 / r2, 8.0, 0.5) << enum_name(method);
   }
 }
 
@@ -73,7 +73,7 @@ TEST(ModelResponse, HoistingResidualTendsToConstantLength) {
       SwayModel model = SwayModel::linear(kPendulum);
       model.length = LengthProfile::constant_speed(kPendulum.L, -speed);
       const double change = std::abs(model_response(m, model).residual - constant);
-      EXPECT_LT(change, previous / 5.0) << method_name(method);
+      EXPECT_LT(change, previous / 5.0) << enum_name(method);
       previous = change;
     }
     EXPECT_LT(previous, 1e-4);

@@ -60,7 +60,7 @@ TEST(ExactPropagator, NonFiniteStateIsReported) {
   LtiProblem overflow = test::oscillator_problem(10.0, 0.0);
   overflow.A(0, 0) = 1e4;
   const LtiResult result = propagate_exact(overflow, {});
-  EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kNonFiniteState) << result.summary.message;
+  EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kOverflow) << result.summary.message;
 }
 
 TEST(ExactPropagator, CallerMistakesThrow) {

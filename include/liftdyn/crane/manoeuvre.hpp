@@ -14,6 +14,7 @@
 #include "liftdyn/crane/optimal_control.hpp"
 #include "liftdyn/crane/pendulum.hpp"
 #include "liftdyn/crane/sway_model.hpp"
+#include "liftdyn/enum_names.hpp"
 
 namespace liftdyn::crane {
 
@@ -31,11 +32,6 @@ enum class Method {
 /// The six fixed-T-free methods compared by default, in the order above (kTimeOptimal needs u_max).
 inline constexpr Method kAllMethods[] = {Method::kAdaptive, Method::kDigital, Method::kOptimal,
                                          Method::kZv,       Method::kZvd,     Method::kEi};
-
-/// "adaptive", "digital", "optimal", "zv", "zvd", "ei" or "time-optimal".
-const char* method_name(Method method);
-/// Parses a method name; throws std::invalid_argument("parse_method: unknown method 'x' ...").
-Method parse_method(const std::string& text);
 
 /// What to plan.
 struct ManoeuvreRequest {
@@ -63,9 +59,6 @@ enum class PlanStatus {
                     ///< Manoeuvre::shortest_feasible_T); kTimeOptimal: no solution found.
   kNotConverged,    ///< kOptimal on a bounded or non-paper model: shooting did not converge.
 };
-
-/// "planned", "ill-conditioned", "infeasible" or "not-converged".
-const char* plan_status_name(PlanStatus status);
 
 /// A planned manoeuvre: the command on [0, T] and what is needed to evaluate it.
 struct Manoeuvre {
@@ -138,3 +131,30 @@ inline constexpr int kSummaryPointsPerPeriod = 512;
 ManoeuvreSummary summarize(const Manoeuvre& manoeuvre, const TrolleyData& trolley);
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+/// Names of crane::Method (enum_names.hpp).
+template <>
+struct EnumNames<crane::Method> {
+  static constexpr const char* kWhat = "method";
+  static constexpr std::array kEntries{std::pair{crane::Method::kAdaptive, "adaptive"},
+                                       std::pair{crane::Method::kDigital, "digital"},
+                                       std::pair{crane::Method::kOptimal, "optimal"},
+                                       std::pair{crane::Method::kZv, "zv"},
+                                       std::pair{crane::Method::kZvd, "zvd"},
+                                       std::pair{crane::Method::kEi, "ei"},
+                                       std::pair{crane::Method::kTimeOptimal, "time-optimal"}};
+};
+
+/// Names of crane::PlanStatus.
+template <>
+struct EnumNames<crane::PlanStatus> {
+  static constexpr const char* kWhat = "plan status";
+  static constexpr std::array kEntries{std::pair{crane::PlanStatus::kPlanned, "planned"},
+                                       std::pair{crane::PlanStatus::kIllConditioned, "ill-conditioned"},
+                                       std::pair{crane::PlanStatus::kInfeasible, "infeasible"},
+                                       std::pair{crane::PlanStatus::kNotConverged, "not-converged"}};
+};
+
+}  // namespace liftdyn

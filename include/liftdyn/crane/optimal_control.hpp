@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "liftdyn/crane/sway_model.hpp"
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/numerics/cvode_ode.hpp"
 #include "liftdyn/numerics/integration_summary.hpp"
 #include "liftdyn/numerics/rk45.hpp"
@@ -57,9 +58,6 @@ enum class OptimalControlStatus {
                   ///< proven by the dual bound of time_optimal.hpp); see shortest_feasible_T.
   kNotConverged,  ///< Shooting did not converge (see report and last_integration).
 };
-
-/// "converged", "infeasible" or "not-converged".
-const char* optimal_control_status_name(OptimalControlStatus status);
 
 /// Options: RK45 tolerances, Newton, and the number of continuation steps tried when Newton from the
 /// linear constant-length solution does not converge directly.
@@ -125,3 +123,17 @@ ControlState optimal_control_state_at(const OptimalControl& solution, double t);
 ControlState optimal_control_start(const OptimalControlProblem& problem, const Eigen::Vector3d& lambda0);
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+/// Names of crane::OptimalControlStatus (enum_names.hpp).
+template <>
+struct EnumNames<crane::OptimalControlStatus> {
+  static constexpr const char* kWhat = "optimal-control status";
+  static constexpr std::array kEntries{
+      std::pair{crane::OptimalControlStatus::kConverged, "converged"},
+      std::pair{crane::OptimalControlStatus::kInfeasible, "infeasible"},
+      std::pair{crane::OptimalControlStatus::kNotConverged, "not-converged"}};
+};
+
+}  // namespace liftdyn

@@ -23,6 +23,7 @@
 
 #include "liftdyn/crane/damping.hpp"
 #include "liftdyn/crane/pendulum.hpp"
+#include "liftdyn/enum_names.hpp"
 
 namespace liftdyn::crane {
 
@@ -31,9 +32,6 @@ enum class DualStatus {
   kConverged,      ///< Gradient below tolerance.
   kMaxIterations,  ///< Newton did not converge; the value is the best found (an upper bound of D).
 };
-
-/// "converged" or "max-iterations".
-const char* dual_status_name(DualStatus status);
 
 /// The smallest peak |u| of a zero-sway manoeuvre of duration T.
 struct PeakBound {
@@ -73,3 +71,15 @@ struct TimeOptimal {
 TimeOptimal time_optimal(const Pendulum& pendulum, Task task, double V, double u_max);
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+/// Names of crane::DualStatus (enum_names.hpp).
+template <>
+struct EnumNames<crane::DualStatus> {
+  static constexpr const char* kWhat = "dual status";
+  static constexpr std::array kEntries{std::pair{crane::DualStatus::kConverged, "converged"},
+                                       std::pair{crane::DualStatus::kMaxIterations, "max-iterations"}};
+};
+
+}  // namespace liftdyn

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
+
 namespace liftdyn::numerics {
 
 /// How an integration ended.
@@ -15,26 +17,10 @@ enum class IntegrationStatus {
   kMaxSteps,           ///< The maximum number of attempted steps was reached before the end time.
   kNonFiniteState,     ///< The state or its derivative became NaN or infinite.
   kSolverFailure,      ///< A solver library reported an error flag (the message names it).
+  /// The state, finite until then, grew beyond the range of double (a diverging response run for too
+  /// long); t_final and the final state are the last finite ones.
+  kOverflow,
 };
-
-/// "success", "stopped", "step-size-underflow", "max-steps", "non-finite-state", "solver-failure".
-inline const char* integration_status_name(IntegrationStatus status) {
-  switch (status) {
-    case IntegrationStatus::kSuccess:
-      return "success";
-    case IntegrationStatus::kStopped:
-      return "stopped";
-    case IntegrationStatus::kStepSizeUnderflow:
-      return "step-size-underflow";
-    case IntegrationStatus::kMaxSteps:
-      return "max-steps";
-    case IntegrationStatus::kNonFiniteState:
-      return "non-finite-state";
-    case IntegrationStatus::kSolverFailure:
-      return "solver-failure";
-  }
-  return "unknown";
-}
 
 /// Counters and outcome of one integration run.
 struct IntegrationSummary {
@@ -46,10 +32,28 @@ struct IntegrationSummary {
   std::string message;       ///< One line saying what happened, e.g. "reached t = 500 in 812 steps ...".
 
   /// True for the outcomes that mean the integrator could not go on (underflow, max steps, non-finite
-  /// state, solver failure); false for kSuccess and kStopped.
+  /// state, solver failure, overflow); false for kSuccess and kStopped.
   bool failed() const {
     return status != IntegrationStatus::kSuccess && status != IntegrationStatus::kStopped;
   }
 };
 
 }  // namespace liftdyn::numerics
+
+namespace liftdyn {
+
+/// Names of numerics::IntegrationStatus (enum_names.hpp).
+template <>
+struct EnumNames<numerics::IntegrationStatus> {
+  static constexpr const char* kWhat = "integration status";
+  static constexpr std::array kEntries{
+      std::pair{numerics::IntegrationStatus::kSuccess, "success"},
+      std::pair{numerics::IntegrationStatus::kStopped, "stopped"},
+      std::pair{numerics::IntegrationStatus::kStepSizeUnderflow, "step-size-underflow"},
+      std::pair{numerics::IntegrationStatus::kMaxSteps, "max-steps"},
+      std::pair{numerics::IntegrationStatus::kNonFiniteState, "non-finite-state"},
+      std::pair{numerics::IntegrationStatus::kSolverFailure, "solver-failure"},
+      std::pair{numerics::IntegrationStatus::kOverflow, "overflow"}};
+};
+
+}  // namespace liftdyn

@@ -23,59 +23,9 @@
 #include <utility>
 
 #include "liftdyn/numerics/integration_summary.hpp"
+#include "liftdyn/numerics/rk45_options.hpp"
 
 namespace liftdyn::numerics {
-
-/// Options of rk45_integrate. The defaults suit a smooth, non-stiff problem with states of order one.
-struct Rk45Options {
-  /// Relative tolerance rtol [-], >= 0. A step from x to x_new with the embedded error estimate
-  /// e = x5 - x4 (5th- minus 4th-order solution) is accepted when the scaled RMS norm
-  ///   err = sqrt( (1/N) sum_i ( e_i / (atol + rtol * max(|x_i|, |x_new_i|)) )^2 ) <= 1.
-  double rtol = 1e-6;
-  /// Absolute tolerance atol [state units], > 0; the error floor of components near zero (see rtol).
-  double atol = 1e-9;
-  /// Maximum number of attempted (accepted + rejected) steps, > 0; reaching it gives kMaxSteps.
-  long max_steps = 1'000'000;
-  /// First trial step [time units], >= 0; 0 selects it automatically by Hairer's starting-step
-  /// algorithm (HNW I, Sec. II.4): h0 = 0.01 ||x0|| / ||f0||, then h = min(100 h0, (0.01 / max(||f'||,
-  /// ||f0||))^(1/5)) with ||f'|| the difference quotient of f over one explicit Euler step of h0.
-  double initial_step = 0.0;
-  /// Smallest step [time units], >= 0. The run ends with kStepSizeUnderflow when the controller asks
-  /// for a step h < max(min_step, 10 * ulp(t)) (ulp(t): spacing of doubles at t).
-  double min_step = 0.0;
-  /// Largest step [time units], > 0 (infinity: no limit).
-  double max_step = std::numeric_limits<double>::infinity();
-  /// Safety factor of the step-size controller, in (0, 1).
-  double safety = 0.9;
-  /// Bounds of the step-size ratio h_new / h per step: min_factor in (0, 1), max_factor > 1.
-  double min_factor = 0.2;
-  double max_factor = 10.0;
-  /// Exponent beta of the PI controller, h_new = h * safety * err_n^-(0.2 - 0.75 beta) * err_(n-1)^beta
-  /// (HNW I, Eq. II.4.40, Lund stabilisation), in [0, 0.2); 0 gives the elementary controller
-  /// h_new = h * safety * err^-1/5.
-  double beta = 0.04;
-
-  /// Throws std::invalid_argument("Rk45Options: rtol must be >= 0, got -1") for the first bad field.
-  void validate() const {
-    auto fail = [](const char* what, double value) {
-      char buffer[160];
-      std::snprintf(buffer, sizeof buffer, "Rk45Options: %s, got %g", what, value);
-      throw std::invalid_argument(buffer);
-    };
-    if (!(rtol >= 0.0)) fail("rtol must be >= 0", rtol);
-    if (!(atol > 0.0) || !std::isfinite(atol)) fail("atol must be finite and > 0", atol);
-    if (!(max_steps > 0)) fail("max_steps must be > 0", static_cast<double>(max_steps));
-    if (!(initial_step >= 0.0) || !std::isfinite(initial_step))
-      fail("initial_step must be >= 0", initial_step);
-    if (!(min_step >= 0.0) || !std::isfinite(min_step)) fail("min_step must be >= 0", min_step);
-    if (!(max_step > 0.0)) fail("max_step must be > 0", max_step);
-    if (!(safety > 0.0 && safety < 1.0)) fail("safety must be in (0, 1)", safety);
-    if (!(min_factor > 0.0 && min_factor < 1.0)) fail("min_factor must be in (0, 1)", min_factor);
-    if (!(max_factor > 1.0) || !std::isfinite(max_factor))
-      fail("max_factor must be finite and > 1", max_factor);
-    if (!(beta >= 0.0 && beta < 0.2)) fail("beta must be in [0, 0.2)", beta);
-  }
-};
 
 /// One accepted step from t_begin() to t_end(), as handed to the observer of rk45_integrate. It refers
 /// to the integrator's stage vectors and is valid only during the observer call.
@@ -146,12 +96,23 @@ class Rk45Step {
 /// \param options  tolerances and limits, see Rk45Options (validated; invalid options throw).
 /// \param observer callable `bool(const Rk45Step<N>& step)` called after every accepted step; it may
 ///                 sample the step's dense output and returns false to stop the run (kStopped).
+/// \param rounding callable `void(const Vector& x_abs, Vector& r)` writing r_i >= 0, a bound on the
+///                 rounding error of the computed f_i(t, x) for every state with |x_j| <= x_abs_j
+///                 [state units / time unit] (for f = A x: r = gamma_N |A| x_abs, gamma_N = N u / (1 - N u)).
+///                 The error estimate e_i = h sum_j e_j k_j,i then carries up to h E r_i of pure
+///                 rounding (E = sum_j |e_j| = 0.16), which no step size removes faster than the
+///                 truncation error it is meant to measure: a component that is zero in exact arithmetic
+///                 while others grow (a symmetric degree of freedom of a diverging response) would force
+///                 ever smaller steps. The weight of component i is therefore
+///                   atol + rtol * max(|x_i|, |x_new_i|) + h E r_i(max(|x|, |x_new|)),
+///                 so the controller asks only for what double arithmetic can resolve. The overloads
+///                 without it use r = 0 (the plain weights of Rk45Options::rtol).
 /// \return the summary; integration failures are statuses (kStepSizeUnderflow, kMaxSteps,
 ///         kNonFiniteState, the latter also for a non-finite x(t0) or f(t0, x0)), never exceptions.
-///         Exceptions thrown by rhs or observer propagate unchanged.
-template <int N, class Rhs, class Observer>
+///         Exceptions thrown by rhs, observer or rounding propagate unchanged.
+template <int N, class Rhs, class Observer, class RoundingBound>
 IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Matrix<double, N, 1>& x,
-                                  const Rk45Options& options, Observer&& observer) {
+                                  const Rk45Options& options, Observer&& observer, RoundingBound&& rounding) {
   static_assert(N > 0, "rk45_integrate: the state dimension must be fixed and positive");
   using Vector = Eigen::Matrix<double, N, 1>;
   options.validate();
@@ -174,7 +135,15 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
                    a76 = 11.0 / 84;
   constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                    e6 = 22.0 / 525, e7 = -1.0 / 40;
+  constexpr double e_sum =
+      71.0 / 57600 + 71.0 / 16695 + 71.0 / 1920 + 17253.0 / 339200 + 22.0 / 525 + 1.0 / 40;
 
+  // sqrt(sum_i q_i^2 / N), scaled by max |q_i| so that no square overflows.
+  auto rms_without_overflow = [](const Vector& q) {
+    const double largest = q.cwiseAbs().maxCoeff();
+    if (!(largest > 0.0) || !std::isfinite(largest)) return largest;
+    return largest * (q / largest).norm() / std::sqrt(static_cast<double>(N));
+  };
   IntegrationSummary summary;
   char buffer[200];
   auto finish = [&](IntegrationStatus status, double t) {
@@ -186,7 +155,7 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
   auto scaled_norm = [&](const Vector& v, const Vector& xa, const Vector& xb) {
     const Vector scale =
         (options.atol + options.rtol * xa.cwiseAbs().cwiseMax(xb.cwiseAbs()).array()).matrix();
-    return std::sqrt(v.cwiseQuotient(scale).squaredNorm() / N);
+    return rms_without_overflow(v.cwiseQuotient(scale));
   };
 
   double t = t0;
@@ -224,6 +193,16 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
     if (!(h > 0.0)) h = h0;  // a non-finite difference quotient: the first step reports it
   }
   h = std::min(h, options.max_step);
+
+  // Error norm of a step of length h from x to x_new: the weights above plus the rounding floor.
+  Vector abs_max, f_rounding;
+  auto error_norm = [&](const Vector& e, double step) {
+    abs_max = x.cwiseAbs().cwiseMax(x_new.cwiseAbs());
+    rounding(static_cast<const Vector&>(abs_max), f_rounding);
+    const Vector scale =
+        (options.atol + options.rtol * abs_max.array() + step * e_sum * f_rounding.array()).matrix();
+    return rms_without_overflow(e.cwiseQuotient(scale));
+  };
 
   const double exponent = 0.2 - 0.75 * options.beta;
   double err_old = 1e-4;
@@ -265,7 +244,7 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
     summary.rhs_evaluations += 6;
 
     x_stage = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);  // error estimate
-    const double err = scaled_norm(x_stage, x, x_new);
+    const double err = error_norm(x_stage, h);
     if (!std::isfinite(err) || !x_new.allFinite() || !k2.allFinite()) {
       std::snprintf(buffer, sizeof buffer,
                     "non-finite state or derivative in the step from t = %.9g (h = %.3g)", t, h);
@@ -303,6 +282,15 @@ IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Mat
                 summary.steps, summary.rejected_steps, summary.rhs_evaluations);
   summary.message = buffer;
   return finish(IntegrationStatus::kSuccess, t);
+}
+
+/// rk45_integrate without a rounding bound (r = 0).
+template <int N, class Rhs, class Observer>
+IntegrationSummary rk45_integrate(Rhs&& rhs, double t0, double t_end, Eigen::Matrix<double, N, 1>& x,
+                                  const Rk45Options& options, Observer&& observer) {
+  return rk45_integrate(
+      std::forward<Rhs>(rhs), t0, t_end, x, options, std::forward<Observer>(observer),
+      [](const Eigen::Matrix<double, N, 1>&, Eigen::Matrix<double, N, 1>& r) { r.setZero(); });
 }
 
 /// rk45_integrate without an observer: integrates from t0 to t_end and returns the summary.
