@@ -55,7 +55,7 @@ nlohmann::json model_response_json(const SwayModelOptions& o, const SwayModel& m
           {"hoist_speed", json_number(o.hoist_speed)},
           {"length_profile", o.length_profile.empty() ? nlohmann::json() : nlohmann::json(o.length_profile)},
           {"L_end", model.length.length(m.T)},
-          {"status", integration_status_name(r.status)},
+          {"status", enum_name(r.status)},
           {"residual", r.residual},
           {"psi_max", r.psi_max},
           {"terminal_psi", r.terminal[0]},
