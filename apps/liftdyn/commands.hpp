@@ -34,5 +34,7 @@ void register_report_command(CLI::App& app);
 void register_uncertainty_command(CLI::App& app);
 void register_sobol_command(CLI::App& app);
 void register_sensitivity_command(CLI::App& app);
+/// `pendulum time-optimal` (registered by register_pendulum_command under `pendulum`).
+void register_pendulum_time_optimal(CLI::App* pendulum);
 
 }  // namespace liftdyn::cli
