@@ -44,7 +44,7 @@ void bind_crane(py::module_& m) {
   m.attr("EI_VIBRATION_TOLERANCE") = kEiVibrationTolerance;
   m.attr("MAX_BOUNDARY_CONDITION_NUMBER") = kMaxBoundaryConditionNumber;
   py::list methods;
-  for (const Method method : kAllMethods) methods.append(method_name(method));
+  for (const Method method : kAllMethods) methods.append(enum_name(method));
   m.attr("METHODS") = py::tuple(methods);
 
   py::class_<Pendulum>(m, "Pendulum",
@@ -128,14 +128,14 @@ void bind_crane(py::module_& m) {
   m.def(
       "integration_constants",
       [](double L, const std::string& task, double V, double T, double g) {
-        return integration_constants(pendulum(L, g), parse_task(task), V, T);
+        return integration_constants(pendulum(L, g), parse_enum<crane::Task>(task), V, T);
       },
       py::arg("L"), py::arg("task"), py::arg("V"), py::arg("T"), py::arg("g") = kStandardGravity,
       "C1..C6 of Eqs. (25)-(28) (paper 2, Tables 1-2) for task 'brake' or 'accelerate', V [m/s], T [s].");
   m.def(
       "solve_optimal",
       [](double L, const std::string& task, double V, double T, double g) {
-        return solve_optimal_exact(pendulum(L, g), parse_task(task), V, T);
+        return solve_optimal_exact(pendulum(L, g), parse_enum<crane::Task>(task), V, T);
       },
       py::arg("L"), py::arg("task"), py::arg("V"), py::arg("T"), py::arg("g") = kStandardGravity,
       "The optimal manoeuvre by one 3x3 solve of the BVP (13) with (6) or (7).");
@@ -143,7 +143,7 @@ void bind_crane(py::module_& m) {
   py::class_<Manoeuvre>(m, "Manoeuvre", "A planned braking or acceleration manoeuvre of the trolley.")
       .def_readonly("T", &Manoeuvre::T, "Duration [s].")
       .def_property_readonly("task", [](const Manoeuvre& x) { return enum_name(x.request.task); })
-      .def_property_readonly("method", [](const Manoeuvre& x) { return method_name(x.request.method); })
+      .def_property_readonly("method", [](const Manoeuvre& x) { return enum_name(x.request.method); })
       .def_property_readonly("L", [](const Manoeuvre& x) { return x.request.pendulum.L; })
       .def_property_readonly("V", [](const Manoeuvre& x) { return x.request.V; })
       .def_readonly("start", &Manoeuvre::start, "[psi, psi', v] at t = 0.")
@@ -183,8 +183,8 @@ void bind_crane(py::module_& m) {
       [](const std::string& task, const std::string& method, double L, double V, std::optional<double> T,
          std::optional<double> u_max, double g) {
         ManoeuvreRequest r;
-        r.task = parse_task(task);
-        r.method = parse_method(method);
+        r.task = parse_enum<crane::Task>(task);
+        r.method = parse_enum<crane::Method>(method);
         r.pendulum = Pendulum{L, g};
         r.V = V;
         r.T = T;
