@@ -1,5 +1,7 @@
 #include "liftdyn/batch.hpp"
 
+#include <cmath>
+
 #include "liftdyn/design_formulas.hpp"
 #include "liftdyn/stability.hpp"
 
@@ -29,6 +31,15 @@ BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& option
   row.stable_at_a0 =
       spectral_verdict(eigenvalues(state_matrix(p, p.a0, options.variant))) == Verdict::kStable;
   return row;
+}
+
+std::optional<double> deviation_percent(const std::optional<double>& engine,
+                                        const std::optional<double>& published) {
+  if (!engine || !published || !std::isfinite(*engine) || !std::isfinite(*published) || *published == 0.0)
+    return std::nullopt;
+  const double percent = 100.0 * (*engine / *published - 1.0);
+  if (!std::isfinite(percent)) return std::nullopt;
+  return percent;
 }
 
 }  // namespace liftdyn

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include "liftdyn/critical_distance.hpp"
@@ -132,11 +133,17 @@ std::vector<SweepRow> run_sweep(const LiftParameters& base, const SweepOptions& 
 
   const auto n = static_cast<std::size_t>(options.steps);
   std::vector<SweepRow> rows(n);
+  std::mutex progress_mutex;
+  std::size_t done = 0;
   detail::parallel_for(n, detail::resolve_threads(options.threads, n, "run_sweep"), [&](std::size_t k) {
     const double value = k + 1 == n ? options.to
                                     : options.from + (options.to - options.from) * static_cast<double>(k) /
                                                          static_cast<double>(n - 1);
     rows[k] = evaluate_row(p, options, value);
+    if (options.progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(++done, n);
+    }
   });
   return rows;
 }

@@ -37,4 +37,9 @@ struct BatchRow {
 /// options.time_domain (they stay empty when a bisection finds no critical distance).
 BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& options = {});
 
+/// Relative deviation 100 (engine / published - 1) [%] of an engine value from a published one; empty
+/// when either is absent or not finite, the published value is 0, or the ratio overflows.
+std::optional<double> deviation_percent(const std::optional<double>& engine,
+                                        const std::optional<double>& published);
+
 }  // namespace liftdyn

@@ -63,4 +63,25 @@ struct TimeCriticalDistanceOptions {
 /// Uses the damping of `p` as given (pass p.undamped() for the undamped model). evaluations = runs.
 CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOptions& options = {});
 
+/// Eq. (18) as printed, as a CriticalDistance: kFound with its value, kFailed where the printed formula
+/// has no real value (design_formulas.hpp). evaluations = 0.
+CriticalDistance a_cr_eq18_distance(const LiftParameters& p);
+
+/// The four ways to a critical distance.
+enum class CriticalMethod {
+  kEq18,    ///< a_cr_eq18_distance(): Eq. (18) as printed.
+  kStatic,  ///< a_cr_static(): det S(a) = 0.
+  kEigen,   ///< a_cr_eigen(): max Re(lambda) = 0.
+  kTime,    ///< a_cr_time(): the divergence bisection of paper 1, Sec. 4.
+};
+/// "eq18", "static", "eigen", "time".
+const char* critical_method_name(CriticalMethod method);
+/// Parses a method name; throws std::invalid_argument naming the text and the four names.
+CriticalMethod parse_critical_method(const std::string& text);
+
+/// The critical distance by `method`: `matrix` configures kStatic and kEigen, `time` configures kTime.
+CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod method,
+                                   const CriticalDistanceOptions& matrix = {},
+                                   const TimeCriticalDistanceOptions& time = {});
+
 }  // namespace liftdyn

@@ -4,6 +4,8 @@
 /// runs over a range, the printed formulas (Eqs. 18, 23, 24, 29, 30) beside the engine's criteria
 /// (det S(a) = 0 and max Re(lambda) = 0, critical_distance.hpp).
 
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -38,6 +40,9 @@ struct SweepOptions {
   std::vector<std::pair<std::string, double>> fixed;
   ModelVariant variant = ModelVariant::kEq12;
   int threads = 0;  ///< 0 = all cores. The rows do not depend on it (bit for bit).
+  /// Called after each point with (points done, all points); calls are serialised (never concurrent)
+  /// but may come from any worker thread. Empty: no calls.
+  std::function<void(std::size_t, std::size_t)> progress;
 };
 
 /// One value of the swept parameter. Every value is empty where it does not exist, and `status`
