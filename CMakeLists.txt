@@ -41,7 +41,7 @@ endif()
 
 # ---- install and CMake package -------------------------------------------------------------
 install(DIRECTORY include/liftdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES data/ship_lifts.csv data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/liftdyn)
+install(FILES data/ship_lifts.csv data/lift_template.csv data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/liftdyn)
 install(EXPORT liftdynTargets NAMESPACE liftdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
 configure_package_config_file(cmake/liftdynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/liftdynConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)

@@ -162,7 +162,7 @@ def root_locus(data, out):
         left.plot(re[0], im[0], "o", color=style["color"], ms=3)
         right.plot(a, re, **style)
     for c in summary["crossings"]:
-        left.plot([c["eigenvalue"][0]], [c["eigenvalue"][1]], "k*", ms=10)
+        left.plot([c["re"]], [c["im"]], "k*", ms=10)
         right.axvline(c["a"], color="k", ls=":", lw=1)
         right.annotate(f"branch {c['branch']} crosses at a = {c['a']:.4f} m", (c["a"], 0.0),
                        textcoords="offset points", xytext=(6, 10), fontsize=8)

@@ -1,8 +1,8 @@
 #pragma once
 /// \file commands.hpp
 /// The subcommands of the `liftdyn` program (the fixed interface: docs/cli.md).
-/// Each registers itself on the application; its callback computes everything first and prints the
-/// whole result at once, so an error never leaves a partial result on stdout.
+/// Each registers itself on the application; its callback parses, makes one library call and emits one
+/// Document (output.hpp), so an error never leaves a partial result on stdout.
 
 #include <CLI/CLI.hpp>
 
@@ -18,5 +18,21 @@ void register_coeff_curve_command(CLI::App& app);
 void register_optimize_hd_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
 void register_root_locus_command(CLI::App& app);
+void register_lifts_command(CLI::App& app);
+
+/// Every command above, in the order of `liftdyn --help`.
+inline void register_commands(CLI::App& app) {
+  register_batch_command(app);
+  register_stability_command(app);
+  register_critical_command(app);
+  register_simulate_command(app);
+  register_pendulum_command(app);
+  register_coeff_min_command(app);
+  register_coeff_curve_command(app);
+  register_optimize_hd_command(app);
+  register_sweep_command(app);
+  register_root_locus_command(app);
+  register_lifts_command(app);
+}
 
 }  // namespace liftdyn::cli

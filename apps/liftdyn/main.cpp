@@ -1,51 +1,40 @@
-/// The `liftdyn` command-line program: parses, calls the library, formats. Errors go to stderr as
-/// one line "liftdyn: error: ..." with exit code 2 (bad usage or input) and nothing on stdout.
+/// The `liftdyn` command-line program: parses, calls the library, emits (output.hpp). Errors go to
+/// stderr as one line "liftdyn: error: ..."; exit codes as kExitCodeHelp (docs/cli.md).
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <cstdio>
 #include <exception>
-#include <string>
 
+#include "command_line.hpp"
 #include "commands.hpp"
+#include "output.hpp"
 
 int main(int argc, char** argv) {
+  using namespace liftdyn::cli;
   CLI::App app{
       "liftdyn: dynamic stability of fully balanced hoist vertical ship lifts and anti-sway "
       "planning of crane trolleys"};
   app.require_subcommand(1);
-  liftdyn::cli::register_batch_command(app);
-  liftdyn::cli::register_stability_command(app);
-  liftdyn::cli::register_critical_command(app);
-  liftdyn::cli::register_simulate_command(app);
-  liftdyn::cli::register_pendulum_command(app);
-  liftdyn::cli::register_coeff_min_command(app);
-  liftdyn::cli::register_coeff_curve_command(app);
-  liftdyn::cli::register_optimize_hd_command(app);
-  liftdyn::cli::register_sweep_command(app);
-  liftdyn::cli::register_root_locus_command(app);
+  app.set_version_flag("--version", program_version());
+  app.footer(kExitCodeHelp);
+  register_commands(app);
   try {
-    const auto commands = app.get_subcommands({});
-    const bool known_command =
-        argc > 1 && std::any_of(commands.begin(), commands.end(),
-                                [&](const CLI::App* c) { return c->get_name() == argv[1]; });
-    if (argc > 1 && argv[1][0] != '-' && !known_command) {
-      std::string known;
-      for (const CLI::App* command : commands) known += (known.empty() ? "" : ", ") + command->get_name();
-      std::fprintf(stderr, "liftdyn: error: unknown command '%s' (commands: %s)\n", argv[1], known.c_str());
-      return 2;
+    if (const auto problem = command_word_problem(app, argc, argv)) {
+      std::fprintf(stderr, "liftdyn: error: %s\n", problem->c_str());
+      return kExitUsage;
     }
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "liftdyn: error: %s\n", e.what());
-    return 2;
+    return kExitUsage;
+  } catch (const NumericalFailure& e) {
+    std::fprintf(stderr, "liftdyn: error: %s\n", e.what());
+    return kExitNumerical;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "liftdyn: error: %s\n", e.what());
-    return 2;
+    return kExitUsage;
   }
-  return 0;
+  return kExitOk;
 }

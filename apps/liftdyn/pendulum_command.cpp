@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "liftdyn/crane/manoeuvre.hpp"
+#include "liftdyn/crane/studies.hpp"
 #include "liftdyn/numerics/grid.hpp"
 #include "options.hpp"
 #include "output.hpp"
@@ -23,10 +23,6 @@ namespace liftdyn::cli {
 namespace {
 
 using namespace liftdyn::crane;
-
-/// Rope lengths and trolley speeds of paper 2, Tables 1-2 (the speeds 3, 3.78 and 4.8 km/h).
-constexpr double kTableLengths[] = {6.0, 7.0, 8.0};
-constexpr double kTableSpeeds[] = {5.0 / 6.0, 1.05, 4.0 / 3.0};
 
 /// Options shared by the manoeuvre commands.
 struct ManoeuvreOptions {
@@ -59,6 +55,16 @@ ManoeuvreRequest make_request(const ManoeuvreOptions& o, Task task, Method metho
   return request;
 }
 
+/// The model every pendulum document names (paper 2, Eq. 1 linearised: constant rope length).
+constexpr const char* kPendulumModel = "linear-pendulum";
+
+Document pendulum_document(const std::string& title) {
+  Document d;
+  d.model = kPendulumModel;
+  d.title = title;
+  return d;
+}
+
 // ---- constants -------------------------------------------------------------------------------
 
 struct ConstantsCommand {
@@ -68,27 +74,21 @@ struct ConstantsCommand {
 };
 
 void run_constants(const ConstantsCommand& c) {
-  if (!(std::isfinite(c.T_factor) && c.T_factor > 0.0))
-    throw std::invalid_argument(
-        fmt::format("pendulum constants: --T-factor must be > 0, got {}", c.T_factor));
-  TextTable table{{"L", "V", "C1", "C2", "C3", "C4", "C5", "C6"}, {}};
-  for (const double L : kTableLengths) {
-    const Pendulum p{L};
-    const double T = c.T_factor * p.period();
-    // The conditioning of the boundary-value problem depends on L and T only, not on V.
-    if (!solve_optimal_exact(p, Task::kBrake, 1.0, T).well_conditioned)
-      throw std::invalid_argument(fmt::format(
-          "pendulum constants: --T-factor {} gives T = {:.6g} s for L = {} m: the boundary-value problem is "
-          "ill-conditioned (condition number above {:.0e})",
-          c.T_factor, T, L, kMaxBoundaryConditionNumber));
-    for (const double V : kTableSpeeds) {
-      const IntegrationConstants C = integration_constants(p, parse_task(c.task), V, T);
-      std::vector<std::string> row{format_number(L), format_number(V)};
-      for (int i = 0; i < 6; ++i) row.push_back(format_number(C[i]));
-      table.rows.push_back(row);
-    }
+  const Task task = parse_task(c.task);
+  const std::vector<ConstantsRow> rows = integration_constants_table(c.T_factor, task);
+  Document d =
+      pendulum_document(fmt::format("integration constants of Eqs. (25)-(28), T = {} periods", c.T_factor));
+  d.add("task", "", task_name(task));
+  d.add("T_factor", "-", c.T_factor);
+  Table& table = d.add_table("rows");
+  table.columns = {{"L", "m"}, {"V", "m/s"}};
+  for (int i = 1; i <= 6; ++i) table.columns.push_back({fmt::format("C{}", i), "SI"});
+  for (const ConstantsRow& r : rows) {
+    std::vector<Value> row{r.L, r.V};
+    for (int i = 0; i < 6; ++i) row.push_back(number(r.C[i]));
+    table.add_row(std::move(row));
   }
-  emit(c.format == "csv" ? render_csv(table) : render_table(table));
+  emit(d, parse_format(c.format));
 }
 
 // ---- brake | accelerate ----------------------------------------------------------------------
@@ -100,77 +100,58 @@ struct ManoeuvreCommand {
   double dt = 0.01;
 };
 
-nlohmann::json optimal_details(const Manoeuvre& m) {
-  const Pendulum& p = m.request.pendulum;
-  const OptimalShooting shot = solve_optimal_shooting(p, m.request.task, m.request.V, m.T);
-  const IntegrationConstants C = integration_constants(p, m.request.task, m.request.V, m.T);
-  // Largest difference between the closed form (25)-(28) and the exact solution on the summary grid.
-  const ClosedFormCoefficients cf = closed_form_coefficients(p);
-  double closed_form_deviation = 0.0;
-  for (int i = 0; i <= kSummaryPointsPerPeriod; ++i) {
-    const double t = m.T * i / kSummaryPointsPerPeriod;
-    const CostateVector X = optimal_state_at(m.optimal, t);
-    Eigen::Vector4d exact;
-    exact << X.head<3>(), control_row(p) * X;
-    closed_form_deviation =
-        std::max(closed_form_deviation, (closed_form_basis(p, cf, t) * C - exact).cwiseAbs().maxCoeff());
-  }
-  return {{"condition_number", m.optimal.condition_number},
-          {"constants", std::vector<double>(C.data(), C.data() + 6)},
-          {"closed_form_max_deviation", closed_form_deviation},
-          {"shooting",
-           {{"status", numerics::shooting_status_name(shot.report.status)},
-            {"iterations", shot.report.iterations},
-            {"flow_evaluations", shot.report.flow_evaluations},
-            {"residual_norm", shot.report.residual_norm},
-            {"costate_max_deviation", (shot.solution.initial - m.optimal.initial).cwiseAbs().maxCoeff()},
-            {"cost", optimal_cost(shot.solution)}}}};
+Group optimal_group(const Manoeuvre& m) {
+  const OptimalCrossCheck check = cross_check_optimal(m);
+  const numerics::ShootingResult<6, 3>& report = check.shooting.report;
+  return {{{"condition_number", "-", check.condition_number},
+           {"constants", "SI", Numbers(check.constants.data(), check.constants.data() + 6)},
+           {"closed_form_max_deviation", "SI", check.closed_form_max_deviation},
+           {"shooting", "",
+            Group{{{"status", "", numerics::shooting_status_name(report.status)},
+                   {"iterations", "", std::int64_t{report.iterations}},
+                   {"flow_evaluations", "", std::int64_t{report.flow_evaluations}},
+                   {"residual_norm", "SI", report.residual_norm},
+                   {"costate_max_deviation", "SI", check.costate_max_deviation},
+                   {"cost", "-", check.shooting_cost}}}}}};
+}
+
+/// The summary entries of one manoeuvre (units as docs/cli.md).
+void add_summary(Document& d, const ManoeuvreSummary& s) {
+  d.add("T", "s", s.T);
+  d.add("cost", "-", s.cost);
+  d.add("psi_max", "rad", s.psi_max);
+  d.add("u_peak", "m/s^2", s.u_peak);
+  d.add("residual_psi", "rad", s.residual_psi);
+  d.add("residual_psi_dot", "rad/s", s.residual_psi_dot);
+  d.add("F_max", "N", s.F_max);
 }
 
 void run_manoeuvre(const ManoeuvreCommand& c) {
   const Method method = parse_method(c.method);
   const Manoeuvre m = plan_manoeuvre(make_request(c.options, c.task, method));
   const TrolleyData& trolley = c.options.trolley;
-  if (c.options.format == "csv") {
-    TextTable table{{"t", "psi", "psi_dot", "v", "u", "F_d"}, {}};
-    for (const MotionPoint& q : sample_manoeuvre(m, trolley, c.dt))
-      table.rows.push_back({format_number(q.t), format_number(q.psi), format_number(q.psi_dot),
-                            format_number(q.v), format_number(q.u), format_number(q.F_d)});
-    emit(render_csv(table));
-    return;
-  }
-  const ManoeuvreSummary s = summarize(m, trolley);
-  if (c.options.format == "json") {
-    nlohmann::json j{{"task", task_name(c.task)},
-                     {"method", method_name(method)},
-                     {"L", c.options.L},
-                     {"V", c.options.V},
-                     {"u_max", json_number(c.options.u_max)},
-                     {"T", s.T},
-                     {"cost", s.cost},
-                     {"psi_max", s.psi_max},
-                     {"u_peak", s.u_peak},
-                     {"residual_psi", s.residual_psi},
-                     {"residual_psi_dot", s.residual_psi_dot},
-                     {"F_max", s.F_max},
-                     {"stages", nlohmann::json::array()}};
-    for (const ControlStage& stage : m.stages)
-      j["stages"].push_back({{"duration", stage.duration}, {"u", stage.u}});
-    if (method == Method::kOptimal) j["optimal"] = optimal_details(m);
-    emit(j.dump(2) + "\n");
-    return;
-  }
-  TextTable table{{"quantity", "value", "unit"},
-                  {{"T", format_number(s.T), "s"},
-                   {"cost", format_number(s.cost), "-"},
-                   {"psi_max", format_number(s.psi_max), "rad"},
-                   {"u_peak", format_number(s.u_peak), "m/s^2"},
-                   {"residual_psi", format_number(s.residual_psi), "rad"},
-                   {"residual_psi_dot", format_number(s.residual_psi_dot), "rad/s"},
-                   {"F_max", format_number(s.F_max), "N"}}};
-  emit(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s\n", task_name(c.task),
-                   method_name(method), format_number(c.options.L), format_number(c.options.V)) +
-       render_table(table));
+  Document d =
+      pendulum_document(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s", task_name(c.task),
+                                    method_name(method), c.options.L, c.options.V));
+  Table& trajectory = d.add_table("trajectory");
+  trajectory.show_in_table = false;
+  trajectory.columns = {{"t", "s"},   {"psi", "rad"}, {"psi_dot", "rad/s"},
+                        {"v", "m/s"}, {"u", "m/s^2"}, {"F_d", "N"}};
+  for (const MotionPoint& q : sample_manoeuvre(m, trolley, c.dt))
+    trajectory.add_row({q.t, q.psi, q.psi_dot, q.v, q.u, q.F_d});
+  d.add("task", "", task_name(c.task));
+  d.add("method", "", method_name(method));
+  d.add("L", "m", c.options.L);
+  d.add("V", "m/s", c.options.V);
+  d.add("u_max", "m/s^2", number(c.options.u_max));
+  d.add("m1", "kg", trolley.m1);
+  d.add("m2", "kg", trolley.m2);
+  add_summary(d, summarize(m, trolley));
+  Table& stages = d.add_table("stages");
+  stages.columns = {{"duration", "s"}, {"u", "m/s^2"}};
+  for (const ControlStage& stage : m.stages) stages.add_row({stage.duration, stage.u});
+  if (method == Method::kOptimal) d.add("optimal", "", optimal_group(m));
+  emit(d, parse_format(c.options.format));
 }
 
 // ---- robustness and compare ------------------------------------------------------------------
@@ -182,67 +163,50 @@ struct StudyCommand {
   int steps = 41;
 };
 
-/// One plan per method; optimal at --T or, by default, at T = 2 pi sqrt(L/g) (Table 1's T) and, when
-/// `also_digital_time`, a second optimal plan at T = (3 pi/2) sqrt(L/g) (Table 2's T), so each
-/// paper method has an optimal plan of its own duration beside it.
-std::vector<Manoeuvre> plan_all(const StudyCommand& c, bool also_digital_time) {
-  const Task task = parse_task(c.task);
-  ManoeuvreOptions o = c.options;
-  const bool default_time = !o.T;
-  if (default_time) o.T = Pendulum{o.L}.period();
-  std::vector<Manoeuvre> plans;
-  for (const Method method : kAllMethods) plans.push_back(plan_manoeuvre(make_request(o, task, method)));
-  if (default_time && also_digital_time) {
-    o.T = 0.75 * *o.T;
-    plans.push_back(plan_manoeuvre(make_request(o, task, Method::kOptimal)));
-  }
-  return plans;
+std::vector<Manoeuvre> plan_all(const StudyCommand& c, bool with_table2_time) {
+  return plan_every_method(make_request(c.options, parse_task(c.task), Method::kOptimal), with_table2_time);
 }
 
 void run_robustness(const StudyCommand& c) {
   if (!(std::isfinite(c.error_max) && c.error_max > 0.0 && c.error_max < 1.0))
-    throw std::invalid_argument(
-        fmt::format("pendulum robustness: --error-max must be in (0, 1), got {}", c.error_max));
-  if (c.steps < 2)
-    throw std::invalid_argument(fmt::format("pendulum robustness: --steps must be >= 2, got {}", c.steps));
+    throw std::invalid_argument(fmt::format("--error-max must be in (0, 1), got {}", c.error_max));
   const std::vector<Manoeuvre> plans = plan_all(c, false);
-  TextTable table{{"length_error", "L_true"}, {}};
-  for (const Method method : kAllMethods) table.columns.push_back(method_name(method));
+  Document d = pendulum_document(
+      fmt::format("residual sway amplitude [rad] against the rope-length error, L = {} m, V = {} m/s",
+                  c.options.L, c.options.V));
+  d.add("task", "", c.task);
+  d.add("L", "m", c.options.L);
+  d.add("V", "m/s", c.options.V);
+  d.add("T_optimal", "s", plans[static_cast<std::size_t>(Method::kOptimal)].T);
+  Table& table = d.add_table("rows");
+  table.columns = {{"length_error", "-"}, {"L_true", "m"}};
+  for (const Method method : kAllMethods) table.columns.push_back({method_name(method), "rad"});
   for (int i = 0; i < c.steps; ++i) {
     const double e = numerics::grid_point(-c.error_max, c.error_max, i, c.steps);
-    std::vector<std::string> row{format_number(e), format_number(c.options.L * (1.0 + e))};
-    for (const Manoeuvre& m : plans) row.push_back(format_number(residual_sway(m, e)));
-    table.rows.push_back(row);
+    std::vector<Value> row{e, c.options.L * (1.0 + e)};
+    for (const Manoeuvre& m : plans) row.push_back(number(residual_sway(m, e)));
+    table.add_row(std::move(row));
   }
-  emit(c.options.format == "csv" ? render_csv(table) : render_table(table));
+  emit(d, parse_format(c.options.format));
 }
 
 void run_compare(const StudyCommand& c) {
   const std::vector<Manoeuvre> plans = plan_all(c, true);
   const TrolleyData& trolley = c.options.trolley;
-  TextTable table{
-      {"method", "T", "u_peak", "psi_max", "cost", "F_max", "residual_minus10", "residual_plus10"}, {}};
-  nlohmann::json j = nlohmann::json::array();
+  Document d = pendulum_document(
+      fmt::format("every method side by side, L = {} m, V = {} m/s", c.options.L, c.options.V));
+  d.add("task", "", c.task);
+  d.add("L", "m", c.options.L);
+  d.add("V", "m/s", c.options.V);
+  Table& table = d.add_table("methods");
+  table.columns = {{"method", ""}, {"T", "s"},     {"u_peak", "m/s^2"},         {"psi_max", "rad"},
+                   {"cost", "-"},  {"F_max", "N"}, {"residual_minus10", "rad"}, {"residual_plus10", "rad"}};
   for (const Manoeuvre& m : plans) {
     const ManoeuvreSummary s = summarize(m, trolley);
-    const double minus = residual_sway(m, -0.1);
-    const double plus = residual_sway(m, 0.1);
-    table.rows.push_back({method_name(m.request.method), format_number(s.T), format_number(s.u_peak),
-                          format_number(s.psi_max), format_number(s.cost), format_number(s.F_max),
-                          format_number(minus), format_number(plus)});
-    j.push_back({{"method", method_name(m.request.method)},
-                 {"T", s.T},
-                 {"u_peak", s.u_peak},
-                 {"psi_max", s.psi_max},
-                 {"cost", s.cost},
-                 {"F_max", s.F_max},
-                 {"residual_minus10", minus},
-                 {"residual_plus10", plus}});
+    table.add_row({method_name(m.request.method), s.T, s.u_peak, s.psi_max, s.cost, s.F_max,
+                   number(residual_sway(m, -0.1)), number(residual_sway(m, 0.1))});
   }
-  if (c.options.format == "json")
-    emit(j.dump(2) + "\n");
-  else
-    emit(c.options.format == "csv" ? render_csv(table) : render_table(table));
+  emit(d, parse_format(c.options.format));
 }
 
 void add_study_options(CLI::App* sub, StudyCommand& c) {
@@ -262,10 +226,11 @@ void register_pendulum_command(CLI::App& app) {
   CLI::App* sub =
       pendulum->add_subcommand("constants", "integration constants C1..C6 of Eqs. (25)-(28), Tables 1-2");
   sub->add_option("--T-factor", constants->T_factor, "T = F * 2 pi sqrt(L/g) (1: Table 1, 0.75: Table 2)")
-      ->required();
+      ->required()
+      ->check(positive_finite());
   sub->add_option("--task", constants->task, "brake (default, Tables 1-2) or accelerate")
       ->check(CLI::IsMember({"brake", "accelerate"}));
-  add_format_option(sub, constants->format, {"table", "csv"});
+  add_format_option(sub, constants->format, {"table", "csv", "json"});
   sub->callback([constants] { run_constants(*constants); });
 
   for (const Task task : {Task::kBrake, Task::kAccelerate}) {
@@ -288,8 +253,9 @@ void register_pendulum_command(CLI::App& app) {
   add_study_options(sub, *robustness);
   sub->add_option("--error-max", robustness->error_max, "largest relative length error (default 0.2)");
   sub->add_option("--steps", robustness->steps,
-                  "number of errors from -error-max to +error-max (default 41)");
-  add_format_option(sub, robustness->options.format, {"table", "csv"});
+                  "number of errors from -error-max to +error-max, >= 2 (default 41)")
+      ->check(integer_at_least(2));
+  add_format_option(sub, robustness->options.format, {"table", "csv", "json"});
   sub->callback([robustness] { run_robustness(*robustness); });
 
   auto compare = std::make_shared<StudyCommand>();

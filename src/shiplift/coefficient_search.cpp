@@ -111,7 +111,7 @@ numerics::RootSearchResult b14_root(const LiftParameters& p, const CoefficientSe
 B14RootCheck b14_root_check(const LiftParameters& p, const CoefficientSearchOptions& options) {
   B14RootCheck check;
   check.root = b14_root(p, options);
-  if (check.root.status == RootStatus::kConverged) check.b14_zero = check.root.root;
+  if (check.root.status == numerics::RootStatus::kConverged) check.b14_zero = check.root.root;
   CriticalDistanceOptions critical;
   critical.variant = options.variant;
   check.a_cr_static = a_cr_static(p, critical).value();

@@ -57,4 +57,10 @@ CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod metho
   throw std::invalid_argument("critical-distance method out of range");
 }
 
+CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod method) {
+  const CriticalDistanceOptions matrix;
+  TimeCriticalDistanceOptions time;
+  return critical_distance(p, method, matrix, time);
+}
+
 }  // namespace liftdyn

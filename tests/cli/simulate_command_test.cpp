@@ -108,3 +108,34 @@ TEST(Progress, ShownOnStderrOnlyWhenItIsATerminal) {
 
 }  // namespace
 }  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(Progress, SweepAndBatchShowCountRateAndTimeLeftOnATerminalOnly) {
+  if (std::system("/usr/bin/script -qec true /dev/null >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "no pseudo-terminal can be opened here (or no /usr/bin/script)";
+  }
+  for (const std::string arguments :
+       {"sweep --lift GouPitan2 --param t2 --from 1 --to 5 --steps 2000 --format csv",
+        "batch --format csv"}) {
+    const std::string command =
+        "/usr/bin/script -qec '" + std::string(LIFTDYN_CLI) + " " + arguments + " >/dev/null' /dev/null";
+    std::string terminal;
+    if (FILE* pipe = popen(command.c_str(), "r")) {
+      char buffer[4096];
+      for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) terminal.append(buffer, n);
+      pclose(pipe);
+    }
+    const std::string label = arguments.substr(0, arguments.find(' ')) + ": ";
+    EXPECT_NE(terminal.find(label), std::string::npos) << arguments << ": " << terminal;
+    EXPECT_NE(terminal.find("/s, about "), std::string::npos) << arguments << ": " << terminal;
+    EXPECT_NE(terminal.find(" s left)"), std::string::npos) << arguments << ": " << terminal;
+    const auto piped = run_cli(arguments);
+    EXPECT_EQ(piped.exit_code, 0);
+    EXPECT_TRUE(piped.err.empty()) << piped.err;
+  }
+}
+
+}  // namespace
+}  // namespace liftdyn

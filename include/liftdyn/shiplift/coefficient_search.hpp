@@ -109,7 +109,7 @@ numerics::RootSearchResult b14_root(const LiftParameters& p, const CoefficientSe
 /// det S(a) = 0 (a_cr_static(), the same model variant). Since b14 = det(-A) = det S / det M (file
 /// comment), the two agree to the root finders' tolerance.
 struct B14RootCheck {
-  RootSearchResult root;                      ///< b14_root().
+  numerics::RootSearchResult root;                      ///< b14_root().
   std::optional<double> b14_zero;             ///< root.root when it converged [m].
   std::optional<double> a_cr_static;          ///< a_cr_static() when found [m].
   std::optional<double> relative_difference;  ///< |b14_zero - a_cr_static| / a_cr_static [-] when both exist.

@@ -81,7 +81,9 @@ CriticalMethod parse_critical_method(const std::string& text);
 
 /// The critical distance by `method`: `matrix` configures kStatic and kEigen, `time` configures kTime.
 CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod method,
-                                   const CriticalDistanceOptions& matrix = {},
-                                   const TimeCriticalDistanceOptions& time = {});
+                                   const CriticalDistanceOptions& matrix,
+                                   const TimeCriticalDistanceOptions& time);
+/// The same with the default options of each method.
+CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod method);
 
 }  // namespace liftdyn
