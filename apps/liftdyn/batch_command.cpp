@@ -22,13 +22,13 @@ std::optional<double> published(const LiftRecord& r, const std::string& key) {
   return it->second;
 }
 
-/// Status of a printed formula's value: "ok", or "no_real_value" where it has none (or overflows).
+/// Status of a printed formula's value: "ok", or "no-real-value" where it has none (or overflows).
 std::string formula_status(const std::optional<double>& v) {
-  return v && std::isfinite(*v) ? "ok" : "no_real_value";
+  return v && std::isfinite(*v) ? "ok" : "no-real-value";
 }
 
 std::string time_status(bool computed, const std::optional<double>& v) {
-  return !computed ? "not_computed" : (v ? "found" : "not_found");
+  return !computed ? "not-computed" : (v ? "found" : "not-found");
 }
 
 const std::vector<Column> kColumns = {
@@ -94,8 +94,8 @@ void run(const BatchCommand& command) {
                    formula_status(row.a_cr_eq18),
                    formula_status(row.a_prime_eq23),
                    formula_status(a_dprime),
-                   critical_status_name(row.a_cr_static.status),
-                   critical_status_name(row.a_cr_eigen.status),
+                   enum_name(row.a_cr_static.status),
+                   enum_name(row.a_cr_eigen.status),
                    time_status(options.time_domain, row.a_cr_time_damped),
                    time_status(options.time_domain, row.a_cr_time_undamped),
                    number(pub_a_cr),

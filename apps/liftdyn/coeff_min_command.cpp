@@ -41,12 +41,11 @@ void run(const CoeffMinCommand& command) {
   table.columns = {{"i", ""},          {"min", "1/s^i"}, {"argmin", "m"},
                    {"scale", "1/s^i"}, {"status", ""},   {"evaluations", ""}};
   for (const CoefficientMinimum& m : minima) {
-    table.add_row({std::int64_t{m.i}, m.min, m.argmin, m.scale,
-                   numerics::search_status_name(m.summary.status),
+    table.add_row({std::int64_t{m.i}, m.min, m.argmin, m.scale, enum_name(m.summary.status),
                    std::int64_t{m.summary.global_evaluations + m.summary.local_evaluations}});
   }
   d.add("b14_root", "m", number(check.b14_zero));
-  d.add("b14_root_status", "", check.b14_zero ? "converged" : "not_found");
+  d.add("b14_root_status", "", enum_name(check.root.status));
   d.add("a_cr_static", "m", number(check.a_cr_static));
   d.add("root_relative_difference", "-", number(check.relative_difference));
   d.notes = {"b_i in SI units [1/s^i], monic (the normalisation of `stability`); paper 1's printed minima",

@@ -22,7 +22,7 @@ void run(const CriticalCommand& command) {
   const LiftTable table = command.lift.load();
   const LiftRecord& record = table.find(command.lift.lift);
   const LiftParameters p = command.undamped ? record.parameters.undamped() : record.parameters;
-  const CriticalMethod method = parse_critical_method(command.method);
+  const CriticalMethod method = parse_enum<CriticalMethod>(command.method);
   CriticalDistanceOptions matrix;
   matrix.variant = command.lift.variant();
   TimeCriticalDistanceOptions time;
@@ -40,12 +40,12 @@ void run(const CriticalCommand& command) {
   progress.clear();
 
   Document d = command.lift.document(table);
-  d.title = fmt::format("critical distance of {} by {}", p.name, critical_method_name(method));
+  d.title = fmt::format("critical distance of {} by {}", p.name, enum_name(method));
   d.add("lift", "", p.name);
-  d.add("method", "", critical_method_name(method));
+  d.add("method", "", enum_name(method));
   d.add("damped", "", !command.undamped);
   d.add("a_cr", "m", number(c.value()));
-  d.add("status", "", critical_status_name(c.status));
+  d.add("status", "", enum_name(c.status));
   d.add("evaluations", "", std::int64_t{c.evaluations});
   d.add("integrator", "",
         method == CriticalMethod::kTime ? Value(command.integrator.integrator) : Value(nullptr));

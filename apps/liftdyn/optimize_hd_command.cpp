@@ -33,7 +33,7 @@ std::vector<Entry> optimum_entries(const HdOptimum& o) {
   }
   // A failed search has no optimum: its K, R and KKT data are null.
   const bool found = o.summary.status != numerics::SearchStatus::kFailed;
-  return {{"criterion", "", hd_criterion_name(o.criterion)},
+  return {{"criterion", "", enum_name(o.criterion)},
           {"active_bounds", "", active},
           {"H", "m", number(o.H)},
           {"d", "m", number(o.d)},
@@ -42,7 +42,7 @@ std::vector<Entry> optimum_entries(const HdOptimum& o) {
           {"R", "m", found ? number(o.R) : Value()},
           {"kkt", "",
            found ? Value(Group{{{"H", "", kkt_group(o.kkt[0])}, {"d", "", kkt_group(o.kkt[1])}}}) : Value()},
-          {"status", "", numerics::search_status_name(o.summary.status)},
+          {"status", "", enum_name(o.summary.status)},
           {"evaluations", "", std::int64_t{o.summary.global_evaluations + o.summary.local_evaluations}}};
 }
 
@@ -78,7 +78,7 @@ void run(const OptimizeHdCommand& command) {
   for (const HdOptimum* o : {&design.eq18, &design.exact}) {
     if (o->summary.status == numerics::SearchStatus::kFailed && !d.numerical_failure)
       d.numerical_failure = fmt::format("the {} search found no optimum in the box: {}",
-                                        hd_criterion_name(o->criterion), o->summary.brief_report());
+                                        enum_name(o->criterion), o->summary.brief_report());
   }
   emit(d, parse_format(command.format));
 }

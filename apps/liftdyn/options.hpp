@@ -21,7 +21,7 @@ struct LiftsFileOptions {
   /// Replaces every lift's gammas by the modal-damping rule with this ratio (with_modal_damping()).
   std::optional<double> damping_ratio;
   LiftTable load() const;
-  ModelVariant variant() const { return parse_model_variant(model); }
+  ModelVariant variant() const { return parse_enum<ModelVariant>(model); }
   /// A document for this model, with `lifts_file` and (when given) `damping_ratio` entries.
   Document document(const LiftTable& table) const;
 };

@@ -74,11 +74,11 @@ struct ConstantsCommand {
 };
 
 void run_constants(const ConstantsCommand& c) {
-  const Task task = parse_task(c.task);
+  const Task task = parse_enum<crane::Task>(c.task);
   const std::vector<ConstantsRow> rows = integration_constants_table(c.T_factor, task);
   Document d =
       pendulum_document(fmt::format("integration constants of Eqs. (25)-(28), T = {} periods", c.T_factor));
-  d.add("task", "", task_name(task));
+  d.add("task", "", enum_name(task));
   d.add("T_factor", "-", c.T_factor);
   Table& table = d.add_table("rows");
   table.columns = {{"L", "m"}, {"V", "m/s"}};
@@ -107,7 +107,7 @@ Group optimal_group(const Manoeuvre& m) {
            {"constants", "SI", Numbers(check.constants.data(), check.constants.data() + 6)},
            {"closed_form_max_deviation", "SI", check.closed_form_max_deviation},
            {"shooting", "",
-            Group{{{"status", "", numerics::shooting_status_name(report.status)},
+            Group{{{"status", "", enum_name(report.status)},
                    {"iterations", "", std::int64_t{report.iterations}},
                    {"flow_evaluations", "", std::int64_t{report.flow_evaluations}},
                    {"residual_norm", "SI", report.residual_norm},
@@ -127,20 +127,19 @@ void add_summary(Document& d, const ManoeuvreSummary& s) {
 }
 
 void run_manoeuvre(const ManoeuvreCommand& c) {
-  const Method method = parse_method(c.method);
+  const Method method = parse_enum<crane::Method>(c.method);
   const Manoeuvre m = plan_manoeuvre(make_request(c.options, c.task, method));
   const TrolleyData& trolley = c.options.trolley;
-  Document d =
-      pendulum_document(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s", task_name(c.task),
-                                    method_name(method), c.options.L, c.options.V));
+  Document d = pendulum_document(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s",
+                                             enum_name(c.task), enum_name(method), c.options.L, c.options.V));
   Table& trajectory = d.add_table("trajectory");
   trajectory.show_in_table = false;
   trajectory.columns = {{"t", "s"},   {"psi", "rad"}, {"psi_dot", "rad/s"},
                         {"v", "m/s"}, {"u", "m/s^2"}, {"F_d", "N"}};
   for (const MotionPoint& q : sample_manoeuvre(m, trolley, c.dt))
     trajectory.add_row({q.t, q.psi, q.psi_dot, q.v, q.u, q.F_d});
-  d.add("task", "", task_name(c.task));
-  d.add("method", "", method_name(method));
+  d.add("task", "", enum_name(c.task));
+  d.add("method", "", enum_name(method));
   d.add("L", "m", c.options.L);
   d.add("V", "m/s", c.options.V);
   d.add("u_max", "m/s^2", number(c.options.u_max));
@@ -164,7 +163,8 @@ struct StudyCommand {
 };
 
 std::vector<Manoeuvre> plan_all(const StudyCommand& c, bool with_table2_time) {
-  return plan_every_method(make_request(c.options, parse_task(c.task), Method::kOptimal), with_table2_time);
+  return plan_every_method(make_request(c.options, parse_enum<crane::Task>(c.task), Method::kOptimal),
+                           with_table2_time);
 }
 
 void run_robustness(const StudyCommand& c) {
@@ -180,7 +180,7 @@ void run_robustness(const StudyCommand& c) {
   d.add("T_optimal", "s", plans[static_cast<std::size_t>(Method::kOptimal)].T);
   Table& table = d.add_table("rows");
   table.columns = {{"length_error", "-"}, {"L_true", "m"}};
-  for (const Method method : kAllMethods) table.columns.push_back({method_name(method), "rad"});
+  for (const Method method : kAllMethods) table.columns.push_back({enum_name(method), "rad"});
   for (int i = 0; i < c.steps; ++i) {
     const double e = numerics::grid_point(-c.error_max, c.error_max, i, c.steps);
     std::vector<Value> row{e, c.options.L * (1.0 + e)};
@@ -203,7 +203,7 @@ void run_compare(const StudyCommand& c) {
                    {"cost", "-"},  {"F_max", "N"}, {"residual_minus10", "rad"}, {"residual_plus10", "rad"}};
   for (const Manoeuvre& m : plans) {
     const ManoeuvreSummary s = summarize(m, trolley);
-    table.add_row({method_name(m.request.method), s.T, s.u_peak, s.psi_max, s.cost, s.F_max,
+    table.add_row({enum_name(m.request.method), s.T, s.u_peak, s.psi_max, s.cost, s.F_max,
                    number(residual_sway(m, -0.1)), number(residual_sway(m, 0.1))});
   }
   emit(d, parse_format(c.options.format));
@@ -237,7 +237,7 @@ void register_pendulum_command(CLI::App& app) {
     auto command = std::make_shared<ManoeuvreCommand>();
     command->task = task;
     sub =
-        pendulum->add_subcommand(task_name(task), task == Task::kBrake ? "brake from V to rest (Eq. 7)"
+        pendulum->add_subcommand(enum_name(task), task == Task::kBrake ? "brake from V to rest (Eq. 7)"
                                                                        : "accelerate from rest to V (Eq. 6)");
     sub->add_option("--method", command->method, "adaptive, digital, optimal, zv, zvd or ei")->required();
     add_manoeuvre_options(sub, command->options,

@@ -49,11 +49,11 @@ void run(const RootLocusCommand& command) {
                        {"im", "1/s"},  {"dominant_dof", ""}, {"brent_evaluations", ""}};
   for (const auto& c : locus.crossings) {
     crossings.add_row({std::int64_t{c.branch}, c.a, c.direction > 0 ? "destabilising" : "stabilising",
-                       c.eigenvalue.real(), c.eigenvalue.imag(), dof_name(c.dominant_dof),
+                       c.eigenvalue.real(), c.eigenvalue.imag(), enum_name(c.dominant_dof),
                        std::int64_t{c.refinement.evaluations}});
   }
   d.add("a_cr_eigen", "m", number(eigen.value()));
-  d.add("a_cr_eigen_status", "", critical_status_name(eigen.status));
+  d.add("a_cr_eigen_status", "", enum_name(eigen.status));
   emit(d, parse_format(command.format));
 }
 

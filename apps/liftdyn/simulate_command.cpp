@@ -29,9 +29,9 @@ void run(const SimulateCommand& command) {
   const Simulation s =
       simulate(state_matrix(p, command.a, command.lift.variant()), initial_state(command.q0), options);
   if (s.summary.failed()) {
-    throw NumericalFailure(
-        fmt::format("simulate: the {} integrator gave up ({}): {}", command.integrator.integrator,
-                    numerics::integration_status_name(s.summary.status), s.summary.message));
+    throw NumericalFailure(fmt::format("simulate: the {} integrator gave up ({}): {}",
+                                       command.integrator.integrator, enum_name(s.summary.status),
+                                       s.summary.message));
   }
   Document d = command.lift.document(lifts);
   d.title = fmt::format("time response of {} at a = {} m", p.name, command.a);
@@ -39,12 +39,12 @@ void run(const SimulateCommand& command) {
   d.add("a", "m", command.a);
   d.add("damped", "", !command.undamped);
   d.add("integrator", "", command.integrator.integrator);
-  d.add("integration_status", "", numerics::integration_status_name(s.summary.status));
+  d.add("integration_status", "", enum_name(s.summary.status));
   d.add("steps", "", std::int64_t{s.summary.steps});
   Table& table = d.add_table("trajectory");
   table.columns = {{"t", "s"}};
   for (int i = 0; i < kNumDof; ++i)
-    table.columns.push_back({dof_name(static_cast<Dof>(i)), i < static_cast<int>(Dof::kY1) ? "rad" : "m"});
+    table.columns.push_back({enum_name(static_cast<Dof>(i)), i < static_cast<int>(Dof::kY1) ? "rad" : "m"});
   table.rows.reserve(s.t.size());
   for (std::size_t k = 0; k < s.t.size(); ++k) {
     std::vector<Value> row{s.t[k]};
@@ -76,7 +76,7 @@ void register_simulate_command(CLI::App& app) {
   command->q0(static_cast<int>(Dof::kAlpha)) = kPaperInitialAlpha;
   command->q0(static_cast<int>(Dof::kTheta)) = kPaperInitialTheta;
   for (int i = 0; i < kNumDof; ++i) {
-    const std::string name = dof_name(static_cast<Dof>(i));
+    const std::string name = enum_name(static_cast<Dof>(i));
     sub->add_option("--" + name + "0", command->q0(i),
                     "initial " + name + (i < static_cast<int>(Dof::kY1) ? " [rad]" : " [m]") + ", at rest")
         ->capture_default_str();

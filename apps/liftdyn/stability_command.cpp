@@ -38,8 +38,8 @@ void run(const StabilityCommand& command) {
   d.add("b14_determinant_mismatch", "-", report.b14_determinant_mismatch);
   d.add("sign_changes", "", std::int64_t{report.sign_changes});
   d.add("hurwitz_positive", "", report.hurwitz.all_positive);
-  d.add("verdict", "", verdict_name(report.verdict));
-  d.add("hurwitz_verdict", "", verdict_name(report.hurwitz_verdict));
+  d.add("verdict", "", enum_name(report.verdict));
+  d.add("hurwitz_verdict", "", enum_name(report.hurwitz_verdict));
   d.add("verdicts_agree", "", report.verdicts_agree);
   Table& modes_table = d.add_table("modes");
   modes_table.columns = {{"mode", ""},           {"re", "1/s"},
@@ -48,7 +48,7 @@ void run(const StabilityCommand& command) {
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const Mode& m = modes[i];
     modes_table.add_row({static_cast<std::int64_t>(i + 1), m.eigenvalue.real(), m.eigenvalue.imag(),
-                         m.natural_frequency, m.damping_ratio, dof_name(m.dominant_dof)});
+                         m.natural_frequency, m.damping_ratio, enum_name(m.dominant_dof)});
   }
   Table& hurwitz = d.add_table("hurwitz_determinants");
   hurwitz.columns = {

@@ -46,7 +46,7 @@ std::vector<Manoeuvre> plan_every_method(const ManoeuvreRequest& request, bool w
 OptimalCrossCheck cross_check_optimal(const Manoeuvre& m) {
   if (m.request.method != Method::kOptimal)
     throw std::invalid_argument(std::string("the cross-checks are for the optimal method, got ") +
-                                method_name(m.request.method));
+                                enum_name(m.request.method));
   const Pendulum& p = m.request.pendulum;
   OptimalCrossCheck check;
   check.condition_number = m.optimal.condition_number;

@@ -18,29 +18,6 @@ CriticalDistance a_cr_eq18_distance(const LiftParameters& p) {
   return c;
 }
 
-const char* critical_method_name(CriticalMethod method) {
-  switch (method) {
-    case CriticalMethod::kEq18:
-      return "eq18";
-    case CriticalMethod::kStatic:
-      return "static";
-    case CriticalMethod::kEigen:
-      return "eigen";
-    case CriticalMethod::kTime:
-      return "time";
-  }
-  return "?";
-}
-
-CriticalMethod parse_critical_method(const std::string& text) {
-  for (const CriticalMethod m :
-       {CriticalMethod::kEq18, CriticalMethod::kStatic, CriticalMethod::kEigen, CriticalMethod::kTime}) {
-    if (text == critical_method_name(m)) return m;
-  }
-  throw std::invalid_argument("critical-distance method must be eq18, static, eigen or time, got '" + text +
-                              "'");
-}
-
 CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod method,
                                    const CriticalDistanceOptions& matrix,
                                    const TimeCriticalDistanceOptions& time) {

@@ -180,7 +180,7 @@ TEST(Output, ValuesThatCannotBeComputedAreEmptyWithAStatusNeverInf) {
       const Json j = Json::parse(r.out);
       EXPECT_NEAR(j["lifts"][0]["dev_a_cr_eq18_pct"].get<double>(), -100.0, 1e-9);
       EXPECT_TRUE(j["lifts"][1]["a_prime_eq23"].is_null());
-      EXPECT_EQ(j["lifts"][1]["a_prime_eq23_status"], "no_real_value");
+      EXPECT_EQ(j["lifts"][1]["a_prime_eq23_status"], "no-real-value");
       EXPECT_TRUE(j["lifts"][1]["dev_a_prime_pct"].is_null());
     }
   }

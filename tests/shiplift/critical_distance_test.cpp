@@ -90,8 +90,7 @@ TEST(CriticalDistance, TimeMethodMatchesEigenForBothModelVariants) {
     eigen_options.variant = variant;
     const CriticalDistance t = a_cr_time(p, time);
     ASSERT_EQ(t.status, CriticalStatus::kFound) << t.message;
-    EXPECT_TRUE(test::RelNear(t.a_cr, a_cr_eigen(p, eigen_options).a_cr, 2e-3))
-        << model_variant_name(variant);
+    EXPECT_TRUE(test::RelNear(t.a_cr, a_cr_eigen(p, eigen_options).a_cr, 2e-3)) << enum_name(variant);
     EXPECT_GT(t.evaluations, 10);  // bracket search + bisection from a0 to 1 mm: 17 runs of 500 s
     EXPECT_NE(t.message.find("time domain"), std::string::npos) << t.message;
   }
@@ -122,9 +121,9 @@ TEST(CriticalMethod, DispatchIsTheDirectCallAndNamesRoundTrip) {
   EXPECT_EQ(eq18.evaluations, 0);
   for (const CriticalMethod m :
        {CriticalMethod::kEq18, CriticalMethod::kStatic, CriticalMethod::kEigen, CriticalMethod::kTime}) {
-    EXPECT_EQ(parse_critical_method(critical_method_name(m)), m);
+    EXPECT_EQ(parse_enum<CriticalMethod>(enum_name(m)), m);
   }
-  EXPECT_THROW(parse_critical_method("magic"), std::invalid_argument);
+  EXPECT_THROW(parse_enum<CriticalMethod>("magic"), std::invalid_argument);
 }
 
 TEST(CriticalMethod, Eq18WithoutARealValueIsAFailedStatusNotAnException) {

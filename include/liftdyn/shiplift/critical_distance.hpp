@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/numerics/root_finding.hpp"
 #include "liftdyn/shiplift/divergence.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
@@ -22,7 +23,6 @@ enum class CriticalStatus {
   kUnstableAtMaximum,  ///< Not stable even at a = a_max: no critical distance in (0, a_max].
   kFailed,             ///< The root finder did not converge or met a non-finite value.
 };
-const char* critical_status_name(CriticalStatus status);
 
 struct CriticalDistance {
   CriticalStatus status = CriticalStatus::kFailed;
@@ -74,10 +74,6 @@ enum class CriticalMethod {
   kEigen,   ///< a_cr_eigen(): max Re(lambda) = 0.
   kTime,    ///< a_cr_time(): the divergence bisection of paper 1, Sec. 4.
 };
-/// "eq18", "static", "eigen", "time".
-const char* critical_method_name(CriticalMethod method);
-/// Parses a method name; throws std::invalid_argument naming the text and the four names.
-CriticalMethod parse_critical_method(const std::string& text);
 
 /// The critical distance by `method`: `matrix` configures kStatic and kEigen, `time` configures kTime.
 CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod method,
@@ -85,5 +81,28 @@ CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod metho
                                    const TimeCriticalDistanceOptions& time);
 /// The same with the default options of each method.
 CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod method);
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of CriticalStatus (enum_names.hpp).
+template <>
+struct EnumNames<CriticalStatus> {
+  static constexpr const char* kWhat = "critical-distance status";
+  static constexpr std::array kEntries{std::pair{CriticalStatus::kFound, "found"},
+                                       std::pair{CriticalStatus::kNoCrossing, "no-crossing"},
+                                       std::pair{CriticalStatus::kUnstableAtMaximum, "unstable-at-maximum"},
+                                       std::pair{CriticalStatus::kFailed, "failed"}};
+};
+
+/// Names of CriticalMethod (enum_names.hpp): the values of `critical --method`.
+template <>
+struct EnumNames<CriticalMethod> {
+  static constexpr const char* kWhat = "critical-distance method";
+  static constexpr std::array kEntries{
+      std::pair{CriticalMethod::kEq18, "eq18"}, std::pair{CriticalMethod::kStatic, "static"},
+      std::pair{CriticalMethod::kEigen, "eigen"}, std::pair{CriticalMethod::kTime, "time"}};
+};
 
 }  // namespace liftdyn
