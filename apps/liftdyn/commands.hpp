@@ -19,6 +19,7 @@ void register_optimize_hd_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
 void register_root_locus_command(CLI::App& app);
 void register_lifts_command(CLI::App& app);
+void register_report_command(CLI::App& app);
 
 /// Every command above, in the order of `liftdyn --help`.
 inline void register_commands(CLI::App& app) {
@@ -33,6 +34,7 @@ inline void register_commands(CLI::App& app) {
   register_sweep_command(app);
   register_root_locus_command(app);
   register_lifts_command(app);
+  register_report_command(app);
 }
 
 }  // namespace liftdyn::cli

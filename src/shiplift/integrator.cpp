@@ -18,6 +18,8 @@ LtiResult rk45_integrate_lti(const LtiProblem& problem, const numerics::Rk45Opti
   const bool grid = problem.output_step > 0.0 && observer;
   const StateMatrix& A = problem.A;
   auto rhs = [&A](double, const StateVector& state, StateVector& dxdt) { dxdt.noalias() = A * state; };
+  const StateMatrix abs_a = problem.rounding_bound();
+  auto rounding = [&abs_a](const StateVector& x_abs, StateVector& r) { r.noalias() = abs_a * x_abs; };
   const long points = grid ? numerics::time_grid_size(problem.t_end, problem.output_step) : 0;
   long next = 1;
   bool threshold_reached = false;
@@ -31,18 +33,36 @@ LtiResult rk45_integrate_lti(const LtiProblem& problem, const numerics::Rk45Opti
         return false;
       }
     }
-    threshold_reached = problem.stop_norm(step.x_end()) >= problem.stop_threshold;
+    threshold_reached = problem.stop_reached(step.x_end());
     return !threshold_reached;
   };
-  result.summary = numerics::rk45_integrate(rhs, 0.0, problem.t_end, x, options, on_step);
+  result.summary = numerics::rk45_integrate(rhs, 0.0, problem.t_end, x, options, on_step, rounding);
   if (threshold_reached) {
     result.summary.message =
         fmt::format("stop threshold {:g} reached at t = {} s after {} steps", problem.stop_threshold,
                     result.summary.t_final, result.summary.steps);
+  } else if (result.summary.status == numerics::IntegrationStatus::kNonFiniteState &&
+             problem.x0.allFinite()) {
+    // A finite A maps a finite state to a finite one unless the values leave the range of double.
+    result.summary.status = numerics::IntegrationStatus::kOverflow;
+    result.summary.message =
+        fmt::format("the state overflows the range of double after t = {} s", result.summary.t_final);
   } else if (observer_stopped) {
     result.summary.message = fmt::format("stopped by the observer at t = {} s", result.summary.t_final);
   }
   return result;
+}
+
+void IntegratorOptions::validate() const {
+  switch (kind) {
+    case IntegratorKind::kRk45:
+      return rk45.validate();
+    case IntegratorKind::kCvode:
+      return cvode.validate();
+    case IntegratorKind::kExact:
+      return exact.validate();
+  }
+  throw std::invalid_argument("IntegratorOptions: unknown integrator kind");
 }
 
 LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& options,

@@ -37,7 +37,7 @@ std::optional<LtiResult> start_lti_run(const LtiProblem& problem, const LtiObser
     return finished(numerics::IntegrationStatus::kNonFiniteState, "non-finite initial state at t = 0");
   if (problem.output_step > 0.0 && observer && !observer(0.0, problem.x0))
     return finished(numerics::IntegrationStatus::kStopped, "stopped by the observer at t = 0");
-  if (problem.stop_norm(problem.x0) >= problem.stop_threshold)
+  if (problem.stop_reached(problem.x0))
     return finished(numerics::IntegrationStatus::kStopped, "stop threshold reached at t = 0");
   if (problem.t_end == 0.0)
     return finished(numerics::IntegrationStatus::kSuccess, "nothing to do: t_end = 0");

@@ -105,6 +105,21 @@ TEST(CriticalDistance, TimeMethodReportsARunFailure) {
   EXPECT_NE(t.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << t.message;
 }
 
+TEST(CriticalDistance, Eq18ResultCarriesTheFormulaOrItsFailure) {
+  const LiftParameters p = test::bundled_lifts().find("GouPitan2").parameters;
+  const CriticalDistance c = a_cr_eq18_result(p);
+  ASSERT_EQ(c.status, CriticalStatus::kFound);
+  EXPECT_EQ(c.value(), a_cr_eq18(p));
+  EXPECT_EQ(c.message, "Eq. (18) as printed: a_cr = 18.243241 m");
+  LiftParameters q = p;
+  q.t2 = 1e3;  // the radicand of Eq. (18) turns negative
+  ASSERT_FALSE(a_cr_eq18(q));
+  const CriticalDistance none = a_cr_eq18_result(q);
+  EXPECT_EQ(none.status, CriticalStatus::kFailed);
+  EXPECT_FALSE(none.value());
+  EXPECT_EQ(none.message, "Eq. (18) has no real value");
+}
+
 }  // namespace
 }  // namespace liftdyn
 
@@ -132,7 +147,7 @@ TEST(CriticalMethod, Eq18WithoutARealValueIsAFailedStatusNotAnException) {
   p.t1 = 0.0;
   p.t2 = 0.0;
   ASSERT_FALSE(a_cr_eq18(p).has_value());
-  const CriticalDistance c = a_cr_eq18_distance(p);
+  const CriticalDistance c = a_cr_eq18_result(p);
   EXPECT_EQ(c.status, CriticalStatus::kFailed);
   EXPECT_FALSE(c.value().has_value());
   EXPECT_NE(c.message.find("no real value"), std::string::npos);

@@ -51,6 +51,10 @@ CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOpti
 /// marginally stable): the largest root of the spectral abscissa on (0, a_max].
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
 
+/// Eq. (18) as printed (design_formulas.hpp) as a CriticalDistance: found with its value, or failed
+/// where the formula has no real value; evaluations = 0. The `eq18` method of `liftdyn critical`.
+CriticalDistance a_cr_eq18_result(const LiftParameters& p);
+
 /// Options of a_cr_time.
 struct TimeCriticalDistanceOptions {
   DivergenceBisectionOptions bisection;  ///< Rule (500 s, growth factor), integrator, 1 mm tolerance.
@@ -63,13 +67,9 @@ struct TimeCriticalDistanceOptions {
 /// Uses the damping of `p` as given (pass p.undamped() for the undamped model). evaluations = runs.
 CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOptions& options = {});
 
-/// Eq. (18) as printed, as a CriticalDistance: kFound with its value, kFailed where the printed formula
-/// has no real value (design_formulas.hpp). evaluations = 0.
-CriticalDistance a_cr_eq18_distance(const LiftParameters& p);
-
 /// The four ways to a critical distance.
 enum class CriticalMethod {
-  kEq18,    ///< a_cr_eq18_distance(): Eq. (18) as printed.
+  kEq18,    ///< a_cr_eq18_result(): Eq. (18) as printed.
   kStatic,  ///< a_cr_static(): det S(a) = 0.
   kEigen,   ///< a_cr_eigen(): max Re(lambda) = 0.
   kTime,    ///< a_cr_time(): the divergence bisection of paper 1, Sec. 4.
