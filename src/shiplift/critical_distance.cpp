@@ -59,6 +59,7 @@ const char* critical_status_name(CriticalStatus status) {
 
 CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOptions& options) {
   p.validate();
+  options.validate();
   // g < 0 where det S > 0 (stable side, large a): the sign convention of numerics::find_largest_root().
   auto g = [&](double a) { return -assemble_second_order(p, a, options.variant).S.determinant(); };
   return from_search(numerics::find_largest_root(g, options.search), options.search, "det S(a) = 0");
@@ -66,6 +67,7 @@ CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOpti
 
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options) {
   p.validate();
+  options.validate();
   const bool undamped = p.gamma1 == 0.0 && p.gamma2 == 0.0 && p.gamma3 == 0.0;
   auto g = [&](double a) {
     const ComplexStateVector lambda = eigenvalues(state_matrix(p, a, options.variant));

@@ -1,12 +1,20 @@
 // The time-domain method of critical_distance.hpp (paper 1, Sec. 4).
 #include <fmt/format.h>
 
+#include <stdexcept>
+
 #include "liftdyn/shiplift/critical_distance.hpp"
 
 namespace liftdyn {
 
+void TimeCriticalDistanceOptions::validate() const {
+  bisection.validate();
+  if (!x0.allFinite()) throw std::invalid_argument("time-domain critical distance: x0 must be finite");
+}
+
 CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOptions& options) {
   p.validate();
+  options.validate();
   const DivergenceBisection b = bisect_divergence(
       [&](double a) { return state_matrix(p, a, options.variant); }, options.x0, p.a0, options.bisection);
   CriticalDistance c;
@@ -25,6 +33,7 @@ CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOp
       c.status = CriticalStatus::kUnstableAtMaximum;
       break;
     case BisectionStatus::kFailed:
+    case BisectionStatus::kMaxRuns:
       c.status = CriticalStatus::kFailed;
       break;
   }

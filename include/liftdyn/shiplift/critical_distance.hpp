@@ -40,6 +40,9 @@ struct CriticalDistance {
 struct CriticalDistanceOptions {
   numerics::RootSearchOptions search;
   ModelVariant variant = ModelVariant::kEq12;
+
+  /// The search options' validate() (the variant is an enum).
+  void validate() const { search.validate(); }
 };
 
 /// The largest root of det S(a) on (0, a_max], S the stiffness matrix of Eqs. (12): below it the
@@ -56,6 +59,9 @@ struct TimeCriticalDistanceOptions {
   DivergenceBisectionOptions bisection;  ///< Rule (500 s, growth factor), integrator, 1 mm tolerance.
   ModelVariant variant = ModelVariant::kEq12;
   StateVector x0 = paper_initial_state();  ///< Initial disturbance, paper 1, Sec. 4.
+
+  /// The bisection's validate() and a finite x0; throws std::invalid_argument.
+  void validate() const;
 };
 
 /// The time-domain critical distance of paper 1, Sec. 4: the smallest a whose run from x0 does not
