@@ -62,7 +62,7 @@ void run(const CriticalCommand& command) {
         nlohmann::json{{"lift", p.name},
                        {"method", command.method},
                        {"model", command.lift.model},
-                       {"damped", !command.undamped},
+                       {"damped", p.damped()},
                        {"a_cr", json_number(a_cr)},
                        {"status", critical_status_name(c.status)},
                        {"evaluations", c.evaluations},
@@ -74,7 +74,7 @@ void run(const CriticalCommand& command) {
     return;
   }
   emit(fmt::format("lift {}, method {}, model {}, {}: a_cr = {} m\n{}\n", p.name, command.method,
-                   command.lift.model, command.undamped ? "undamped" : "damped",
+                   command.lift.model, p.damped() ? "damped" : "undamped",
                    a_cr ? format_number(*a_cr) : "none", c.message));
 }
 

@@ -54,7 +54,7 @@ void run(const StabilityCommand& command) {
     const nlohmann::json out = {{"lift", p.name},
                                 {"a", command.a},
                                 {"model", command.lift.model},
-                                {"damped", !command.undamped},
+                                {"damped", p.damped()},
                                 {"eigenvalues", eig},
                                 {"spectral_abscissa", report.spectral_abscissa},
                                 {"coefficients", coefficients},
@@ -71,7 +71,7 @@ void run(const StabilityCommand& command) {
     return;
   }
   std::string text = fmt::format("lift {} at a = {} m, model {}, {}\n\n", p.name, format_number(command.a),
-                                 command.lift.model, command.undamped ? "undamped" : "damped");
+                                 command.lift.model, p.damped() ? "damped" : "undamped");
   TextTable mode_table;
   mode_table.columns = {"mode", "re [1/s]", "im [1/s]", "omega_n [rad/s]", "zeta [-]", "dominant"};
   for (std::size_t i = 0; i < modes.size(); ++i) {

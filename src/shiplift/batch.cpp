@@ -26,8 +26,7 @@ BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& option
     row.a_cr_time_damped = a_cr_time(p, time).value();
     row.a_cr_time_undamped = a_cr_time(p.undamped(), time).value();
   }
-  row.stable_at_a0 =
-      spectral_verdict(eigenvalues(state_matrix(p, p.a0, options.variant))) == Verdict::kStable;
+  row.stable_at_a0 = spectral_verdict(state_matrix(p, p.a0, options.variant)) == Verdict::kStable;
   return row;
 }
 

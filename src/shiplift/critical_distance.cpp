@@ -68,16 +68,23 @@ CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOpti
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options) {
   p.validate();
   options.validate();
-  const bool undamped = p.gamma1 == 0.0 && p.gamma2 == 0.0 && p.gamma3 == 0.0;
-  auto g = [&](double a) {
-    const ComplexStateVector lambda = eigenvalues(state_matrix(p, a, options.variant));
-    const double sigma = spectral_abscissa(lambda);
-    if (!undamped) return sigma;
-    // The stable undamped model is marginal: accept Re <= tol, the band of spectral_verdict().
-    return sigma - marginal_band(lambda);
+  // max_i (Re lambda_i + side * bound_i): side +1 tests "stable", -1 "not unstable".
+  auto criterion = [&](double a, double side) {
+    const StateMatrix A = state_matrix(p, a, options.variant);
+    const ComplexStateVector lambda = eigenvalues(A);
+    return (lambda.real() + side * eigenvalue_error_bounds(A, lambda)).maxCoeff();
   };
-  return from_search(numerics::find_largest_root(g, options.search), options.search,
-                     undamped ? "max Re(lambda) <= tol (undamped)" : "max Re(lambda) = 0");
+  const Verdict at_max = spectral_verdict(state_matrix(p, options.search.a_max, options.variant));
+  const bool marginal = at_max == Verdict::kMarginal;
+  const double side = marginal ? -1.0 : 1.0;
+  CriticalDistance c = from_search(
+      numerics::find_largest_root([&](double a) { return criterion(a, side); }, options.search),
+      options.search,
+      marginal ? "max Re(lambda) - bound = 0 (marginal: some mode undamped, never asymptotically stable)"
+               : "max Re(lambda) + bound = 0");
+  c.marginal = marginal;
+  ++c.evaluations;
+  return c;
 }
 
 }  // namespace liftdyn

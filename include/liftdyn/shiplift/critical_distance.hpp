@@ -29,6 +29,11 @@ struct CriticalDistance {
   double a_cr = 0.0;    ///< [m]; meaningful only when status == kFound.
   int evaluations = 0;  ///< Determinants or eigen decompositions computed.
   std::string message;  ///< One line for people: what was found, or why not.
+  /// a_cr_eigen only: the model is at best marginally stable (some mode keeps |Re lambda| within its
+  /// error bound at a_max: all gammas zero, or gamma1 = gamma3 = 0 with gamma2 > 0, which leaves the
+  /// symmetric modes undamped). It is then never asymptotically stable, and a_cr is the boundary between
+  /// unstable and marginal (bounded, not decaying) responses: verdict `marginal` above it.
+  bool marginal = false;
 
   /// a_cr [m] when status == kFound, empty otherwise.
   std::optional<double> value() const {
@@ -49,9 +54,12 @@ struct CriticalDistanceOptions {
 /// static stiffness has a negative direction (divergence); det S > 0 is required at a_max.
 CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOptions& options = {});
 
-/// The smallest a above which every eigenvalue of A(a) has Re < 0 (damped model), or Re <= tol
-/// (tol of spectral_verdict(), when gamma1 = gamma2 = gamma3 = 0 and the stable model is only
-/// marginally stable): the largest root of the spectral abscissa on (0, a_max].
+/// The critical distance of spectral_verdict(): the smallest a above which the verdict is that of a =
+/// a_max. Stable there: the largest root of max_i (Re lambda_i + bound_i) (every eigenvalue certainly in
+/// the left half-plane above it, so a0 > a_cr_eigen exactly when spectral_verdict(A(a0)) is stable, up to
+/// the 1e-13 root tolerance). Marginal there: `marginal` is set and the root is that of max_i (Re
+/// lambda_i - bound_i) (no eigenvalue certainly in the right half-plane). Unstable there:
+/// kUnstableAtMaximum. bound_i: eigenvalue_error_bounds().
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
 
 /// Options of a_cr_time.
