@@ -37,9 +37,9 @@ void run(const SimulateCommand& command) {
         s.summary.message));
   }
   if (s.summary.failed()) {
-    throw std::runtime_error(
-        fmt::format("simulate: {} integrator failed ({}): {}", command.integrator.integrator,
-                    numerics::integration_status_name(s.summary.status), s.summary.message));
+    throw std::runtime_error(fmt::format("simulate: {} integrator failed ({}): {}",
+                                         command.integrator.integrator, enum_name(s.summary.status),
+                                         s.summary.message));
   }
   if (s.stopped_on_divergence) std::fprintf(stderr, "liftdyn: simulate: %s\n", s.summary.message.c_str());
   TextTable table;
@@ -79,7 +79,7 @@ void register_simulate_command(CLI::App& app) {
   command->q0(static_cast<int>(Dof::kAlpha)) = kPaperInitialAlpha;
   command->q0(static_cast<int>(Dof::kTheta)) = kPaperInitialTheta;
   for (int i = 0; i < kNumDof; ++i) {
-    const std::string name = dof_name(static_cast<Dof>(i));
+    const std::string name = enum_name(static_cast<Dof>(i));
     sub->add_option("--" + name + "0", command->q0(i),
                     "initial " + name + (i < static_cast<int>(Dof::kY1) ? " [rad]" : " [m]") + ", at rest")
         ->capture_default_str();

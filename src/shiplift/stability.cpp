@@ -208,18 +208,6 @@ HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b,
   return h;
 }
 
-const char* verdict_name(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::kStable:
-      return "stable";
-    case Verdict::kMarginal:
-      return "marginal";
-    case Verdict::kUnstable:
-      return "unstable";
-  }
-  return "?";
-}
-
 StateVector eigenvalue_error_bounds(const StateMatrix& A, const ComplexStateVector& lambda) {
   if (!A.allFinite())
     throw std::invalid_argument("eigenvalue error bounds: the state matrix has non-finite entries");

@@ -106,9 +106,9 @@ TEST(Cvode, OptionsAndNamesAreChecked) {
   bad = CvodeOptions{};
   bad.max_step = 0.0;
   EXPECT_THROW(bad.validate(), std::invalid_argument);
-  EXPECT_EQ(parse_cvode_method("adams"), CvodeMethod::kAdams);
-  EXPECT_STREQ(cvode_method_name(CvodeMethod::kBdf), "bdf");
-  EXPECT_THROW(parse_cvode_method("rk4"), std::invalid_argument);
+  EXPECT_EQ(parse_enum<CvodeMethod>("adams"), CvodeMethod::kAdams);
+  EXPECT_STREQ(enum_name(CvodeMethod::kBdf), "bdf");
+  EXPECT_THROW(parse_enum<CvodeMethod>("rk4"), std::invalid_argument);
 }
 
 }  // namespace

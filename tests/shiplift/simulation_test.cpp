@@ -82,10 +82,9 @@ TEST(Simulation, EveryIntegratorCarriesADivergingLiftToTheEnd) {
       options.integrator.kind = kind;
       const Simulation s = simulate(A, paper_initial_state(), options);
       ASSERT_EQ(s.summary.status, numerics::IntegrationStatus::kSuccess)
-          << integrator_kind_name(kind) << " at a = " << a << ": " << s.summary.message;
+          << enum_name(kind) << " at a = " << a << ": " << s.summary.message;
       ASSERT_EQ(s.x.size(), 501u);
-      EXPECT_TRUE(test::RelNear(s.x.back()(alpha), exact.x.back()(alpha), 1e-4))
-          << integrator_kind_name(kind);
+      EXPECT_TRUE(test::RelNear(s.x.back()(alpha), exact.x.back()(alpha), 1e-4)) << enum_name(kind);
     }
   }
 }
@@ -101,7 +100,7 @@ TEST(Simulation, StopOnDivergenceEndsWhereThePitchNormDoubles) {
     const Simulation s = simulate(state_matrix(p, 16.0), x0, options);
     EXPECT_TRUE(s.stopped_on_divergence) << s.summary.message;
     EXPECT_EQ(s.summary.status, numerics::IntegrationStatus::kStopped);
-    EXPECT_NEAR(s.summary.t_final, 26.7, 0.15) << integrator_kind_name(kind);
+    EXPECT_NEAR(s.summary.t_final, 26.7, 0.15) << enum_name(kind);
     EXPECT_NE(s.summary.message.find("stopped on divergence at t = "), std::string::npos);
     // Every row but the last (the exact propagator's stop step is a grid point) is below the threshold.
     for (std::size_t k = 0; k + 1 < s.x.size(); ++k)
@@ -141,7 +140,7 @@ TEST(Simulation, AHugeButFiniteResponseIsNotStoppedAndAnOverflowIsSaidSo) {
     options.t_end = 1000.0;
     const Simulation overflow = simulate(state_matrix(p, 1.0), initial_state(q0), options);
     EXPECT_EQ(overflow.summary.status, numerics::IntegrationStatus::kOverflow)
-        << integrator_kind_name(kind) << ": " << overflow.summary.message;
+        << enum_name(kind) << ": " << overflow.summary.message;
     EXPECT_TRUE(overflow.summary.failed());
     EXPECT_GT(overflow.summary.t_final, 400.0);
     EXPECT_LT(overflow.x.size(), 10001u);

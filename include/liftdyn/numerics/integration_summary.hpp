@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
+
 namespace liftdyn::numerics {
 
 /// How an integration ended.
@@ -19,28 +21,6 @@ enum class IntegrationStatus {
   /// long); t_final and the final state are the last finite ones.
   kOverflow,
 };
-
-/// "success", "stopped", "step-size-underflow", "max-steps", "non-finite-state", "solver-failure",
-/// "overflow".
-inline const char* integration_status_name(IntegrationStatus status) {
-  switch (status) {
-    case IntegrationStatus::kSuccess:
-      return "success";
-    case IntegrationStatus::kStopped:
-      return "stopped";
-    case IntegrationStatus::kStepSizeUnderflow:
-      return "step-size-underflow";
-    case IntegrationStatus::kMaxSteps:
-      return "max-steps";
-    case IntegrationStatus::kNonFiniteState:
-      return "non-finite-state";
-    case IntegrationStatus::kSolverFailure:
-      return "solver-failure";
-    case IntegrationStatus::kOverflow:
-      return "overflow";
-  }
-  return "unknown";
-}
 
 /// Counters and outcome of one integration run.
 struct IntegrationSummary {
@@ -59,3 +39,21 @@ struct IntegrationSummary {
 };
 
 }  // namespace liftdyn::numerics
+
+namespace liftdyn {
+
+/// Names of numerics::IntegrationStatus (enum_names.hpp).
+template <>
+struct EnumNames<numerics::IntegrationStatus> {
+  static constexpr const char* kWhat = "integration status";
+  static constexpr std::array kEntries{
+      std::pair{numerics::IntegrationStatus::kSuccess, "success"},
+      std::pair{numerics::IntegrationStatus::kStopped, "stopped"},
+      std::pair{numerics::IntegrationStatus::kStepSizeUnderflow, "step-size-underflow"},
+      std::pair{numerics::IntegrationStatus::kMaxSteps, "max-steps"},
+      std::pair{numerics::IntegrationStatus::kNonFiniteState, "non-finite-state"},
+      std::pair{numerics::IntegrationStatus::kSolverFailure, "solver-failure"},
+      std::pair{numerics::IntegrationStatus::kOverflow, "overflow"}};
+};
+
+}  // namespace liftdyn

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/shiplift/lti_problem.hpp"
 
 namespace liftdyn {
@@ -16,11 +17,6 @@ enum class CvodeMethod {
   kBdf,    ///< Backward differentiation formulas, orders 1-5 (CV_BDF), for stiff problems.
   kAdams,  ///< Adams-Moulton, orders 1-12 (CV_ADAMS), for non-stiff problems.
 };
-
-/// "bdf" or "adams".
-const char* cvode_method_name(CvodeMethod method);
-/// Parses "bdf" / "adams"; throws std::invalid_argument naming the value otherwise.
-CvodeMethod parse_cvode_method(const std::string& text);
 
 /// Options of cvode_integrate.
 struct CvodeOptions {
@@ -57,5 +53,17 @@ struct CvodeOptions {
 /// std::invalid_argument.
 LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options,
                           const LtiObserver& observer = {});
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of CvodeMethod (enum_names.hpp).
+template <>
+struct EnumNames<CvodeMethod> {
+  static constexpr const char* kWhat = "CVODE method";
+  static constexpr std::array kEntries{std::pair{CvodeMethod::kBdf, "bdf"},
+                                       std::pair{CvodeMethod::kAdams, "adams"}};
+};
 
 }  // namespace liftdyn

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/shiplift/types.hpp"
 
 namespace liftdyn {
@@ -92,7 +93,6 @@ inline constexpr double kMarginalRelativeTolerance = 1e-10;
 StateVector eigenvalue_error_bounds(const StateMatrix& A, const ComplexStateVector& lambda);
 
 enum class Verdict { kStable, kMarginal, kUnstable };
-const char* verdict_name(Verdict verdict);
 
 /// Verdict from the eigenvalues and their error bounds: unstable when some Re(lambda_i) > bound_i
 /// (certainly in the right half-plane), else marginal when some |Re(lambda_i)| <= bound_i (the
@@ -130,5 +130,18 @@ struct StabilityReport {
   bool verdicts_agree = false;
 };
 StabilityReport analyze_stability(const StateMatrix& A);
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of Verdict (enum_names.hpp).
+template <>
+struct EnumNames<Verdict> {
+  static constexpr const char* kWhat = "verdict";
+  static constexpr std::array kEntries{std::pair{Verdict::kStable, "stable"},
+                                       std::pair{Verdict::kMarginal, "marginal"},
+                                       std::pair{Verdict::kUnstable, "unstable"}};
+};
 
 }  // namespace liftdyn
