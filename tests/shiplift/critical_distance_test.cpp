@@ -146,20 +146,22 @@ TEST(CriticalDistance, AModeLeftUndampedIsMarginalNotUnstable) {
   const CriticalDistance undamped = a_cr_eigen(p.undamped());
   EXPECT_TRUE(undamped.marginal);
   EXPECT_TRUE(test::RelNear(undamped.a_cr, a_cr_static(p).a_cr, 1e-6));
-  TEST(CriticalDistance, Eq18ResultCarriesTheFormulaOrItsFailure) {
-    const LiftParameters p = test::bundled_lifts().find("GouPitan2").parameters;
-    const CriticalDistance c = a_cr_eq18_result(p);
-    ASSERT_EQ(c.status, CriticalStatus::kFound);
-    EXPECT_EQ(c.value(), a_cr_eq18(p));
-    EXPECT_EQ(c.message, "Eq. (18) as printed: a_cr = 18.243241 m");
-    LiftParameters q = p;
-    q.t2 = 1e3;  // the radicand of Eq. (18) turns negative
-    ASSERT_FALSE(a_cr_eq18(q));
-    const CriticalDistance none = a_cr_eq18_result(q);
-    EXPECT_EQ(none.status, CriticalStatus::kFailed);
-    EXPECT_FALSE(none.value());
-    EXPECT_EQ(none.message, "Eq. (18) has no real value");
-  }
+}
+
+TEST(CriticalDistance, Eq18ResultCarriesTheFormulaOrItsFailure) {
+  const LiftParameters p = test::bundled_lifts().find("GouPitan2").parameters;
+  const CriticalDistance c = a_cr_eq18_result(p);
+  ASSERT_EQ(c.status, CriticalStatus::kFound);
+  EXPECT_EQ(c.value(), a_cr_eq18(p));
+  EXPECT_EQ(c.message, "Eq. (18) as printed: a_cr = 18.243241 m");
+  LiftParameters q = p;
+  q.t2 = 1e3;  // the radicand of Eq. (18) turns negative
+  ASSERT_FALSE(a_cr_eq18(q));
+  const CriticalDistance none = a_cr_eq18_result(q);
+  EXPECT_EQ(none.status, CriticalStatus::kFailed);
+  EXPECT_FALSE(none.value());
+  EXPECT_EQ(none.message, "Eq. (18) has no real value");
+}
 
 }  // namespace
 }  // namespace liftdyn
