@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Paper 1's Figs. 3-7 and the root locus in a: runs the liftdyn CLI into docs/figures/data/*.csv, then
+# Paper 1's Figs. 3-7, the root locus in a and the uncertainty figures (docs/uncertainty.md): runs the liftdyn CLI into docs/figures/data/*.csv, then
 # draws docs/figures/*.png with Debian's matplotlib (/usr/bin/python3, not a pyenv python).
 # Usage: scripts/figures.sh [path/to/liftdyn]   (default: the first liftdyn under build*/)
 set -euo pipefail
@@ -49,3 +49,12 @@ done
 "${LIFTDYN}" root-locus --lift GouPitan2 --from 5 --to 40 --steps 141 --format json >"${DATA}/root_locus.json"
 
 /usr/bin/python3 scripts/plot_figures.py "${DATA}" docs/figures
+
+# docs/uncertainty.md: tornado of elasticities, a_cr histogram, Sobol indices (GouPitan2).
+SPEC=data/uncertainty_example.csv
+N_REQUIRED=1.9
+"${LIFTDYN}" sensitivity --lift GouPitan2 --format csv >"${DATA}/sensitivity_goupitan2.csv"
+"${LIFTDYN}" uncertainty --lift GouPitan2 --spec "${SPEC}" --samples 1000000 --seed 1 --n-required "${N_REQUIRED}" \
+  --format csv >"${DATA}/uncertainty_goupitan2.csv"
+"${LIFTDYN}" sobol --lift GouPitan2 --spec "${SPEC}" --samples 100000 --seed 1 --format csv >"${DATA}/sobol_goupitan2.csv"
+/usr/bin/python3 scripts/plot_uncertainty.py "${DATA}" docs/figures 36.2 "${N_REQUIRED}"

@@ -2,7 +2,7 @@
 """Figures of docs/uncertainty.md from the CSV output of `liftdyn sensitivity`, `uncertainty` and `sobol`.
 
 Usage: plot_uncertainty.py DATA_DIR FIGURE_DIR A0 N_REQUIRED
-(scripts/uncertainty_figures.sh runs the commands and then this script).
+(scripts/figures.sh runs the commands and then this script).
 """
 import csv
 import sys

@@ -107,3 +107,31 @@ TEST(CriticalDistance, TimeMethodReportsARunFailure) {
 
 }  // namespace
 }  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(CriticalDistance, EigenFromTheStaticRootAgreesWithTheBracketingSearch) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    for (const bool undamped : {false, true}) {
+      for (const ModelVariant v : {ModelVariant::kEq12, ModelVariant::kAppendixA}) {
+        SCOPED_TRACE(record.parameters.name + (undamped ? " undamped" : " damped"));
+        const LiftParameters p = undamped ? record.parameters.undamped() : record.parameters;
+        CriticalDistanceOptions options;
+        options.variant = v;
+        const CriticalDistance fast = a_cr_eigen(p, options), search = a_cr_eigen_search(p, options);
+        ASSERT_EQ(fast.status, CriticalStatus::kFound);
+        ASSERT_EQ(search.status, CriticalStatus::kFound);
+        EXPECT_EQ(fast.evaluations, options.eigen_probes);  // no fall-back: certified by 5 spectra
+        EXPECT_GT(search.evaluations, 15);
+        EXPECT_TRUE(test::RelNear(fast.a_cr, search.a_cr, 1e-12));
+      }
+    }
+  }
+  CriticalDistanceOptions bad;
+  bad.eigen_probes = 0;
+  EXPECT_THROW(a_cr_eigen(test::goupitan(), bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace liftdyn
