@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
   clang-format python3 python3-numpy python3-scipy python3-matplotlib
+  python3-dev pybind11-dev python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

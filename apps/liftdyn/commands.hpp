@@ -21,5 +21,6 @@ void register_root_locus_command(CLI::App& app);
 void register_uncertainty_command(CLI::App& app);
 void register_sobol_command(CLI::App& app);
 void register_sensitivity_command(CLI::App& app);
+void register_report_command(CLI::App& app);
 
 }  // namespace liftdyn::cli

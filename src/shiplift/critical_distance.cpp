@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "liftdyn/shiplift/static_criterion.hpp"
 
@@ -45,20 +46,6 @@ CriticalDistance from_search(const numerics::RootSearchResult& r, const numerics
 }
 
 }  // namespace
-
-const char* critical_status_name(CriticalStatus status) {
-  switch (status) {
-    case CriticalStatus::kFound:
-      return "found";
-    case CriticalStatus::kNoCrossing:
-      return "no_crossing";
-    case CriticalStatus::kUnstableAtMaximum:
-      return "unstable_at_maximum";
-    case CriticalStatus::kFailed:
-      return "failed";
-  }
-  return "?";
-}
 
 CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOptions& options) {
   p.validate();
@@ -142,6 +129,15 @@ CriticalDistance a_cr_eigen_search(const LiftParameters& p, const CriticalDistan
   auto g = [&](double a) { return stability_margin(p, a, options.variant, undamped); };
   return from_search(numerics::find_largest_root(g, options.search), options.search,
                      eigen_criterion(undamped));
+}
+
+CriticalDistance a_cr_eq18_result(const LiftParameters& p) {
+  CriticalDistance c;
+  const std::optional<double> a = a_cr_eq18(p);
+  c.status = a ? CriticalStatus::kFound : CriticalStatus::kFailed;
+  c.a_cr = a.value_or(0.0);
+  c.message = a ? fmt::format("Eq. (18) as printed: a_cr = {:.6f} m", *a) : "Eq. (18) has no real value";
+  return c;
 }
 
 }  // namespace liftdyn

@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "internal/argument_checks.hpp"
+#include "internal/lti_run_start.hpp"
 
 namespace liftdyn {
 
@@ -15,8 +16,8 @@ void ExactPropagatorOptions::validate() const {
 
 LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOptions& options,
                           const LtiObserver& observer) {
-  problem.validate("propagate_exact");
   options.validate();
+  if (auto finished = detail::start_lti_run(problem, observer, "propagate_exact")) return *finished;
   LtiResult result;
   numerics::IntegrationSummary& summary = result.summary;
   StateVector& x = result.x_final;
@@ -27,19 +28,13 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
     summary.message = std::move(message);
     return result;
   };
-  if (!x.allFinite())
-    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0, "non-finite initial state at t = 0");
   const bool grid = problem.output_step > 0.0 && observer;
   const double h = problem.output_step > 0.0 ? problem.output_step : options.step;
-  if (grid && !observer(0.0, x))
-    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stopped by the observer at t = 0");
-  if (problem.stop_norm(x) >= problem.stop_threshold)
-    return finish(numerics::IntegrationStatus::kStopped, 0.0, "stop threshold reached at t = 0");
 
   const StateMatrix phi = (problem.A * h).exp();
   if (!phi.allFinite())
-    return finish(numerics::IntegrationStatus::kNonFiniteState, 0.0,
-                  fmt::format("exp(A h) is not finite for h = {} s", h));
+    return finish(numerics::IntegrationStatus::kOverflow, 0.0,
+                  fmt::format("exp(A h) overflows the range of double for h = {} s", h));
   const long full_steps = numerics::time_grid_size(problem.t_end, h) - 1;
   StateVector next;
   double t = 0.0;
@@ -57,13 +52,13 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
     }
     ++summary.steps;
     if (!next.allFinite())
-      return finish(numerics::IntegrationStatus::kNonFiniteState, t_prev,
-                    fmt::format("non-finite state at t = {} s", t));
+      return finish(numerics::IntegrationStatus::kOverflow, t_prev,
+                    fmt::format("the state overflows the range of double after t = {} s", t_prev));
     x = next;
     if (grid && !remainder && !observer(t, x))
       return finish(numerics::IntegrationStatus::kStopped, t,
                     fmt::format("stopped by the observer at t = {} s", t));
-    if (problem.stop_norm(x) >= problem.stop_threshold)
+    if (problem.stop_reached(x))
       return finish(numerics::IntegrationStatus::kStopped, t,
                     fmt::format("stop threshold {:g} reached at t = {} s after {} steps",
                                 problem.stop_threshold, t, summary.steps));

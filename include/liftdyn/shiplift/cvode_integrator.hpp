@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/shiplift/lti_problem.hpp"
 
 namespace liftdyn {
@@ -15,11 +16,6 @@ enum class CvodeMethod {
   kBdf,    ///< Backward differentiation formulas, orders 1-5 (CV_BDF), for stiff problems.
   kAdams,  ///< Adams-Moulton, orders 1-12 (CV_ADAMS), for non-stiff problems.
 };
-
-/// "bdf" or "adams".
-const char* cvode_method_name(CvodeMethod method);
-/// Parses "bdf" / "adams"; throws std::invalid_argument naming the value otherwise.
-CvodeMethod parse_cvode_method(const std::string& text);
 
 /// Options of cvode_integrate.
 struct CvodeOptions {
@@ -46,11 +42,24 @@ struct CvodeOptions {
 };
 
 /// Integrates the problem with CVODE. CVODE's error flags come back as statuses with CVODE's own
-/// message: CV_TOO_MUCH_WORK is kMaxSteps, a non-finite state or derivative is kNonFiniteState, every
-/// other failure (CV_TOO_MUCH_ACC, CV_ERR_FAILURE, CV_CONV_FAILURE, ...) is kSolverFailure; nothing is
-/// printed. Summary: steps = CVODE steps, rejected_steps = error-test failures, rhs_evaluations = f
-/// evaluations. Invalid problems or options throw std::invalid_argument.
+/// message: CV_TOO_MUCH_WORK is kMaxSteps, a state or derivative that leaves the range of double (from a
+/// finite state) is kOverflow, a non-finite x0 kNonFiniteState, every other failure (CV_TOO_MUCH_ACC,
+/// CV_ERR_FAILURE, CV_CONV_FAILURE, ...) is kSolverFailure; nothing is printed. Summary: steps = CVODE steps,
+/// rejected_steps = error-test failures, rhs_evaluations = f evaluations. Invalid problems or options throw
+/// std::invalid_argument.
 LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options,
                           const LtiObserver& observer = {});
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of CvodeMethod (enum_names.hpp).
+template <>
+struct EnumNames<CvodeMethod> {
+  static constexpr const char* kWhat = "CVODE method";
+  static constexpr std::array kEntries{std::pair{CvodeMethod::kBdf, "bdf"},
+                                       std::pair{CvodeMethod::kAdams, "adams"}};
+};
 
 }  // namespace liftdyn

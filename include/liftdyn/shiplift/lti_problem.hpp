@@ -32,8 +32,26 @@ struct LtiProblem {
   /// Throws std::invalid_argument("<caller>: t_end must be finite and >= 0, got -1") for the first bad
   /// field; `caller` names the function that received the problem.
   void validate(const char* caller) const;
-  /// ||x||_w with the stop weights.
-  double stop_norm(const StateVector& x) const { return std::sqrt(x.cwiseAbs2().dot(stop_weights)); }
+  /// gamma_n |A| with gamma_n = n u / (1 - n u), n = 14, u = 2^-53: the rounding of the computed product
+  /// A x is at most rounding_bound() |x| componentwise (Higham, Accuracy and Stability of Numerical
+  /// Algorithms, 2nd ed., Eq. 3.11) [1/s]. The integrators keep their error weights above it.
+  StateMatrix rounding_bound() const {
+    constexpr double u = 0.5 * std::numeric_limits<double>::epsilon();
+    return (kNumStates * u / (1.0 - kNumStates * u)) * A.cwiseAbs();
+  }
+  /// ||x||_w with the stop weights, computed without overflow or underflow (scaled by the largest
+  /// sqrt(w_j) |x_j|): infinite only when the norm itself exceeds the range of double.
+  double stop_norm(const StateVector& x) const {
+    const StateVector scaled = (stop_weights.cwiseSqrt().array() * x.array()).matrix();
+    const double largest = scaled.cwiseAbs().maxCoeff();
+    if (!(largest > 0.0) || !std::isfinite(largest)) return largest;
+    return largest * (scaled / largest).norm();
+  }
+  /// True when the run must stop at x: a finite stop_threshold and ||x||_w >= stop_threshold (an
+  /// infinite threshold never stops a run, not even a state whose norm overflows).
+  bool stop_reached(const StateVector& x) const {
+    return std::isfinite(stop_threshold) && stop_norm(x) >= stop_threshold;
+  }
 };
 
 /// Called with (t [s], x(t)) at every output grid point; returns false to stop the run (kStopped).

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "liftdyn/numerics/determinant.hpp"
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model_inputs.hpp"
 #include "liftdyn/shiplift/types.hpp"
@@ -26,11 +27,6 @@ enum class ModelVariant {
   /// 1 + t2 in C4, C5, C7 and a t2 K / 2 in C11, C15).
   kAppendixA,
 };
-
-/// "eq12" or "appendix-a".
-const char* model_variant_name(ModelVariant variant);
-/// Parses "eq12" / "appendix-a"; throws std::invalid_argument naming the value otherwise.
-ModelVariant parse_model_variant(const std::string& text);
 
 /// The second-order form M q'' + D q' + S q = 0, q = [phi1, phi2, alpha, theta, y1, y2, y3].
 struct SecondOrderSystem {
@@ -136,5 +132,17 @@ numerics::SquareArray<T, static_cast<std::size_t>(kNumStates)> state_matrix_of(
   }
   return A;
 }
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of ModelVariant (enum_names.hpp).
+template <>
+struct EnumNames<ModelVariant> {
+  static constexpr const char* kWhat = "model";
+  static constexpr std::array kEntries{std::pair{ModelVariant::kEq12, "eq12"},
+                                       std::pair{ModelVariant::kAppendixA, "appendix-a"}};
+};
 
 }  // namespace liftdyn
