@@ -131,7 +131,7 @@ TemplateValues paper1_design_values(const ReportContext& context) {
   v["crossing_a"] = fixed(c.a, 7);
   v["crossing_kind"] = std::abs(c.eigenvalue.imag()) == 0.0 ? "a real eigenvalue" : "a complex pair";
   v["crossing_direction"] = c.direction < 0 ? "stabilising as a grows" : "destabilising as a grows";
-  v["crossing_dof"] = dof_name(c.dominant_dof);
+  v["crossing_dof"] = enum_name(c.dominant_dof);
   v["crossing_vs_static"] =
       sci(std::abs(c.a - context.row(kPublishedLift).a_cr_static.value().value()) / c.a, 0);
   const ComplexStateVector above = eigenvalues(state_matrix(gp, 1.05 * c.a));

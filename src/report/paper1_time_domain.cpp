@@ -147,7 +147,7 @@ TemplateValues paper1_time_domain_values(const ReportContext& context) {
   v["sigma_pub_damped"] = fmt::format("{:+.3f}", sigma_at(p, pub_damped));
   v["sigma_pub_undamped"] = fmt::format("{:+.3f}", sigma_at(p.undamped(), pub_damped));
   v["pub_damped_doubling_time"] = fmt::format("{:.0f} s", at_pub.integration.summary.t_final);
-  v["pub_damped_verdict"] = run_verdict_name(at_pub.verdict);
+  v["pub_damped_verdict"] = enum_name(at_pub.verdict);
   // Item 3: damped against undamped.
   v["gp_damped_minus_undamped"] = mm(gp[0][0].a_cr - gp[1][0].a_cr);
   v["pub_damped_minus_undamped"] = fmt::format("{:.0f} cm", 100.0 * (pub_damped - pub_undamped));
@@ -176,13 +176,13 @@ TemplateValues paper1_time_domain_values(const ReportContext& context) {
   for (const auto& [key, lift, b] :
        {std::tuple{"fig8_verdicts", p, gp[0][2]}, {"fig9_verdicts", p.undamped(), gp[1][2]}}) {
     const double a_cr = std::round(b.a_cr * 1e4) / 1e4;
-    v[key] = fmt::format("{} below and {} above", run_verdict_name(run_at(lift, a_cr - 0.01).verdict),
-                         run_verdict_name(run_at(lift, a_cr + 0.01).verdict));
+    v[key] = fmt::format("{} below and {} above", enum_name(run_at(lift, a_cr - 0.01).verdict),
+                         enum_name(run_at(lift, a_cr + 0.01).verdict));
   }
   for (const auto& [key, lift, damping] :
        {std::tuple{"fig8_paper_verdicts", p, "damped"}, {"fig9_paper_verdicts", p.undamped(), "undamped"}}) {
     const auto verdict = [&](const char* which) {
-      return run_verdict_name(
+      return enum_name(
           run_at(lift, context.pub(fmt::format("p1.sec4.{}_{}", which, damping))).verdict);
     };
     const std::string below = verdict("a_diverging"), at = verdict("a_cr");
