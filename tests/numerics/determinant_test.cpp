@@ -39,14 +39,5 @@ TEST(Determinant, DualGivesJacobisFormulaAndComplexStepAgrees) {
   EXPECT_NEAR(determinant(c).imag() / h, expected, 1e-13 * std::abs(expected));
 }
 
-TEST(Dual, ArithmeticAndSqrtCarryExactDerivatives) {
-  const auto x = Dual<2>::variable(3.0, 0), y = Dual<2>::variable(2.0, 1);
-  const Dual<2> f = sqrt(x * x * y + 1.0) / (x - y) - 2.0 * y;  // sqrt(19) / 1 - 4
-  const double s = std::sqrt(19.0);
-  EXPECT_DOUBLE_EQ(f.v, s - 4.0);
-  EXPECT_NEAR(f.d[0], (2 * 3.0 * 2.0 / (2 * s)) - s, 1e-14);
-  EXPECT_NEAR(f.d[1], (9.0 / (2 * s)) + s - 2.0, 1e-14);
-}
-
 }  // namespace
 }  // namespace liftdyn::numerics

@@ -139,7 +139,8 @@ TEST(CriticalDistance, EigenFromTheStaticRootAgreesWithTheBracketingSearch) {
         ASSERT_EQ(search.status, CriticalStatus::kFound);
         EXPECT_EQ(fast.evaluations, options.eigen_probes);  // no fall-back: certified by 5 spectra
         EXPECT_GT(search.evaluations, 15);
-        EXPECT_TRUE(test::RelNear(fast.a_cr, search.a_cr, 1e-12));
+        EXPECT_TRUE(
+            test::RelNear(fast.a_cr, search.a_cr, 1e-11));  // Brent stops at 1e-13 of a noisy abscissa
       }
     }
   }
