@@ -11,6 +11,9 @@ function(liftdyn_add_test source)
   target_compile_definitions(${name} PRIVATE
     LIFTDYN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     LIFTDYN_CLI="$<TARGET_FILE:liftdyn_cli>")
+  if(LIFTDYN_SANITIZE)
+    target_compile_definitions(${name} PRIVATE LIFTDYN_SANITIZE_BUILD)
+  endif()
   add_dependencies(${name} liftdyn_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -42,6 +45,16 @@ if(LIFTDYN_PYTHON3)
     COMMAND bash -c "${LIFTDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/data/derive_ship_lifts.py | diff - ${PROJECT_SOURCE_DIR}/data/ship_lifts.csv")
 endif()
 
+# The hostile-input suite (tests/hostile/, docs/reliability.md): one ctest per group of cases.
+if(LIFTDYN_PYTHON3)
+  foreach(group structure column name flag io reproducer)
+    add_test(NAME hostile.${group}
+      COMMAND ${LIFTDYN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_cases.py $<TARGET_FILE:liftdyn_cli>
+              --group ${group} --timeout 20)
+    set_tests_properties(hostile.${group} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
+
 # Golden CLI outputs: every case of tests/cli/golden/commands.txt prints exactly its committed file.
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/commands.txt golden_lines REGEX "^[^#].*\\|")
 foreach(line ${golden_lines})
@@ -58,16 +71,6 @@ endforeach()
 add_test(NAME layout.include_rule_and_file_size
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.cmake)
 
-# Byte-identical outputs under mpirun for 1, 2 and 4 ranks (the program is built with MPI where CMake
-# finds it). Leak checking is off there: Open MPI keeps its own allocations until exit.
-if(LIFTDYN_HAVE_MPI AND LIFTDYN_MPIEXEC)
-  add_test(NAME cli.mpi_identical_outputs
-    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:liftdyn_cli> -DMPIEXEC=${LIFTDYN_MPIEXEC}
-            -DSPEC=${PROJECT_SOURCE_DIR}/data/uncertainty_example.csv
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_identical_outputs.cmake)
-  set_tests_properties(cli.mpi_identical_outputs PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-endif()
-
 # The generated documents are current: docs/reproduction.md is exactly what `liftdyn report` writes, and
 # the data behind every figure (docs/figures/data) is what scripts/figures.sh writes with this build,
 # compared by scripts/compare_figure_data.py at its stated precision. scripts/figures.sh also draws every
@@ -81,4 +84,14 @@ if(LIFTDYN_PYTHON3)
   add_test(NAME docs.figures_script_draws_every_figure
     COMMAND bash -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/figures && bash ${PROJECT_SOURCE_DIR}/scripts/figures.sh --out ${CMAKE_CURRENT_BINARY_DIR}/figures $<TARGET_FILE:liftdyn_cli> && test $(ls ${CMAKE_CURRENT_BINARY_DIR}/figures/*.png | wc -l) -eq $(ls ${PROJECT_SOURCE_DIR}/docs/figures/*.png | wc -l)")
   set_tests_properties(docs.figure_data_is_current docs.figures_script_draws_every_figure PROPERTIES TIMEOUT 300)
+endif()
+
+# Byte-identical outputs under mpirun for 1, 2 and 4 ranks (the program is built with MPI where CMake
+# finds it). Leak checking is off there: Open MPI keeps its own allocations until exit.
+if(LIFTDYN_HAVE_MPI AND LIFTDYN_MPIEXEC)
+  add_test(NAME cli.mpi_identical_outputs
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:liftdyn_cli> -DMPIEXEC=${LIFTDYN_MPIEXEC}
+            -DSPEC=${PROJECT_SOURCE_DIR}/data/uncertainty_example.csv
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_identical_outputs.cmake)
+  set_tests_properties(cli.mpi_identical_outputs PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()

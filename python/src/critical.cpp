@@ -10,13 +10,13 @@ namespace {
 
 std::string critical_repr(const CriticalDistance& c) {
   const std::string a = c.value() ? float_repr(c.a_cr) : "None";
-  return "CriticalDistance(a_cr=" + a + ", status='" + critical_status_name(c.status) +
+  return "CriticalDistance(a_cr=" + a + ", status='" + enum_name(c.status) +
          "', evaluations=" + std::to_string(c.evaluations) + ")";
 }
 
 /// print(): six significant digits, "a_cr = 18.0224 m (found)", or why there is none.
 std::string critical_str(const CriticalDistance& c) {
-  if (!c.value()) return std::string("no a_cr (") + critical_status_name(c.status) + "): " + c.message;
+  if (!c.value()) return std::string("no a_cr (") + enum_name(c.status) + "): " + c.message;
   return "a_cr = " + py::str(py::float_(c.a_cr).attr("__format__")(".6g")).cast<std::string>() + " m (found)";
 }
 
@@ -34,7 +34,7 @@ CriticalDistanceOptions critical_options(const std::string& model, double a_min,
   require(std::isfinite(relative_tolerance) && relative_tolerance > 0.0,
           "relative_tolerance must be finite and > 0", relative_tolerance);
   CriticalDistanceOptions options;
-  options.variant = parse_model_variant(model);
+  options.variant = parse_enum<ModelVariant>(model);
   options.search.a_min = a_min;
   options.search.a_max = a_max;
   options.search.step_ratio = step_ratio;
@@ -48,17 +48,16 @@ void bind_critical(py::module_& m) {
       .value("no_crossing", CriticalStatus::kNoCrossing)
       .value("unstable_at_maximum", CriticalStatus::kUnstableAtMaximum)
       .value("failed", CriticalStatus::kFailed);
-  m.attr("CRITICAL_STATUS_NAMES") = py::make_tuple(critical_status_name(CriticalStatus::kFound),
-                                                   critical_status_name(CriticalStatus::kNoCrossing),
-                                                   critical_status_name(CriticalStatus::kUnstableAtMaximum),
-                                                   critical_status_name(CriticalStatus::kFailed));
+  m.attr("CRITICAL_STATUS_NAMES") =
+      py::make_tuple(enum_name(CriticalStatus::kFound), enum_name(CriticalStatus::kNoCrossing),
+                     enum_name(CriticalStatus::kUnstableAtMaximum), enum_name(CriticalStatus::kFailed));
   py::class_<CriticalDistance>(m, "CriticalDistance",
                                "A critical distance a_cr [m] with its status and message.")
       .def_property_readonly(
           "a_cr", [](const CriticalDistance& c) { return c.value(); },
           "a_cr [m] when status is 'found', None otherwise.")
       .def_property_readonly(
-          "status", [](const CriticalDistance& c) { return critical_status_name(c.status); },
+          "status", [](const CriticalDistance& c) { return enum_name(c.status); },
           "'found', 'no-crossing', 'unstable-at-maximum' or 'failed'.")
       .def_readonly("evaluations", &CriticalDistance::evaluations,
                     "Determinants, eigen decompositions or runs.")
@@ -126,7 +125,7 @@ void bind_critical(py::module_& m) {
   m.def(
       "a_cr_static_closed_form",
       [](const LiftParameters& p, const std::string& model) {
-        return a_cr_static_closed_form(p, parse_model_variant(model));
+        return a_cr_static_closed_form(p, parse_enum<ModelVariant>(model));
       },
       py::arg("p"), py::kw_only(), py::arg("model") = "eq12",
       "det S(a) = c0 + c2 a^2 from two LU determinants: the static a_cr [m] in closed form, or None.");
@@ -136,7 +135,7 @@ void bind_critical(py::module_& m) {
          double tolerance, double t_end, double growth_factor, double rtol, double atol,
          const std::string& cvode_method, double step) {
         TimeCriticalDistanceOptions o;
-        o.variant = parse_model_variant(model);
+        o.variant = parse_enum<ModelVariant>(model);
         o.bisection.integrator = integrator_options(integrator, rtol, atol, cvode_method, step);
         o.bisection.tolerance = tolerance;
         o.bisection.rule.t_end = t_end;

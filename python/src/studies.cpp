@@ -50,13 +50,13 @@ HdDesignOptions hd_options(double H_min, double H_max, double d_min, double d_ma
   o.N = N;
   o.E = E;
   o.hoist_diameter_ratio = ratio;
-  o.variant = parse_model_variant(model);
+  o.variant = parse_enum<ModelVariant>(model);
   return o;
 }
 
 HdCriterion parse_hd_criterion(const std::string& text) {
   for (const HdCriterion c : {HdCriterion::kEq18, HdCriterion::kStatic})
-    if (text == hd_criterion_name(c)) return c;
+    if (text == enum_name(c)) return c;
   throw py::value_error("criterion must be 'eq18' or 'static', got '" + text + "'");
 }
 
@@ -75,7 +75,7 @@ void bind_studies(py::module_& m) {
         o.to = stop;
         o.steps = steps;
         o.fixed = fixed;
-        o.variant = parse_model_variant(model);
+        o.variant = parse_enum<ModelVariant>(model);
         o.threads = threads;
         std::vector<SweepRow> rows;
         {
@@ -92,7 +92,7 @@ void bind_studies(py::module_& m) {
       "column names, the swept values under the parameter's name.");
 
   py::class_<SearchSummary>(m, "SearchSummary", "What a DIRECT-L + local polish search did.")
-      .def_property_readonly("status", [](const SearchSummary& s) { return search_status_name(s.status); })
+      .def_property_readonly("status", [](const SearchSummary& s) { return enum_name(s.status); })
       .def_readonly("global_evaluations", &SearchSummary::global_evaluations)
       .def_readonly("local_evaluations", &SearchSummary::local_evaluations)
       .def_readonly("global_result", &SearchSummary::global_result)
@@ -104,7 +104,7 @@ void bind_studies(py::module_& m) {
       .def_readonly("derivative", &HdVariableKkt::derivative, "da/dH or da/dd [m/m].")
       .def_readonly("multiplier", &HdVariableKkt::multiplier, "Multiplier of the active bound [m/m].");
   py::class_<HdOptimum>(m, "HdOptimum", "The minimum of a(H, d) over the box, Eq. (33).")
-      .def_property_readonly("criterion", [](const HdOptimum& o) { return hd_criterion_name(o.criterion); })
+      .def_property_readonly("criterion", [](const HdOptimum& o) { return enum_name(o.criterion); })
       .def_readonly("H", &HdOptimum::H, "[m]")
       .def_readonly("d", &HdOptimum::d, "[m]")
       .def_readonly("a_min", &HdOptimum::a_min, "a(H, d) at the optimum [m].")
@@ -162,7 +162,7 @@ void bind_studies(py::module_& m) {
         CoefficientSearchOptions o;
         o.a_min = a_min;
         o.a_max = a_max;
-        o.variant = parse_model_variant(model);
+        o.variant = parse_enum<ModelVariant>(model);
         o.threads = threads;
         py::gil_scoped_release release;
         return minimize_coefficients(p, o);
@@ -173,7 +173,7 @@ void bind_studies(py::module_& m) {
   m.def(
       "coefficients_at",
       [](const LiftParameters& p, double a, const std::string& model) {
-        return coefficients_at(p, a, parse_model_variant(model));
+        return coefficients_at(p, a, parse_enum<ModelVariant>(model));
       },
       py::arg("p"), py::arg("a"), py::kw_only(), py::arg("model") = "eq12",
       "b0..b14 of det(r I - A(a)), Eq. (16).");
@@ -186,7 +186,7 @@ void bind_studies(py::module_& m) {
                     "-1: becomes stable as a grows; +1: the reverse.")
       .def_readonly("eigenvalue", &RootLocusCrossing::eigenvalue, "[1/s]")
       .def_property_readonly("dominant_dof",
-                             [](const RootLocusCrossing& c) { return dof_name(c.dominant_dof); });
+                             [](const RootLocusCrossing& c) { return enum_name(c.dominant_dof); });
   py::class_<RootLocus>(m, "RootLocus", "The eigenvalues of A(a) joined into branches over a range of a.")
       .def_readonly("a", &RootLocus::a, "[m]")
       .def_property_readonly(
@@ -205,7 +205,7 @@ void bind_studies(py::module_& m) {
       "root_locus",
       [](const LiftParameters& p, double start, double stop, int steps, const std::string& model,
          int threads) {
-        RootLocusOptions o{start, stop, steps, parse_model_variant(model), threads};
+        RootLocusOptions o{start, stop, steps, parse_enum<ModelVariant>(model), threads};
         py::gil_scoped_release release;
         return root_locus(p, o);
       },
@@ -231,7 +231,7 @@ void bind_studies(py::module_& m) {
       [](const LiftRecord& record, bool time_domain, const std::string& model) {
         BatchOptions o;
         o.time_domain = time_domain;
-        o.variant = parse_model_variant(model);
+        o.variant = parse_enum<ModelVariant>(model);
         py::gil_scoped_release release;
         return evaluate_batch_row(record, o);
       },

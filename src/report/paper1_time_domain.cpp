@@ -182,8 +182,7 @@ TemplateValues paper1_time_domain_values(const ReportContext& context) {
   for (const auto& [key, lift, damping] :
        {std::tuple{"fig8_paper_verdicts", p, "damped"}, {"fig9_paper_verdicts", p.undamped(), "undamped"}}) {
     const auto verdict = [&](const char* which) {
-      return enum_name(
-          run_at(lift, context.pub(fmt::format("p1.sec4.{}_{}", which, damping))).verdict);
+      return enum_name(run_at(lift, context.pub(fmt::format("p1.sec4.{}_{}", which, damping))).verdict);
     };
     const std::string below = verdict("a_diverging"), at = verdict("a_cr");
     v[key] = below == at ? "both " + below : fmt::format("{} below and {} at the paper's value", below, at);

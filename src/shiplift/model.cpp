@@ -12,7 +12,7 @@ namespace liftdyn {
 
 SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, ModelVariant variant) {
   p.validate();
-  detail::require_positive("assemble_second_order", "a", a);
+  detail::require_positive("a", a);
   const SecondOrderArrays<double> arrays = assemble_model(model_inputs(p), a, variant);
   SecondOrderSystem s;
   for (int i = 0; i < kNumDof; ++i) {
@@ -24,8 +24,8 @@ SecondOrderSystem assemble_second_order(const LiftParameters& p, double a, Model
     }
   }
   if (!s.S.allFinite() || !s.D.allFinite() || !s.M.allFinite()) {
-    throw std::invalid_argument(fmt::format(
-        "assemble_second_order: a = {:g} m makes the model matrices overflow (non-finite entries)", a));
+    throw std::invalid_argument(
+        fmt::format("a = {:g} m makes the model matrices overflow (non-finite entries)", a));
   }
   return s;
 }

@@ -68,13 +68,12 @@ CriticalDistance a_cr_static_search(const LiftParameters& p, const CriticalDista
 /// any sampling can miss it.
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
 
-/// The eigenvalue criterion by the bracketing search on the spectral abscissa from a_max down
-/// (root_finding.hpp), about 30 decompositions: the fall-back and the check of a_cr_eigen().
-CriticalDistance a_cr_eigen_search(const LiftParameters& p, const CriticalDistanceOptions& options = {});
-
 /// Eq. (18) as printed (design_formulas.hpp) as a CriticalDistance: found with its value, or failed
 /// where the formula has no real value; evaluations = 0. The `eq18` method of `liftdyn critical`.
 CriticalDistance a_cr_eq18_result(const LiftParameters& p);
+/// The eigenvalue criterion by the bracketing search on the spectral abscissa from a_max down
+/// (root_finding.hpp), about 30 decompositions: the fall-back and the check of a_cr_eigen().
+CriticalDistance a_cr_eigen_search(const LiftParameters& p, const CriticalDistanceOptions& options = {});
 
 /// Options of a_cr_time.
 struct TimeCriticalDistanceOptions {

@@ -10,8 +10,8 @@
 
 #include <string>
 
-#include "liftdyn/numerics/determinant.hpp"
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/numerics/determinant.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model_inputs.hpp"
 #include "liftdyn/shiplift/types.hpp"
