@@ -23,11 +23,7 @@ void DivergenceRule::validate() const {
 DivergenceRun classify_run(const StateMatrix& A, const StateVector& x0, const DivergenceRule& rule,
                            const IntegratorOptions& integrator) {
   rule.validate();
-  LtiProblem problem;
-  problem.A = A;
-  problem.x0 = x0;
-  problem.t_end = rule.t_end;
-  problem.output_step = rule.sample_step;
+  LtiProblem problem{A, x0, rule.t_end, rule.sample_step};
   problem.stop_weights = rule.weights;
   const double norm0 = problem.stop_norm(x0);
   if (!std::isfinite(norm0) || !(norm0 > 0.0))

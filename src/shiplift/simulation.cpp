@@ -43,11 +43,7 @@ void SimulationOptions::validate() const {
 
 Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options) {
   options.validate();
-  LtiProblem problem;
-  problem.A = A;
-  problem.x0 = x0;
-  problem.t_end = options.t_end;
-  problem.output_step = options.dt;
+  LtiProblem problem{A, x0, options.t_end, options.dt};
   if (options.stop_on_divergence) {
     problem.stop_weights = pitch_norm_weights();
     const double norm0 = problem.stop_norm(x0);
