@@ -3,7 +3,9 @@ project(liftdyn VERSION 0.1.0 DESCRIPTION "Dynamic stability of ship lifts and a
 
 option(LIFTDYN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LIFTDYN_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" OFF)
+option(LIFTDYN_PYTHON "Build the Python module liftdyn (pybind11) under python/" OFF)
 option(LIFTDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LIFTDYN_FUZZ "Build the libFuzzer harnesses of tests/fuzz/ (clang only; implies the sanitizers)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -11,6 +13,10 @@ endif()
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 include(GNUInstallDirs)
+# -DBUILD_SHARED_LIBS=ON builds libliftdyn.so; installed programs then find it next to them.
+if(BUILD_SHARED_LIBS)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -23,9 +29,17 @@ find_package(nlohmann_json 3 REQUIRED)
 # Warnings are errors for the project's own targets only (never exported to consumers).
 add_library(liftdyn_warnings INTERFACE)
 target_compile_options(liftdyn_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
-if(LIFTDYN_SANITIZE)
-  target_compile_options(liftdyn_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(liftdyn_warnings INTERFACE -fsanitize=address,undefined)
+# Sanitizer reports are fatal (-fno-sanitize-recover), so a test or fuzz run fails on any report.
+if(LIFTDYN_SANITIZE OR LIFTDYN_FUZZ)
+  target_compile_options(liftdyn_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  target_link_options(liftdyn_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(LIFTDYN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LIFTDYN_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  target_compile_options(liftdyn_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(src)
@@ -35,14 +49,26 @@ if(LIFTDYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(LIFTDYN_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(LIFTDYN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(LIFTDYN_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---- install and CMake package -------------------------------------------------------------
 install(DIRECTORY include/liftdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES data/ship_lifts.csv data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/liftdyn)
+install(FILES data/ship_lifts.csv data/uncertainty_example.csv data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/liftdyn)
 install(EXPORT liftdynTargets NAMESPACE liftdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
+# What a consumer's find_package(liftdyn) must find: Eigen for the public headers and, for a static
+# library only, the libraries it links privately (a shared library carries them itself).
+set(LIFTDYN_PRIVATE_DEPENDENCIES "")
+if(NOT BUILD_SHARED_LIBS)
+  set(LIFTDYN_PRIVATE_DEPENDENCIES "find_dependency(SUNDIALS 6)\nfind_dependency(NLopt 2.7)\nfind_dependency(fmt)")
+endif()
 configure_package_config_file(cmake/liftdynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/liftdynConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/liftdynConfigVersion.cmake

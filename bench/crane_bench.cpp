@@ -1,10 +1,13 @@
-// Benchmarks of the crane module (targets): one optimal solve by shooting (<= 100 us), by the
-// exact propagator (<= 20 us), and a 100 x 100 robustness grid (< 1 s): 100 rope lengths from 5 to
-// 15 m, each planned once, times 100 rope-length errors from -20 % to +20 %.
+// Benchmarks of the crane module (targets; the extensions at the end): one optimal solve by shooting (<= 100
+// us), by the exact propagator (<= 20 us), and a 100 x 100 robustness grid (< 1 s): 100 rope lengths from 5
+// to 15 m, each planned once, times 100 rope-length errors from -20 % to +20 %.
 #include <benchmark/benchmark.h>
 
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/optimal.hpp"
+#include "liftdyn/crane/optimal_control.hpp"
+#include "liftdyn/crane/time_optimal.hpp"
+#include "liftdyn/crane/transcription.hpp"
 
 namespace {
 
@@ -58,6 +61,56 @@ void BM_RobustnessGrid(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RobustnessGrid)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+
+// Extensions (targets: bounded optimal <= 200 us, time-optimal <= 50 us, nonlinear optimal <= 2 ms).
+// L = 7 m, V = 1.05 m/s, T = 0.75 T_n, where the unbounded peak is 0.53 m/s^2.
+OptimalControlProblem extension_problem(double V, std::optional<double> u_max, bool nonlinear) {
+  OptimalControlProblem p{SwayModel::linear(kPendulum), Task::kBrake, V, 0.75 * kPendulum.period(), u_max};
+  p.model.nonlinear = nonlinear;
+  return p;
+}
+
+// state.range(0) = u_max in 0.01 m/s^2 (50, 45, 40: from mildly to strongly active).
+void BM_BoundedOptimal(benchmark::State& state) {
+  const OptimalControlProblem p = extension_problem(kSpeed, state.range(0) * 0.01, false);
+  for (auto _ : state) benchmark::DoNotOptimize(solve_optimal_control(p));
+}
+BENCHMARK(BM_BoundedOptimal)->Arg(50)->Arg(45)->Arg(40)->Unit(benchmark::kMicrosecond);
+
+void BM_TimeOptimal(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(time_optimal(kPendulum, Task::kBrake, kSpeed, 0.3));
+}
+BENCHMARK(BM_TimeOptimal)->Unit(benchmark::kMicrosecond);
+
+void BM_ShortestFeasibleTimeDual(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(shortest_feasible_time(kPendulum, kSpeed, 0.3));
+}
+BENCHMARK(BM_ShortestFeasibleTimeDual)->Unit(benchmark::kMicrosecond);
+
+// V = 11 m/s: the optimal sway peaks above 30 degrees.
+void BM_NonlinearOptimal(benchmark::State& state) {
+  const OptimalControlProblem p = extension_problem(11.0, {}, true);
+  for (auto _ : state) benchmark::DoNotOptimize(solve_optimal_control(p));
+}
+BENCHMARK(BM_NonlinearOptimal)->Unit(benchmark::kMicrosecond);
+
+// Hoisting at 0.5 m/s during the manoeuvre, bounded at 0.4 m/s^2: RK45 and CVODE shooting.
+void BM_HoistingOptimal(benchmark::State& state) {
+  OptimalControlProblem p = extension_problem(kSpeed, 0.4, false);
+  p.model.length = LengthProfile::constant_speed(kPendulum.L, -0.5);
+  OptimalControlOptions options;
+  options.use_cvode = state.range(0) == 1;
+  state.SetLabel(options.use_cvode ? "cvode" : "rk45");
+  for (auto _ : state) benchmark::DoNotOptimize(solve_optimal_control(p, options));
+}
+BENCHMARK(BM_HoistingOptimal)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_Transcription(benchmark::State& state) {
+  const double T = 0.75 * kPendulum.period();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(transcribe_optimal(kPendulum, Task::kBrake, kSpeed, T, 0.45, 100));
+}
+BENCHMARK(BM_Transcription)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -1,5 +1,6 @@
-# Writes a C++ source defining `const char* NAME` with the contents of INPUT, so the bundled lifts file
-# is available to the library wherever the executable is run from. Invoked with -DINPUT -DOUTPUT -DNAME.
+# Writes a C++ source defining `const char* NAME` with the contents of INPUT (the bundled lifts file,
+# the published values, the report templates), so they are available to the library wherever the
+# executable is run from. Invoked with -DINPUT -DOUTPUT -DNAME.
 file(READ "${INPUT}" content)
 set(delim "liftdyn_embedded")
 file(WRITE "${OUTPUT}.tmp" "// Generated from ${INPUT} by cmake/embed_file.cmake; do not edit.\n"

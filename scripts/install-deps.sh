@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package liftdyn needs to build, test, benchmark and draw its figures.
+# Installs every Debian 12 package liftdyn needs to build, test, benchmark and draw its figures
+# (clang-14 and libclang-rt-14-dev build the libFuzzer harnesses; libomp-14-dev because SUNDIALS's
+# CMake package looks for OpenMP with the compiler in use).
 # Idempotent: packages already present are left as they are. Run as root (or with sudo).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libsundials-dev libnlopt-cxx-dev libnlopt-dev
   libgtest-dev libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
   clang-format python3 python3-numpy python3-scipy python3-matplotlib
+  ccache clang-14 libclang-rt-14-dev libomp-14-dev
+  python3-dev pybind11-dev python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

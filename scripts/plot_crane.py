@@ -1,15 +1,12 @@
 #!/usr/bin/python3
-"""Redraws paper 2's Figs. 3-4 (L = 7 m) and the robustness curve from the engine's CSV output.
+"""Redraws paper 2's Figs. 3-4 (L = 7 m) and the robustness curve from the CSV files scripts/figures.sh
+writes (the engine's `pendulum brake` and `pendulum robustness` output).
 
-Usage: /usr/bin/python3 scripts/plot_crane.py [path/to/liftdyn] [output directory]
-Defaults: build/apps/liftdyn/liftdyn and docs/figures. Needs Debian's python3-matplotlib.
+Usage: /usr/bin/python3 scripts/plot_crane.py DATA_DIR OUT_DIR   (Debian's python3-matplotlib)
 Writes crane_fig3.png (adaptive vs optimal, T = 2 pi sqrt(L/g)), crane_fig4.png (digital vs optimal,
 T = (3 pi / 2) sqrt(L/g)) and crane_robustness.png (residual sway vs rope-length error).
 """
 import csv
-import io
-import math
-import subprocess
 import sys
 from pathlib import Path
 
@@ -18,33 +15,25 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-G = 9.80665
-L = 7.0
-SPEEDS = [5.0 / 6.0, 1.05, 4.0 / 3.0]  # paper 2, Tables 1-2 (3, 3.78, 4.8 km/h)
+SPEEDS = ("0.83", "1.05", "1.33")  # paper 2, Tables 1-2: 5/6, 1.05, 4/3 m/s (3, 3.78, 4.8 km/h)
 PANELS = [("psi", r"$\psi$ [rad]"), ("psi_dot", r"$\dot\psi$ [rad/s]"), ("v", r"$\dot z$ [m/s]"),
           ("u", r"$\ddot z$ [m/s$^2$]")]
 
 
-def run(liftdyn, *args):
-    out = subprocess.run([liftdyn, *args], check=True, capture_output=True, text=True).stdout
-    rows = list(csv.DictReader(io.StringIO(out)))
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
     return {key: [float(r[key]) for r in rows] for key in rows[0]}
 
 
-def manoeuvre(liftdyn, method, V, T):
-    return run(liftdyn, "pendulum", "brake", "--method", method, "--L", str(L), "--V", repr(V), "--T", repr(T),
-               "--dt", "0.02", "--format", "csv")
-
-
-def figure(liftdyn, method, T, title, path):
+def figure(data, name, method, title, path):
     fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharex=True)
-    colors = ["tab:blue", "tab:orange", "tab:green"]
-    for V, color in zip(SPEEDS, colors):
-        opt = manoeuvre(liftdyn, "optimal", V, T)
-        ref = manoeuvre(liftdyn, method, V, T)
+    for V, color in zip(SPEEDS, ["tab:blue", "tab:orange", "tab:green"]):
+        opt = read(data / f"crane_{name}_optimal_V{V}.csv")
+        ref = read(data / f"crane_{name}_{method}_V{V}.csv")
         for ax, (key, label) in zip(axes.flat, PANELS):
-            ax.plot(opt["t"], opt[key], color=color, label=f"optimal, V = {V:.4g} m/s")
-            ax.plot(ref["t"][::8], ref[key][::8], "*", color=color, markersize=5, label=f"{method} (*), V = {V:.4g} m/s")
+            ax.plot(opt["t"], opt[key], color=color, label=f"optimal, V = {V} m/s")
+            ax.plot(ref["t"][::8], ref[key][::8], "*", color=color, markersize=5, label=f"{method} (*), V = {V} m/s")
             ax.set_ylabel(label)
             ax.grid(True, alpha=0.3)
     for ax in axes[1]:
@@ -56,34 +45,44 @@ def figure(liftdyn, method, T, title, path):
     plt.close(fig)
 
 
-def robustness(liftdyn, path):
-    Tn = 2.0 * math.pi * math.sqrt(L / G)
-    data = run(liftdyn, "pendulum", "robustness", "--L", str(L), "--V", "1.05", "--T", repr(Tn), "--steps", "81",
-               "--format", "csv")
-    fig, ax = plt.subplots(figsize=(8, 5))
-    for method in ["adaptive", "digital", "optimal", "zv", "zvd", "ei"]:
-        ax.plot([100 * e for e in data["length_error"]], data[method], label=method,
-                linestyle="--" if method in ("zv", "optimal") else "-")
+def robustness(data, path):
+    """Residual sway against the rope-length error. Adaptive damping and the optimal control nearly
+    coincide, and digital damping is the ZV shaper (damping.hpp): pairs that would hide each other
+    get different line styles and markers."""
+    d = read(data / "crane_robustness.csv")
+    error = [100 * e for e in d["length_error"]]
+    styles = {
+        "optimal": dict(color="k", lw=2.5, ls="-"),
+        "adaptive": dict(color="tab:orange", lw=1.2, ls="--", marker="o", markevery=8, ms=5),
+        "digital": dict(color="tab:blue", lw=2.5, ls="-"),
+        "zv": dict(color="tab:cyan", lw=1.2, ls="--", marker="s", markevery=(4, 8), ms=5),
+        "zvd": dict(color="tab:green", lw=1.5, ls="-."),
+        "ei": dict(color="tab:red", lw=1.5, ls=":"),
+    }
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    for method, style in styles.items():
+        ax.plot(error, d[method], label=method, **style)
     ax.set_xlabel("rope-length error (L_true / L - 1) [%]")
-    ax.set_ylabel(r"residual sway amplitude $\sqrt{\psi^2 + (\dot\psi/k)^2}$ at T [rad]")
-    ax.set_title("Braking from V = 1.05 m/s, planned for L = 7 m (optimal: T = 2 pi sqrt(L/g))")
+    ax.set_ylabel(r"residual sway $\sqrt{\psi^2 + (\dot\psi/k)^2}$ at T [rad]")
+    ax.set_title("Braking from V = 1.05 m/s, planned for L = 7 m (optimal: T = 2 pi sqrt(L/g))\n"
+                 "adaptive (circles) lies on optimal, digital damping is the ZV shaper (squares)", fontsize=10)
     ax.grid(True, alpha=0.3)
-    ax.legend()
+    ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
 def main():
-    liftdyn = sys.argv[1] if len(sys.argv) > 1 else "build/apps/liftdyn/liftdyn"
-    out = Path(sys.argv[2] if len(sys.argv) > 2 else "docs/figures")
+    data, out = Path(sys.argv[1]), Path(sys.argv[2])
     out.mkdir(parents=True, exist_ok=True)
-    Tn = 2.0 * math.pi * math.sqrt(L / G)
-    figure(liftdyn, "adaptive", Tn, "Paper 2, Fig. 3: adaptive (*) and optimal damping, L = 7 m, T = 2 pi sqrt(L/g)",
+    figure(data, "fig3", "adaptive", "Paper 2, Fig. 3: adaptive (*) and optimal damping, L = 7 m, T = 2 pi sqrt(L/g)",
            out / "crane_fig3.png")
-    figure(liftdyn, "digital", 0.75 * Tn,
-           "Paper 2, Fig. 4: digital (*) and optimal damping, L = 7 m, T = (3 pi/2) sqrt(L/g)", out / "crane_fig4.png")
-    robustness(liftdyn, out / "crane_robustness.png")
+    figure(data, "fig4", "digital", "Paper 2, Fig. 4: digital (*) and optimal damping, L = 7 m, T = (3 pi/2) sqrt(L/g)",
+           out / "crane_fig4.png")
+    robustness(data, out / "crane_robustness.png")
+    for name in ("crane_fig3.png", "crane_fig4.png", "crane_robustness.png"):
+        print(f"wrote {out / name}")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Draws paper 1's Figs. 3-7 and the root locus in a from the CSV files scripts/figures.sh writes.
+"""Draws paper 1's Figs. 3-9 and the root locus in a from the CSV files scripts/figures.sh writes.
 
 Usage: /usr/bin/python3 scripts/plot_figures.py DATA_DIR OUT_DIR   (Debian's python3-matplotlib)
 
@@ -25,9 +25,29 @@ def read_csv(path):
     return rows
 
 
+def published(key):
+    """A number printed in the papers, from data/published_values.csv (key, printed, source)."""
+    path = Path(__file__).resolve().parent.parent / "data" / "published_values.csv"
+    for line in path.read_text().splitlines():
+        if line.startswith(key + ","):
+            return float(line.split(",")[1])
+    raise KeyError(key)
+
+
 def column(rows, name):
     """Values of a numeric column, NaN where the cell is empty (plotted as a gap)."""
     return [float(r[name]) if r[name] != "" else math.nan for r in rows]
+
+
+def scaled(values, unit_scale):
+    """values / unit_scale, NaN kept (for axes labelled in GN m/rad, MN/m, ...)."""
+    return [v / unit_scale for v in values]
+
+
+def power_of_ten(values):
+    """The power of ten of the largest |value|, for labels like "b12 [10^8 s^-12]"."""
+    largest = max((abs(v) for v in values if not math.isnan(v)), default=1.0)
+    return int(math.floor(math.log10(largest))) if largest > 0 else 0
 
 
 def save(fig, out, name):
@@ -43,13 +63,14 @@ def fig3(data, out):
     a = column(rows, "a")
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
     for ax, i in zip(axes, (12, 13, 14)):
-        ax.plot(a, column(rows, f"b{i}"), color="C0")
+        b = column(rows, f"b{i}")
+        e = power_of_ten(b)
+        ax.plot(a, scaled(b, 10.0 ** e), color="C0")
         ax.axhline(0.0, color="0.6", lw=0.8)
         ax.set_xlabel("distance of the lifting points a [m]")
-        ax.set_ylabel(f"b{i} [1/s^{i}]")
+        ax.set_ylabel(f"b{i} [$10^{{{e}}}$ s$^{{-{i}}}$]")
         m = minima[i]
-        ax.set_title(f"b{i}(a), min {float(m['min']):.3g} at a = {float(m['argmin']):.3g} m", fontsize=10)
-        ax.ticklabel_format(axis="y", style="sci", scilimits=(0, 0))
+        ax.set_title(f"b{i}(a), min {float(m['min']):.4g} s$^{{-{i}}}$ at a = {float(m['argmin']):g} m", fontsize=10)
         ax.grid(alpha=0.3)
     fig.suptitle("Fig. 3 (GouPitan2): coefficients of det(rI - A(a)), SI units, monic; b_i = p_i + q_i a^2",
                  fontsize=11)
@@ -76,12 +97,12 @@ def fig5(data, out):
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     for k, t1 in enumerate(("0.5", "1", "2", "4")):
         rows = read_csv(data / f"fig5_xi_C_t1_{t1}.csv")
-        C = column(rows, "C")
+        C = scaled(column(rows, "C"), 1e9)
         ax.plot(C, column(rows, "xi_eq30"), "--", color=f"C{k}")
         ax.plot(C, column(rows, "xi_static"), "-", color=f"C{k}", label=f"t1 = {t1}")
     ax.plot([], [], "k--", label="Eq. (30) as printed")
     ax.plot([], [], "k-", label="engine: a_cr_static(t2 -> 0) / a''")
-    ax.set_xlabel("synchronous-shaft stiffness C [N m/rad]")
+    ax.set_xlabel("synchronous-shaft stiffness C [GN m/rad]")
     ax.set_ylabel("xi = a' / a'' [-]")
     ax.set_title("Fig. 5 (GouPitan2): influence of C and t1", fontsize=11)
     ax.legend(fontsize=8)
@@ -115,6 +136,10 @@ def fig6(data, out):
                    xytext=(-95, -4), fontsize=8)
     right.annotate(f"static min {x['a_min']:.2f} m", (x["d"] * 1e3, x["a_min"]), textcoords="offset points",
                    xytext=(-85, -3), fontsize=8)
+    paper = (published("p1.sec34.d") * 1e3, published("p1.sec34.a_min"))
+    right.plot([paper[0]], [paper[1]], "rX", ms=9)
+    right.annotate(f"paper 1 (Sec. 3.4): {paper[1]:g} m", paper, textcoords="offset points", xytext=(-95, 16),
+                   fontsize=8, color="r", bbox=dict(fc="white", ec="none", alpha=0.85))
     left.set_xlabel("lifting height H [m]")
     right.set_xlabel("rope diameter d [mm]")
     fig.suptitle("Fig. 6 (ShuiKou): K = E pi (d/2)^2 N / H (Eq. 32, N = 48, E = 4.91e10 Pa), R = 33 d", fontsize=11)
@@ -122,26 +147,33 @@ def fig6(data, out):
 
 
 def fig7(data, out):
-    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 4.8))
-    for k, R in enumerate(("1.5", "2.0", "2.5", "3.0")):
-        rows = read_csv(data / f"fig7a_a_C_R_{R}.csv")
-        C = column(rows, "C")
-        left.plot(C, column(rows, "a_cr_eq18"), "--", color=f"C{k}")
-        left.plot(C, column(rows, "a_cr_static"), "-", color=f"C{k}", label=f"R = {R} m")
-        rows = read_csv(data / f"fig7b_a_K_R_{R}.csv")
-        K = column(rows, "K")
-        right.plot(K, column(rows, "a_cr_eq18"), "--", color=f"C{k}")
-        right.plot(K, column(rows, "a_cr_static"), "-", color=f"C{k}", label=f"R = {R} m")
-    for ax in (left, right):
-        ax.plot([], [], "k--", label="Eq. (18) as printed")
-        ax.plot([], [], "k-", label="engine: a_cr_static")
-        ax.set_ylabel("critical distance a [m]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    left.set_xlabel("synchronous-shaft stiffness C [N m/rad]")
-    right.set_xlabel("chamber rope stiffness K [N/m]")
-    left.set_title("(a) a against C and R", fontsize=10)
-    right.set_title("(b) a against K and R", fontsize=10)
+    fig, axes = plt.subplots(2, 2, figsize=(13, 8.5), sharex="col", gridspec_kw={"height_ratios": [3, 2]})
+    panels = (("fig7a_a_C_R", "C", 1e9, "synchronous-shaft stiffness C [GN m/rad]"),
+              ("fig7b_a_K_R", "K", 1e6, "chamber rope stiffness K [MN/m]"))
+    for col, (stem, name, unit, label) in enumerate(panels):
+        top, bottom = axes[0, col], axes[1, col]
+        for k, R in enumerate(("1.5", "2.0", "2.5", "3.0")):
+            rows = read_csv(data / f"{stem}_{R}.csv")
+            x = scaled(column(rows, name), unit)
+            static, dprime = column(rows, "a_cr_static"), column(rows, "a_dprime_eq29")
+            top.plot(x, column(rows, "a_cr_eq18"), "--", color=f"C{k}")
+            top.plot(x, static, "-", color=f"C{k}", label=f"R = {R} m")
+            bottom.plot(x, [100.0 * (s / d - 1.0) for s, d in zip(static, dprime)], "-", color=f"C{k}",
+                        marker="os^D"[k], markevery=10, ms=4, label=f"R = {R} m")
+        top.plot([], [], "k--", label="Eq. (18) as printed")
+        top.plot([], [], "k-", label="engine: a_cr_static")
+        top.set_ylabel("critical distance a [m]")
+        top.legend(fontsize=8)
+        bottom.set_ylabel("engine: a_cr_static / a'' - 1 [%]")
+        bottom.set_xlabel(label)
+        bottom.legend(fontsize=8)
+        for ax in (top, bottom):
+            ax.grid(alpha=0.3)
+    axes[0, 0].set_title("(a) a against C and R", fontsize=10)
+    axes[0, 1].set_title("(b) a against K and R", fontsize=10)
+    axes[1, 0].set_title("what separates the engine's R curves: the hoists' compliance, K R^2 against (1 + t1) C",
+                         fontsize=9)
+    axes[1, 1].set_title("a'' = sqrt(2 Cs / K) is free of R: the ratio shows what R changes", fontsize=9)
     fig.suptitle("Fig. 7 (GouPitan2): influence of the hoist radius", fontsize=11)
     save(fig, out, "fig7_a_C_K_R.png")
 
@@ -152,43 +184,100 @@ def root_locus(data, out):
     branches = {}
     for r in rows:
         branches.setdefault(int(r["branch"]), []).append(r)
+    a_cr = summary["crossings"][0]["a"] if summary["crossings"] else None
     fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5))
+    # Left: the slow part of the plane, where the branches that carry the instability move; the points
+    # are coloured by a, so the path of each eigenvalue as a grows can be followed.
+    moving, still = [], 0
+    for j, b in sorted(branches.items()):
+        re, im = column(b, "re"), column(b, "im")
+        if max(abs(v) for v in re) < 0.6 and max(abs(v) for v in im) < 1.5:
+            moving.append((j, b))
+        else:
+            still += 1
+    for j, b in moving:
+        crosses = b[0]["crosses"] == "true"
+        left.plot(column(b, "re"), column(b, "im"), color="C3" if crosses else "0.55", lw=1.0, zorder=1)
+        points = left.scatter(column(b, "re"), column(b, "im"), c=column(b, "a"), cmap="viridis", s=9, zorder=2)
+        left.annotate(f"a = {float(b[0]['a']):g} m", (float(b[0]["re"]), float(b[0]["im"])),
+                      textcoords="offset points", xytext=(-10, 8), fontsize=7)
+    fig.colorbar(points, ax=left, label="distance of the lifting points a [m]")
+    for c in summary["crossings"]:
+        left.plot([c["eigenvalue"][0]], [c["eigenvalue"][1]], "k*", ms=12, zorder=3,
+                  label=f"crossing of Re = 0 at a = {c['a']:.4f} m")
+    left.axvline(0.0, color="0.3", lw=0.8)
+    left.axhline(0.0, color="0.7", lw=0.6)
+    left.set_xlabel("Re(lambda) [1/s]")
+    left.set_ylabel("Im(lambda) [rad/s]")
+    left.set_title(f"near the origin, a in [5, 40] m: the pitch pair, real +-sigma below a_cr, a slow "
+                   f"oscillation above\n(red: the crossing branch; {still} fast branches lie outside)", fontsize=9)
+    left.legend(fontsize=8, loc="lower left")
     for j, b in sorted(branches.items()):
         crosses = b[0]["crosses"] == "true"
-        a = column(b, "a")
-        re, im = column(b, "re"), column(b, "im")
         style = dict(color="C3", lw=2.2) if crosses else dict(color="0.45", lw=0.9)
-        left.plot(re, im, **style)
-        left.plot(re[0], im[0], "o", color=style["color"], ms=3)
-        right.plot(a, re, **style)
+        right.plot(column(b, "a"), column(b, "re"), **style)
     for c in summary["crossings"]:
-        left.plot([c["eigenvalue"][0]], [c["eigenvalue"][1]], "k*", ms=10)
         right.axvline(c["a"], color="k", ls=":", lw=1)
         right.annotate(f"branch {c['branch']} crosses at a = {c['a']:.4f} m", (c["a"], 0.0),
                        textcoords="offset points", xytext=(6, 10), fontsize=8)
-    left.axvline(0.0, color="0.7", lw=0.8)
     right.axhline(0.0, color="0.7", lw=0.8)
-    left.set_xlabel("Re(lambda) [1/s]")
-    left.set_ylabel("Im(lambda) [rad/s]")
-    left.set_title("eigenvalues for a in [5, 40] m (dot: a = 5 m; red: the crossing branch)", fontsize=9)
-    all_re = [float(r["re"]) for r in rows]
-    re_range = (min(all_re) - 0.05, max(all_re) + 0.05)
-    left.set_xlim(*re_range)
-    left.set_ylim(-25, 25)
     right.set_xlabel("distance of the lifting points a [m]")
     right.set_ylabel("Re(lambda) [1/s]")
-    right.set_ylim(*re_range)
-    right.set_title("real parts of the 14 branches", fontsize=9)
+    right.set_title("real parts of the 14 branches (unstable for a < a_cr: a real eigenvalue > 0)", fontsize=9)
     for ax in (left, right):
         ax.grid(alpha=0.3)
-    fig.suptitle("Root locus in a (GouPitan2, damped model of Eqs. 12)", fontsize=11)
+    fig.suptitle("Root locus in a (GouPitan2, damped model of Eqs. 12)"
+                 + (f": static divergence at a_cr = {a_cr:.4f} m" if a_cr else ""), fontsize=11)
     save(fig, out, "root_locus.png")
+
+
+def time_response(data, out, figure, damping):
+    """Figs. 8-9: pitch alpha and sloshing theta from the paper's disturbance, 500 s."""
+    distances = {r["case"]: float(r["a"]) for r in read_csv(data / "fig8_9_distances.csv")
+                 if r["figure"] == str(figure)}
+    fig, axes = plt.subplots(2, 2, figsize=(13, 7.5), sharex=True)
+    cases = (("paper", "paper's a (Sec. 4), engine's model", True),
+             ("engine", f"engine's time-domain a_cr = {distances['engine_critical']:.4f} m -/+ 1 cm", False))
+    for col, (who, title, log) in enumerate(cases):
+        for row, (name, label) in enumerate((("alpha", "pitch alpha"), ("theta", "sloshing theta"))):
+            ax = axes[row, col]
+            for case, style in ((f"{who}_below", dict(color="C3", lw=1.0)),
+                                (f"{who}_above", dict(color="C0", lw=1.0, ls="--"))):
+                r = read_csv(data / f"fig{figure}_{case}.csv")
+                y = [math.degrees(v) for v in column(r, name)]
+                if log:
+                    y = [abs(v) for v in y]
+                ax.plot(column(r, "t"), y, label=f"a = {distances[case]:.4f} m", **style)
+            if log:
+                ax.set_yscale("log")
+                ax.set_ylabel(f"|{label}| [deg]")
+            else:
+                ax.set_ylabel(f"{label} [deg]")
+                ax.axhline(0.0, color="0.7", lw=0.6)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8, loc="upper left")
+            if row == 0:
+                ax.set_title(title, fontsize=10)
+    for ax in axes[1]:
+        ax.set_xlabel("t [s]")
+    paper = published("p1.sec4.a_cr_damped" if figure == 8 else "p1.sec4.a_cr_undamped")
+    fig.suptitle(f"Fig. {figure} (GouPitan2, {damping}): paper's critical distance {paper:.2f} m, engine's "
+                 f"{distances['engine_critical']:.4f} m; alpha0 = 0.24 deg, theta0 = 0.2 deg", fontsize=11)
+    save(fig, out, f"fig{figure}_time_response_{damping}.png")
+
+
+def fig8(data, out):
+    time_response(data, out, 8, "damped")
+
+
+def fig9(data, out):
+    time_response(data, out, 9, "undamped")
 
 
 def main():
     data, out = Path(sys.argv[1]), Path(sys.argv[2])
     out.mkdir(parents=True, exist_ok=True)
-    for draw in (fig3, fig4, fig5, fig6, fig7, root_locus):
+    for draw in (fig3, fig4, fig5, fig6, fig7, fig8, fig9, root_locus):
         draw(data, out)
 
 

@@ -1,7 +1,18 @@
 #!/usr/bin/env bash
-# Install, build and run the whole test suite (ctest).
+# Install, build and run the whole test suite (ctest) in the Release build. With
+# LIFTDYN_EXTENDED_CHECKS=1 it then runs the suite again in the sanitizer build (scripts/sanitize.sh)
+# and every fuzz harness for about a minute (scripts/fuzz.sh); docs/reliability.md says why these are
+# opt-in for now.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+start=$(date +%s)
 bash scripts/install-deps.sh
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j2
+echo "test.sh: release build and tests done after $(( $(date +%s) - start )) s" >&2
+if [ "${LIFTDYN_EXTENDED_CHECKS:-0}" = 1 ]; then
+  bash scripts/sanitize.sh
+  echo "test.sh: sanitizer build and tests done after $(( $(date +%s) - start )) s" >&2
+  bash scripts/fuzz.sh
+  echo "test.sh: fuzzing done, total $(( $(date +%s) - start )) s" >&2
+fi

@@ -11,6 +11,9 @@ function(liftdyn_add_test source)
   target_compile_definitions(${name} PRIVATE
     LIFTDYN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     LIFTDYN_CLI="$<TARGET_FILE:liftdyn_cli>")
+  if(LIFTDYN_SANITIZE)
+    target_compile_definitions(${name} PRIVATE LIFTDYN_SANITIZE_BUILD)
+  endif()
   add_dependencies(${name} liftdyn_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -23,10 +26,16 @@ endforeach()
 # The installed CMake package works for a consumer project (install + find_package + link + run).
 # Not in sanitizer builds: the consumer is not linked with the sanitizer runtime.
 if(NOT LIFTDYN_SANITIZE)
-add_test(NAME packaging.find_package_consumer
-  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
-set_tests_properties(packaging.find_package_consumer PROPERTIES TIMEOUT 300)
+# The static case installs this build tree; the shared one builds the library and program again with
+# -DBUILD_SHARED_LIBS=ON (a few minutes on two cores) and runs the same consumers against it.
+foreach(kind static shared)
+  string(COMPARE EQUAL ${kind} shared shared)
+  add_test(NAME packaging.find_package_consumer_${kind}
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSHARED=${shared}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging_${kind}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
+  set_tests_properties(packaging.find_package_consumer_${kind} PROPERTIES TIMEOUT 1200)
+endforeach()
 endif()
 
 # The bundled lifts file is exactly what its derivation script writes (data/README.md provenance).
@@ -34,6 +43,16 @@ find_program(LIFTDYN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(LIFTDYN_PYTHON3)
   add_test(NAME data.derivation_reproduces_ship_lifts_csv
     COMMAND bash -c "${LIFTDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/data/derive_ship_lifts.py | diff - ${PROJECT_SOURCE_DIR}/data/ship_lifts.csv")
+endif()
+
+# The hostile-input suite (tests/hostile/, docs/reliability.md): one ctest per group of cases.
+if(LIFTDYN_PYTHON3)
+  foreach(group structure column name flag io reproducer)
+    add_test(NAME hostile.${group}
+      COMMAND ${LIFTDYN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_cases.py $<TARGET_FILE:liftdyn_cli>
+              --group ${group} --timeout 20)
+    set_tests_properties(hostile.${group} PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()
 
 # Golden CLI outputs: every case of tests/cli/golden/commands.txt prints exactly its committed file.
@@ -51,3 +70,28 @@ endforeach()
 # The layering rule (numerics knows no physics, crane knows no ship lift) and the 400-line limit.
 add_test(NAME layout.include_rule_and_file_size
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.cmake)
+
+# The generated documents are current: docs/reproduction.md is exactly what `liftdyn report` writes, and
+# the data behind every figure (docs/figures/data) is what scripts/figures.sh writes with this build,
+# compared by scripts/compare_figure_data.py at its stated precision. scripts/figures.sh also draws every
+# picture with Debian's /usr/bin/python3 and matplotlib (scripts/install-deps.sh), into the build tree.
+add_test(NAME docs.reproduction_report_is_current
+  COMMAND bash -c "$<TARGET_FILE:liftdyn_cli> report | diff -u ${PROJECT_SOURCE_DIR}/docs/reproduction.md -")
+set_tests_properties(docs.reproduction_report_is_current PROPERTIES TIMEOUT 300)
+if(LIFTDYN_PYTHON3)
+  add_test(NAME docs.figure_data_is_current
+    COMMAND bash -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/figure_data && bash ${PROJECT_SOURCE_DIR}/scripts/figures.sh --data-only --out ${CMAKE_CURRENT_BINARY_DIR}/figure_data $<TARGET_FILE:liftdyn_cli> && ${LIFTDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/compare_figure_data.py ${PROJECT_SOURCE_DIR}/docs/figures/data ${CMAKE_CURRENT_BINARY_DIR}/figure_data/data")
+  add_test(NAME docs.figures_script_draws_every_figure
+    COMMAND bash -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/figures && bash ${PROJECT_SOURCE_DIR}/scripts/figures.sh --out ${CMAKE_CURRENT_BINARY_DIR}/figures $<TARGET_FILE:liftdyn_cli> && test $(ls ${CMAKE_CURRENT_BINARY_DIR}/figures/*.png | wc -l) -eq $(ls ${PROJECT_SOURCE_DIR}/docs/figures/*.png | wc -l)")
+  set_tests_properties(docs.figure_data_is_current docs.figures_script_draws_every_figure PROPERTIES TIMEOUT 300)
+endif()
+
+# Byte-identical outputs under mpirun for 1, 2 and 4 ranks (the program is built with MPI where CMake
+# finds it). Leak checking is off there: Open MPI keeps its own allocations until exit.
+if(LIFTDYN_HAVE_MPI AND LIFTDYN_MPIEXEC)
+  add_test(NAME cli.mpi_identical_outputs
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:liftdyn_cli> -DMPIEXEC=${LIFTDYN_MPIEXEC}
+            -DSPEC=${PROJECT_SOURCE_DIR}/data/uncertainty_example.csv
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_identical_outputs.cmake)
+  set_tests_properties(cli.mpi_identical_outputs PROPERTIES TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()

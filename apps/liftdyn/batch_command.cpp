@@ -33,16 +33,30 @@ std::optional<double> deviation_percent(const std::optional<double>& engine,
   return 100.0 * (*engine - *paper) / *paper;
 }
 
+struct Evaluated {
+  const LiftRecord* record;
+  BatchRow row;
+};
+
+/// After the whole output: exit 2 when a row's input was refused, else 3 when a row's run failed.
+void report_failed_rows(const std::vector<Evaluated>& rows) {
+  int invalid = 0, failed = 0;
+  for (const auto& [record, row] : rows) {
+    invalid += row.status == BatchRowStatus::kInvalidInput;
+    failed += row.status == BatchRowStatus::kNumericalFailure;
+  }
+  if (invalid + failed == 0) return;
+  throw RowsFailed(
+      fmt::format("{} of {} lifts failed (see their status and message)", invalid + failed, rows.size()),
+      invalid > 0 ? 2 : 3);
+}
+
 void run(const BatchCommand& command) {
   const LiftTable table = command.lifts.load();
   BatchOptions options;
   options.variant = command.lifts.variant();
   options.time_domain = !command.no_time;
   options.time_integrator = command.integrator.options();
-  struct Evaluated {
-    const LiftRecord* record;
-    BatchRow row;
-  };
   std::vector<Evaluated> evaluated;
   {
     Progress progress;
@@ -72,10 +86,13 @@ void run(const BatchCommand& command) {
                       {"n_eq18", json_number(row.n_eq18)},
                       {"n_eigen", json_number(row.n_eigen)},
                       {"stable_at_a0", row.stable_at_a0},
+                      {"status", enum_name(row.status)},
+                      {"message", row.message},
                       {"published", published_values}});
     }
     emit(nlohmann::json{{"lifts_file", table.file}, {"model", command.lifts.model}, {"lifts", rows}}.dump(2) +
          "\n");
+    report_failed_rows(evaluated);
     return;
   }
   TextTable out;
@@ -97,7 +114,9 @@ void run(const BatchCommand& command) {
                  "pub_n",
                  "dev_a_cr_eq18_pct",
                  "dev_a_prime_pct",
-                 "dev_a_dprime_pct"};
+                 "dev_a_dprime_pct",
+                 "status",
+                 "message"};
   for (const auto& [record, row] : evaluated) {
     const auto pub_a_cr = published(*record, "a_cr");
     const auto pub_a_prime = published(*record, "a_prime");
@@ -105,16 +124,27 @@ void run(const BatchCommand& command) {
     auto percent = [](const std::optional<double>& v) {
       return v ? fmt::format("{:.2f}", *v) : std::string();
     };
-    out.rows.push_back(
-        {row.name, format_number(row.a0), format_number(row.a_cr_eq18), format_number(row.a_prime_eq23),
-         format_number(row.a_dprime_eq29), format_number(row.a_cr_static.value()),
-         format_number(row.a_cr_eigen.value()), format_number(row.a_cr_time_damped),
-         format_number(row.a_cr_time_undamped), format_number(row.n_eq18), format_number(row.n_eigen),
-         row.stable_at_a0 ? "true" : "false", format_number(pub_a_cr), format_number(pub_a_prime),
-         format_number(pub_a_dprime), format_number(published(*record, "n")),
-         percent(deviation_percent(row.a_cr_eq18, pub_a_cr)),
-         percent(deviation_percent(row.a_prime_eq23, pub_a_prime)),
-         percent(deviation_percent(row.a_dprime_eq29, pub_a_dprime))});
+    out.rows.push_back({row.name,
+                        format_number(row.a0),
+                        format_number(row.a_cr_eq18),
+                        format_number(row.a_prime_eq23),
+                        format_number(row.a_dprime_eq29),
+                        format_number(row.a_cr_static.value()),
+                        format_number(row.a_cr_eigen.value()),
+                        format_number(row.a_cr_time_damped),
+                        format_number(row.a_cr_time_undamped),
+                        format_number(row.n_eq18),
+                        format_number(row.n_eigen),
+                        row.stable_at_a0 ? "true" : "false",
+                        format_number(pub_a_cr),
+                        format_number(pub_a_prime),
+                        format_number(pub_a_dprime),
+                        format_number(published(*record, "n")),
+                        percent(deviation_percent(row.a_cr_eq18, pub_a_cr)),
+                        percent(deviation_percent(row.a_prime_eq23, pub_a_prime)),
+                        percent(deviation_percent(row.a_dprime_eq29, pub_a_dprime)),
+                        enum_name(row.status),
+                        row.message});
   }
   if (command.format == "csv") {
     emit(render_csv(out));
@@ -125,6 +155,7 @@ void run(const BatchCommand& command) {
                     table.file, command.lifts.model);
     emit(text);
   }
+  report_failed_rows(evaluated);
 }
 
 }  // namespace

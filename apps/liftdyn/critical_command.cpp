@@ -41,14 +41,7 @@ CriticalDistance compute(const CriticalCommand& command, const LiftParameters& p
     }
     return a_cr_time(p, time);
   }
-  if (command.method == "eq18") {
-    CriticalDistance c;
-    const auto a = a_cr_eq18(p);
-    c.status = a ? CriticalStatus::kFound : CriticalStatus::kFailed;
-    c.a_cr = a.value_or(0.0);
-    c.message = a ? fmt::format("Eq. (18) as printed: a_cr = {:.6f} m", *a) : "Eq. (18) has no real value";
-    return c;
-  }
+  if (command.method == "eq18") return a_cr_eq18_result(p);
   throw std::invalid_argument("critical: --method " + command.method + " is not available in this build");
 }
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "distributed.hpp"
+
 namespace liftdyn::cli {
 
 std::string render_csv(const TextTable& table) {
@@ -67,6 +69,7 @@ nlohmann::json json_number(const std::optional<double>& value) {
 }
 
 void emit(const std::string& text) {
+  if (!is_root_process()) return;  // under mpirun rank 0 prints
   std::fwrite(text.data(), 1, text.size(), stdout);
   std::fflush(stdout);
 }

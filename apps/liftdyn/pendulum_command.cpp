@@ -3,6 +3,8 @@
 ///   brake|accelerate --method M ...  one manoeuvre: trajectory (csv) or summary (table, json)
 ///   robustness ...                  residual sway against a rope-length error (csv, table)
 ///   compare ...                     every method side by side (table, csv, json)
+///   time-optimal ...                shortest braking / acceleration under --u-max
+///                                   (pendulum_time_optimal_command.cpp)
 
 #include <fmt/format.h>
 
@@ -15,9 +17,12 @@
 
 #include "commands.hpp"
 #include "liftdyn/crane/manoeuvre.hpp"
+#include "liftdyn/crane/model_response.hpp"
 #include "liftdyn/numerics/grid.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "pendulum_model_options.hpp"
 
 namespace liftdyn::cli {
 namespace {
@@ -35,6 +40,7 @@ struct ManoeuvreOptions {
   std::optional<double> T;
   std::optional<double> u_max;
   TrolleyData trolley;  ///< Paper 2, Sec. 3 unless --m1 / --m2 override.
+  SwayModelOptions model;
   std::string format;
 };
 
@@ -42,9 +48,12 @@ void add_manoeuvre_options(CLI::App* sub, ManoeuvreOptions& o, const std::string
   sub->add_option("--L", o.L, "rope length L [m], > 0")->required();
   sub->add_option("--V", o.V, "stationary trolley speed V [m/s], >= 0")->required();
   sub->add_option("--T", o.T, T_help);
-  sub->add_option("--u-max", o.u_max, "limit on |u| [m/s^2], > 0, respected by the plan or refused");
+  sub->add_option("--u-max", o.u_max,
+                  "limit on |u| [m/s^2], > 0: optimal solves the bounded problem, the others respect it or "
+                  "refuse");
   sub->add_option("--m1", o.trolley.m1, "mass of grab and cargo m1 [kg] (default 12500, paper 2 Sec. 3)");
   sub->add_option("--m2", o.trolley.m2, "mass of the trolley m2 [kg] (default 15000, paper 2 Sec. 3)");
+  add_sway_model_options(sub, o.model);
 }
 
 ManoeuvreRequest make_request(const ManoeuvreOptions& o, Task task, Method method) {
@@ -56,7 +65,18 @@ ManoeuvreRequest make_request(const ManoeuvreOptions& o, Task task, Method metho
   request.V = o.V;
   request.u_max = o.u_max;
   if (method == Method::kOptimal) request.T = o.T;
+  if (method == Method::kOptimal && o.model.any()) request.model = make_sway_model(o.model, o.L);
   return request;
+}
+
+/// Plans and checks the plan's status (an error naming the flags otherwise).
+Manoeuvre plan_checked(const ManoeuvreOptions& o, Task task, Method method) {
+  if (method == Method::kOptimal && o.model.any() && o.T)
+    check_rope_length(o.model, make_sway_model(o.model, o.L), *o.T);
+  Manoeuvre m = plan_manoeuvre(make_request(o, task, method));
+  check_plan(m);
+  if (o.model.any()) check_rope_length(o.model, make_sway_model(o.model, o.L), m.T);
+  return m;
 }
 
 // ---- constants -------------------------------------------------------------------------------
@@ -129,17 +149,17 @@ nlohmann::json optimal_details(const Manoeuvre& m) {
 
 void run_manoeuvre(const ManoeuvreCommand& c) {
   const Method method = parse_enum<crane::Method>(c.method);
-  const Manoeuvre m = plan_manoeuvre(make_request(c.options, c.task, method));
+  const Manoeuvre m = plan_checked(c.options, c.task, method);
   const TrolleyData& trolley = c.options.trolley;
+  const ManoeuvreSummary s = summarize(m, trolley);
+  check_finite(s, m.request);
+  const bool model = c.options.model.any();
   if (c.options.format == "csv") {
-    TextTable table{{"t", "psi", "psi_dot", "v", "u", "F_d"}, {}};
-    for (const MotionPoint& q : sample_manoeuvre(m, trolley, c.dt))
-      table.rows.push_back({format_number(q.t), format_number(q.psi), format_number(q.psi_dot),
-                            format_number(q.v), format_number(q.u), format_number(q.F_d)});
-    emit(render_csv(table));
+    emit(trajectory_csv(model
+                            ? sample_response(m, make_sway_model(c.options.model, c.options.L), trolley, c.dt)
+                            : sample_manoeuvre(m, trolley, c.dt)));
     return;
   }
-  const ManoeuvreSummary s = summarize(m, trolley);
   if (c.options.format == "json") {
     nlohmann::json j{{"task", enum_name(c.task)},
                      {"method", enum_name(method)},
@@ -157,6 +177,14 @@ void run_manoeuvre(const ManoeuvreCommand& c) {
     for (const ControlStage& stage : m.stages)
       j["stages"].push_back({{"duration", stage.duration}, {"u", stage.u}});
     if (method == Method::kOptimal) j["optimal"] = optimal_details(m);
+    if (m.controlled)
+      j["bounded"] = {{"status", enum_name(m.controlled->status)},
+                      {"continuation_steps", m.controlled->continuation_steps},
+                      {"iterations", m.controlled->report.iterations},
+                      {"flow_evaluations", m.controlled->report.flow_evaluations},
+                      {"residual_norm", m.controlled->report.residual_norm}};
+    if (model)
+      j["model"] = model_response_json(c.options.model, make_sway_model(c.options.model, c.options.L), m);
     emit(j.dump(2) + "\n");
     return;
   }
@@ -168,6 +196,11 @@ void run_manoeuvre(const ManoeuvreCommand& c) {
                    {"residual_psi", format_number(s.residual_psi), "rad"},
                    {"residual_psi_dot", format_number(s.residual_psi_dot), "rad/s"},
                    {"F_max", format_number(s.F_max), "N"}}};
+  if (model) {
+    const ModelResponse r = model_response(m, make_sway_model(c.options.model, c.options.L));
+    table.rows.push_back({"residual_model", format_number(r.residual), "rad"});
+    table.rows.push_back({"psi_max_model", format_number(r.psi_max), "rad"});
+  }
   emit(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s\n", enum_name(c.task), enum_name(method),
                    format_number(c.options.L), format_number(c.options.V)) +
        render_table(table));
@@ -191,11 +224,12 @@ std::vector<Manoeuvre> plan_all(const StudyCommand& c, bool also_digital_time) {
   const bool default_time = !o.T;
   if (default_time) o.T = Pendulum{o.L}.period();
   std::vector<Manoeuvre> plans;
-  for (const Method method : kAllMethods) plans.push_back(plan_manoeuvre(make_request(o, task, method)));
+  for (const Method method : kAllMethods) plans.push_back(plan_checked(o, task, method));
   if (default_time && also_digital_time) {
     o.T = 0.75 * *o.T;
-    plans.push_back(plan_manoeuvre(make_request(o, task, Method::kOptimal)));
+    plans.push_back(plan_checked(o, task, Method::kOptimal));
   }
+  if (also_digital_time && o.u_max) plans.push_back(plan_checked(o, task, Method::kTimeOptimal));
   return plans;
 }
 
@@ -203,8 +237,7 @@ void run_robustness(const StudyCommand& c) {
   if (!(std::isfinite(c.error_max) && c.error_max > 0.0 && c.error_max < 1.0))
     throw std::invalid_argument(
         fmt::format("pendulum robustness: --error-max must be in (0, 1), got {}", c.error_max));
-  if (c.steps < 2)
-    throw std::invalid_argument(fmt::format("pendulum robustness: --steps must be >= 2, got {}", c.steps));
+  numerics::require_grid_points("--steps", c.steps);
   const std::vector<Manoeuvre> plans = plan_all(c, false);
   TextTable table{{"length_error", "L_true"}, {}};
   for (const Method method : kAllMethods) table.columns.push_back(enum_name(method));
@@ -222,9 +255,12 @@ void run_compare(const StudyCommand& c) {
   const TrolleyData& trolley = c.options.trolley;
   TextTable table{
       {"method", "T", "u_peak", "psi_max", "cost", "F_max", "residual_minus10", "residual_plus10"}, {}};
+  const bool model = c.options.model.any();
+  if (model) table.columns.push_back("residual_model");
   nlohmann::json j = nlohmann::json::array();
   for (const Manoeuvre& m : plans) {
     const ManoeuvreSummary s = summarize(m, trolley);
+    check_finite(s, m.request);
     const double minus = residual_sway(m, -0.1);
     const double plus = residual_sway(m, 0.1);
     table.rows.push_back({enum_name(m.request.method), format_number(s.T), format_number(s.u_peak),
@@ -238,6 +274,11 @@ void run_compare(const StudyCommand& c) {
                  {"F_max", s.F_max},
                  {"residual_minus10", minus},
                  {"residual_plus10", plus}});
+    if (model) {
+      const double r = model_response(m, make_sway_model(c.options.model, c.options.L)).residual;
+      table.rows.back().push_back(format_number(r));
+      j.back()["residual_model"] = r;
+    }
   }
   if (c.options.format == "json")
     emit(j.dump(2) + "\n");
@@ -299,6 +340,8 @@ void register_pendulum_command(CLI::App& app) {
   add_study_options(sub, *compare);
   add_format_option(sub, compare->options.format, {"table", "csv", "json"});
   sub->callback([compare] { run_compare(*compare); });
+
+  register_pendulum_time_optimal(pendulum);
 }
 
 }  // namespace liftdyn::cli

@@ -82,6 +82,7 @@ void register_simulate_command(CLI::App& app) {
     const std::string name = enum_name(static_cast<Dof>(i));
     sub->add_option("--" + name + "0", command->q0(i),
                     "initial " + name + (i < static_cast<int>(Dof::kY1) ? " [rad]" : " [m]") + ", at rest")
+        ->check(finite_number())
         ->capture_default_str();
   }
   add_format_option(sub, command->format, {"table", "csv"});

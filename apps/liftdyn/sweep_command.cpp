@@ -1,9 +1,13 @@
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "distributed.hpp"
 #include "liftdyn/shiplift/sweep.hpp"
 #include "options.hpp"
 #include "output.hpp"
@@ -36,6 +40,62 @@ std::pair<std::string, double> parse_setting(const std::string& text) {
   return {name, v};
 }
 
+/// A row as 12 doubles (NaN: no value; no value is ever NaN) and its status, for the gather.
+void pack(const SweepRow& r, std::vector<char>& out) {
+  const std::optional<double> v[] = {
+      r.value,    r.a_cr_eq18,  r.a_prime_eq23, r.a_dprime_eq29, r.a_cr_static, r.a_cr_eigen,
+      r.eta_eq24, r.eta_static, r.xi_eq30,      r.xi_static,     r.K,           r.R};
+  for (const auto& x : v) {
+    const double d = x.value_or(std::numeric_limits<double>::quiet_NaN());
+    out.insert(out.end(), reinterpret_cast<const char*>(&d), reinterpret_cast<const char*>(&d) + sizeof d);
+  }
+  const std::uint64_t length = r.status.size();
+  out.insert(out.end(), reinterpret_cast<const char*>(&length),
+             reinterpret_cast<const char*>(&length) + sizeof length);
+  out.insert(out.end(), r.status.begin(), r.status.end());
+}
+
+std::vector<SweepRow> unpack(const std::vector<char>& bytes) {
+  std::vector<SweepRow> rows;
+  std::size_t at = 0;
+  auto read = [&](auto& value) {
+    std::memcpy(&value, bytes.data() + at, sizeof value);
+    at += sizeof value;
+  };
+  while (at < bytes.size()) {
+    SweepRow r;
+    std::optional<double>* v[] = {
+        nullptr,     &r.a_cr_eq18,  &r.a_prime_eq23, &r.a_dprime_eq29, &r.a_cr_static, &r.a_cr_eigen,
+        &r.eta_eq24, &r.eta_static, &r.xi_eq30,      &r.xi_static,     &r.K,           &r.R};
+    for (auto* x : v) {
+      double d = 0.0;
+      read(d);
+      if (x == nullptr) {
+        r.value = d;
+      } else if (!std::isnan(d)) {
+        *x = d;
+      }
+    }
+    std::uint64_t length = 0;
+    read(length);
+    r.status.assign(bytes.data() + at, length);
+    at += length;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+/// Each rank computes its share of the rows; rank 0 gets all of them in order (distributed.hpp).
+std::vector<SweepRow> distributed_sweep(const LiftParameters& p, SweepOptions options) {
+  if (process_count() == 1) return run_sweep(p, options);
+  const auto [first, end] = rank_range(static_cast<std::uint64_t>(std::max(options.steps, 0)));
+  options.first_row = static_cast<int>(first);
+  options.end_row = static_cast<int>(end);
+  std::vector<char> bytes;
+  for (const SweepRow& r : run_sweep(p, options)) pack(r, bytes);
+  return unpack(gather_bytes(bytes));
+}
+
 void run(const SweepCommand& command) {
   const LiftParameters p = command.lift.load_lift().parameters;
   SweepOptions options;
@@ -46,7 +106,8 @@ void run(const SweepCommand& command) {
   for (const std::string& s : command.settings) options.fixed.push_back(parse_setting(s));
   options.variant = command.lift.variant();
   options.threads = command.threads;
-  const std::vector<SweepRow> rows = run_sweep(p, options);
+  const std::vector<SweepRow> rows = distributed_sweep(p, options);
+  if (!is_root_process()) return;
 
   const std::vector<std::string> columns = {
       command.parameter, "a_cr_eq18",  "a_prime_eq23", "a_dprime_eq29", "a_cr_static", "a_cr_eigen",

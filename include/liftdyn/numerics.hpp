@@ -13,3 +13,4 @@
 #include "liftdyn/numerics/rk45_options.hpp"
 #include "liftdyn/numerics/root_finding.hpp"
 #include "liftdyn/numerics/shooting.hpp"
+#include "liftdyn/numerics/work_limits.hpp"

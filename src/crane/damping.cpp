@@ -41,7 +41,7 @@ double control_cost(const Pendulum& pendulum, const PiecewiseControl& control, c
 }
 
 PiecewiseControl shape_ramp(const std::vector<ShaperImpulse>& impulses, double dv, double t_ramp) {
-  detail::require_positive("shape_ramp", "t_ramp", t_ramp);
+  detail::require_positive("t_ramp", t_ramp);
   // Breakpoints: every impulse starts a ramp at t_i and ends it at t_i + t_ramp.
   std::vector<double> breaks;
   for (const ShaperImpulse& impulse : impulses) {
@@ -76,20 +76,20 @@ std::vector<ShaperImpulse> shaper_impulses(Shaper shaper, const Pendulum& pendul
       return {{0.25 * (1.0 + v), 0.0}, {0.5 * (1.0 - v), half}, {0.25 * (1.0 + v), 2.0 * half}};
     }
   }
-  throw std::invalid_argument("shaper_impulses: unknown shaper");
+  throw std::invalid_argument("unknown shaper");
 }
 
 namespace {
 
-void check_limit(const char* where, const std::optional<double>& u_max) {
-  if (u_max) detail::require_positive(where, "u_max", *u_max);
+void check_limit(const std::optional<double>& u_max) {
+  if (u_max) detail::require_positive("u_max", *u_max);
 }
 
 }  // namespace
 
 PiecewiseControl adaptive_damping(const Pendulum& pendulum, double dv, std::optional<double> u_max) {
   pendulum.validate();
-  check_limit("adaptive_damping", u_max);
+  check_limit(u_max);
   const double Tn = pendulum.period();
   double periods = 1.0;
   if (u_max) periods = std::max(1.0, std::ceil(std::abs(dv) / (Tn * *u_max) * (1.0 - 1e-12)));
@@ -98,14 +98,14 @@ PiecewiseControl adaptive_damping(const Pendulum& pendulum, double dv, std::opti
 
 PiecewiseControl digital_damping(const Pendulum& pendulum, double dv, std::optional<double> u_max) {
   pendulum.validate();
-  check_limit("digital_damping", u_max);
+  check_limit(u_max);
   const double Tn = pendulum.period();
   double t_stage = 0.25 * Tn;  // (pi/2) sqrt(L/g), Eq. (24)
   if (u_max) {
     t_stage = std::max(t_stage, std::abs(dv) / (2.0 * *u_max));
     if (t_stage > 0.5 * Tn)
       throw std::invalid_argument(fmt::format(
-          "digital_damping: |u| <= u_max = {} m/s^2 needs stages of |dv| / (2 u_max) = {:.6g} s, "
+          "|u| <= u_max = {} m/s^2 needs stages of |dv| / (2 u_max) = {:.6g} s, "
           "longer than half the natural period T_n/2 = {:.6g} s (use adaptive or an input shaper)",
           *u_max, t_stage, 0.5 * Tn));
   }
@@ -115,7 +115,7 @@ PiecewiseControl digital_damping(const Pendulum& pendulum, double dv, std::optio
 PiecewiseControl shaped_command(Shaper shaper, const Pendulum& pendulum, double dv,
                                 std::optional<double> u_max) {
   pendulum.validate();
-  check_limit("shaped_command", u_max);
+  check_limit(u_max);
   double t_ramp = 0.25 * pendulum.period();
   if (u_max) t_ramp = std::max(t_ramp, std::abs(dv) / *u_max);
   return shape_ramp(shaper_impulses(shaper, pendulum), dv, t_ramp);
@@ -149,9 +149,9 @@ Eigen::Matrix2d stage_equation_jacobian(double x, double y, double K) {
 DigitalStages solve_digital_stages(const Pendulum& pendulum, double K, double t1_guess, double t2_guess,
                                    const StageSolveOptions& options) {
   pendulum.validate();
-  detail::require_positive("solve_digital_stages", "K", K);
-  detail::require_positive("solve_digital_stages", "t1_guess", t1_guess);
-  detail::require_positive("solve_digital_stages", "t2_guess", t2_guess);
+  detail::require_positive("K", K);
+  detail::require_positive("t1_guess", t1_guess);
+  detail::require_positive("t2_guess", t2_guess);
   const double k = pendulum.omega();
   // Unknown phases w; (x, y) = P w with P = [1; 1] (t_II = t_I, paper's Eq. 21) for K = 1, else I.
   const bool equal_stages = K == 1.0;

@@ -8,17 +8,24 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "internal/argument_checks.hpp"
+#include "liftdyn/crane/time_optimal.hpp"
 #include "liftdyn/numerics/grid.hpp"
 
 namespace liftdyn::crane {
+
+bool ManoeuvreSummary::finite() const {
+  return std::isfinite(T) && std::isfinite(cost) && std::isfinite(psi_max) && std::isfinite(u_peak) &&
+         std::isfinite(F_max) && std::isfinite(residual_psi) && std::isfinite(residual_psi_dot);
+}
 
 namespace {
 
 // Number of sampling points for a span of `duration` seconds: kSummaryPointsPerPeriod intervals per
 // natural period (so a span of whole periods is sampled at every 1/512 of a period), both ends.
+// The count is capped at kMaxSamples (a double above INT_MAX must not be converted to int).
 int span_points(double duration, double period) {
-  return 1 + std::max(
-                 1, static_cast<int>(std::ceil(kSummaryPointsPerPeriod * duration / period * (1.0 - 1e-12))));
+  const double n = std::ceil(kSummaryPointsPerPeriod * duration / period * (1.0 - 1e-12));
+  return 1 + static_cast<int>(std::clamp(n, 1.0, static_cast<double>(kMaxSamples)));
 }
 
 // Calls visit(t, x, u) at sampling points of every stage, both ends included.
@@ -43,12 +50,37 @@ MotionPoint make_point(const Manoeuvre& m, const TrolleyData& trolley, double t,
   return {t, x[0], x[1], x[2], u, drive_force(trolley, m.request.pendulum, x, u)};
 }
 
+// kOptimal: the exact solution of (13); the bounded or non-paper problem by shooting from it.
+void plan_optimal(Manoeuvre& m) {
+  const ManoeuvreRequest& request = m.request;
+  if (!request.T) throw std::invalid_argument("the optimal method needs T");
+  detail::require_positive("T", *request.T);
+  m.T = *request.T;
+  m.optimal = solve_optimal_exact(request.pendulum, request.task, request.V, m.T);
+  if (!m.optimal.well_conditioned) {
+    m.status = PlanStatus::kIllConditioned;
+    return;
+  }
+  const bool paper_model = !request.model || request.model->is_paper_model();
+  if (paper_model && !(request.u_max && summarize(m, TrolleyData{}).u_peak > *request.u_max)) return;
+  OptimalControlProblem problem{request.model ? *request.model : SwayModel::linear(request.pendulum),
+                                request.task, request.V, m.T, request.u_max};
+  OptimalControl solution = solve_optimal_control(problem);
+  if (solution.status == OptimalControlStatus::kInfeasible) {
+    m.status = PlanStatus::kInfeasible;
+    m.shortest_feasible_T = solution.shortest_feasible_T;
+  } else if (solution.status == OptimalControlStatus::kNotConverged) {
+    m.status = PlanStatus::kNotConverged;
+  }
+  m.controlled = std::move(solution);
+}
+
 }  // namespace
 
 Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request) {
   request.pendulum.validate();
   const VelocityChange bc = velocity_change(request.task, request.V);
-  if (request.u_max) detail::require_positive("plan_manoeuvre", "u_max", *request.u_max);
+  if (request.u_max) detail::require_positive("u_max", *request.u_max);
   Manoeuvre m;
   m.request = request;
   m.start = SwayState(0.0, 0.0, bc.v_start);
@@ -70,33 +102,28 @@ Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request) {
     case Method::kEi:
       m.stages = shaped_command(Shaper::kEi, p, dv, request.u_max);
       break;
-    case Method::kOptimal: {
-      if (!request.T) throw std::invalid_argument("plan_manoeuvre: the optimal method needs T");
-      detail::require_positive("plan_manoeuvre", "T", *request.T);
-      m.optimal = solve_optimal_exact(p, request.task, request.V, *request.T);
-      if (!m.optimal.well_conditioned)
-        throw std::invalid_argument(fmt::format(
-            "plan_manoeuvre: T = {} s is too {} for L = {} m: the boundary-value problem is ill-conditioned "
-            "(condition number {:.3g} > {:.0e})",
-            *request.T, *request.T < p.period() ? "short" : "long", p.L, m.optimal.condition_number,
-            kMaxBoundaryConditionNumber));
-      m.T = *request.T;
-      if (request.u_max) {
-        const double peak = summarize(m, TrolleyData{}).u_peak;
-        if (peak > *request.u_max)
-          throw std::invalid_argument(fmt::format(
-              "plan_manoeuvre: the optimal control for T = {} s peaks at |u| = {:.6g} m/s^2 > u_max = {} "
-              "m/s^2 (a longer T lowers the peak)",
-              m.T, peak, *request.u_max));
-      }
-      return m;
+    case Method::kTimeOptimal: {
+      if (!request.u_max) throw std::invalid_argument("the time-optimal method needs u_max");
+      const TimeOptimal fastest = time_optimal(p, request.task, request.V, *request.u_max);
+      if (!fastest.found) m.status = PlanStatus::kInfeasible;
+      m.stages = fastest.stages;
+      break;
     }
+    case Method::kOptimal:
+      plan_optimal(m);
+      return m;
   }
   m.T = total_duration(m.stages);
   return m;
 }
 
 MotionPoint motion_at(const Manoeuvre& m, const TrolleyData& trolley, double t) {
+  if (m.controlled) {
+    const OptimalControlProblem& problem = m.controlled->problem;
+    const ControlState X = optimal_control_state_at(*m.controlled, t);
+    const double u = optimal_control_law(problem, t, X);
+    return {t, X[0], X[1], X[2], u, drive_force(trolley, problem.model, t, X.head<3>(), u)};
+  }
   if (m.request.method == Method::kOptimal) {
     const CostateVector X = optimal_state_at(m.optimal, t);
     return make_point(m, trolley, t, X.head<3>(), control_row(m.request.pendulum) * X);
@@ -115,12 +142,11 @@ MotionPoint motion_at(const Manoeuvre& m, const TrolleyData& trolley, double t) 
 }
 
 std::vector<MotionPoint> sample_manoeuvre(const Manoeuvre& m, const TrolleyData& trolley, double dt) {
-  detail::require_positive("sample_manoeuvre", "dt", dt);
+  detail::require_positive("dt", dt);
   const double count = std::ceil(m.T / dt);
   if (count >= kMaxSamples)
     throw std::invalid_argument(
-        fmt::format("sample_manoeuvre: dt = {} s gives {} points over T = {} s (at most {})", dt, count, m.T,
-                    kMaxSamples));
+        fmt::format("dt = {} s gives {} points over T = {} s (at most {})", dt, count, m.T, kMaxSamples));
   std::vector<MotionPoint> points;
   // Relative margin so that a T that is a multiple of dt up to rounding is not sampled twice.
   for (long i = 0; i * dt < m.T * (1.0 - 1e-12); ++i) points.push_back(motion_at(m, trolley, i * dt));
@@ -131,6 +157,22 @@ std::vector<MotionPoint> sample_manoeuvre(const Manoeuvre& m, const TrolleyData&
 SwayState terminal_state(const Manoeuvre& m, const Pendulum& actual) {
   actual.validate();
   if (m.request.method != Method::kOptimal) return terminal_state(actual, m.stages, m.start);
+  if (m.controlled) {
+    // [X, psi_a, psi_a']: the planned state-costate system drives the actual linear pendulum.
+    using Vector9 = Eigen::Matrix<double, 9, 1>;
+    const OptimalControlProblem& problem = m.controlled->problem;
+    Vector9 z = Vector9::Zero();
+    z.head<7>() = optimal_control_start(problem, m.controlled->lambda0);
+    const auto rhs = [&](double t, const Vector9& x, Vector9& dxdt) {
+      const ControlState X = x.head<7>();
+      const double u = optimal_control_law(problem, t, X);
+      dxdt.head<7>() = optimal_control_rhs(problem, t, X);
+      dxdt[7] = x[8];
+      dxdt[8] = -(actual.g * x[7] + u) / actual.L;
+    };
+    numerics::rk45_integrate(rhs, 0.0, m.T, z, OptimalControlOptions{}.rk45);
+    return SwayState(z[7], z[8], z[2]);
+  }
   // Z = [X, psi_a, psi_a']: the planned state-costate system (13) drives the actual pendulum by u = c X.
   using Matrix8 = Eigen::Matrix<double, 8, 8>;
   Matrix8 M = Matrix8::Zero();
@@ -147,8 +189,7 @@ SwayState terminal_state(const Manoeuvre& m, const Pendulum& actual) {
 
 double residual_sway(const Manoeuvre& m, double length_error) {
   if (!(std::isfinite(length_error) && length_error > -1.0))
-    throw std::invalid_argument(
-        fmt::format("residual_sway: length_error must be > -1, got {}", length_error));
+    throw std::invalid_argument(fmt::format("length_error must be > -1, got {}", length_error));
   Pendulum actual = m.request.pendulum;
   actual.L *= 1.0 + length_error;
   return sway_amplitude(actual, terminal_state(m, actual));
@@ -164,6 +205,19 @@ ManoeuvreSummary summarize(const Manoeuvre& m, const TrolleyData& trolley) {
     s.F_max = std::max(s.F_max, std::abs(point.F_d));
   };
   const Pendulum& p = m.request.pendulum;
+  if (m.controlled) {
+    const OptimalControl& c = *m.controlled;
+    s.cost = c.cost;
+    trace_optimal_control(
+        c.problem, c.lambda0, OptimalControlOptions{}.rk45, [&](double t, const ControlState& X, double u) {
+          s.psi_max = std::max(s.psi_max, std::abs(X[0]));
+          s.u_peak = std::max(s.u_peak, std::abs(u));
+          s.F_max = std::max(s.F_max, std::abs(drive_force(trolley, c.problem.model, t, X.head<3>(), u)));
+        });
+    s.residual_psi = c.report.terminal_state[0];
+    s.residual_psi_dot = c.report.terminal_state[1];
+    return s;
+  }
   if (m.request.method == Method::kOptimal) {
     s.cost = optimal_cost(m.optimal);
     const int n = span_points(m.T, p.period());

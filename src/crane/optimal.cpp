@@ -39,16 +39,26 @@ ControlRow control_row(const Pendulum& pendulum) {
 
 namespace {
 
-void check_task(const char* where, double V, double T) {
-  detail::require_non_negative(where, "V", V);
-  detail::require_positive(where, "T", T);
+// 2-norm condition number of a 3x3 block; infinity for a singular or non-finite one. JacobiSVD leaves
+// the singular values unset (uninitialised memory) for a non-finite input, so that case is decided
+// before it is called: reading them made Release and Debug builds disagree for tiny L and huge T.
+double condition_number(const Eigen::Matrix3d& M) {
+  if (!M.allFinite()) return std::numeric_limits<double>::infinity();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M);
+  const Eigen::Vector3d sv = svd.singularValues();
+  return sv[2] > 0.0 ? sv[0] / sv[2] : std::numeric_limits<double>::infinity();
+}
+
+void check_task(double V, double T) {
+  detail::require_non_negative("V", V);
+  detail::require_positive("T", T);
 }
 
 }  // namespace
 
 OptimalSolution solve_optimal_exact(const Pendulum& pendulum, Task task, double V, double T) {
   pendulum.validate();
-  check_task("solve_optimal_exact", V, T);
+  check_task(V, T);
   const VelocityChange bc = velocity_change(task, V);
   const CostateMatrix Phi = (state_costate_matrix(pendulum) * T).exp();
   const Eigen::Matrix3d Phi_yl = Phi.block<3, 3>(0, 3);
@@ -57,11 +67,12 @@ OptimalSolution solve_optimal_exact(const Pendulum& pendulum, Task task, double 
   OptimalSolution solution;
   solution.pendulum = pendulum;
   solution.T = T;
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Phi_yl);
-  const Eigen::Vector3d sv = svd.singularValues();
-  solution.condition_number = sv[2] > 0.0 ? sv[0] / sv[2] : std::numeric_limits<double>::infinity();
+  solution.condition_number = condition_number(Phi_yl);
   solution.well_conditioned = solution.condition_number <= kMaxBoundaryConditionNumber;
-  solution.initial << y0, Phi_yl.partialPivLu().solve(yT - Phi.block<3, 3>(0, 0) * y0);
+  solution.initial << y0, Eigen::Vector3d::Zero();
+  // An overflowed exponential (tiny L, huge T) has no usable costates: they stay 0.
+  if (std::isfinite(solution.condition_number))
+    solution.initial.tail<3>() = Phi_yl.partialPivLu().solve(yT - Phi.block<3, 3>(0, 0) * y0);
   return solution;
 }
 
@@ -137,7 +148,7 @@ Eigen::Matrix<double, 4, 6> closed_form_basis(const Pendulum& pendulum, const Cl
 
 IntegrationConstants integration_constants(const Pendulum& pendulum, Task task, double V, double T) {
   pendulum.validate();
-  check_task("integration_constants", V, T);
+  check_task(V, T);
   const VelocityChange bc = velocity_change(task, V);
   const ClosedFormCoefficients cf = closed_form_coefficients(pendulum);
   Eigen::Matrix<double, 6, 6> M;
@@ -159,7 +170,7 @@ OptimalShooting solve_optimal_shooting(const Pendulum& pendulum, Task task, doub
                                        const numerics::Rk45Options& rk45,
                                        const numerics::ShootingOptions& options) {
   pendulum.validate();
-  check_task("solve_optimal_shooting", V, T);
+  check_task(V, T);
   const VelocityChange bc = velocity_change(task, V);
   const CostateMatrix A = state_costate_matrix(pendulum);
   OptimalShooting out;
@@ -181,9 +192,7 @@ OptimalShooting solve_optimal_shooting(const Pendulum& pendulum, Task task, doub
   out.solution.pendulum = pendulum;
   out.solution.T = T;
   out.solution.initial = out.report.initial_state;
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(out.report.jacobian);
-  const Eigen::Vector3d sv = svd.singularValues();
-  out.solution.condition_number = sv[2] > 0.0 ? sv[0] / sv[2] : std::numeric_limits<double>::infinity();
+  out.solution.condition_number = condition_number(out.report.jacobian);
   out.solution.well_conditioned = out.solution.condition_number <= kMaxBoundaryConditionNumber;
   return out;
 }

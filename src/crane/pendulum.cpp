@@ -8,8 +8,8 @@
 namespace liftdyn::crane {
 
 void Pendulum::validate() const {
-  detail::require_positive("Pendulum", "L", L);
-  detail::require_positive("Pendulum", "g", g);
+  detail::require_positive("L", L);
+  detail::require_positive("g", g);
 }
 
 double Pendulum::omega() const { return std::sqrt(g / L); }
@@ -17,7 +17,7 @@ double Pendulum::omega() const { return std::sqrt(g / L); }
 double Pendulum::period() const { return 2.0 * kPi * std::sqrt(L / g); }
 
 VelocityChange velocity_change(Task task, double V) {
-  detail::require_non_negative("velocity_change", "V", V);
+  detail::require_non_negative("V", V);
   return task == Task::kBrake ? VelocityChange{V, 0.0} : VelocityChange{0.0, V};
 }
 
@@ -55,14 +55,14 @@ double sway_amplitude(const Pendulum& pendulum, const SwayState& x) {
 }
 
 void TrolleyData::validate() const {
-  detail::require_positive("TrolleyData", "m1", m1);
-  detail::require_positive("TrolleyData", "m2", m2);
-  detail::require_non_negative("TrolleyData", "m_w", m_w);
-  detail::require_positive("TrolleyData", "r_w", r_w);
-  detail::require_non_negative("TrolleyData", "d", d);
-  detail::require_non_negative("TrolleyData", "mu", mu);
-  detail::require_non_negative("TrolleyData", "f", f);
-  detail::require_non_negative("TrolleyData", "beta", beta);
+  detail::require_positive("m1", m1);
+  detail::require_positive("m2", m2);
+  detail::require_non_negative("m_w", m_w);
+  detail::require_positive("r_w", r_w);
+  detail::require_non_negative("d", d);
+  detail::require_non_negative("mu", mu);
+  detail::require_non_negative("f", f);
+  detail::require_non_negative("beta", beta);
 }
 
 double motion_resistance(const TrolleyData& trolley, double g) {

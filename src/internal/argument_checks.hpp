@@ -1,7 +1,7 @@
 #pragma once
 // Internal: argument checks shared by the library's sources. Each throws std::invalid_argument whose
-// message starts with the calling function and names the bad value, e.g.
-// "Pendulum: L must be finite and > 0, got -1".
+// message names the argument and the bad value in the user's words, without the function that checks
+// it (the command line shows these messages as they are), e.g. "L must be finite and > 0, got -1".
 
 #include <fmt/format.h>
 
@@ -10,14 +10,14 @@
 
 namespace liftdyn::detail {
 
-inline void require_positive(const char* where, const char* name, double value) {
+inline void require_positive(const char* name, double value) {
   if (!(std::isfinite(value) && value > 0.0))
-    throw std::invalid_argument(fmt::format("{}: {} must be finite and > 0, got {}", where, name, value));
+    throw std::invalid_argument(fmt::format("{} must be finite and > 0, got {}", name, value));
 }
 
-inline void require_non_negative(const char* where, const char* name, double value) {
+inline void require_non_negative(const char* name, double value) {
   if (!(std::isfinite(value) && value >= 0.0))
-    throw std::invalid_argument(fmt::format("{}: {} must be finite and >= 0, got {}", where, name, value));
+    throw std::invalid_argument(fmt::format("{} must be finite and >= 0, got {}", name, value));
 }
 
 }  // namespace liftdyn::detail

@@ -5,12 +5,19 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
+
+#include "io/csv_lines.hpp"
+
+#include "internal/csv_fields.hpp"
 
 namespace liftdyn {
 namespace detail {
@@ -20,47 +27,34 @@ extern const char* const kBundledLiftsCsv;
 namespace {
 
 const std::vector<std::string> kOptionalColumns = {"H", "B", "d", "N", "E"};
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
 }
 
-std::string trim(const std::string& s) {
-  const auto begin = s.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return "";
-  const auto end = s.find_last_not_of(" \t\r");
-  return s.substr(begin, end - begin + 1);
-}
-
-/// Splits one CSV line; fields may be double-quoted ("" inside quotes is a quote).
-std::vector<std::string> split_csv(const std::string& line, const std::string& where) {
-  std::vector<std::string> fields;
-  std::string field;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.push_back(trim(field));
-      field.clear();
-    } else {
-      field += c;
-    }
+/// [+-]digits[.digits][(e|E)[+-]digits], at least one mantissa digit: the only number syntax accepted.
+bool is_decimal_number(std::string_view s) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t start = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    return i - start;
+  };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    mantissa += digits();
   }
-  if (quoted) throw LiftDataError(where + ": unterminated quoted field");
-  fields.push_back(trim(field));
-  return fields;
+  if (mantissa == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == s.size();
 }
 
 class RowParser {
@@ -77,12 +71,29 @@ class RowParser {
   double number(std::size_t column) const {
     const std::string& text = fields_[column];
     if (text.empty()) fail(column, "empty cell, a number is required");
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size()) fail(column, fmt::format("cannot parse '{}' as a number", text));
-    if (!std::isfinite(value) || errno == ERANGE)
-      fail(column, fmt::format("'{}' is not a finite number", text));
+    auto shown = [&text] { return escape_for_message(text); };  // for messages only
+    if (!is_decimal_number(text)) {
+      const std::string l = lower(text);
+      const std::string_view unsigned_part = std::string_view(l).substr(l[0] == '-' || l[0] == '+');
+      if (unsigned_part.rfind("0x", 0) == 0)
+        fail(column, fmt::format("'{}' is a hexadecimal number; write it in decimal", shown()));
+      if (unsigned_part == "inf" || unsigned_part == "infinity" || unsigned_part == "nan")
+        fail(column, fmt::format("'{}' is not a finite number", shown()));
+      fail(column, fmt::format("cannot parse '{}' as a number", shown()));
+    }
+    const char* begin = text.data() + (text[0] == '+');
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(begin, text.data() + text.size(), value);
+    if (ec == std::errc::result_out_of_range) {
+      // Over the largest double, or nonzero but under the smallest subnormal (it would read as 0).
+      if (std::isinf(std::strtod(text.c_str(), nullptr))) {
+        fail(column, fmt::format("'{}' is not a finite number (the largest double is 1.797e308)", shown()));
+      }
+      fail(column,
+           fmt::format("'{}' is below the smallest positive double (4.9e-324) and would read as 0", shown()));
+    }
+    if (ec != std::errc() || end != text.data() + text.size())
+      fail(column, fmt::format("cannot parse '{}' as a number", shown()));
     return value;
   }
 
@@ -95,7 +106,73 @@ class RowParser {
   const std::vector<std::string>& fields_;
 };
 
+/// The problem with a lift name, or empty when it is valid.
+std::string name_problem(const std::string& name) {
+  if (name.empty()) return "empty lift name";
+  if (name.size() > kMaxLiftNameLength)
+    return fmt::format("lift name '{}...' is longer than {} characters",
+                       escape_for_message(name.substr(0, 16)), kMaxLiftNameLength);
+  for (const char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.' && c != '+' && c != '-') {
+      return fmt::format("lift name '{}' contains '{}' (allowed: letters, digits, _ . + -)",
+                         escape_for_message(name), escape_for_message(std::string(1, c)));
+    }
+  }
+  return "";
+}
+
+/// What each column of the header feeds.
+struct ColumnPlan {
+  enum class Kind { kName, kRequired, kOptional, kPublished, kSource, kIgnored } kind = Kind::kIgnored;
+  std::string key;  ///< Parameter name, or the `pub_` key without its prefix.
+};
+
+std::vector<ColumnPlan> plan_columns(const std::vector<std::string>& header, const std::string& where) {
+  std::unordered_map<std::string, std::size_t> column_of;
+  std::vector<ColumnPlan> plan(header.size());
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    const std::string& h = header[i];
+    if (h.empty()) throw LiftDataError(fmt::format("{}: header field {} is empty", where, i + 1));
+    if (!column_of.emplace(h, i).second) {
+      throw LiftDataError(
+          fmt::format("{}: column '{}' appears twice in the header", where, escape_for_message(h)));
+    }
+    const auto& required = required_lift_columns();
+    if (h == "name") {
+      plan[i] = {ColumnPlan::Kind::kName, h};
+    } else if (std::find(required.begin(), required.end(), h) != required.end()) {
+      plan[i] = {ColumnPlan::Kind::kRequired, h};
+    } else if (std::find(kOptionalColumns.begin(), kOptionalColumns.end(), h) != kOptionalColumns.end()) {
+      plan[i] = {ColumnPlan::Kind::kOptional, h};
+    } else if (h.rfind("pub_", 0) == 0) {
+      plan[i] = {ColumnPlan::Kind::kPublished, h.substr(4)};
+    } else if (h == "source") {
+      plan[i] = {ColumnPlan::Kind::kSource, h};
+    }
+  }
+  for (const auto& required : required_lift_columns()) {
+    if (!column_of.count(required)) {
+      throw LiftDataError(fmt::format("{}: missing required column '{}'", where, required));
+    }
+  }
+  return plan;
+}
+
 }  // namespace
+
+std::string escape_for_message(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f && c != '\\') {
+      out += c;
+    } else {
+      out += fmt::format("\\x{:02X}", u);
+    }
+  }
+  return out;
+}
 
 const std::vector<std::string>& required_lift_columns() {
   static const std::vector<std::string> columns = {"name", "a0", "L",      "h",      "m1",    "m2", "J1",
@@ -111,72 +188,72 @@ const LiftRecord& LiftTable::find(const std::string& name) const {
   }
   std::string names;
   for (const auto& record : lifts) names += (names.empty() ? "" : ", ") + record.parameters.name;
-  throw std::invalid_argument(fmt::format("unknown lift '{}' in {} (it has: {})", name, file, names));
+  throw std::invalid_argument(
+      fmt::format("unknown lift '{}' in {} (it has: {})", escape_for_message(name), file, names));
 }
 
-LiftTable parse_lift_table(std::istream& in, const std::string& file_label) {
+LiftTable parse_lift_table(std::istream& in, const std::string& file_label, const LiftReadLimits& limits) {
   LiftTable table;
   table.file = file_label;
-  std::vector<std::string> header;
-  std::map<std::string, std::size_t> column_of;
+  detail::LineReader reader(in, file_label, limits);
+  std::vector<std::string> header, fields;
+  std::vector<ColumnPlan> plan;
+  std::unordered_map<std::string, int> line_of_name;  // lower-cased name -> line
   std::string line;
   int line_number = 0;
-  while (std::getline(in, line)) {
+  while (reader.next(line)) {
     ++line_number;
-    const std::string content = trim(line);
-    if (content.empty() || content[0] == '#') continue;
-    const std::string where = fmt::format("{}:{}", file_label, line_number);
-    std::vector<std::string> fields = split_csv(line, where);
+    std::string_view content(line);
+    if (line_number == 1 && content.substr(0, kUtf8ByteOrderMark.size()) == kUtf8ByteOrderMark) {
+      content.remove_prefix(kUtf8ByteOrderMark.size());
+    }
+    const std::string_view trimmed = detail::trim(content);
+    if (trimmed.empty() || trimmed[0] == '#') continue;
+    detail::split_csv(content, file_label, line_number, fields);
     if (header.empty()) {
       header = fields;
-      for (std::size_t i = 0; i < header.size(); ++i) {
-        if (header[i].empty()) throw LiftDataError(fmt::format("{}: header field {} is empty", where, i + 1));
-        if (!column_of.emplace(header[i], i).second) {
-          throw LiftDataError(fmt::format("{}: column '{}' appears twice in the header", where, header[i]));
-        }
-      }
-      for (const auto& required : required_lift_columns()) {
-        if (!column_of.count(required)) {
-          throw LiftDataError(fmt::format("{}: missing required column '{}'", where, required));
-        }
-      }
+      plan = plan_columns(header, fmt::format("{}:{}", file_label, line_number));
       continue;
     }
     if (fields.size() != header.size()) {
-      throw LiftDataError(
-          fmt::format("{}: {} fields, the header has {}", where, fields.size(), header.size()));
+      throw LiftDataError(fmt::format("{}:{}: {} fields, the header has {}", file_label, line_number,
+                                      fields.size(), header.size()));
     }
     const RowParser row(file_label, line_number, header, fields);
     LiftRecord record;
     record.line = line_number;
     LiftParameters& p = record.parameters;
-    const std::size_t name_column = column_of.at("name");
-    p.name = row.text(name_column);
-    if (p.name.empty()) row.fail(name_column, "empty lift name");
-    if (p.name.find_first_of(" \t") != std::string::npos) {
-      row.fail(name_column, fmt::format("lift name '{}' contains a space", p.name));
-    }
-    for (const auto& other : table.lifts) {
-      if (lower(other.parameters.name) == lower(p.name)) {
-        row.fail(name_column, fmt::format("duplicate lift name '{}' (first on line {})", p.name, other.line));
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      switch (plan[i].kind) {
+        case ColumnPlan::Kind::kName: {
+          p.name = fields[i];
+          if (const std::string problem = name_problem(p.name); !problem.empty()) row.fail(i, problem);
+          const auto [it, inserted] = line_of_name.emplace(lower(p.name), line_number);
+          if (!inserted) {
+            row.fail(i, fmt::format("duplicate lift name '{}' (first on line {})", p.name, it->second));
+          }
+          break;
+        }
+        case ColumnPlan::Kind::kRequired:
+          set_parameter_value(p, plan[i].key, row.number(i));
+          break;
+        case ColumnPlan::Kind::kOptional:
+          if (!fields[i].empty()) set_parameter_value(p, plan[i].key, row.number(i));
+          break;
+        case ColumnPlan::Kind::kPublished:
+          if (!fields[i].empty()) record.published[plan[i].key] = row.number(i);
+          break;
+        case ColumnPlan::Kind::kSource:
+          record.source = fields[i];
+          break;
+        case ColumnPlan::Kind::kIgnored:
+          break;
       }
     }
-    for (const auto& column : required_lift_columns()) {
-      if (column != "name") set_parameter_value(p, column, row.number(column_of.at(column)));
+    if (const auto problem = p.first_problem()) {
+      const auto column = std::find(header.begin(), header.end(), problem->field) - header.begin();
+      row.fail(static_cast<std::size_t>(column), problem->describe());
     }
-    for (const auto& column : kOptionalColumns) {
-      const auto it = column_of.find(column);
-      if (it != column_of.end() && !row.text(it->second).empty()) {
-        set_parameter_value(p, column, row.number(it->second));
-      }
-    }
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i].rfind("pub_", 0) == 0 && !fields[i].empty()) {
-        record.published[header[i].substr(4)] = row.number(i);
-      }
-    }
-    if (const auto it = column_of.find("source"); it != column_of.end()) record.source = row.text(it->second);
-    if (const auto problem = p.first_problem()) row.fail(column_of.at(problem->field), problem->describe());
     table.lifts.push_back(std::move(record));
   }
   if (header.empty()) throw LiftDataError(fmt::format("{}: no header row", file_label));
@@ -185,15 +262,18 @@ LiftTable parse_lift_table(std::istream& in, const std::string& file_label) {
 }
 
 LiftTable read_lift_table(const std::string& path) {
+  if (path.empty()) throw LiftDataError("the lifts file name is empty");
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    throw LiftDataError(fmt::format("{}: cannot open lifts file (it is a directory)", path));
+    throw LiftDataError(
+        fmt::format("{}: cannot open lifts file (it is a directory)", escape_for_message(path)));
   }
-  std::ifstream in(path);
-  if (!in) throw LiftDataError(fmt::format("{}: cannot open lifts file ({})", path, std::strerror(errno)));
-  LiftTable table = parse_lift_table(in, path);
-  if (in.bad()) throw LiftDataError(fmt::format("{}: read error", path));
-  return table;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw LiftDataError(
+        fmt::format("{}: cannot open lifts file ({})", escape_for_message(path), std::strerror(errno)));
+  }
+  return parse_lift_table(in, escape_for_message(path));
 }
 
 LiftTable bundled_lift_table() {

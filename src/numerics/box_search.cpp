@@ -59,7 +59,7 @@ using OptPtr = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, decltype(&nlopt
 
 OptPtr make_opt(nlopt_algorithm algorithm, unsigned n, ScaledProblem& problem, int max_evaluations) {
   OptPtr opt(nlopt_create(algorithm, n), &nlopt_destroy);
-  if (!opt) throw std::runtime_error("minimize_on_box: nlopt_create failed");
+  if (!opt) throw std::runtime_error("nlopt_create failed");
   nlopt_set_min_objective(opt.get(), nlopt_objective, &problem);
   nlopt_set_lower_bounds1(opt.get(), 0.0);
   nlopt_set_upper_bounds1(opt.get(), 1.0);
@@ -87,24 +87,22 @@ BoxMinimum minimize_on_box(const std::function<double(const std::vector<double>&
                            const BoxSearchOptions& options) {
   const std::size_t n = lower.size();
   if (n == 0 || upper.size() != n) {
-    throw std::invalid_argument(fmt::format(
-        "minimize_on_box: need n >= 1 lower and upper bounds, got {} and {}", lower.size(), upper.size()));
+    throw std::invalid_argument(
+        fmt::format("need n >= 1 lower and upper bounds, got {} and {}", lower.size(), upper.size()));
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (!std::isfinite(lower[k]) || !std::isfinite(upper[k]) || !(lower[k] < upper[k])) {
       throw std::invalid_argument(
-          fmt::format("minimize_on_box: bound {} must be finite with lower < upper, got [{}, {}]", k,
-                      lower[k], upper[k]));
+          fmt::format("bound {} must be finite with lower < upper, got [{}, {}]", k, lower[k], upper[k]));
     }
   }
   if (options.global_max_evaluations < 10 || options.local_max_evaluations < 10) {
-    throw std::invalid_argument(
-        fmt::format("minimize_on_box: evaluation budgets must be >= 10, got {} and {}",
-                    options.global_max_evaluations, options.local_max_evaluations));
+    throw std::invalid_argument(fmt::format("evaluation budgets must be >= 10, got {} and {}",
+                                            options.global_max_evaluations, options.local_max_evaluations));
   }
   if (!(options.x_tolerance > 0.0) || !std::isfinite(options.x_tolerance)) {
     throw std::invalid_argument(
-        fmt::format("minimize_on_box: x_tolerance must be finite and > 0, got {}", options.x_tolerance));
+        fmt::format("x_tolerance must be finite and > 0, got {}", options.x_tolerance));
   }
 
   ScaledProblem problem;

@@ -1,33 +1,71 @@
 #include "liftdyn/shiplift/batch.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 
 namespace liftdyn {
+namespace {
+
+/// Runs one stage of a row; a refusal of the row's data becomes the row's status (the first one wins).
+template <class Stage>
+void attempt(BatchRow& row, const char* stage_name, Stage&& stage) {
+  try {
+    stage();
+  } catch (const std::invalid_argument& e) {
+    if (row.status != BatchRowStatus::kOk) return;
+    row.status = BatchRowStatus::kInvalidInput;
+    row.message = std::string(stage_name) + ": " + e.what();
+  }
+}
+
+void note_failed_run(BatchRow& row, const CriticalDistance& c, const char* stage_name) {
+  if (c.status != CriticalStatus::kFailed || row.status != BatchRowStatus::kOk) return;
+  row.status = BatchRowStatus::kNumericalFailure;
+  row.message = std::string(stage_name) + ": " + c.message;
+}
+
+}  // namespace
 
 BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& options) {
   const LiftParameters& p = record.parameters;
   BatchRow row;
   row.name = p.name;
   row.a0 = p.a0;
-  row.a_cr_eq18 = a_cr_eq18(p);
-  row.a_prime_eq23 = a_prime_eq23(p);
-  row.a_dprime_eq29 = a_dprime_eq29(p);
+  attempt(row, "formulas", [&] {
+    row.a_cr_eq18 = a_cr_eq18(p);
+    row.a_prime_eq23 = a_prime_eq23(p);
+    row.a_dprime_eq29 = a_dprime_eq29(p);
+    if (row.a_cr_eq18) row.n_eq18 = safety_factor(p.a0, *row.a_cr_eq18);
+  });
   CriticalDistanceOptions critical;
   critical.variant = options.variant;
-  row.a_cr_static = a_cr_static(p, critical);
-  row.a_cr_eigen = a_cr_eigen(p, critical);
-  if (row.a_cr_eq18) row.n_eq18 = safety_factor(p.a0, *row.a_cr_eq18);
-  if (const auto a = row.a_cr_eigen.value()) row.n_eigen = safety_factor(p.a0, *a);
+  attempt(row, "static", [&] { row.a_cr_static = a_cr_static(p, critical); });
+  attempt(row, "eigen", [&] {
+    row.a_cr_eigen = a_cr_eigen(p, critical);
+    if (const auto a = row.a_cr_eigen.value()) row.n_eigen = safety_factor(p.a0, *a);
+  });
+  attempt(row, "verdict at a0", [&] {
+    row.stable_at_a0 =
+        spectral_verdict(eigenvalues(state_matrix(p, p.a0, options.variant))) == Verdict::kStable;
+  });
   if (options.time_domain) {
     TimeCriticalDistanceOptions time;
     time.variant = options.variant;
     time.bisection.integrator = options.time_integrator;
-    row.a_cr_time_damped = a_cr_time(p, time).value();
-    row.a_cr_time_undamped = a_cr_time(p.undamped(), time).value();
+    attempt(row, "time damped", [&] {
+      const CriticalDistance c = a_cr_time(p, time);
+      row.a_cr_time_damped = c.value();
+      note_failed_run(row, c, "time damped");
+    });
+    attempt(row, "time undamped", [&] {
+      const CriticalDistance c = a_cr_time(p.undamped(), time);
+      row.a_cr_time_undamped = c.value();
+      note_failed_run(row, c, "time undamped");
+    });
   }
-  row.stable_at_a0 =
-      spectral_verdict(eigenvalues(state_matrix(p, p.a0, options.variant))) == Verdict::kStable;
   return row;
 }
 

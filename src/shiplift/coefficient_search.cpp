@@ -5,10 +5,12 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "internal/argument_checks.hpp"
 #include "liftdyn/numerics/grid.hpp"
 #include "liftdyn/numerics/parallel_for.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 
@@ -16,13 +18,14 @@ namespace liftdyn {
 namespace {
 
 /// Lower end actually evaluated, after checking the interval.
-double checked_lower_end(const char* caller, double a_min, double a_max) {
-  detail::require_non_negative(caller, "a_min", a_min);
+double checked_lower_end(double a_min, double a_max) {
+  detail::require_non_negative("a_min", a_min);
   const double lower = std::max(a_min, kSmallestDistance);
   if (!std::isfinite(a_max) || !(a_max > lower)) {
     throw std::invalid_argument(fmt::format(
-        "{}: the interval [{}, {}] m is empty or inverted (a_max must be finite and > max(a_min, {}))",
-        caller, a_min, a_max, kSmallestDistance));
+        "the interval a_min = {} to a_max = {} m is empty or inverted (a_max must be finite and > max(a_min, "
+        "{}))",
+        a_min, a_max, kSmallestDistance));
   }
   return lower;
 }
@@ -40,7 +43,7 @@ PolynomialCoefficients coefficients_at(const LiftParameters& p, double a, ModelV
 std::vector<CoefficientMinimum> minimize_coefficients(const LiftParameters& p,
                                                       const CoefficientSearchOptions& options) {
   p.validate();
-  const double lower = checked_lower_end("minimize_coefficients", options.a_min, options.a_max);
+  const double lower = checked_lower_end(options.a_min, options.a_max);
   const PolynomialCoefficients scales =
       coefficient_scales(eigenvalues(state_matrix(p, 0.5 * (lower + options.a_max), options.variant)));
   constexpr int count = kLastSearchedCoefficient - kFirstSearchedCoefficient + 1;
@@ -58,6 +61,18 @@ std::vector<CoefficientMinimum> minimize_coefficients(const LiftParameters& p,
                            m.argmin = best.x[0];
                            m.min = best.f * m.scale;
                            m.summary = best.summary;
+                           // An argmin whose value cannot be told from the value at an end of the
+                           // interval (within the coefficients' accuracy) is reported at that end: the
+                           // requested one, a = a_min even where the model is evaluated at kSmallestDistance.
+                           for (const auto& [evaluated, reported] :
+                                {std::pair{lower, options.a_min}, {options.a_max, options.a_max}}) {
+                             const double at_end = coefficients_at(p, evaluated, options.variant)(m.i);
+                             if (std::abs(at_end - m.min) <= kCoefficientZeroRatio * m.scale) {
+                               m.argmin = reported;
+                               m.min = std::min(m.min, at_end);
+                               break;
+                             }
+                           }
                          });
   return minima;
 }
@@ -65,9 +80,8 @@ std::vector<CoefficientMinimum> minimize_coefficients(const LiftParameters& p,
 CoefficientCurve coefficient_curve(const LiftParameters& p, double a_from, double a_to, int steps,
                                    ModelVariant variant, int threads) {
   p.validate();
-  checked_lower_end("coefficient_curve", a_from, a_to);
-  if (steps < 2)
-    throw std::invalid_argument(fmt::format("coefficient_curve: steps must be >= 2, got {}", steps));
+  checked_lower_end(a_from, a_to);
+  numerics::require_grid_points("steps", steps);
   CoefficientCurve curve;
   const auto n = static_cast<std::size_t>(steps);
   curve.a.resize(n);
@@ -100,7 +114,7 @@ std::optional<double> a_cr_static_closed_form(const LiftParameters& p, ModelVari
 numerics::RootSearchResult b14_root(const LiftParameters& p, const CoefficientSearchOptions& options) {
   p.validate();
   numerics::RootSearchOptions search;
-  search.a_min = checked_lower_end("b14_root", options.a_min, options.a_max);
+  search.a_min = checked_lower_end(options.a_min, options.a_max);
   search.a_max = options.a_max;
   // numerics::find_largest_root() wants g < 0 on the stable side (large a, b14 > 0).
   return numerics::find_largest_root(

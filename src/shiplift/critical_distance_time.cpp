@@ -1,14 +1,19 @@
 // The time-domain method of critical_distance.hpp (paper 1, Sec. 4).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "liftdyn/shiplift/critical_distance.hpp"
 
 namespace liftdyn {
 
 CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOptions& options) {
   p.validate();
+  // The bracket search starts at a0 when it lies in [a_min, a_max] and at the nearer end otherwise
+  // (a lift built with a0 = 1001 m is still searched, from a_max down).
+  const double a_start = std::clamp(p.a0, options.bisection.a_min, options.bisection.a_max);
   const DivergenceBisection b = bisect_divergence(
-      [&](double a) { return state_matrix(p, a, options.variant); }, options.x0, p.a0, options.bisection);
+      [&](double a) { return state_matrix(p, a, options.variant); }, options.x0, a_start, options.bisection);
   CriticalDistance c;
   c.a_cr = b.a_cr;
   c.evaluations = b.runs;

@@ -17,7 +17,7 @@ namespace liftdyn {
 
 void CvodeOptions::validate() const {
   auto fail = [](const char* what, double value) {
-    throw std::invalid_argument(fmt::format("CvodeOptions: {}, got {}", what, value));
+    throw std::invalid_argument(fmt::format("{}, got {}", what, value));
   };
   if (!(rtol >= 0.0) || !std::isfinite(rtol)) fail("rtol must be finite and >= 0", rtol);
   if (!(atol > 0.0) || !std::isfinite(atol)) fail("atol must be finite and > 0", atol);

@@ -17,26 +17,12 @@ std::optional<double> real_sqrt(double radicand) {
 
 }  // namespace
 
-Eq19Terms eq19_terms(const LiftParameters& p) {
-  const double w = p.sloshing_omega_squared();
-  const double K = p.K, R = p.R, C = p.C, t1 = p.t1, t2 = p.t2;
-  const double Q = p.hoist_stiffness();
-  Eq19Terms t;
-  t.A1 = ((p.J3 + 2.0 * p.Js) * w + p.Cs) * Q;
-  t.A2 = (p.Cs - p.Js * w) * Q;
-  t.B1 = (1.0 + t1) * C - t2 * K * R * R;
-  t.B2 = K * K * R * R * (t2 * t2 - 1.0) - t2 * K * C * (1.0 + t1) -
-         (1.0 + t2) * t2 * t2 * K * K * K * std::pow(R, 4) / Q;
-  t.B3 = t2 * t2 * K * K * std::pow(R, 4) * (3.0 * p.Js * w + p.J3 * w);
-  return t;
-}
+Eq19Terms eq19_terms(const LiftParameters& p) { return eq19_terms_of(model_inputs(p)); }
 
 std::optional<double> a_cr_eq18(const LiftParameters& p) {
-  const Eq19Terms t = eq19_terms(p);
-  const double numerator_term = (t.A1 - t.A2) * t.B1 + t.B3;
-  const double denominator = p.K * (1.0 + p.t2) * numerator_term + (t.A1 - t.A2) * t.B2;
-  if (denominator == 0.0) return std::nullopt;
-  return real_sqrt(2.0 * p.Cs * numerator_term / denominator);
+  const SquaredDistance<double> a2 = eq18_squared(model_inputs(p));
+  if (a2.denominator == 0.0) return std::nullopt;
+  return real_sqrt(a2.numerator / a2.denominator);
 }
 
 std::optional<double> a_prime_eq23(const LiftParameters& p) {
@@ -123,7 +109,7 @@ std::optional<double> dxi_dC_eq31(const LiftParameters& p) {
 double rope_stiffness_eq32(double E, double d, double N, double H) {
   for (const auto& [name, value] :
        {std::pair{"E", E}, std::pair{"d", d}, std::pair{"N", N}, std::pair{"H", H}}) {
-    detail::require_positive("rope_stiffness_eq32", name, value);
+    detail::require_positive(name, value);
   }
   return E * kPi * (0.5 * d) * (0.5 * d) * N / H;
 }

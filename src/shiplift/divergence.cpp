@@ -11,24 +11,27 @@
 namespace liftdyn {
 
 void DivergenceRule::validate() const {
-  detail::require_positive("DivergenceRule", "t_end", t_end);
+  detail::require_positive("t_end", t_end);
   if (!std::isfinite(growth_factor) || !(growth_factor > 1.0))
-    throw std::invalid_argument(
-        fmt::format("DivergenceRule: growth_factor must be > 1, got {}", growth_factor));
-  detail::require_positive("DivergenceRule", "sample_step", sample_step);
+    throw std::invalid_argument(fmt::format("growth_factor must be > 1, got {}", growth_factor));
+  detail::require_positive("sample_step", sample_step);
   if (!weights.allFinite() || !(weights.array() >= 0.0).all())
-    throw std::invalid_argument("DivergenceRule: weights must be finite and >= 0");
+    throw std::invalid_argument("weights must be finite and >= 0");
 }
 
 DivergenceRun classify_run(const StateMatrix& A, const StateVector& x0, const DivergenceRule& rule,
                            const IntegratorOptions& integrator) {
   rule.validate();
-  LtiProblem problem{A, x0, rule.t_end, rule.sample_step};
+  LtiProblem problem;
+  problem.A = A;
+  problem.x0 = x0;
+  problem.t_end = rule.t_end;
+  problem.output_step = rule.sample_step;
   problem.stop_weights = rule.weights;
   const double norm0 = problem.stop_norm(x0);
   if (!std::isfinite(norm0) || !(norm0 > 0.0))
     throw std::invalid_argument(
-        fmt::format("classify_run: the initial norm ||x0||_w must be finite and > 0, got {}", norm0));
+        fmt::format("the initial norm ||x0||_w must be finite and > 0, got {}", norm0));
   problem.stop_threshold = rule.growth_factor * norm0;
 
   // Largest norm on the first and on the last fifth of the run.
@@ -61,14 +64,12 @@ DivergenceBisection bisect_divergence(const std::function<StateMatrix(double a)>
                                       const StateVector& x0, double a_start,
                                       const DivergenceBisectionOptions& options) {
   if (!std::isfinite(options.tolerance) || !(options.tolerance > 0.0))
-    throw std::invalid_argument(
-        fmt::format("bisect_divergence: tolerance must be finite and > 0, got {}", options.tolerance));
+    throw std::invalid_argument(fmt::format("tolerance must be finite and > 0, got {}", options.tolerance));
   if (!(options.a_min > 0.0) || !(options.a_max > options.a_min) || !std::isfinite(options.a_max))
-    throw std::invalid_argument(fmt::format("bisect_divergence: need 0 < a_min < a_max < inf, got [{}, {}]",
-                                            options.a_min, options.a_max));
-  if (!std::isfinite(a_start) || !(a_start >= options.a_min && a_start <= options.a_max))
     throw std::invalid_argument(
-        fmt::format("bisect_divergence: a_start must lie in [a_min, a_max], got {}", a_start));
+        fmt::format("need 0 < a_min < a_max < inf, got [{}, {}]", options.a_min, options.a_max));
+  if (!std::isfinite(a_start) || !(a_start >= options.a_min && a_start <= options.a_max))
+    throw std::invalid_argument(fmt::format("a_start must lie in [a_min, a_max], got {}", a_start));
   options.rule.validate();
 
   DivergenceBisection result;

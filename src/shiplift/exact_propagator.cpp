@@ -10,9 +10,7 @@
 
 namespace liftdyn {
 
-void ExactPropagatorOptions::validate() const {
-  detail::require_positive("ExactPropagatorOptions", "step", step);
-}
+void ExactPropagatorOptions::validate() const { detail::require_positive("step", step); }
 
 LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOptions& options,
                           const LtiObserver& observer) {

@@ -34,11 +34,10 @@ void check_box(const LiftParameters& base, const HdDesignOptions& o) {
   auto check_range = [](const char* name, double lo, double hi) {
     if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo > 0.0)) {
       throw std::invalid_argument(
-          fmt::format("optimize_hd: {} bounds must be finite and > 0, got [{}, {}]", name, lo, hi));
+          fmt::format("{} bounds must be finite and > 0, got [{}, {}]", name, lo, hi));
     }
     if (!(lo < hi)) {
-      throw std::invalid_argument(
-          fmt::format("optimize_hd: the {} range [{}, {}] is empty or inverted", name, lo, hi));
+      throw std::invalid_argument(fmt::format("the {} range [{}, {}] is empty or inverted", name, lo, hi));
     }
   };
   check_range("H", b.H_min, b.H_max);
@@ -48,7 +47,7 @@ void check_box(const LiftParameters& base, const HdDesignOptions& o) {
   stiffest.validate();
   if (!xi_eq30(stiffest)) {
     throw std::invalid_argument(fmt::format(
-        "optimize_hd: at H = {} m, d = {} m the box has K R^2 = {:.6g} N m >= (1 + t1) C = {:.6g} N m, where "
+        "at H = {} m, d = {} m the box has K R^2 = {:.6g} N m >= (1 + t1) C = {:.6g} N m, where "
         "Eq. (23) has no real value; lower d_max or raise H_min",
         b.H_min, b.d_max, stiffest.K * stiffest.R * stiffest.R, (1.0 + stiffest.t1) * stiffest.C));
   }
@@ -131,8 +130,7 @@ HdGrid evaluate_hd_grid(const LiftParameters& base, int nH, int nd, const HdDesi
                         int threads) {
   check_box(base, options);
   if (nH < 2 || nd < 2) {
-    throw std::invalid_argument(
-        fmt::format("evaluate_hd_grid: need >= 2 points per axis, got {} x {}", nH, nd));
+    throw std::invalid_argument(fmt::format("need >= 2 points per axis, got {} x {}", nH, nd));
   }
   HdGrid g;
   const auto nh = static_cast<std::size_t>(nH), ndd = static_cast<std::size_t>(nd);

@@ -62,7 +62,7 @@ void IntegratorOptions::validate() const {
     case IntegratorKind::kExact:
       return exact.validate();
   }
-  throw std::invalid_argument("IntegratorOptions: unknown integrator kind");
+  throw std::invalid_argument("unknown integrator kind");
 }
 
 LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& options,
@@ -75,7 +75,7 @@ LtiResult integrate_lti(const LtiProblem& problem, const IntegratorOptions& opti
     case IntegratorKind::kExact:
       return propagate_exact(problem, options.exact, observer);
   }
-  throw std::invalid_argument("integrate_lti: unknown integrator kind");
+  throw std::invalid_argument("unknown integrator kind");
 }
 
 }  // namespace liftdyn

@@ -78,7 +78,7 @@ std::optional<ParameterProblem> LiftParameters::first_problem() const {
 
 void LiftParameters::validate() const {
   if (const auto problem = first_problem()) {
-    throw std::invalid_argument("LiftParameters " + (name.empty() ? std::string("<unnamed>") : name) + ": " +
+    throw std::invalid_argument("lift " + (name.empty() ? std::string("<unnamed>") : name) + ": " +
                                 problem->describe());
   }
 }
@@ -100,12 +100,12 @@ double parameter_value(const LiftParameters& p, const std::string& field) {
   for (const auto& f : kOptionalFields) {
     if (field == f.name) {
       if (!(p.*f.member)) {
-        throw std::invalid_argument("parameter_value: lift " + p.name + " has no value for " + field);
+        throw std::invalid_argument("lift " + p.name + " has no value for " + field);
       }
       return *(p.*f.member);
     }
   }
-  throw std::invalid_argument("parameter_value: unknown parameter '" + field + "'");
+  throw std::invalid_argument("unknown parameter '" + field + "'");
 }
 
 void set_parameter_value(LiftParameters& p, const std::string& field, double value) {
@@ -121,7 +121,7 @@ void set_parameter_value(LiftParameters& p, const std::string& field, double val
       return;
     }
   }
-  throw std::invalid_argument("set_parameter_value: unknown parameter '" + field + "'");
+  throw std::invalid_argument("unknown parameter '" + field + "'");
 }
 
 bool is_parameter_name(const std::string& field) {

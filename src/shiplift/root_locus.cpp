@@ -10,6 +10,7 @@
 
 #include "liftdyn/numerics/grid.hpp"
 #include "liftdyn/numerics/parallel_for.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 
 namespace liftdyn {
@@ -96,11 +97,11 @@ std::complex<double> nearest(const ComplexStateVector& lambda, const std::comple
 RootLocus root_locus(const LiftParameters& p, const RootLocusOptions& o) {
   p.validate();
   if (!std::isfinite(o.from) || !std::isfinite(o.to) || !(o.from > 0.0) || !(o.from < o.to)) {
-    throw std::invalid_argument(fmt::format(
-        "root_locus: the range of a [{}, {}] m must be finite, > 0 and not empty or inverted", o.from, o.to));
+    throw std::invalid_argument(
+        fmt::format("the range of a from = {} to = {} m is empty or inverted (both finite, 0 < from < to)",
+                    o.from, o.to));
   }
-  if (o.steps < 2)
-    throw std::invalid_argument(fmt::format("root_locus: steps must be >= 2, got {}", o.steps));
+  numerics::require_grid_points("steps", o.steps);
   const auto steps = static_cast<std::size_t>(o.steps);
   RootLocus locus;
   locus.a.resize(steps);

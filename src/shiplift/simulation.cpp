@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "internal/argument_checks.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
 
 namespace liftdyn {
 
@@ -33,23 +34,28 @@ StateVector pitch_norm_weights() {
 }
 
 void SimulationOptions::validate() const {
-  detail::require_positive("simulate", "t_end", t_end);
-  detail::require_positive("simulate", "dt", dt);
+  detail::require_positive("t_end", t_end);
+  detail::require_positive("dt", dt);
+  numerics::require_simulation_samples(t_end, dt);
   if (!std::isfinite(divergence_factor) || !(divergence_factor > 1.0))
     throw std::invalid_argument(
-        fmt::format("simulate: divergence_factor must be finite and > 1, got {}", divergence_factor));
+        fmt::format("divergence_factor must be finite and > 1, got {}", divergence_factor));
   integrator.validate();
 }
 
 Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options) {
   options.validate();
-  LtiProblem problem{A, x0, options.t_end, options.dt};
+  LtiProblem problem;
+  problem.A = A;
+  problem.x0 = x0;
+  problem.t_end = options.t_end;
+  problem.output_step = options.dt;
   if (options.stop_on_divergence) {
     problem.stop_weights = pitch_norm_weights();
     const double norm0 = problem.stop_norm(x0);
     if (!(norm0 > 0.0) || !std::isfinite(norm0))
       throw std::invalid_argument(
-          "simulate: the stop-on-divergence rule watches sqrt(alpha^2 + theta^2) and needs a non-zero, "
+          "the stop-on-divergence rule watches sqrt(alpha^2 + theta^2) and needs a non-zero, "
           "finite initial alpha or theta");
     problem.stop_threshold = options.divergence_factor * norm0;
   }

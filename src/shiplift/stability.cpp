@@ -83,7 +83,7 @@ StateMatrix balance(const StateMatrix& A) {
 }
 
 ComplexStateVector eigenvalues(const StateMatrix& A) {
-  if (!A.allFinite()) throw std::invalid_argument("eigenvalues: the state matrix has non-finite entries");
+  if (!A.allFinite()) throw std::invalid_argument("the state matrix has non-finite entries");
   StateMatrix B = A;
   balance_in_place(B);
   ComplexStateVector lambda;
@@ -97,7 +97,7 @@ ComplexStateVector eigenvalues(const StateMatrix& A) {
 double spectral_abscissa(const ComplexStateVector& lambda) { return lambda.real().maxCoeff(); }
 
 std::vector<Mode> modal_table(const StateMatrix& A, const DofVector& mass_diagonal) {
-  if (!A.allFinite()) throw std::invalid_argument("modal_table: the state matrix has non-finite entries");
+  if (!A.allFinite()) throw std::invalid_argument("the state matrix has non-finite entries");
   StateMatrix B = A;
   const StateVector d = balance_in_place(B);
   Eigen::EigenSolver<StateMatrix> solver(B, /*computeEigenvectors=*/true);

@@ -7,6 +7,7 @@
 
 #include "liftdyn/numerics/grid.hpp"
 #include "liftdyn/numerics/parallel_for.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/design_formulas.hpp"
 
@@ -17,7 +18,7 @@ double required(const std::optional<double>& v, const LiftParameters& p, const c
                 const char* needed_by) {
   if (!v) {
     throw std::invalid_argument(
-        fmt::format("with_parameter: {} recomputes K by Eq. (32) and needs {}, which lift {} does not have "
+        fmt::format("{} recomputes K by Eq. (32) and needs {}, which lift {} does not have "
                     "(set it first)",
                     needed_by, name, p.name));
   }
@@ -66,26 +67,32 @@ SweepRow evaluate_row(const LiftParameters& base, const SweepOptions& o, double 
   row.eta_eq24 = eta_eq24(p, p.t2);
   if (!row.eta_eq24) reasons.emplace_back("eq24: no real value");
 
-  if (p.t1 == 0.0) {
-    reasons.emplace_back(
-        "t1 = 0: no motor stiffness, the lift moves vertically as a rigid body and det S(a) = 0 for every a "
-        "(static, eigen undefined)");
-  } else {
-    const CriticalDistance s0 = a_cr_static(no_counterweight_ropes, critical);
-    if (!found(s0)) reasons.push_back(std::string("static at t2 -> 0: ") + enum_name(s0.status));
-    row.xi_static = ratio(found(s0), row.a_dprime_eq29);
-    if (p.t2 == 0.0) {
+  // A value that makes the model matrices overflow (t2 = 1e300) is that row's status, like a value
+  // that fails validation: the other rows are still computed.
+  try {
+    if (p.t1 == 0.0) {
       reasons.emplace_back(
-          "t2 = 0: the counterweights are free, det S(a) = 0 for every a (static, eigen undefined)");
+          "t1 = 0: no motor stiffness, the lift moves vertically as a rigid body and det S(a) = 0 "
+          "for every a (static, eigen undefined)");
     } else {
-      const CriticalDistance s = a_cr_static(p, critical);
-      row.a_cr_static = found(s);
-      if (!row.a_cr_static) reasons.push_back(std::string("static: ") + enum_name(s.status));
-      row.eta_static = ratio(row.a_cr_static, found(s0));
-      const CriticalDistance e = a_cr_eigen(p, critical);
-      row.a_cr_eigen = found(e);
-      if (!row.a_cr_eigen) reasons.push_back(std::string("eigen: ") + enum_name(e.status));
+      const CriticalDistance s0 = a_cr_static(no_counterweight_ropes, critical);
+      if (!found(s0)) reasons.push_back(std::string("static at t2 -> 0: ") + enum_name(s0.status));
+      row.xi_static = ratio(found(s0), row.a_dprime_eq29);
+      if (p.t2 == 0.0) {
+        reasons.emplace_back(
+            "t2 = 0: the counterweights are free, det S(a) = 0 for every a (static, eigen undefined)");
+      } else {
+        const CriticalDistance s = a_cr_static(p, critical);
+        row.a_cr_static = found(s);
+        if (!row.a_cr_static) reasons.push_back(std::string("static: ") + enum_name(s.status));
+        row.eta_static = ratio(row.a_cr_static, found(s0));
+        const CriticalDistance e = a_cr_eigen(p, critical);
+        row.a_cr_eigen = found(e);
+        if (!row.a_cr_eigen) reasons.push_back(std::string("eigen: ") + enum_name(e.status));
+      }
     }
+  } catch (const std::invalid_argument& e) {
+    reasons.push_back(std::string("model: ") + e.what());
   }
 
   for (const auto& reason : reasons) row.status += (row.status.empty() ? "" : "; ") + reason;
@@ -97,7 +104,7 @@ SweepRow evaluate_row(const LiftParameters& base, const SweepOptions& o, double 
 
 LiftParameters with_parameter(const LiftParameters& p, const std::string& name, double value) {
   if (!is_parameter_name(name)) {
-    throw std::invalid_argument("with_parameter: unknown parameter '" + name + "'");
+    throw std::invalid_argument("unknown parameter '" + name + "'");
   }
   if (name == "H") {
     LiftParameters q = p;
@@ -114,16 +121,15 @@ LiftParameters with_parameter(const LiftParameters& p, const std::string& name, 
 
 std::vector<SweepRow> run_sweep(const LiftParameters& base, const SweepOptions& options) {
   if (!is_parameter_name(options.parameter)) {
-    throw std::invalid_argument("run_sweep: unknown parameter '" + options.parameter +
+    throw std::invalid_argument("unknown parameter '" + options.parameter +
                                 "' (any numeric column of the lifts file, e.g. K, C, R, t1, t2, H, d)");
   }
   if (!std::isfinite(options.from) || !std::isfinite(options.to) || !(options.from < options.to)) {
-    throw std::invalid_argument(fmt::format("run_sweep: the range [{}, {}] of {} is empty or inverted",
-                                            options.from, options.to, options.parameter));
+    throw std::invalid_argument(
+        fmt::format("the range from = {} to = {} of {} is empty or inverted (both finite, from < to)",
+                    options.from, options.to, options.parameter));
   }
-  if (options.steps < 2) {
-    throw std::invalid_argument(fmt::format("run_sweep: steps must be >= 2, got {}", options.steps));
-  }
+  numerics::require_grid_points("steps", options.steps);
   LiftParameters p = base;
   for (const auto& [name, value] : options.fixed) p = with_parameter(p, name, value);
   p.validate();
@@ -132,10 +138,18 @@ std::vector<SweepRow> run_sweep(const LiftParameters& base, const SweepOptions& 
   if (options.parameter == "d") required(p.H, p, "H", "d");
 
   const auto n = static_cast<std::size_t>(options.steps);
-  std::vector<SweepRow> rows(n);
-  numerics::parallel_for(n, numerics::resolve_threads(options.threads, n, "run_sweep"), [&](std::size_t k) {
-    rows[k] = evaluate_row(p, options, numerics::grid_point(options.from, options.to, k, n));
-  });
+  const int end_row = options.end_row < 0 ? options.steps : options.end_row;
+  if (options.first_row < 0 || options.first_row > end_row || end_row > options.steps) {
+    throw std::invalid_argument(fmt::format("run_sweep: rows [{}, {}) are not within the {} steps",
+                                            options.first_row, end_row, options.steps));
+  }
+  const auto first = static_cast<std::size_t>(options.first_row);
+  const std::size_t count = static_cast<std::size_t>(end_row) - first;
+  std::vector<SweepRow> rows(count);
+  numerics::parallel_for(
+      count, numerics::resolve_threads(options.threads, count, "run_sweep"), [&](std::size_t k) {
+        rows[k] = evaluate_row(p, options, numerics::grid_point(options.from, options.to, first + k, n));
+      });
   return rows;
 }
 

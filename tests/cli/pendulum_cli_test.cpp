@@ -78,7 +78,21 @@ TEST(PendulumCli, BadInputIsOneLineOnStderrAndNothingOnStdout) {
       {"pendulum brake --method optimal --L 7 --V 1 --T 0.02 --format json", "ill-conditioned"},
       {"pendulum brake --method sideways --L 7 --V 1", "sideways"},
       {"pendulum brake --method digital --L 7 --V 1.05 --u-max 0.1 --format csv", "u_max = 0.1"},
-      {"pendulum brake --method optimal --L 7 --V 1.05 --T 5 --u-max 0.05 --format csv", "u_max = 0.05"},
+      {"pendulum brake --method optimal --L 7 --V 1.05 --T 5 --u-max 0.05 --format csv",
+       "--u-max 0.05 m/s^2 cannot be met in --T 5 s"},
+      // Issue 10 item 6: these differed between Release and Debug (an SVD of a non-finite matrix).
+      {"pendulum brake --method optimal --L 1e-300 --V 1.05 --T 5 --format json", "--L 1e-300 m"},
+      {"pendulum compare --L 6 --V 1.05 --T 1e12", "--L 6 m and T = 1000000000000 s"},
+      {"pendulum brake --method optimal --L 6 --V 1.05 --T 1e4 --format json", "--L 6 m and T = 10000 s"},
+      {"pendulum brake --method optimal --L 6 --V 1.05 --T 1e12 --format json", "T = 1000000000000 s"},
+      {"pendulum compare --L 6 --V 1.05 --T 1e4 --format json", "T = 10000 s"},
+      {"pendulum brake --method optimal --L 6 --V 1.05 --T 300 --format json", "--T 300 s is too long"},
+      {"pendulum brake --method adaptive --L 6 --V 1e300 --format json", "--V 1e+300 m/s is out of range"},
+      {"pendulum brake --method adaptive --L 1e-300 --V 1 --format json", "--L 1e-300 m"},
+      {"pendulum time-optimal --L 7 --V 1e300 --u-max 1", "natural periods"},
+      {"pendulum brake --method optimal --L 7 --V 1.05 --T 5 --hoist-speed -2", "--hoist-speed -2 m/s"},
+      {"pendulum brake --method adaptive --L 7 --V 1.05 --length-profile /nonexistent.csv",
+       "/nonexistent.csv"},
       {"pendulum constants --T-factor 0.001 --format csv", "0.001"},
   };
   for (const auto& [args, text] : cases) {

@@ -91,14 +91,13 @@ TEST(Damping, AccelerationLimitIsRespectedOrRefused) {
   for (const Shaper s : {Shaper::kZv, Shaper::kZvd, Shaper::kEi})
     EXPECT_LE(peak_acceleration(shaped_command(s, p, -V, u_max)), u_max * (1.0 + 1e-12));
   // Digital: t_I = V / (2 u_max) = 5.25 s > T_n / 2 = 2.65 s cannot be met by three stages.
-  expect_throws_with([&] { digital_damping(p, -V, u_max); }, "digital_damping: |u| <= u_max = 0.1");
+  expect_throws_with([&] { digital_damping(p, -V, u_max); }, "|u| <= u_max = 0.1");
   // A milder limit lengthens stages I and III and keeps the sway at zero (K = 1 family of Eq. 20).
   const PiecewiseControl digital = digital_damping(p, -V, 0.3);
   EXPECT_LE(peak_acceleration(digital), 0.3 * (1.0 + 1e-12));
   const SwayState x = terminal_state(p, digital, SwayState(0.0, 0.0, V));
   EXPECT_LT(std::abs(x[0]) + std::abs(x[1]), kResidualTolerance);
-  expect_throws_with([&] { adaptive_damping(p, -V, -1.0); },
-                     "adaptive_damping: u_max must be finite and > 0, got -1");
+  expect_throws_with([&] { adaptive_damping(p, -V, -1.0); }, "u_max must be finite and > 0, got -1");
 }
 
 TEST(DigitalStages, EqualStagesRecoverPiOverTwo) {
@@ -131,7 +130,7 @@ TEST(DigitalStages, OtherRatioSolvesEq20AndDampsTheSway) {
   EXPECT_LT(std::abs(x[0]), kResidualTolerance);
   EXPECT_LT(std::abs(x[1]), kResidualTolerance);
   EXPECT_NEAR(x[2], 0.0, kExactTolerance);
-  expect_throws_with([&] { solve_digital_stages(p, 0.0, 1.0, 1.0); }, "solve_digital_stages: K must be");
+  expect_throws_with([&] { solve_digital_stages(p, 0.0, 1.0, 1.0); }, "K must be");
 }
 
 }  // namespace

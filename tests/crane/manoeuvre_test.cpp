@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -110,14 +111,38 @@ TEST(Manoeuvre, BadRequestsNameTheValue) {
   expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0)); }, "needs T");
   expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, -3.0)); },
                      "T must be finite and > 0, got -3");
-  expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, 0.05)); },
-                     "T = 0.05 s is too short");
-  expect_throws_with([] { plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, 300.0)); },
-                     "T = 300 s is too long");
   expect_throws_with([] { parse_enum<crane::Method>("fast"); }, "unknown method 'fast'");
+}
+
+TEST(Manoeuvre, NumericalOutcomesAreStatuses) {
+  // An ill-conditioned boundary-value problem (T too short or too long) and an infeasible bound are
+  // outcomes of a valid request: statuses, as solve_optimal_exact() reports well_conditioned.
+  for (const double T : {0.05, 300.0, 1e4, 1e12}) {
+    const Manoeuvre m = plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, T));
+    EXPECT_EQ(m.status, PlanStatus::kIllConditioned) << T;
+    EXPECT_FALSE(m.optimal.well_conditioned);
+    EXPECT_TRUE(m.optimal.initial.allFinite());
+  }
   ManoeuvreRequest r = request(Method::kOptimal, 7.0, 1.05, 5.3);
   r.u_max = 0.05;
-  expect_throws_with([&] { plan_manoeuvre(r); }, "u_max = 0.05");
+  const Manoeuvre m = plan_manoeuvre(r);
+  EXPECT_EQ(m.status, PlanStatus::kInfeasible);
+  EXPECT_GT(m.shortest_feasible_T, 5.3);
+  EXPECT_EQ(plan_manoeuvre(request(Method::kOptimal, 7.0, 1.05, 5.3)).status, PlanStatus::kPlanned);
+}
+
+TEST(Manoeuvre, OverflowIsNeverUninitialised) {
+  // Tiny L overflows exp(A T): the condition number is infinite (never read from an SVD of a
+  // non-finite matrix, whose singular values Eigen leaves unset), the costates are 0, not garbage.
+  const OptimalSolution s = solve_optimal_exact(Pendulum{1e-300}, Task::kBrake, 1.05, 5.0);
+  EXPECT_EQ(s.condition_number, std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(s.well_conditioned);
+  EXPECT_TRUE(s.initial.allFinite());
+  EXPECT_EQ(plan_manoeuvre(request(Method::kOptimal, 1e-300, 1.05, 5.0)).status, PlanStatus::kIllConditioned);
+  // A piecewise plan with an extreme V or L is planned, but its summary says it overflowed.
+  EXPECT_FALSE(summarize(plan_manoeuvre(request(Method::kAdaptive, 7.0, 1e300)), TrolleyData{}).finite());
+  EXPECT_FALSE(summarize(plan_manoeuvre(request(Method::kAdaptive, 1e-300, 1.05)), TrolleyData{}).finite());
+  EXPECT_TRUE(summarize(plan_manoeuvre(request(Method::kAdaptive, 7.0, 1.05)), TrolleyData{}).finite());
 }
 
 }  // namespace

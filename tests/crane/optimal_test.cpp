@@ -130,7 +130,7 @@ TEST(OptimalExact, IllConditionedShortAndLongTimes) {
   EXPECT_TRUE(solve_optimal_exact(p, Task::kBrake, 1.0, 200.0).well_conditioned);
   EXPECT_FALSE(solve_optimal_exact(p, Task::kBrake, 1.0, 300.0).well_conditioned);  // exp(2 a T) growth
   expect_throws_with([&] { solve_optimal_exact(p, Task::kBrake, 1.0, 0.0); },
-                     "solve_optimal_exact: T must be finite and > 0, got 0");
+                     "T must be finite and > 0, got 0");
 }
 
 }  // namespace

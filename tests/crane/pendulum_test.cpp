@@ -27,10 +27,9 @@ TEST(Pendulum, FrequencyAndPeriod) {
 }
 
 TEST(Pendulum, RejectsBadLength) {
-  expect_throws_with([] { pendulum(0.0).validate(); }, "Pendulum: L must be finite and > 0, got 0");
+  expect_throws_with([] { pendulum(0.0).validate(); }, "L must be finite and > 0, got 0");
   expect_throws_with([] { pendulum(-2.5).validate(); }, "got -2.5");
-  expect_throws_with([] { velocity_change(Task::kBrake, -1.0); },
-                     "velocity_change: V must be finite and >= 0, got -1");
+  expect_throws_with([] { velocity_change(Task::kBrake, -1.0); }, "V must be finite and >= 0, got -1");
   expect_throws_with([] { parse_enum<crane::Task>("stop"); }, "'stop'");
 }
 
@@ -89,7 +88,7 @@ TEST(Trolley, DriveForceOfEq2) {
   EXPECT_NEAR(drive_force(trolley, p, x, u), expected, 1e-9 * std::abs(expected));
   TrolleyData bad;
   bad.m1 = 0.0;
-  expect_throws_with([&] { bad.validate(); }, "TrolleyData: m1 must be finite and > 0, got 0");
+  expect_throws_with([&] { bad.validate(); }, "m1 must be finite and > 0, got 0");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <string>
 
 #include "support/test_utils.hpp"
 
@@ -126,6 +127,118 @@ TEST(LiftData, MissingFileAndUnknownLift) {
     EXPECT_NE(std::string(e.what()).find("it is a directory"), std::string::npos);
   }
   EXPECT_THROW(test::bundled_lifts().find("Atlantis"), std::invalid_argument);
+  try {
+    read_lift_table("");
+    FAIL() << "an empty path must not fall back to any file";
+  } catch (const LiftDataError& e) {
+    EXPECT_EQ(std::string(e.what()), "the lifts file name is empty");
+  }
+}
+
+LiftTable parse(const std::string& csv, const LiftReadLimits& limits = {}) {
+  std::istringstream in(csv);
+  return parse_lift_table(in, "lifts.csv", limits);
+}
+
+std::string with_cell(const std::string& from, const std::string& to) {
+  std::string row = kRow;
+  row.replace(row.find(from), from.size(), to);
+  return kHeader + "\n" + row + "\n";
+}
+
+TEST(LiftData, EveryLineEndingConventionAndAByteOrderMark) {
+  const std::string second = "Other" + kRow.substr(4);
+  for (const std::string eol : {"\n", "\r\n", "\r"}) {
+    const std::string csv = "# comment" + eol + kHeader + eol + kRow + eol + eol + second;  // no final EOL
+    for (const std::string& text : {csv, "\xEF\xBB\xBF" + csv}) {
+      const LiftTable table = parse(text);
+      ASSERT_EQ(table.lifts.size(), 2u) << "eol " << eol.size();
+      EXPECT_EQ(table.lifts[0].parameters.name, "Lift");
+      EXPECT_EQ(table.lifts[0].line, 3);
+      EXPECT_EQ(table.lifts[1].line, 5);
+      EXPECT_EQ(table.lifts[1].parameters.gamma3, 0.0);
+    }
+  }
+  // Mixed endings, a CR at the very end of a block boundary handled like any other.
+  const LiftTable mixed = parse(kHeader + "\r\n" + kRow + "\r" + second + "\n");
+  EXPECT_EQ(mixed.lifts.size(), 2u);
+}
+
+TEST(LiftData, SubnormalValuesAreFiniteNumbers) {
+  for (const char* tiny : {"1e-310", "4.9e-324", "2.5e-308"}) {
+    const LiftTable damping = parse(with_cell(",0,0,0", std::string(",") + tiny + "," + tiny + "," + tiny));
+    EXPECT_GT(damping.lifts[0].parameters.gamma1, 0.0) << tiny;
+    EXPECT_LT(damping.lifts[0].parameters.gamma3, 3e-308) << tiny;
+    std::istringstream in(kHeader + ",pub_a_cr\n" + kRow + "," + tiny + "\n");
+    EXPECT_GT(parse_lift_table(in, "x").lifts[0].published.at("a_cr"), 0.0) << tiny;
+  }
+}
+
+TEST(LiftData, NumbersAreDecimalOnly) {
+  EXPECT_EQ(parse(with_cell("2.07", "+2.07")).lifts[0].parameters.R, 2.07);
+  EXPECT_EQ(parse(with_cell("2.07", "2.")).lifts[0].parameters.R, 2.0);
+  EXPECT_EQ(parse(with_cell("2.07", ".5e1")).lifts[0].parameters.R, 5.0);
+  const std::string hex = parse_error(with_cell("2.07", "0x1p1"));
+  EXPECT_NE(hex.find("column 'R' (field 14): '0x1p1' is a hexadecimal number; write it in decimal"),
+            std::string::npos)
+      << hex;
+  EXPECT_NE(parse_error(with_cell("2.07", "1e309")).find("'1e309' is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(parse_error(with_cell("2.07", "1e-400")).find("below the smallest positive double"),
+            std::string::npos);
+  for (const char* bad : {"1e", "e5", "1.2.3", "--1", "1e+", "."}) {
+    EXPECT_NE(parse_error(with_cell("2.07", bad)).find("cannot parse"), std::string::npos) << bad;
+  }
+}
+
+TEST(LiftData, NamesArePrintableWithoutSeparatorsAndControlBytesAreEscaped) {
+  EXPECT_EQ(parse(with_cell("Lift", "Three-Gorges_2.0+")).lifts[0].parameters.name, "Three-Gorges_2.0+");
+  const std::string e = parse_error(with_cell("Lift", "Li\x1b[31mft"));
+  EXPECT_NE(e.find("column 'name' (field 1): lift name 'Li\\x1B[31mft' contains '\\x1B'"), std::string::npos)
+      << e;
+  EXPECT_EQ(e.find('\x1b'), std::string::npos);
+  for (const char* bad : {"a;b", "a/b", "a b", "a\tb"}) {
+    EXPECT_NE(parse_error(with_cell("Lift", bad)).find("lift name"), std::string::npos) << bad;
+  }
+  EXPECT_NE(parse_error(with_cell("Lift", std::string(kMaxLiftNameLength + 1, 'x'))).find("longer than 64"),
+            std::string::npos);
+  const std::string nul = parse_error(with_cell("3e7", std::string("3e7\0", 4)));
+  EXPECT_NE(nul.find("cannot parse '3e7\\x00' as a number"), std::string::npos) << nul;
+  EXPECT_EQ(escape_for_message("a\r\\b\xff"), "a\\x0D\\x5Cb\\xFF");
+}
+
+TEST(LiftData, LineAndFileLimitsAreEnforcedBeforeStoring) {
+  LiftReadLimits limits;
+  limits.line_bytes = 200;
+  const std::string long_line = parse_error(kHeader + "\n# " + std::string(1000, 'x') + "\n" + kRow + "\n");
+  EXPECT_EQ(long_line, "");  // 1000 < the default limit
+  try {
+    parse(kHeader + "\n# " + std::string(1000, 'x') + "\n" + kRow + "\n", limits);
+    FAIL();
+  } catch (const LiftDataError& e) {
+    EXPECT_EQ(std::string(e.what()), "lifts.csv:2: the line is longer than the limit of 200 bytes");
+  }
+  limits = {};
+  limits.file_bytes = 100'000;
+  try {
+    parse(kHeader + "\n" + std::string(200'000, '\n') + kRow + "\n", limits);
+    FAIL();
+  } catch (const LiftDataError& e) {
+    EXPECT_EQ(std::string(e.what()), "lifts.csv: the file is larger than the limit of 100000 bytes");
+  }
+  // No terminator at all (like /dev/zero): refused at the line limit.
+  EXPECT_NE(parse_error(std::string(kMaxLiftsLineBytes + 1, '\0')).find("lifts.csv:1: the line is longer"),
+            std::string::npos);
+}
+
+TEST(LiftData, QuotesFollowRfc4180) {
+  EXPECT_EQ(parse(kHeader + ",source\n" + kRow + ", \"say \"\"hi\"\"\" \n").lifts[0].source, "say \"hi\"");
+  EXPECT_NE(parse_error(kHeader + ",source\n" + kRow + ",ab\"c\n").find("a quote inside an unquoted field"),
+            std::string::npos);
+  EXPECT_NE(parse_error(kHeader + ",source\n" + kRow + ",\"ab\"c\n").find("text after the closing quote"),
+            std::string::npos);
+  EXPECT_NE(parse_error(kHeader + ",source\n" + kRow + ",\"abc\n").find("unterminated quoted field"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ endforeach()
 
 # One test file per header: include/liftdyn/<path>.hpp has tests/<path>_test.cpp. Umbrella headers are
 # tested together by tests/umbrella_test.cpp; an -inl.hpp is tested through its declaring header.
-set(umbrellas liftdyn numerics shiplift crane io)
+set(umbrellas liftdyn numerics shiplift crane io report)
 file(GLOB_RECURSE headers RELATIVE ${SOURCE_DIR}/include/liftdyn ${SOURCE_DIR}/include/liftdyn/*.hpp)
 foreach(h ${headers})
   string(REGEX REPLACE "\\.hpp$" "" base "${h}")

@@ -259,7 +259,7 @@ TEST(Rk45, CallerMistakesThrow) {
     rk45_integrate(oscillator, 0.0, 1.0, x, bad);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("Rk45Options: rtol"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rtol must be"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("-1"), std::string::npos) << e.what();
   }
   EXPECT_THROW(rk45_integrate(oscillator, 1.0, 0.0, x, Rk45Options{}), std::invalid_argument);

@@ -1,30 +1,61 @@
-# Installs the built project into a scratch prefix, builds tests/packaging against it and runs it.
-# Invoked by ctest with -DBUILD_DIR -DSOURCE_DIR -DWORK_DIR.
+# Installs the project into a scratch prefix, builds tests/packaging and examples/ (the design tool)
+# against it and runs both. Invoked by ctest with -DBUILD_DIR -DSOURCE_DIR -DWORK_DIR and -DSHARED:
+#   SHARED=OFF: installs the build tree under test (the static library of the default build);
+#   SHARED=ON:  first configures and builds the library and the program with -DBUILD_SHARED_LIBS=ON.
+# The installed liftdynConfig.cmake asks only for what that build needs (no nlohmann_json ever; no
+# SUNDIALS, NLopt or fmt for a shared library).
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc)
+    string(REPLACE ";" " " command "${ARGN}")
+    message(FATAL_ERROR "${command} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
 file(REMOVE_RECURSE "${WORK_DIR}")
-execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
-                RESULT_VARIABLE rc OUTPUT_QUIET)
-if(rc)
-  message(FATAL_ERROR "install failed: ${rc}")
+set(prefix "${WORK_DIR}/prefix")
+if(SHARED)
+  run(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/shared" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON
+      -DLIFTDYN_BUILD_TESTS=OFF -DLIFTDYN_PYTHON=OFF)
+  run(${CMAKE_COMMAND} --build "${WORK_DIR}/shared" -j2)
+  set(BUILD_DIR "${WORK_DIR}/shared")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/packaging" -B "${WORK_DIR}/consumer"
-                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "configuring the consumer failed:\n${out}\n${err}")
+run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
+
+file(GLOB config "${prefix}/lib*/cmake/liftdyn/liftdynConfig.cmake")
+file(READ "${config}" config_text)
+if(config_text MATCHES "nlohmann_json")
+  message(FATAL_ERROR "${config} asks for nlohmann_json, which the library does not use")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/consumer" RESULT_VARIABLE rc OUTPUT_VARIABLE out
-                ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "building the consumer failed:\n${out}\n${err}")
+if(SHARED AND config_text MATCHES "find_dependency\\((SUNDIALS|NLopt|fmt)")
+  message(FATAL_ERROR "${config} of a shared library asks for its private dependencies")
+endif()
+if(NOT SHARED AND NOT config_text MATCHES "find_dependency\\(SUNDIALS")
+  message(FATAL_ERROR "${config} of a static library does not ask for SUNDIALS, which it links")
 endif()
 foreach(installed bin/liftdyn share/liftdyn/ship_lifts.csv include/liftdyn/liftdyn.hpp)
-  if(NOT EXISTS "${WORK_DIR}/prefix/${installed}")
+  if(NOT EXISTS "${prefix}/${installed}")
     message(FATAL_ERROR "not installed: ${installed}")
   endif()
 endforeach()
-execute_process(COMMAND "${WORK_DIR}/consumer/consumer" "${WORK_DIR}/prefix/share/liftdyn/ship_lifts.csv"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-if(rc)
-  message(FATAL_ERROR "the consumer failed: ${rc}\n${out}")
-endif()
+
+foreach(consumer packaging examples)
+  if(consumer STREQUAL "packaging")
+    set(source "${SOURCE_DIR}/tests/packaging")
+  else()
+    set(source "${SOURCE_DIR}/examples")
+  endif()
+  run(${CMAKE_COMMAND} -S "${source}" -B "${WORK_DIR}/${consumer}" -DCMAKE_PREFIX_PATH=${prefix}
+      -DCMAKE_BUILD_TYPE=Release)
+  run(${CMAKE_COMMAND} --build "${WORK_DIR}/${consumer}")
+endforeach()
+run("${WORK_DIR}/packaging/consumer" "${prefix}/share/liftdyn/ship_lifts.csv")
 message(STATUS "consumer: ${out}")
+run("${WORK_DIR}/examples/design_tool" "${prefix}/share/liftdyn/ship_lifts.csv" GouPitan2 0.5 1 2)
+if(NOT out MATCHES "\n1,30000000,18.02238758")
+  message(FATAL_ERROR "design_tool: unexpected output:\n${out}")
+endif()
+message(STATUS "design_tool:\n${out}")
+run("${prefix}/bin/liftdyn" critical --lift GouPitan2 --method static)
+message(STATUS "installed program: ${out}")

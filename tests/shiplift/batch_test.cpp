@@ -24,6 +24,33 @@ TEST(Batch, EveryMatrixAndFormulaColumnIsFilledForTheBundledLifts) {
   }
 }
 
+TEST(Batch, RowWhoseDataOverflowsTheModelGetsItsStatusNotAnException) {
+  LiftRecord record = test::bundled_lifts().find("GouPitan2");
+  record.parameters.K = 1e308;
+  BatchOptions options;
+  options.time_domain = true;
+  const BatchRow row = evaluate_batch_row(record, options);
+  EXPECT_EQ(row.status, BatchRowStatus::kInvalidInput);
+  EXPECT_EQ(row.message.rfind("static: ", 0), 0u) << row.message;
+  EXPECT_NE(row.message.find("makes the model matrices overflow"), std::string::npos) << row.message;
+  EXPECT_EQ(row.message.find("assemble_second_order"), std::string::npos) << row.message;
+  EXPECT_FALSE(row.a_cr_static.value() || row.a_cr_eigen.value() || row.a_cr_time_damped);
+  EXPECT_STREQ(enum_name(row.status), "invalid-input");
+  EXPECT_EQ(evaluate_batch_row(test::bundled_lifts().find("GouPitan2")).status, BatchRowStatus::kOk);
+}
+
+TEST(Batch, LiftBuiltBeyondTheSearchRangeStillGetsItsTimeDomainColumns) {
+  // a0 = 1001 m lies above the bisection's a_max = 1000 m; the search starts from a_max instead.
+  LiftRecord record = test::bundled_lifts().find("GouPitan2");
+  record.parameters.a0 = 1001.0;
+  BatchOptions options;
+  options.time_domain = true;
+  const BatchRow row = evaluate_batch_row(record, options);
+  EXPECT_EQ(row.status, BatchRowStatus::kOk) << row.message;
+  ASSERT_TRUE(row.a_cr_time_damped && row.a_cr_eigen.value());
+  EXPECT_NEAR(*row.a_cr_time_damped, *row.a_cr_eigen.value(), 0.002 * *row.a_cr_eigen.value());
+}
+
 TEST(Batch, PublishedADoublePrimeAndAPrimeAreReproducedByConstruction) {
   // R and K of the six lifts without published parameters are derived from Table 1's a' and a''
   // (data/README.md), so Eqs. (23) and (29) must return them to the printed 0.01 m.

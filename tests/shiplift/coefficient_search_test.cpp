@@ -52,6 +52,25 @@ TEST(CoefficientSearch, StiffnessDeterminantIsTheEvenQuadratic) {
   EXPECT_EQ((EvenQuadratic{-8.0, 2.0}.positive_root()), 2.0);
 }
 
+// b_i = p_i + q_i a^2: with q_i > 0 the minimum is at the lower end, which the search only reaches to
+// within micrometres; the reported argmin is that end exactly (a = 0 although the model is evaluated
+// from kSmallestDistance), and with q_i < 0 the upper end.
+TEST(CoefficientSearch, ArgminAtAnEndIsReportedAsThatEnd) {
+  const LiftParameters p = test::goupitan();
+  for (const auto& [a_min, a_max] : {std::pair{0.0, 200.0}, std::pair{10.0, 30.0}}) {
+    CoefficientSearchOptions o;
+    o.a_min = a_min;
+    o.a_max = a_max;
+    int checked = 0;
+    for (const CoefficientMinimum& m : minimize_coefficients(p, o)) {
+      const bool rising = coefficients_at(p, 20.0)(m.i) > coefficients_at(p, 10.0)(m.i);
+      EXPECT_EQ(m.argmin, rising ? a_min : a_max) << "b" << m.i << " on [" << a_min << ", " << a_max << "]";
+      ++checked;
+    }
+    EXPECT_EQ(checked, 5);
+  }
+}
+
 TEST(CoefficientSearch, MinimaAgreeWithADenseScan) {
   for (const auto& record : test::bundled_lifts().lifts) {
     const LiftParameters& p = record.parameters;
@@ -70,9 +89,9 @@ TEST(CoefficientSearch, MinimaAgreeWithADenseScan) {
       }
       for (const CoefficientMinimum& m : minima) {
         EXPECT_LE(m.min, scan_min(m.i) + kMinimumTolerance * m.scale) << p.name << " b" << m.i;
-        EXPECT_GE(m.argmin, lower);
+        EXPECT_GE(m.argmin, a_min);
         EXPECT_LE(m.argmin, a_max);
-        EXPECT_NEAR(m.min, coefficients_at(p, m.argmin)(m.i), kMinimumTolerance * m.scale);
+        EXPECT_NEAR(m.min, coefficients_at(p, std::max(m.argmin, lower))(m.i), kMinimumTolerance * m.scale);
         EXPECT_NE(m.summary.status, numerics::SearchStatus::kFailed) << m.summary.brief_report();
       }
     }
@@ -127,6 +146,7 @@ TEST(CoefficientSearch, ResultDoesNotDependOnThreads) {
 
 TEST(CoefficientSearch, RejectsBadIntervals) {
   const LiftParameters p = test::goupitan();
+  EXPECT_THROW(coefficient_curve(p, 0.0, 30.0, 2'000'000'000), std::invalid_argument);
   CoefficientSearchOptions o;
   o.a_min = -1.0;
   EXPECT_THROW(minimize_coefficients(p, o), std::invalid_argument);

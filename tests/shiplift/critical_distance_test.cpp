@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "support/test_utils.hpp"
 
@@ -102,6 +103,50 @@ TEST(CriticalDistance, TimeMethodReportsARunFailure) {
   const CriticalDistance t = a_cr_time(test::goupitan(), time);
   EXPECT_EQ(t.status, CriticalStatus::kFailed);
   EXPECT_NE(t.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << t.message;
+}
+
+TEST(CriticalDistance, Eq18ResultCarriesTheFormulaOrItsFailure) {
+  const LiftParameters p = test::bundled_lifts().find("GouPitan2").parameters;
+  const CriticalDistance c = a_cr_eq18_result(p);
+  ASSERT_EQ(c.status, CriticalStatus::kFound);
+  EXPECT_EQ(c.value(), a_cr_eq18(p));
+  EXPECT_EQ(c.message, "Eq. (18) as printed: a_cr = 18.243241 m");
+  LiftParameters q = p;
+  q.t2 = 1e3;  // the radicand of Eq. (18) turns negative
+  ASSERT_FALSE(a_cr_eq18(q));
+  const CriticalDistance none = a_cr_eq18_result(q);
+  EXPECT_EQ(none.status, CriticalStatus::kFailed);
+  EXPECT_FALSE(none.value());
+  EXPECT_EQ(none.message, "Eq. (18) has no real value");
+}
+
+}  // namespace
+}  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(CriticalDistance, EigenFromTheStaticRootAgreesWithTheBracketingSearch) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    for (const bool undamped : {false, true}) {
+      for (const ModelVariant v : {ModelVariant::kEq12, ModelVariant::kAppendixA}) {
+        SCOPED_TRACE(record.parameters.name + (undamped ? " undamped" : " damped"));
+        const LiftParameters p = undamped ? record.parameters.undamped() : record.parameters;
+        CriticalDistanceOptions options;
+        options.variant = v;
+        const CriticalDistance fast = a_cr_eigen(p, options), search = a_cr_eigen_search(p, options);
+        ASSERT_EQ(fast.status, CriticalStatus::kFound);
+        ASSERT_EQ(search.status, CriticalStatus::kFound);
+        EXPECT_EQ(fast.evaluations, options.eigen_probes);  // no fall-back: certified by 5 spectra
+        EXPECT_GT(search.evaluations, 15);
+        EXPECT_TRUE(
+            test::RelNear(fast.a_cr, search.a_cr, 1e-11));  // Brent stops at 1e-13 of a noisy abscissa
+      }
+    }
+  }
+  CriticalDistanceOptions bad;
+  bad.eigen_probes = 0;
+  EXPECT_THROW(a_cr_eigen(test::goupitan(), bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -97,7 +97,7 @@ TEST(Cvode, OptionsAndNamesAreChecked) {
     bad.validate();
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("CvodeOptions: atol"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("atol"), std::string::npos) << e.what();
   }
   EXPECT_EQ(parse_enum<CvodeMethod>("adams"), CvodeMethod::kAdams);
   EXPECT_STREQ(enum_name(CvodeMethod::kBdf), "bdf");

@@ -68,8 +68,18 @@ TEST(Divergence, BisectionFindsTheSyntheticCriticalValue) {
   }
 }
 
+/// The lifts of the full time-domain bisections: all seven, or under the sanitizers (scripts/sanitize.sh,
+/// where one bisection costs ~20 times more) the first two, which run the same code of every integrator.
+std::vector<LiftRecord> agreement_lifts() {
+  std::vector<LiftRecord> lifts = test::bundled_lifts().lifts;
+#ifdef LIFTDYN_SANITIZE_BUILD
+  lifts.resize(2);
+#endif
+  return lifts;
+}
+
 TEST(Divergence, TimeDomainCriticalDistanceMatchesEigenOnEveryLift) {
-  for (const auto& record : test::bundled_lifts().lifts) {
+  for (const auto& record : agreement_lifts()) {
     for (bool undamped : {false, true}) {
       const LiftParameters p = undamped ? record.parameters.undamped() : record.parameters;
       // Undamped: a_cr_eigen applies the criterion max Re(lambda) <= tol of the marginal model.
@@ -181,7 +191,7 @@ TEST(Divergence, CallerMistakesThrow) {
     classify_run(test::synthetic_family(3.0, 1.0), pitch_disturbance(), rule, {});
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("DivergenceRule: growth_factor"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("growth_factor must be > 1"), std::string::npos) << e.what();
   }
   EXPECT_THROW(classify_run(test::synthetic_family(3.0, 1.0), StateVector::Zero(), DivergenceRule{}, {}),
                std::invalid_argument);

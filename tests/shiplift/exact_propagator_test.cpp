@@ -71,7 +71,7 @@ TEST(ExactPropagator, CallerMistakesThrow) {
     propagate_exact(test::oscillator_problem(-1.0, 0.0), {});
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("propagate_exact: t_end"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("t_end must be finite"), std::string::npos) << e.what();
   }
 }
 

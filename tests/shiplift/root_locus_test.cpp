@@ -87,6 +87,8 @@ TEST(RootLocus, RejectsBadInput) {
   EXPECT_THROW(root_locus(p, range(10.0, 10.0, 10)), std::invalid_argument);
   EXPECT_THROW(root_locus(p, range(0.0, 10.0, 10)), std::invalid_argument);
   EXPECT_THROW(root_locus(p, range(1.0, 10.0, 1)), std::invalid_argument);
+  // Refused before anything is allocated (it once died in the allocator).
+  EXPECT_THROW(root_locus(p, range(1.0, 10.0, 2'000'000'000)), std::invalid_argument);
 }
 
 }  // namespace

@@ -155,8 +155,14 @@ TEST(Simulation, BadOptionsThrow) {
     simulate(StateMatrix::Zero(), paper_initial_state(), options);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("simulate: dt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("dt must be finite and > 0"), std::string::npos) << e.what();
   }
+  // Grids too large to hold are refused with their size, before any allocation.
+  options.dt = 1e-300;
+  EXPECT_THROW(simulate(StateMatrix::Zero(), paper_initial_state(), options), std::invalid_argument);
+  options.dt = 0.1;
+  options.t_end = 1e12;
+  EXPECT_THROW(simulate(StateMatrix::Zero(), paper_initial_state(), options), std::invalid_argument);
 }
 
 }  // namespace

@@ -120,7 +120,21 @@ TEST(Sweep, InvalidPointsGiveStatusRowsWithoutValues) {
   }
 }
 
+TEST(Sweep, ValueThatOverflowsTheModelIsAStatusOfItsRow) {
+  // t2 = 5e299 and 1e300 make t2 K overflow: those rows say so, the first row is computed.
+  const auto rows = run_sweep(test::goupitan(), options("t2", 1.0, 1e300, 3));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].status, "ok");
+  EXPECT_TRUE(rows[0].a_cr_static.has_value());
+  for (const std::size_t k : {1u, 2u}) {
+    EXPECT_NE(rows[k].status.find("model: a = 1000 m makes the model matrices overflow"), std::string::npos)
+        << rows[k].status;
+    EXPECT_FALSE(rows[k].a_cr_static || rows[k].a_cr_eigen);
+  }
+}
+
 TEST(Sweep, RejectsBadInput) {
+  EXPECT_THROW(run_sweep(test::goupitan(), options("t2", 0.0, 1.0, 2'147'483'647)), std::invalid_argument);
   const LiftParameters p = test::goupitan();
   EXPECT_THROW(run_sweep(p, options("bogus", 0.0, 1.0, 3)), std::invalid_argument);
   EXPECT_THROW(run_sweep(p, options("t2", 1.0, 0.0, 3)), std::invalid_argument);

@@ -11,22 +11,25 @@
 
 #include "liftdyn/crane/damping.hpp"
 #include "liftdyn/crane/optimal.hpp"
+#include "liftdyn/crane/optimal_control.hpp"
 #include "liftdyn/crane/pendulum.hpp"
+#include "liftdyn/crane/sway_model.hpp"
 #include "liftdyn/enum_names.hpp"
 
 namespace liftdyn::crane {
 
 /// Anti-sway methods.
 enum class Method {
-  kAdaptive,  ///< Paper 2 Eqs. (17)-(19).
-  kDigital,   ///< Paper 2 Eqs. (20)-(24).
-  kOptimal,   ///< Paper 2 Eqs. (8)-(13), (25)-(28).
-  kZv,        ///< ZV-shaped ramp (damping.hpp).
-  kZvd,       ///< ZVD-shaped ramp.
-  kEi,        ///< EI-shaped ramp.
+  kAdaptive,     ///< Paper 2 Eqs. (17)-(19).
+  kDigital,      ///< Paper 2 Eqs. (20)-(24).
+  kOptimal,      ///< Paper 2 Eqs. (8)-(13), (25)-(28).
+  kZv,           ///< ZV-shaped ramp (damping.hpp).
+  kZvd,          ///< ZVD-shaped ramp.
+  kEi,           ///< EI-shaped ramp.
+  kTimeOptimal,  ///< Bang-bang, shortest T under u_max (time_optimal.hpp); needs u_max.
 };
 
-/// All methods in the order above.
+/// The six fixed-T-free methods compared by default, in the order above (kTimeOptimal needs u_max).
 inline constexpr Method kAllMethods[] = {Method::kAdaptive, Method::kDigital, Method::kOptimal,
                                          Method::kZv,       Method::kZvd,     Method::kEi};
 
@@ -38,8 +41,23 @@ struct ManoeuvreRequest {
   double V = 0.0;     ///< Stationary trolley speed V_t [m/s], >= 0, Eqs. (6)-(7).
   /// Manoeuvre time [s] > 0: required by kOptimal, ignored by the others (their T follows from L).
   std::optional<double> T;
-  /// Limit on |u| [m/s^2] > 0 that the plan must respect (see damping.hpp for how each method does).
+  /// Limit on |u| [m/s^2] > 0 that the plan must respect (see damping.hpp for how each method does;
+  /// kOptimal solves the bounded problem of optimal_control.hpp when the bound is active).
   std::optional<double> u_max;
+  /// The plant for kOptimal when it is not paper 2's linear constant-length pendulum (nonlinear,
+  /// varying length, sway_model.hpp): the optimal control is then found by shooting on it. The other
+  /// methods are always designed for `pendulum`.
+  std::optional<SwayModel> model;
+};
+
+/// Outcome of plan_manoeuvre(): numerical outcomes of a valid request.
+enum class PlanStatus {
+  kPlanned,         ///< The plan is usable.
+  kIllConditioned,  ///< kOptimal: the boundary-value problem's condition number exceeds
+                    ///< kMaxBoundaryConditionNumber or overflows (T too short or too long for L).
+  kInfeasible,      ///< kOptimal with u_max: no zero-sway control fits the bound in T (see
+                    ///< Manoeuvre::shortest_feasible_T); kTimeOptimal: no solution found.
+  kNotConverged,    ///< kOptimal on a bounded or non-paper model: shooting did not converge.
 };
 
 /// A planned manoeuvre: the command on [0, T] and what is needed to evaluate it.
@@ -48,12 +66,18 @@ struct Manoeuvre {
   double T = 0.0;           ///< Duration [s].
   SwayState start;          ///< [0, 0, v_start].
   PiecewiseControl stages;  ///< The command of every method except kOptimal.
-  OptimalSolution optimal;  ///< kOptimal only: the exact solution of the BVP (13).
+  OptimalSolution optimal;  ///< kOptimal only: the exact solution of the BVP (13) (unbounded).
+  /// kOptimal with an active bound or a non-paper model: the shooting solution, used instead of
+  /// `optimal` for the trajectory, cost and residuals.
+  std::optional<OptimalControl> controlled;
+  PlanStatus status = PlanStatus::kPlanned;
+  /// kInfeasible: the shortest T [s] at which the bound is feasible (NaN if unknown).
+  double shortest_feasible_T = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// Plans the manoeuvre. Throws std::invalid_argument naming the value for L <= 0, V < 0, T <= 0 or a
-/// missing T (optimal), u_max <= 0, an ill-conditioned boundary-value problem (condition number above
-/// kMaxBoundaryConditionNumber: T too short or too long), or a limit on |u| the method cannot meet.
+/// Plans the manoeuvre. Numerical outcomes are in Manoeuvre::status. Throws std::invalid_argument
+/// naming the value for L <= 0, V < 0, T <= 0 or a missing T (optimal), u_max <= 0 or missing
+/// (time-optimal), or a limit on |u| a piecewise method cannot meet (damping.hpp).
 Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request);
 
 /// One point of the trajectory of the planned pendulum.
@@ -94,6 +118,9 @@ struct ManoeuvreSummary {
   double F_max = 0.0;             ///< Peak |F_d| [N] (sampled).
   double residual_psi = 0.0;      ///< psi(T) [rad], exact.
   double residual_psi_dot = 0.0;  ///< psi'(T) [rad/s], exact.
+
+  /// False when any value overflowed (extreme V or L).
+  bool finite() const;
 };
 
 /// Sampling density of the peaks psi_max and F_max: points per natural period, within every stage
@@ -111,10 +138,23 @@ namespace liftdyn {
 template <>
 struct EnumNames<crane::Method> {
   static constexpr const char* kWhat = "method";
-  static constexpr std::array kEntries{
-      std::pair{crane::Method::kAdaptive, "adaptive"}, std::pair{crane::Method::kDigital, "digital"},
-      std::pair{crane::Method::kOptimal, "optimal"},   std::pair{crane::Method::kZv, "zv"},
-      std::pair{crane::Method::kZvd, "zvd"},           std::pair{crane::Method::kEi, "ei"}};
+  static constexpr std::array kEntries{std::pair{crane::Method::kAdaptive, "adaptive"},
+                                       std::pair{crane::Method::kDigital, "digital"},
+                                       std::pair{crane::Method::kOptimal, "optimal"},
+                                       std::pair{crane::Method::kZv, "zv"},
+                                       std::pair{crane::Method::kZvd, "zvd"},
+                                       std::pair{crane::Method::kEi, "ei"},
+                                       std::pair{crane::Method::kTimeOptimal, "time-optimal"}};
+};
+
+/// Names of crane::PlanStatus.
+template <>
+struct EnumNames<crane::PlanStatus> {
+  static constexpr const char* kWhat = "plan status";
+  static constexpr std::array kEntries{std::pair{crane::PlanStatus::kPlanned, "planned"},
+                                       std::pair{crane::PlanStatus::kIllConditioned, "ill-conditioned"},
+                                       std::pair{crane::PlanStatus::kInfeasible, "infeasible"},
+                                       std::pair{crane::PlanStatus::kNotConverged, "not-converged"}};
 };
 
 }  // namespace liftdyn

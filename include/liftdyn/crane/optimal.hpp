@@ -51,7 +51,7 @@ struct OptimalSolution {
 
 /// Solves the boundary-value problem exactly: with Phi = exp(A T), lambda(0) is the solution of
 /// Phi_{y lambda} lambda(0) = y(T) - Phi_{yy} y(0), one 3x3 linear solve. Throws
-/// std::invalid_argument("solve_optimal_exact: T must be finite and > 0, got 0") for a bad T or V;
+/// std::invalid_argument("T must be finite and > 0, got 0") for a bad T or V;
 /// an ill-conditioned problem is reported by well_conditioned = false.
 OptimalSolution solve_optimal_exact(const Pendulum& pendulum, Task task, double V, double T);
 

@@ -25,7 +25,7 @@ struct Pendulum {
   double L = 0.0;               ///< Rope length L [m], finite and > 0.
   double g = kStandardGravity;  ///< Gravity acceleration g [m/s^2], finite and > 0.
 
-  /// Throws std::invalid_argument("Pendulum: L must be finite and > 0, got -1") for a bad field.
+  /// Throws std::invalid_argument("L must be finite and > 0, got -1") for a bad field.
   void validate() const;
   /// Angular frequency of the small oscillations k = sqrt(g/L) [rad/s], paper 2 Eq. (16).
   double omega() const;
@@ -43,7 +43,7 @@ struct VelocityChange {
   double v_end = 0.0;    ///< y3(tc) [m/s].
 };
 /// Boundary velocities of `task` for the stationary trolley speed V [m/s] (finite, >= 0);
-/// throws std::invalid_argument("velocity_change: V must be finite and >= 0, got -1").
+/// throws std::invalid_argument("V must be finite and >= 0, got -1").
 VelocityChange velocity_change(Task task, double V);
 
 /// State after the trolley moves with constant acceleration u [m/s^2] for t [s] >= 0 from x0: the
@@ -68,7 +68,7 @@ struct TrolleyData {
   double f = 0.05e-2;   ///< Rolling friction coefficient f [m], >= 0.
   double beta = 2.3;    ///< Flange friction factor beta [-], >= 0.
 
-  /// Throws std::invalid_argument("TrolleyData: m1 must be finite and > 0, got 0") for a bad field.
+  /// Throws std::invalid_argument("m1 must be finite and > 0, got 0") for a bad field.
   void validate() const;
 };
 

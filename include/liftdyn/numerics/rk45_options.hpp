@@ -40,11 +40,11 @@ struct Rk45Options {
   /// h_new = h * safety * err^-1/5.
   double beta = 0.04;
 
-  /// Throws std::invalid_argument("Rk45Options: rtol must be >= 0, got -1") for the first bad field.
+  /// Throws std::invalid_argument("rtol must be >= 0, got -1") for the first bad field.
   void validate() const {
     auto fail = [](const char* what, double value) {
       char buffer[160];
-      std::snprintf(buffer, sizeof buffer, "Rk45Options: %s, got %g", what, value);
+      std::snprintf(buffer, sizeof buffer, "%s, got %g", what, value);
       throw std::invalid_argument(buffer);
     };
     if (!(rtol >= 0.0)) fail("rtol must be >= 0", rtol);

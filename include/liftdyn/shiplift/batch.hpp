@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/io/lift_data.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 
@@ -16,6 +17,21 @@ struct BatchOptions {
   bool time_domain = false;
   /// Integrator of the time-domain bisections (exact by default: the fastest of the three, which agree).
   IntegratorOptions time_integrator = IntegratorOptions{}.with_kind(IntegratorKind::kExact);
+};
+
+/// Whether every column of a batch row could be evaluated.
+enum class BatchRowStatus {
+  kOk,                ///< Every stage ran (a column may still be empty: its own status says why).
+  kInvalidInput,      ///< A stage refused the row's data (e.g. K = 1e308 overflows the model matrices).
+  kNumericalFailure,  ///< A time-domain run failed (the integrator gave up).
+};
+/// Names of BatchRowStatus (enum_names.hpp): "ok", "invalid-input", "numerical-failure".
+template <>
+struct EnumNames<BatchRowStatus> {
+  static constexpr const char* kWhat = "batch row status";
+  static constexpr std::array kEntries{std::pair{BatchRowStatus::kOk, "ok"},
+                                       std::pair{BatchRowStatus::kInvalidInput, "invalid-input"},
+                                       std::pair{BatchRowStatus::kNumericalFailure, "numerical-failure"}};
 };
 
 struct BatchRow {
@@ -31,10 +47,17 @@ struct BatchRow {
   std::optional<double> n_eq18;              ///< a0 / a_cr_eq18
   std::optional<double> n_eigen;             ///< a0 / a_cr_eigen
   bool stable_at_a0 = false;                 ///< spectral verdict at a = a0 is stable
+  BatchRowStatus status = BatchRowStatus::kOk;
+  /// Empty when ok; else "<stage>: <what went wrong>" of the first stage that failed, e.g.
+  /// "eigen: a = 36.2 m makes the model matrices overflow (non-finite entries)". The columns of a
+  /// failed stage and of the stages after it that need it stay empty.
+  std::string message;
 };
 
 /// Evaluates the formula and matrix columns for one lift, and the time-domain columns when
-/// options.time_domain (they stay empty when a bisection finds no critical distance).
+/// options.time_domain (they stay empty when a bisection finds no critical distance). Never throws
+/// for the row's data: a stage that refuses it or fails sets `status` and `message`, and the other
+/// stages still run, so one bad row of a lifts file does not lose the others.
 BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& options = {});
 
 }  // namespace liftdyn

@@ -17,7 +17,10 @@
 /// a = 0: the model is evaluated at a >= kSmallestDistance only; a search or curve asked for a < that
 /// starts there. Since b_i(a) - b_i(0) = q_i a^2, this moves b_i by q_i * 1e-12 m^2, far below the
 /// accuracy of the computed coefficients (kCoefficientZeroRatio = 1e-12 of their scale, with a of
-/// order 10 m). The reported argmin is then kSmallestDistance, not 0.
+/// order 10 m). b_i is flat to rounding there, so the search stops anywhere in the first micrometres; a
+/// minimum whose value cannot be told from the value at an end of the interval (within
+/// kCoefficientZeroRatio of the coefficient's scale) is reported at that end, so the argmin of a b_i
+/// with q_i > 0 on [0, a_max] is 0.
 
 #include <optional>
 #include <vector>
@@ -56,9 +59,10 @@ struct CoefficientSearchOptions {
 
 /// The minimum of one coefficient b_i(a) over [a_min, a_max].
 struct CoefficientMinimum {
-  int i = 0;            ///< Coefficient index, 10..14.
-  double min = 0.0;     ///< min b_i [1/s^i].
-  double argmin = 0.0;  ///< a at the minimum [m].
+  int i = 0;         ///< Coefficient index, 10..14.
+  double min = 0.0;  ///< min b_i [1/s^i].
+  double argmin =
+      0.0;  ///< a at the minimum [m]; an end of the interval when b_i there is the minimum to accuracy.
   /// Natural size of b_i at the middle of the interval (coefficient_scales()) [1/s^i]: the search
   /// minimises b_i / scale so that NLopt sees numbers of order one.
   double scale = 0.0;

@@ -40,16 +40,40 @@ struct CriticalDistance {
 struct CriticalDistanceOptions {
   numerics::RootSearchOptions search;
   ModelVariant variant = ModelVariant::kEq12;
+  /// a_cr_eigen(): spectra computed on (a_static, a_max] to certify that the static root is the
+  /// eigenvalue criterion's root (geometric spacing; a_max is the last).
+  int eigen_probes = 5;
 };
 
 /// The largest root of det S(a) on (0, a_max], S the stiffness matrix of Eqs. (12): below it the
-/// static stiffness has a negative direction (divergence); det S > 0 is required at a_max.
+/// static stiffness has a negative direction (divergence); det S > 0 is required at a_max. From the
+/// closed form of static_criterion.hpp (no determinant is computed: evaluations = 0); kFailed when
+/// t1 = 0 or t2 = 0, where det S(a) = 0 for every a.
 CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOptions& options = {});
+
+/// The same criterion by the bracketing search on det S(a) of the assembled matrix (root_finding.hpp):
+/// the independent check of a_cr_static() in the tests.
+CriticalDistance a_cr_static_search(const LiftParameters& p, const CriticalDistanceOptions& options = {});
 
 /// The smallest a above which every eigenvalue of A(a) has Re < 0 (damped model), or Re <= tol
 /// (tol of spectral_verdict(), when gamma1 = gamma2 = gamma3 = 0 and the stable model is only
 /// marginally stable): the largest root of the spectral abscissa on (0, a_max].
+///
+/// det A(a) = det S(a) / det M, so a real eigenvalue crosses 0 exactly at the static root a_s, and
+/// below a_s det S < 0 leaves an odd number of positive real eigenvalues (unstable). The search
+/// therefore starts at a_s: when the spectrum is stable at `eigen_probes` geometrically spaced a in
+/// (a_s, a_max], a_cr = a_s (evaluations = probes). A probe that is not stable (a flutter crossing
+/// above a_s), or no static root, falls back to a_cr_eigen_search(). A flutter window narrower than
+/// the probe spacing (ratio (a_max / a_s)^(1 / probes), about 2.2 for GouPitan2) can be missed, as
+/// any sampling can miss it.
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
+
+/// Eq. (18) as printed (design_formulas.hpp) as a CriticalDistance: found with its value, or failed
+/// where the formula has no real value; evaluations = 0. The `eq18` method of `liftdyn critical`.
+CriticalDistance a_cr_eq18_result(const LiftParameters& p);
+/// The eigenvalue criterion by the bracketing search on the spectral abscissa from a_max down
+/// (root_finding.hpp), about 30 decompositions: the fall-back and the check of a_cr_eigen().
+CriticalDistance a_cr_eigen_search(const LiftParameters& p, const CriticalDistanceOptions& options = {});
 
 /// Options of a_cr_time.
 struct TimeCriticalDistanceOptions {

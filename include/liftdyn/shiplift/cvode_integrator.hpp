@@ -37,7 +37,7 @@ struct CvodeOptions {
   /// Maximum order, >= 0; 0 keeps CVODE's maximum (5 for BDF, 12 for Adams) (CVodeSetMaxOrd).
   int max_order = 0;
 
-  /// Throws std::invalid_argument("CvodeOptions: rtol must be >= 0, got -1") for the first bad field.
+  /// Throws std::invalid_argument("rtol must be >= 0, got -1") for the first bad field.
   void validate() const;
 };
 

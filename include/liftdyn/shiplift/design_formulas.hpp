@@ -8,20 +8,63 @@
 #include <array>
 #include <optional>
 
+#include "liftdyn/constants.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
+#include "liftdyn/shiplift/model_inputs.hpp"
 
 namespace liftdyn {
 
-/// The auxiliary quantities A1, A2 (Eqs. 19.1-19.2) and B1, B2, B3 (Eqs. 19.3-19.5).
-struct Eq19Terms {
-  double A1 = 0.0;  ///< [(J3 + 2Js) 10gh/L^2 + Cs] [K R^2 (1 + t2) + (1 + t1) C]
-  double A2 = 0.0;  ///< (Cs - Js 10gh/L^2) [K R^2 (1 + t2) + (1 + t1) C]
-  double B1 = 0.0;  ///< (1 + t1) C - t2 K R^2
-  double B2 =
-      0.0;  ///< K^2 R^2 (t2^2 - 1) - t2 K C (1 + t1) - (1 + t2) t2^2 K^3 R^4 / [K R^2 (1 + t2) + (1 + t1) C]
-  double B3 = 0.0;  ///< t2^2 K^2 R^4 (3 Js + J3) 10gh/L^2
+/// The auxiliary quantities A1, A2 (Eqs. 19.1-19.2) and B1, B2, B3 (Eqs. 19.3-19.5), over any scalar.
+template <class T>
+struct BasicEq19Terms {
+  T A1;  ///< [(J3 + 2Js) 10gh/L^2 + Cs] [K R^2 (1 + t2) + (1 + t1) C]
+  T A2;  ///< (Cs - Js 10gh/L^2) [K R^2 (1 + t2) + (1 + t1) C]
+  T B1;  ///< (1 + t1) C - t2 K R^2
+  /// K^2 R^2 (t2^2 - 1) - t2 K C (1 + t1) - (1 + t2) t2^2 K^3 R^4 / [K R^2 (1 + t2) + (1 + t1) C]
+  T B2;
+  T B3;  ///< t2^2 K^2 R^4 (3 Js + J3) 10gh/L^2
 };
+using Eq19Terms = BasicEq19Terms<double>;
+
+/// Eqs. (19.1)-(19.5) over any scalar (forward AD: shiplift/sensitivity.hpp).
+template <class T>
+BasicEq19Terms<T> eq19_terms_of(const ModelInputs<T>& x) {
+  const T w = 10.0 * kStandardGravity * x.h / (x.L * x.L);
+  const T R2 = x.R * x.R, R4 = R2 * R2;
+  const T Q = x.K * R2 * (1.0 + x.t2) + (1.0 + x.t1) * x.C;
+  return {((x.J3 + 2.0 * x.Js) * w + x.Cs) * Q, (x.Cs - x.Js * w) * Q, (1.0 + x.t1) * x.C - x.t2 * x.K * R2,
+          x.K * x.K * R2 * (x.t2 * x.t2 - 1.0) - x.t2 * x.K * x.C * (1.0 + x.t1) -
+              (1.0 + x.t2) * x.t2 * x.t2 * x.K * x.K * x.K * R4 / Q,
+          x.t2 * x.t2 * x.K * x.K * R4 * (3.0 * x.Js * w + x.J3 * w)};
+}
 Eq19Terms eq19_terms(const LiftParameters& p);
+
+/// A ratio numerator / denominator of a squared distance [m^2], over any scalar.
+template <class T>
+struct SquaredDistance {
+  T numerator, denominator;
+};
+
+/// Eq. (18) squared as printed: a_cr^2 = 2 Cs [(A1 - A2) B1 + B3] / [K (1 + t2) ((A1 - A2) B1 + B3)
+/// + (A1 - A2) B2].
+template <class T>
+SquaredDistance<T> eq18_squared(const ModelInputs<T>& x) {
+  const BasicEq19Terms<T> t = eq19_terms_of(x);
+  const T numerator_term = (t.A1 - t.A2) * t.B1 + t.B3;
+  return {2.0 * x.Cs * numerator_term, x.K * (1.0 + x.t2) * numerator_term + (t.A1 - t.A2) * t.B2};
+}
+
+/// Eq. (23) squared: a'^2 = (2 Cs / K) / (1 - K R^2 / ((1 + t1) C)).
+template <class T>
+SquaredDistance<T> eq23_squared(const ModelInputs<T>& x) {
+  return {2.0 * x.Cs / x.K, 1.0 - x.K * x.R * x.R / ((1.0 + x.t1) * x.C)};
+}
+
+/// Eq. (29) squared: a''^2 = 2 Cs / K.
+template <class T>
+SquaredDistance<T> eq29_squared(const ModelInputs<T>& x) {
+  return {2.0 * x.Cs, x.K};
+}
 
 /// Critical distance of the lifting points a_cr [m], Eq. (18) as printed.
 std::optional<double> a_cr_eq18(const LiftParameters& p);

@@ -38,7 +38,7 @@ struct DivergenceRule {
   double sample_step = 1.0;                    ///< Sampling of the norm for converging/bounded [s], > 0.
   StateVector weights = pitch_norm_weights();  ///< Norm weights w_j >= 0 [1 / unit of x_j^2].
 
-  /// Throws std::invalid_argument("DivergenceRule: growth_factor must be > 1, got 1").
+  /// Throws std::invalid_argument("growth_factor must be > 1, got 1").
   void validate() const;
 };
 

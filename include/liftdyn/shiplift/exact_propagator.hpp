@@ -15,7 +15,7 @@ struct ExactPropagatorOptions {
   /// resolution of the early stop.
   double step = 0.1;
 
-  /// Throws std::invalid_argument("ExactPropagatorOptions: step must be finite and > 0, got 0").
+  /// Throws std::invalid_argument("step must be finite and > 0, got 0").
   void validate() const;
 };
 

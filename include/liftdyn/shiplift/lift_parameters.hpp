@@ -46,7 +46,7 @@ struct LiftParameters {
   std::optional<double> N;  ///< Number of chamber ropes N [-], > 0 where given. Eq. (32).
   std::optional<double> E;  ///< Rope elastic modulus E [Pa], > 0 where given. Eq. (32).
 
-  /// Throws std::invalid_argument("LiftParameters <name>: K must be > 0, got -3e+07") for the first
+  /// Throws std::invalid_argument("lift <name>: K must be > 0, got -3e+07") for the first
   /// field that is not finite or out of its range.
   void validate() const;
   /// The first field validate() would reject, or nothing when every field is in range.

@@ -40,7 +40,7 @@ struct SimulationOptions {
   bool stop_on_divergence = false;
   double divergence_factor = 2.0;  ///< Growth factor of the rule [-], finite and > 1.
 
-  /// Throws std::invalid_argument("simulate: dt must be finite and > 0, got 0") for the first bad field
+  /// Throws std::invalid_argument("dt must be finite and > 0, got 0") for the first bad field
   /// (the integrator's options included).
   void validate() const;
 };

@@ -38,6 +38,10 @@ struct SweepOptions {
   std::vector<std::pair<std::string, double>> fixed;
   ModelVariant variant = ModelVariant::kEq12;
   int threads = 0;  ///< 0 = all cores. The rows do not depend on it (bit for bit).
+  /// Only rows [first_row, end_row) of the grid (end_row < 0: to the last), e.g. one MPI rank's share;
+  /// each row is the same as in the whole sweep.
+  int first_row = 0;
+  int end_row = -1;
 };
 
 /// One value of the swept parameter. Every value is empty where it does not exist, and `status`
@@ -63,9 +67,10 @@ struct SweepRow {
   std::string status;
 };
 
-/// All rows of a sweep, in increasing order of the parameter. Throws std::invalid_argument for an
-/// unknown parameter, an empty or inverted range, steps < 2, a fixed setting that fails, or invalid
-/// base parameters; a swept value that makes the model invalid gives a row with status "invalid: ...".
+/// The rows of a sweep (all, or [first_row, end_row)), in increasing order of the parameter. Throws
+/// std::invalid_argument for an unknown parameter, an empty or inverted range, steps < 2, a fixed setting
+/// that fails, or invalid base parameters; a swept value that makes the model invalid gives a row with status
+/// "invalid: ...".
 std::vector<SweepRow> run_sweep(const LiftParameters& base, const SweepOptions& options);
 
 }  // namespace liftdyn

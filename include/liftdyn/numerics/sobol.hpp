@@ -1,0 +1,64 @@
+#pragma once
+/// \file sobol.hpp
+/// First-order and total Sobol indices by Saltelli sampling (Saltelli et al. 2010, "Variance based
+/// sensitivity analysis of model output", Comput. Phys. Commun. 181, Table 2): matrices A and B of N
+/// rows of k uniforms (row j of A is u(seed, j, 0..k-1), of B u(seed, j, k..2k-1), counter_rng.hpp),
+/// and A_B^(i), A with column i from B. With V the variance of f over the 2N rows of A and B:
+///
+///   S_i  = (1/N) sum_j f(B)_j (f(A_B^(i))_j - f(A)_j) / V                  (Saltelli 2010, Eq. b)
+///   ST_i = (1/2N) sum_j (f(A)_j - f(A_B^(i))_j)^2 / V                       (Jansen 1999, Eq. f)
+///
+/// The N rows are cut into sobol_block_count(N) blocks fixed by N alone; each block keeps its sums, so
+/// blocks may be computed anywhere (threads, ranks) and the result is the same bit for bit. Confidence
+/// intervals: percentile bootstrap over the blocks (a block bootstrap: blocks are independent and
+/// identically sized to within one row), resampled with the same counter generator.
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace liftdyn::numerics {
+
+/// The model as a function of k uniforms in (0, 1): it maps them to its inputs itself. Returns false
+/// when it has no value there (the whole row j is then excluded and counted).
+using SobolModel = std::function<bool(const std::vector<double>& u, double& value)>;
+
+struct SobolPlan {
+  std::uint64_t samples = 0;  ///< N base rows, >= 2.
+  int dimensions = 0;         ///< k >= 1.
+  std::uint64_t seed = 0;
+  int bootstrap = 1000;    ///< Bootstrap replicates, >= 10.
+  double reference = 0.0;  ///< Subtracted from f before summing (e.g. f at the nominal point).
+};
+
+/// Blocks of a plan with N rows: min(N, 256); block b holds rows [b N / B, (b + 1) N / B).
+std::uint64_t sobol_block_count(std::uint64_t samples);
+
+/// The sums of one block (all over its rows with a value, f shifted by the reference).
+struct SobolBlockSums {
+  double rows = 0.0, excluded = 0.0;
+  double sum_a = 0.0, sum_a2 = 0.0, sum_b = 0.0, sum_b2 = 0.0;
+  std::vector<double> first;  ///< k sums of f(B) (f(A_B^(i)) - f(A))
+  std::vector<double> total;  ///< k sums of (f(A) - f(A_B^(i)))^2
+  /// Adds another block's sums.
+  void add(const SobolBlockSums& o);
+};
+
+/// The sums of block b (N (k + 2) model calls over all blocks).
+SobolBlockSums sobol_block(const SobolPlan& plan, const SobolModel& model, std::uint64_t block);
+
+struct SobolIndex {
+  double estimate = 0.0, lower = 0.0, upper = 0.0;  ///< Point estimate and 95 % bootstrap interval.
+};
+
+struct SobolResult {
+  std::vector<SobolIndex> first, total;  ///< One per dimension.
+  double mean = 0.0, variance = 0.0;     ///< Of f over the rows of A and B.
+  std::uint64_t rows = 0, excluded = 0;  ///< Rows used and rows without a value.
+  bool ok = false;                       ///< False when fewer than 2 rows remain or V = 0.
+};
+
+/// The indices from every block's sums, in block order (blocks.size() == sobol_block_count(N)).
+SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSums>& blocks);
+
+}  // namespace liftdyn::numerics

@@ -1,0 +1,25 @@
+#pragma once
+/// \file global_sensitivity.hpp
+/// Sobol indices of the critical distance over the uncertain inputs of an uncertainty problem
+/// (uncertainty.hpp): the generic estimators of numerics/sobol.hpp with the lift as the model. Uniform
+/// u_k of a row maps to input k by its (truncated) distribution; the model value is the chosen
+/// criterion's a_cr, and a row where some evaluation has no a_cr is excluded and counted.
+
+#include <cstdint>
+#include <vector>
+
+#include "liftdyn/numerics/sobol.hpp"
+#include "liftdyn/shiplift/uncertainty.hpp"
+
+namespace liftdyn {
+
+/// The Sobol plan of a problem: N = problem.samples, k = number of inputs, the problem's seed,
+/// reference = a_cr of the nominal lift.
+numerics::SobolPlan sobol_plan(const UncertaintyProblem& problem, int bootstrap);
+
+/// Blocks [first, end) of the plan on `threads` threads (0 = all cores), in block order.
+std::vector<numerics::SobolBlockSums> run_sobol_blocks(const UncertaintyProblem& problem,
+                                                       const numerics::SobolPlan& plan, std::uint64_t first,
+                                                       std::uint64_t end, int threads);
+
+}  // namespace liftdyn

@@ -1,0 +1,135 @@
+#pragma once
+/// \file uncertainty.hpp
+/// Monte Carlo distribution of the critical distance a_cr when the lift's inputs are only known to
+/// within their tolerances. Sample j's inputs are the nominal lift with input k of the spec set to
+/// distribution_k.sample(u(seed, j, k)), u from the counter-based generator (counter_rng.hpp): a pure
+/// function of (seed, j), so results never depend on threads, ranks or batch sizes.
+///
+/// Work is split into chunks of kUncertaintyChunkSize consecutive samples. Each chunk's sums are
+/// accumulated in sample order and the chunks are combined in chunk order; the quantiles come from a
+/// fixed log-spaced histogram of integer counts. So the summary is bit-identical however the chunks
+/// are spread over threads and processes (run_uncertainty_chunks() computes any range of chunks,
+/// merge() joins them).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "liftdyn/numerics/distributions.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/lift_parameters.hpp"
+#include "liftdyn/shiplift/model.hpp"
+#include "liftdyn/shiplift/model_inputs.hpp"
+
+namespace liftdyn {
+
+/// Which critical distance is sampled.
+enum class UncertaintyCriterion {
+  kStatic,  ///< det S(a) = 0 in closed form (static_criterion.hpp).
+  kEigen,   ///< a_cr_eigen(): every eigenvalue Re < 0 above it.
+  kEq18,    ///< Eq. (18) as printed.
+};
+const char* uncertainty_criterion_name(UncertaintyCriterion criterion);
+/// "static", "eigen", "eq18"; throws std::invalid_argument naming the value otherwise.
+UncertaintyCriterion parse_uncertainty_criterion(const std::string& text);
+
+/// One uncertain input: which of the 18 model inputs, and its distribution (truncated to the input's
+/// valid range by make_uncertainty_problem()).
+struct UncertainInput {
+  int input = 0;  ///< Index into ModelInputs (model_input_name()).
+  numerics::Distribution distribution;
+};
+
+struct UncertaintyProblem {
+  LiftParameters nominal;              ///< Inputs not in `inputs` keep these values.
+  std::vector<UncertainInput> inputs;  ///< Distinct inputs.
+  UncertaintyCriterion criterion = UncertaintyCriterion::kStatic;
+  ModelVariant variant = ModelVariant::kEq12;
+  std::uint64_t samples = 0;    ///< N >= 1.
+  std::uint64_t seed = 0;       ///< Key of the generator.
+  double n_required = 1.0;      ///< Required safety factor for P(a0 / a_cr < n_required), > 0.
+  double reference_a_cr = 0.0;  ///< Centre of the histogram and of the sums [m] (set by make_).
+};
+
+/// Validates and completes a problem: each distribution truncated to its input's valid range (> 0,
+/// or >= 0 for t1, t2, gamma1..3), reference_a_cr from the nominal lift. Throws std::invalid_argument
+/// for a repeated input, N < 1, n_required not > 0 or an invalid nominal lift.
+UncertaintyProblem make_uncertainty_problem(const LiftParameters& nominal, std::vector<UncertainInput> inputs,
+                                            UncertaintyCriterion criterion, ModelVariant variant,
+                                            std::uint64_t samples, std::uint64_t seed, double n_required);
+
+/// The chosen criterion's a_cr for inputs x (static: the closed form, no message built).
+struct CriterionValue {
+  CriticalStatus status = CriticalStatus::kFailed;
+  double a_cr = 0.0;  ///< [m] when status == kFound.
+};
+CriterionValue evaluate_criterion(const UncertaintyProblem& problem, const ModelInputs<double>& x);
+
+/// The inputs of sample j.
+ModelInputs<double> sample_inputs(const UncertaintyProblem& problem, std::uint64_t j);
+
+/// Samples per chunk (fixed: the chunking must not depend on threads or ranks).
+inline constexpr std::uint64_t kUncertaintyChunkSize = 1u << 16;
+/// Number of chunks of a problem, ceil(N / kUncertaintyChunkSize).
+std::uint64_t uncertainty_chunk_count(const UncertaintyProblem& problem);
+
+/// Sums of one chunk. Sample outcomes: found (a_cr exists), no_crossing (stable on the whole range:
+/// counted as stable at a0, margin infinite), unstable_at_maximum (unstable on the whole range:
+/// unstable at a0), failed (excluded from every estimate).
+struct UncertaintyChunkSums {
+  std::uint64_t found = 0, no_crossing = 0, unstable_at_maximum = 0, failed = 0;
+  std::uint64_t unstable_at_a0 = 0;     ///< a0 <= a_cr (or unstable everywhere).
+  std::uint64_t below_required = 0;     ///< a0 / a_cr < n_required (or unstable everywhere).
+  double sum = 0.0, sum_squares = 0.0;  ///< Of a_cr - reference_a_cr over found samples [m, m^2].
+};
+
+/// Log-spaced bins of a_cr over [reference / kHistogramSpan, reference * kHistogramSpan], plus an
+/// underflow bin (index 0) and an overflow bin (last): relative bin width ln(span^2) / bins = 4.2e-5.
+inline constexpr int kHistogramBins = 1 << 16;
+inline constexpr double kHistogramSpan = 4.0;
+
+/// The results of a range of chunks.
+struct UncertaintyPartial {
+  std::uint64_t first_chunk = 0;             ///< Index of chunks[0].
+  std::vector<UncertaintyChunkSums> chunks;  ///< Consecutive chunks.
+  std::vector<std::uint64_t> histogram;      ///< kHistogramBins + 2 counts.
+  /// Appends the next range (its first_chunk must be this range's end).
+  void merge(const UncertaintyPartial& next);
+};
+
+/// Chunks [first, end) on `threads` threads (0 = all cores).
+UncertaintyPartial run_uncertainty_chunks(const UncertaintyProblem& problem, std::uint64_t first,
+                                          std::uint64_t end, int threads);
+
+/// An estimate with its 95 % confidence interval; empty where it cannot be computed.
+struct Estimate {
+  std::optional<double> value, lower, upper;
+};
+
+struct QuantileEstimate {
+  double probability = 0.0;  ///< e.g. 0.05
+  Estimate a_cr;             ///< [m]; interval from the order statistics (binomial), 95 %
+};
+
+struct HistogramBin {
+  double lower = 0.0, upper = 0.0;  ///< [m]
+  std::uint64_t count = 0;
+};
+
+struct UncertaintySummary {
+  std::uint64_t samples = 0, found = 0, no_crossing = 0, unstable_at_maximum = 0, failed = 0;
+  Estimate mean, sd;                        ///< Of a_cr over found samples [m]; normal-theory intervals.
+  std::vector<QuantileEstimate> quantiles;  ///< 1, 5, 50, 95, 99 %.
+  std::uint64_t unstable_at_a0 = 0, below_required = 0;
+  std::uint64_t decided = 0;            ///< samples - failed: the count behind both probabilities.
+  Estimate p_unstable;                  ///< P(a0 <= a_cr), Wilson score interval.
+  Estimate p_below_required;            ///< P(a0 / a_cr < n_required), Wilson score interval.
+  std::vector<HistogramBin> histogram;  ///< 40 bins from the 0.5 % to the 99.5 % quantile.
+  std::uint64_t outside_histogram = 0;  ///< Found samples outside those 40 bins.
+};
+
+/// The summary of all chunks (partial.first_chunk == 0 and every chunk present).
+UncertaintySummary summarize_uncertainty(const UncertaintyProblem& problem, const UncertaintyPartial& all);
+
+}  // namespace liftdyn

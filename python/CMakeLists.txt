@@ -1,0 +1,31 @@
+# The Python module liftdyn: the compiled extension liftdyn._liftdyn (pybind11, python/src) and the
+# pure-Python package (python/liftdyn). Both are assembled in ${PROJECT_BINARY_DIR}/python/liftdyn, so
+# PYTHONPATH=<build>/python imports the CMake-built module; `pip install .` (scikit-build-core) installs
+# the same files, component `python`, into the wheel.
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+set(LIFTDYN_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/liftdyn)
+file(GLOB LIFTDYN_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+pybind11_add_module(liftdyn_python ${LIFTDYN_BINDING_SOURCES})
+target_link_libraries(liftdyn_python PRIVATE liftdyn::liftdyn liftdyn_warnings)
+set_target_properties(liftdyn_python PROPERTIES OUTPUT_NAME _liftdyn
+  LIBRARY_OUTPUT_DIRECTORY ${LIFTDYN_PYTHON_PACKAGE_DIR})
+
+file(GLOB LIFTDYN_PYTHON_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/liftdyn
+  ${CMAKE_CURRENT_SOURCE_DIR}/liftdyn/*.py ${CMAKE_CURRENT_SOURCE_DIR}/liftdyn/*.pyi
+  ${CMAKE_CURRENT_SOURCE_DIR}/liftdyn/py.typed)
+foreach(file ${LIFTDYN_PYTHON_FILES})
+  configure_file(liftdyn/${file} ${LIFTDYN_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
+  install(FILES liftdyn/${file} DESTINATION liftdyn COMPONENT python EXCLUDE_FROM_ALL)
+endforeach()
+install(TARGETS liftdyn_python LIBRARY DESTINATION liftdyn COMPONENT python EXCLUDE_FROM_ALL)
+
+if(LIFTDYN_BUILD_TESTS)
+  # The pytest suite (tests/python) against the module in the build tree and the CLI beside it.
+  add_test(NAME python.pytest
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.pytest PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LIFTDYN_CLI=$<TARGET_FILE:liftdyn_cli>;LIFTDYN_DATA_DIR=${PROJECT_SOURCE_DIR}/data;LIFTDYN_EXAMPLE_OUTPUT=${PROJECT_BINARY_DIR}/examples")
+endif()

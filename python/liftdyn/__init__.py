@@ -1,0 +1,110 @@
+"""liftdyn: dynamic stability of fully balanced hoist vertical ship lifts (paper 1) and anti-sway
+motion planning of crane trolleys (paper 2), from the same C++ engine as the ``liftdyn`` program.
+
+SI units throughout (m, kg, s, N, rad). Bad arguments raise ``ValueError`` / ``TypeError`` with the
+library's messages; numerical outcomes (no critical distance, a failed integration) are statuses of
+the result objects. ``a_cr_static``, ``a_cr_eigen``, ``spectral_abscissa`` and ``stable`` also take
+many designs at once (a dict of equal-length arrays or a structured array, one entry per field) and
+evaluate them in one C++ call on all cores. See docs/python.md.
+"""
+
+from . import _liftdyn
+from ._liftdyn import (  # noqa: F401  (re-exported)
+    DOFS,
+    FIELDS,
+    OPTIONAL_FIELDS,
+    PAPER_INITIAL_ALPHA,
+    PAPER_INITIAL_THETA,
+    PAPER_SIMULATION_TIME,
+    BatchRow,
+    CoefficientMinimum,
+    CriticalDistance,
+    CRITICAL_STATUS_NAMES,
+    CriticalStatus,
+    Eq19Terms,
+    HdDesign,
+    HdOptimum,
+    HdVariableKkt,
+    IntegrationSummary,
+    LiftDataError,
+    LiftParameters,
+    LiftRecord,
+    Mode,
+    RootLocus,
+    RootLocusCrossing,
+    SearchSummary,
+    SecondOrderSystem,
+    Simulation,
+    Stability,
+    __version__,
+    a_cr_eq18,
+    a_cr_eq18_result,
+    a_cr_static_closed_form,
+    a_cr_time,
+    a_dprime_eq29,
+    a_prime_eq23,
+    balance,
+    batch_row,
+    bundled_lift_records,
+    bundled_lifts,
+    characteristic_polynomial,
+    coeff_min,
+    coefficient_scales,
+    coefficients_at,
+    descartes_sign_changes,
+    deta_dt2_eq25,
+    deta_dt2_exact,
+    dxi_dC_eq31,
+    eigenvalues,
+    eq19_terms,
+    eta_eq24,
+    hd_critical_distance,
+    initial_state,
+    optimize_hd,
+    paper_initial_state,
+    parse_lifts,
+    read_lift_records,
+    read_lifts,
+    root_locus,
+    rope_stiffness_eq32,
+    safety_factor,
+    second_order_system,
+    simulate,
+    stability,
+    state_matrix,
+    sweep,
+    t2_extrema_eq26_printed,
+    t2_extrema_of_eta,
+    with_parameter,
+    xi_eq30,
+)
+from ._vectorised import (  # noqa: F401
+    CriticalDistances,
+    a_cr_eigen,
+    a_cr_static,
+    spectral_abscissa,
+    stable,
+)
+from ._frames import to_dataframe  # noqa: F401
+from . import crane  # noqa: F401
+
+
+def critical(p, method, *, undamped=False, model="eq12", integrator="rk45", **options):
+    """The critical distance a_cr [m] of one lift by ``method``, as ``liftdyn critical``.
+
+    method: 'eq18' (Eq. 18 as printed), 'static' (det S(a) = 0), 'eigen' (max Re(lambda) = 0) or
+    'time' (paper 1, Sec. 4, with ``integrator`` 'rk45' | 'cvode' | 'exact'). Returns a
+    CriticalDistance (a_cr [m], status, evaluations, message).
+    """
+    if method == "eq18":
+        return a_cr_eq18_result(p)
+    if method == "static":
+        return a_cr_static(p, undamped=undamped, model=model, **options)
+    if method == "eigen":
+        return a_cr_eigen(p, undamped=undamped, model=model, **options)
+    if method == "time":
+        return a_cr_time(p, undamped=undamped, model=model, integrator=integrator, **options)
+    raise ValueError(f"method must be 'eq18', 'static', 'eigen' or 'time', got {method!r}")
+
+
+Simulation.to_dataframe = to_dataframe

@@ -1,0 +1,114 @@
+"""One name for one design and for many: a_cr_static, a_cr_eigen, spectral_abscissa, stable.
+
+Many designs are a dict of arrays (one entry per field of LiftParameters, equal lengths; a scalar
+entry is the same for every design) or a NumPy structured array with those field names. They are
+evaluated in one C++ call by the library's deterministic parallel loop (``threads``: 0 = all cores;
+the result does not depend on it), without the GIL.
+"""
+
+import numpy as np
+
+from . import _liftdyn
+from ._liftdyn import FIELDS, OPTIONAL_FIELDS, LiftParameters
+
+_SEARCH_DEFAULTS = dict(a_min=1e-3, a_max=1000.0, step_ratio=1.25, relative_tolerance=1e-13)
+
+
+class CriticalDistances:
+    """Critical distances of many designs: arrays of one entry per design.
+
+    a_cr [m] (NaN where the status is not 'found'), status (codes, ``status_names()`` gives the
+    words), found (bool), evaluations.
+    """
+
+    def __init__(self, a_cr, status, evaluations):
+        self.a_cr = a_cr
+        self.status = status
+        self.evaluations = evaluations
+        self.found = status == int(_liftdyn.CriticalStatus.found)
+
+    def status_names(self):
+        """The status of every design as words ('found', 'no-crossing', ...)."""
+        return np.array(_liftdyn.CRITICAL_STATUS_NAMES)[self.status]
+
+    def __len__(self):
+        return len(self.a_cr)
+
+    def __repr__(self):
+        return f"CriticalDistances({len(self)} designs, {int(self.found.sum())} found)"
+
+
+def _columns(designs):
+    """(required columns, optional columns or None) as 1-D float64 arrays of one length."""
+    if isinstance(designs, np.ndarray):
+        if designs.dtype.names is None:
+            raise TypeError("designs: a NumPy array of designs must be a structured array with named fields")
+        designs = {name: designs[name] for name in designs.dtype.names}
+    for key in designs:
+        if key != "name" and key not in FIELDS and key not in OPTIONAL_FIELDS:
+            raise ValueError(f"designs: unknown field '{key}'")
+    missing = [f for f in FIELDS if f not in designs]
+    if missing:
+        raise ValueError(f"designs: missing field '{missing[0]}'")
+    names = list(FIELDS) + [f for f in OPTIONAL_FIELDS if designs.get(f) is not None]
+    try:
+        arrays = np.broadcast_arrays(*(np.asarray(designs[f], dtype=np.float64) for f in names))
+    except ValueError:
+        lengths = sorted({np.shape(designs[f]) for f in names})
+        raise ValueError(f"designs: fields of different lengths {lengths}") from None
+    if arrays[0].ndim != 1:
+        raise ValueError("designs: every field must be a number or a one-dimensional array")
+    by_name = dict(zip(names, arrays))
+    return [by_name[f] for f in FIELDS], [by_name.get(f) for f in OPTIONAL_FIELDS], len(arrays[0])
+
+
+def _is_many(p):
+    if isinstance(p, LiftParameters):
+        return False
+    if isinstance(p, (dict, np.ndarray)):
+        return True
+    raise TypeError(f"expected LiftParameters, a dict of arrays or a structured array, got {type(p).__name__}")
+
+
+def _critical(scalar, many, p, model, undamped, threads, search):
+    unknown = set(search) - set(_SEARCH_DEFAULTS)
+    if unknown:
+        raise TypeError(f"unexpected keyword argument '{sorted(unknown)[0]}'")
+    options = {**_SEARCH_DEFAULTS, **search}
+    if not _is_many(p):
+        return scalar(p, model=model, undamped=undamped, **options)
+    required, optional, _ = _columns(p)
+    return CriticalDistances(*many(required, optional, model, undamped, threads=threads, **options))
+
+
+def a_cr_static(p, *, model="eq12", undamped=False, threads=0, **search):
+    """The static critical distance [m]: the largest root of det S(a) on (0, a_max], S the stiffness
+    matrix of paper 1, Eqs. (12) (b14 = 0 of Eq. 16). One design: a CriticalDistance; many designs:
+    CriticalDistances. search: a_min [m], a_max [m], step_ratio, relative_tolerance."""
+    return _critical(_liftdyn._a_cr_static, _liftdyn._a_cr_static_many, p, model, undamped, threads, search)
+
+
+def a_cr_eigen(p, *, model="eq12", undamped=False, threads=0, **search):
+    """The smallest a [m] above which every eigenvalue of A(a) (Eq. 14) has Re < 0 (Re <= tol for the
+    undamped model). One design: a CriticalDistance; many designs: CriticalDistances."""
+    return _critical(_liftdyn._a_cr_eigen, _liftdyn._a_cr_eigen_many, p, model, undamped, threads, search)
+
+
+def _at_distance(scalar, many, p, a, model, undamped, threads):
+    if not _is_many(p):
+        return scalar(p, float(a), model, undamped)
+    required, optional, n = _columns(p)
+    a = np.broadcast_to(np.asarray(a, dtype=np.float64), (n,))
+    return many(required, optional, a, model, undamped, threads)
+
+
+def spectral_abscissa(p, a, *, model="eq12", undamped=False, threads=0):
+    """max Re(lambda) [1/s] of A(a) at the distance of the lifting points a [m] (a number, or one per
+    design). One design: a float; many designs: a float array."""
+    return _at_distance(_liftdyn._spectral_abscissa, _liftdyn._spectral_abscissa_many, p, a, model, undamped, threads)
+
+
+def stable(p, a, *, model="eq12", undamped=False, threads=0):
+    """True where the spectral verdict of A(a) is 'stable' (every Re(lambda) < 0 beyond the marginal
+    band). One design: a bool; many designs: a bool array."""
+    return _at_distance(_liftdyn._stable, _liftdyn._stable_many, p, a, model, undamped, threads)

@@ -1,0 +1,91 @@
+"""Type stubs of liftdyn.crane (paper 2: trolley with a constant-length pendulum). SI units."""
+
+from typing import Dict, List, Literal, Optional, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+Task = Literal["brake", "accelerate"]
+Method = Literal["adaptive", "digital", "optimal", "zv", "zvd", "ei"]
+FloatArray = npt.NDArray[np.float64]
+
+STANDARD_GRAVITY: float
+EI_VIBRATION_TOLERANCE: float
+MAX_BOUNDARY_CONDITION_NUMBER: float
+METHODS: Tuple[str, ...]
+TABLE_LENGTHS: Tuple[float, ...]  # L [m] of Tables 1-2
+TABLE_SPEEDS: Tuple[float, ...]  # V [m/s] of Tables 1-2
+
+class Pendulum:
+    L: float  # [m]
+    g: float  # [m/s^2]
+    def __init__(self, L: float, g: float = ...) -> None: ...
+    def omega(self) -> float:
+        """k = sqrt(g/L) [rad/s], Eq. (16)."""
+    def period(self) -> float:
+        """T_n = 2 pi sqrt(L/g) [s], Eq. (19)."""
+
+class TrolleyData:
+    m1: float  # [kg]
+    m2: float  # [kg]
+    m_w: float  # [kg]
+    r_w: float  # [m]
+    d: float  # [m]
+    mu: float  # [-]
+    f: float  # [m]
+    beta: float  # [-]
+    def __init__(self, **fields: float) -> None: ...
+    def validate(self) -> None: ...
+
+class ControlStage:
+    duration: float  # [s]
+    u: float  # [m/s^2]
+
+class ShaperImpulse:
+    amplitude: float
+    time: float  # [s]
+
+class OptimalSolution:
+    T: float
+    initial: FloatArray
+    condition_number: float
+    well_conditioned: bool
+    def state_at(self, t: float) -> FloatArray: ...
+    def cost(self) -> float: ...
+
+class ManoeuvreSummary:
+    T: float  # [s]
+    cost: float  # Eq. (8)
+    psi_max: float  # [rad]
+    u_peak: float  # [m/s^2]
+    F_max: float  # [N]
+    residual_psi: float  # [rad]
+    residual_psi_dot: float  # [rad/s]
+
+class Manoeuvre:
+    T: float
+    task: str
+    method: str
+    L: float
+    V: float
+    start: FloatArray
+    stages: List[ControlStage]
+    optimal: OptimalSolution
+    def sample(self, dt: float = ..., trolley: TrolleyData = ...) -> Dict[str, FloatArray]:
+        """Arrays t [s], psi [rad], psi_dot [rad/s], v [m/s], u [m/s^2], F_d [N]."""
+    def summary(self, trolley: TrolleyData = ...) -> ManoeuvreSummary: ...
+    def residual_sway(self, length_error: float) -> float: ...
+    def terminal_state(self, L_actual: float) -> FloatArray: ...
+
+def plan(task: Task, method: Method, *, L: float, V: float, T: Optional[float] = ..., u_max: Optional[float] = ..., g: float = ...) -> Manoeuvre: ...
+def motion_resistance(trolley: TrolleyData = ..., g: float = ...) -> float:
+    """F_w [N], Eq. (1)."""
+def shaper_impulses(shaper: Literal["zv", "zvd", "ei"], L: float, g: float = ...) -> List[ShaperImpulse]: ...
+def shaped_command(shaper: Literal["zv", "zvd", "ei"], L: float, dv: float, u_max: Optional[float] = ..., g: float = ...) -> List[ControlStage]: ...
+def adaptive_damping(L: float, dv: float, u_max: Optional[float] = ..., g: float = ...) -> List[ControlStage]: ...
+def digital_damping(L: float, dv: float, u_max: Optional[float] = ..., g: float = ...) -> List[ControlStage]: ...
+def integration_constants(L: float, task: Task, V: float, T: float, g: float = ...) -> FloatArray:
+    """C1..C6 of Eqs. (25)-(28)."""
+def solve_optimal(L: float, task: Task, V: float, T: float, g: float = ...) -> OptimalSolution: ...
+def table_constants(T_factor: float = ..., task: Task = ...) -> List[Tuple[float, float, FloatArray]]:
+    """Rows (L, V, C1..C6) of paper 2, Tables 1-2."""

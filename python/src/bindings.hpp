@@ -1,0 +1,51 @@
+#pragma once
+/// \file bindings.hpp
+/// Internal to the Python module liftdyn._liftdyn (pybind11): one bind_* function per part of the
+/// engine, and the argument conversions they share. Everything is bound through the public headers.
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "liftdyn/liftdyn.hpp"
+
+namespace liftdyn::python {
+
+namespace py = pybind11;
+using namespace liftdyn::numerics;  // the general layer's types (integration summaries, search options)
+
+void bind_parameters(py::module_& m);
+void bind_stability(py::module_& m);
+void bind_critical(py::module_& m);
+void bind_simulation(py::module_& m);
+void bind_studies(py::module_& m);
+void bind_vectorised(py::module_& m);
+void bind_crane(py::module_& crane);
+
+/// The integrator keyword arguments of simulate() and a_cr_time(): integrator "rk45" | "cvode" |
+/// "exact", the tolerances of rk45 and cvode, CVODE's family "bdf" | "adams" and the exact
+/// propagator's step [s] (used without an output grid). Invalid names throw std::invalid_argument.
+IntegratorOptions integrator_options(const std::string& kind, double rtol, double atol,
+                                     const std::string& cvode_method, double exact_step);
+
+/// f(p), or f(p.undamped()) when `undamped`: the copy is made for the undamped model only.
+template <class F>
+decltype(auto) with_damping(const LiftParameters& p, bool undamped, F&& f) {
+  return undamped ? f(p.undamped()) : f(p);
+}
+
+/// max Re(lambda) of A(a) [1/s] for one design, and whether A(a) is stable (spectral verdict).
+double design_spectral_abscissa(const LiftParameters& p, double a, ModelVariant variant);
+bool design_stable(const LiftParameters& p, double a, ModelVariant variant);
+
+/// Options of the matrix methods a_cr_static / a_cr_eigen from the keyword arguments.
+CriticalDistanceOptions critical_options(const std::string& model, double a_min, double a_max,
+                                         double step_ratio, double relative_tolerance);
+
+/// repr() of a double as Python writes it (shortest round-trip form).
+std::string float_repr(double value);
+
+}  // namespace liftdyn::python

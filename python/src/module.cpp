@@ -1,0 +1,39 @@
+/// The compiled part of the Python package liftdyn (see docs/python.md). The pure-Python package
+/// (python/liftdyn) re-exports these names, adds the vectorised dispatch and the pandas conversions.
+
+#include <cstdio>
+
+#include "bindings.hpp"
+
+namespace liftdyn::python {
+
+IntegratorOptions integrator_options(const std::string& kind, double rtol, double atol,
+                                     const std::string& cvode_method, double exact_step) {
+  IntegratorOptions options;
+  options.kind = parse_enum<IntegratorKind>(kind);
+  options.rk45.rtol = options.cvode.rtol = rtol;
+  options.rk45.atol = options.cvode.atol = atol;
+  options.cvode.method = parse_enum<CvodeMethod>(cvode_method);
+  options.exact.step = exact_step;
+  return options;
+}
+
+std::string float_repr(double value) { return py::repr(py::float_(value)).cast<std::string>(); }
+
+}  // namespace liftdyn::python
+
+PYBIND11_MODULE(_liftdyn, m) {
+  namespace py = pybind11;
+  using namespace liftdyn::python;
+  m.doc() = "liftdyn engine (C++): ship-lift stability (paper 1) and crane anti-sway planning (paper 2)";
+  m.attr("__version__") = liftdyn::version();
+  py::register_exception<liftdyn::LiftDataError>(m, "LiftDataError", PyExc_ValueError);
+  bind_parameters(m);
+  bind_stability(m);
+  bind_critical(m);
+  bind_simulation(m);
+  bind_studies(m);
+  bind_vectorised(m);
+  py::module_ crane = m.def_submodule("crane", "Crane trolley with a constant-length pendulum (paper 2)");
+  bind_crane(crane);
+}

@@ -1,0 +1,177 @@
+/// LiftParameters (paper 1, Sec. 2) from keyword arguments and dicts, and the lifts-file reader.
+
+#include <sstream>
+
+#include "bindings.hpp"
+
+namespace liftdyn::python {
+namespace {
+
+/// Optional numeric fields of LiftParameters (the lifts file's optional columns).
+struct OptionalField {
+  const char* name;
+  std::optional<double> LiftParameters::*member;
+};
+constexpr OptionalField kOptionalFields[] = {{"H", &LiftParameters::H},
+                                             {"B", &LiftParameters::B},
+                                             {"d", &LiftParameters::d},
+                                             {"N", &LiftParameters::N},
+                                             {"E", &LiftParameters::E}};
+
+bool is_optional_field(const std::string& name) {
+  for (const OptionalField& f : kOptionalFields)
+    if (name == f.name) return true;
+  return false;
+}
+
+/// The required numeric fields, in the lifts file's column order (without `name`).
+std::vector<std::string> required_fields() {
+  std::vector<std::string> fields;
+  for (const std::string& c : required_lift_columns())
+    if (c != "name") fields.push_back(c);
+  return fields;
+}
+
+/// LiftParameters from a mapping of field name -> value; every required field must be present, an
+/// optional one may be None. Raises TypeError for a missing or unknown field, ValueError (the
+/// library's validate() message) for a value out of range.
+double number(const std::string& field, const py::handle& value) {
+  try {
+    return value.cast<double>();
+  } catch (const py::cast_error&) {
+    throw py::type_error("LiftParameters: " + field + " must be a number, got " +
+                         py::str(py::type::of(value).attr("__name__")).cast<std::string>());
+  }
+}
+
+LiftParameters from_mapping(const py::dict& fields) {
+  LiftParameters p;
+  for (const auto& item : fields) {
+    const std::string key = py::str(item.first);
+    if (key == "name") {
+      p.name = py::str(item.second);
+    } else if (is_optional_field(key)) {
+      if (!item.second.is_none()) set_parameter_value(p, key, number(key, item.second));
+    } else if (is_parameter_name(key)) {
+      set_parameter_value(p, key, number(key, item.second));
+    } else {
+      throw py::type_error("LiftParameters: unknown field '" + key + "'");
+    }
+  }
+  for (const std::string& f : required_fields())
+    if (!fields.contains(f)) throw py::type_error("LiftParameters: missing field '" + f + "'");
+  p.validate();
+  return p;
+}
+
+py::dict to_mapping(const LiftParameters& p) {
+  py::dict d;
+  d["name"] = p.name;
+  for (const std::string& f : required_fields()) d[f.c_str()] = parameter_value(p, f);
+  for (const OptionalField& f : kOptionalFields)
+    if (p.*f.member) d[f.name] = *(p.*f.member);
+  return d;
+}
+
+std::string parameters_repr(const LiftParameters& p) {
+  std::string out = "LiftParameters(name=" + py::repr(py::str(p.name)).cast<std::string>();
+  for (const auto& item : to_mapping(p)) {
+    const std::string key = py::str(item.first);
+    if (key != "name") out += ", " + key + "=" + float_repr(item.second.cast<double>());
+  }
+  return out + ")";
+}
+
+bool same_parameters(const LiftParameters& a, const LiftParameters& b) {
+  return to_mapping(a).equal(to_mapping(b));
+}
+
+py::dict records_by_name(const LiftTable& table) {
+  py::dict d;
+  for (const LiftRecord& r : table.lifts) d[r.parameters.name.c_str()] = r.parameters;
+  return d;
+}
+
+}  // namespace
+
+void bind_parameters(py::module_& m) {
+  py::class_<LiftParameters> cls(m, "LiftParameters", R"doc(
+Physical parameters of one fully balanced hoist vertical ship lift (paper 1, Sec. 2), SI units.
+
+LiftParameters(name=..., a0=..., L=..., ...) takes the lifts file's columns as keyword arguments:
+a0 [m], L [m], h [m], m1 [kg], m2 [kg], J1, J2, J3, Js [kg m^2], Cs [N m/rad], K [N/m],
+C [N m/rad], R [m], t1 [-], t2 [-], gamma1 [N m s/rad], gamma2 [N m s/rad], gamma3 [N s/m]
+(all required) and the optional H [m], B [m], d [m], N [-], E [Pa]. A missing or unknown field
+raises TypeError; a value out of range raises ValueError with the library's message.
+)doc");
+  cls.def(py::init([](const py::kwargs& fields) { return from_mapping(fields); }))
+      .def_static(
+          "from_dict", [](const py::dict& fields) { return from_mapping(fields); }, py::arg("fields"),
+          "LiftParameters from a dict of field name -> value (the keyword arguments of the constructor).")
+      .def("to_dict", &to_mapping, "Field name -> value; optional fields only where present.")
+      .def(
+          "replace",
+          [](const LiftParameters& p, const py::kwargs& changes) {
+            py::dict d = to_mapping(p);
+            for (const auto& item : changes) d[item.first] = item.second;
+            return from_mapping(d);
+          },
+          "A validated copy with some fields changed (None removes an optional field).")
+      .def("validate", &LiftParameters::validate, "Raises ValueError for the first field out of range.")
+      .def("undamped", &LiftParameters::undamped,
+           "A copy with gamma1 = gamma2 = gamma3 = 0 (paper 1, Sec. 4).")
+      .def("hoist_stiffness", &LiftParameters::hoist_stiffness,
+           "k_phi = K R^2 (1 + t2) + (1 + t1) C [N m/rad], the bracket of Eqs. (19.1)-(19.2).")
+      .def("sloshing_omega_squared", &LiftParameters::sloshing_omega_squared,
+           "omega_s^2 = 10 g h / L^2 [1/s^2], Eq. (5).")
+      .def_readwrite("name", &LiftParameters::name)
+      .def("__repr__", &parameters_repr)
+      .def("__eq__", &same_parameters)
+      .def(py::pickle([](const LiftParameters& p) { return to_mapping(p); },
+                      [](const py::dict& d) { return from_mapping(d); }));
+  for (const std::string& f : required_fields()) {
+    cls.def_property(
+        f.c_str(), [f](const LiftParameters& p) { return parameter_value(p, f); },
+        [f](LiftParameters& p, double v) { set_parameter_value(p, f, v); });
+  }
+  py::list optional_names;
+  for (const OptionalField& f : kOptionalFields) {
+    cls.def_readwrite(f.name, f.member);
+    optional_names.append(f.name);
+  }
+  m.attr("FIELDS") = py::tuple(py::cast(required_fields()));
+  m.attr("OPTIONAL_FIELDS") = py::tuple(optional_names);
+
+  py::class_<LiftRecord>(m, "LiftRecord", "One row of a lifts file: parameters, published values, source.")
+      .def_readonly("parameters", &LiftRecord::parameters)
+      .def_readonly("published", &LiftRecord::published, "pub_* columns with a value, key without 'pub_'.")
+      .def_readonly("source", &LiftRecord::source)
+      .def_readonly("line", &LiftRecord::line, "Line number in the file (1-based).")
+      .def("__repr__", [](const LiftRecord& r) {
+        return "LiftRecord(" + r.parameters.name + ", line " + std::to_string(r.line) + ")";
+      });
+
+  m.def(
+      "read_lift_records", [](const std::string& path) { return read_lift_table(path).lifts; },
+      py::arg("path"), "Every row of the lifts file at `path` (LiftRecord list, file order).");
+  m.def(
+      "bundled_lift_records", [] { return bundled_lift_table().lifts; },
+      "Every row of the bundled data/ship_lifts.csv (LiftRecord list).");
+  m.def(
+      "read_lifts", [](const std::string& path) { return records_by_name(read_lift_table(path)); },
+      py::arg("path"),
+      "dict name -> LiftParameters of the lifts file at `path` (format: docs/cli.md). A malformed file "
+      "raises LiftDataError (a ValueError) naming file, line and column.");
+  m.def(
+      "parse_lifts",
+      [](const std::string& text, const std::string& label) {
+        std::istringstream in(text);
+        return records_by_name(parse_lift_table(in, label));
+      },
+      py::arg("text"), py::arg("label") = "<string>", "read_lifts() of a lifts file given as text.");
+  m.def(
+      "bundled_lifts", [] { return records_by_name(bundled_lift_table()); },
+      "dict name -> LiftParameters of the seven lifts of paper 1, Table 1 (data/ship_lifts.csv).");
+}
+
+}  // namespace liftdyn::python

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses of tests/fuzz/ with clang (ASan + UBSan + libFuzzer) in build-fuzz/
+# and runs each for LIFTDYN_FUZZ_SECONDS (default 60) from its seed corpus tests/fuzz/corpus/<name>/.
+# Fails on a crash, a sanitizer report, a leak, an uncaught exception (abort), a hang (an input taking
+# more than 25 s) or running out of memory (2 GB). Prints executions and corpus size per harness.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${LIFTDYN_FUZZ_SECONDS:-60}"
+launcher=()
+if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DLIFTDYN_FUZZ=ON \
+  -DLIFTDYN_BUILD_TESTS=OFF "${launcher[@]}" >&2
+cmake --build build-fuzz -j2 --target lift_data_fuzz cli_fuzz pendulum_fuzz >&2
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+status=0
+for harness in lift_data cli pendulum; do
+  work="build-fuzz/corpus/$harness"
+  rm -rf "$work" && mkdir -p "$work"
+  log="build-fuzz/$harness.log"
+  extra=()
+  [ "$harness" = cli ] && extra=(-close_fd_mask=2)  # the program's own error lines
+  if build-fuzz/tests/fuzz/${harness}_fuzz "$work" "tests/fuzz/corpus/$harness" -max_total_time="$seconds" \
+      -timeout=25 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 -artifact_prefix=build-fuzz/ "${extra[@]}" \
+      > "$log" 2>&1; then
+    verdict=ok
+  else
+    verdict=FAILED
+    status=1
+    tail -n 40 "$log" >&2
+  fi
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  echo "fuzz $harness: $verdict, ${seconds} s, $runs executions, corpus $(ls "$work" | wc -l) new + \
+$(ls "tests/fuzz/corpus/$harness" | wc -l) seed inputs"
+done
+exit $status

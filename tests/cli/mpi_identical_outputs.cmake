@@ -1,0 +1,30 @@
+# The sampling commands and sweep print the same bytes for 1, 2 and 4 MPI ranks and 1 or 2 threads,
+# and the same as a plain run without mpirun (docs/scaling.md). Few samples: this checks the
+# sharding and the fixed reduction order, not statistics.
+# Usage: cmake -DCLI=liftdyn -DMPIEXEC=mpirun -DSPEC=data/uncertainty_example.csv -P mpi_identical_outputs.cmake
+set(cases
+  "uncertainty --lift GouPitan2 --spec ${SPEC} --samples 140000 --seed 7 --n-required 1.9 --format json"
+  "uncertainty --lift GouPitan2 --spec ${SPEC} --samples 3000 --seed 7 --criterion eq18 --format csv"
+  "sobol --lift GouPitan2 --spec ${SPEC} --samples 600 --seed 3 --bootstrap 50 --format csv"
+  "sweep --lift GouPitan2 --param C --from 5e8 --to 5e9 --steps 7 --format csv")
+foreach(case IN LISTS cases)
+  separate_arguments(args UNIX_COMMAND "${case}")
+  execute_process(COMMAND ${CLI} ${args} --threads 2 OUTPUT_VARIABLE reference RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR reference STREQUAL "")
+    message(FATAL_ERROR "plain run failed (${rc}): ${case}")
+  endif()
+  foreach(np 1 2 4)
+    foreach(threads 1 2)
+      execute_process(COMMAND ${MPIEXEC} --allow-run-as-root --oversubscribe -np ${np} ${CLI} ${args}
+                              --threads ${threads}
+                      OUTPUT_VARIABLE out RESULT_VARIABLE rc TIMEOUT 120)
+      if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "mpirun -np ${np} --threads ${threads} failed (${rc}): ${case}")
+      endif()
+      if(NOT out STREQUAL reference)
+        message(FATAL_ERROR "output differs with ${np} ranks and ${threads} threads: ${case}")
+      endif()
+    endforeach()
+  endforeach()
+  message(STATUS "identical for 1, 2, 4 ranks x 1, 2 threads: ${case}")
+endforeach()

@@ -1,0 +1,92 @@
+#include "liftdyn/numerics/sobol.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace liftdyn::numerics {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kA = 7.0, kB = 0.1;
+
+/// Ishigami & Homma (1990): f = sin x1 + a sin^2 x2 + b x3^4 sin x1, x_i ~ U(-pi, pi).
+bool ishigami(const std::vector<double>& u, double& f) {
+  const double x1 = kPi * (2 * u[0] - 1), x2 = kPi * (2 * u[1] - 1), x3 = kPi * (2 * u[2] - 1);
+  f = std::sin(x1) + kA * std::sin(x2) * std::sin(x2) + kB * std::pow(x3, 4) * std::sin(x1);
+  return true;
+}
+
+std::vector<SobolBlockSums> all_blocks(const SobolPlan& plan, const SobolModel& model) {
+  std::vector<SobolBlockSums> blocks;
+  for (std::uint64_t b = 0; b < sobol_block_count(plan.samples); ++b)
+    blocks.push_back(sobol_block(plan, model, b));
+  return blocks;
+}
+
+TEST(Sobol, IshigamiIndicesLieInsideTheBootstrapIntervals) {
+  // Closed forms (Sobol' & Levitan 1999): V = a^2/8 + b pi^4/5 + b^2 pi^8/18 + 1/2,
+  // V1 = (1 + b pi^4/5)^2 / 2, V2 = a^2/8, V3 = 0, VT1 = V1 + 8 b^2 pi^8/225, VT2 = V2, VT3 = 8 b^2 pi^8/225.
+  const double pi4 = std::pow(kPi, 4), pi8 = pi4 * pi4;
+  const double V = kA * kA / 8 + kB * pi4 / 5 + kB * kB * pi8 / 18 + 0.5;
+  const double V1 = 0.5 * std::pow(1 + kB * pi4 / 5, 2), V2 = kA * kA / 8, V13 = 8 * kB * kB * pi8 / 225;
+  const double first[] = {V1 / V, V2 / V, 0.0}, total[] = {(V1 + V13) / V, V2 / V, V13 / V};
+  SobolPlan plan;
+  plan.samples = 1u << 15;
+  plan.dimensions = 3;
+  plan.seed = 2026;
+  const SobolResult r = sobol_indices(plan, all_blocks(plan, ishigami));
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.rows, plan.samples);
+  EXPECT_NEAR(r.variance, V, 0.05 * V);
+  for (int i = 0; i < 3; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_LE(r.first[i].lower, first[i]);
+    EXPECT_GE(r.first[i].upper, first[i]);
+    EXPECT_LE(r.total[i].lower, total[i]);
+    EXPECT_GE(r.total[i].upper, total[i]);
+    // The intervals are informative: narrower than 0.1.
+    EXPECT_LT(r.first[i].upper - r.first[i].lower, 0.1);
+    EXPECT_LT(r.total[i].upper - r.total[i].lower, 0.1);
+  }
+}
+
+TEST(Sobol, BlocksGiveTheSameBitsInAnyGrouping) {
+  SobolPlan plan;
+  plan.samples = 1000;
+  plan.dimensions = 3;
+  plan.seed = 5;
+  plan.bootstrap = 50;
+  const auto blocks = all_blocks(plan, ishigami);
+  const auto again = all_blocks(plan, ishigami);
+  const SobolResult a = sobol_indices(plan, blocks), b = sobol_indices(plan, again);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(a.first[i].estimate, b.first[i].estimate);
+    EXPECT_EQ(a.total[i].upper, b.total[i].upper);
+  }
+}
+
+TEST(Sobol, AdditiveModelHasFirstEqualTotalAndExcludedRowsAreCounted) {
+  // f = u0 + 2 u1: S = ST = (1, 4) / 5; rows where u0 < 0.1 have no value.
+  SobolPlan plan;
+  plan.samples = 20000;
+  plan.dimensions = 2;
+  plan.seed = 9;
+  const SobolModel f = [](const std::vector<double>& u, double& v) {
+    v = u[0] + 2 * u[1];
+    return true;
+  };
+  const SobolResult r = sobol_indices(plan, all_blocks(plan, f));
+  EXPECT_NEAR(r.first[0].estimate, 0.2, 0.02);
+  EXPECT_NEAR(r.total[1].estimate, 0.8, 0.02);
+  const SobolModel g = [](const std::vector<double>& u, double& v) {
+    v = u[0];
+    return u[0] >= 0.1;
+  };
+  const SobolResult e = sobol_indices(plan, all_blocks(plan, g));
+  EXPECT_GT(e.excluded, 0u);
+  EXPECT_EQ(e.rows + e.excluded, plan.samples);
+}
+
+}  // namespace
+}  // namespace liftdyn::numerics

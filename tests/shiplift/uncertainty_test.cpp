@@ -1,0 +1,100 @@
+#include "liftdyn/shiplift/uncertainty.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "liftdyn/numerics/distributions.hpp"
+#include "liftdyn/shiplift/static_criterion.hpp"
+#include "support/test_utils.hpp"
+
+namespace liftdyn {
+namespace {
+
+UncertaintyProblem problem_with(std::vector<UncertainInput> inputs, std::uint64_t samples,
+                                double n_required = 1.9) {
+  return make_uncertainty_problem(test::goupitan(), std::move(inputs), UncertaintyCriterion::kStatic,
+                                  ModelVariant::kEq12, samples, 11, n_required);
+}
+
+UncertaintySummary run_all(const UncertaintyProblem& problem, int threads) {
+  return summarize_uncertainty(problem,
+                               run_uncertainty_chunks(problem, 0, uncertainty_chunk_count(problem), threads));
+}
+
+void expect_inside(const Estimate& e, double exact) {
+  ASSERT_TRUE(e.value && e.lower && e.upper);
+  EXPECT_LE(*e.lower, exact);
+  EXPECT_GE(*e.upper, exact);
+}
+
+TEST(Uncertainty, MeanQuantilesAndProbabilitiesMatchClosedForms) {
+  // Cs ~ U(lo, hi) alone: a_cr = c sqrt(Cs), so E[a_cr] = c (2/3) (hi^1.5 - lo^1.5) / (hi - lo) and the
+  // q-quantile is c sqrt(lo + q (hi - lo)). a0 ~ N(mu, sd): P(a0 <= a_cr) is Phi((a_cr - mu) / sd) averaged.
+  const double lo = 4.0e9, hi = 5.5e9;
+  const UncertaintyProblem problem =
+      problem_with({{model_input_index("Cs"), numerics::Distribution::uniform(lo, hi)}}, 200000);
+  const UncertaintySummary s = run_all(problem, 2);
+  ModelInputs<double> x = model_inputs(test::goupitan());
+  x.Cs = 1.0;
+  const double c = std::sqrt(static_critical_distance_squared(x));
+  EXPECT_EQ(s.found, 200000u);
+  expect_inside(s.mean, c * 2.0 / 3.0 * (std::pow(hi, 1.5) - std::pow(lo, 1.5)) / (hi - lo));
+  for (const QuantileEstimate& q : s.quantiles) {
+    SCOPED_TRACE(q.probability);
+    expect_inside(q.a_cr, c * std::sqrt(lo + q.probability * (hi - lo)));
+  }
+  // a0 = 36.2 >> a_cr: never unstable; a0 / a_cr < 1.9 where a_cr > 36.2 / 1.9.
+  EXPECT_EQ(s.unstable_at_a0, 0u);
+  const double cs_threshold = std::pow(36.2 / 1.9 / c, 2);
+  expect_inside(s.p_below_required, (hi - cs_threshold) / (hi - lo));
+  std::uint64_t in_bins = s.outside_histogram;
+  for (const HistogramBin& b : s.histogram) in_bins += b.count;
+  EXPECT_EQ(in_bins, s.found);
+  EXPECT_EQ(s.histogram.size(), 40u);
+}
+
+TEST(Uncertainty, ProbabilityOfInstabilityForAnUncertainA0) {
+  const double a_cr = static_critical_distance(model_inputs(test::goupitan())).a_cr;
+  const double mu = a_cr + 0.5, sd = 1.0;
+  const UncertaintySummary s =
+      run_all(problem_with({{model_input_index("a0"), numerics::Distribution::normal(mu, sd)}}, 100000), 1);
+  expect_inside(s.p_unstable, numerics::normal_cdf((a_cr - mu) / sd));
+  EXPECT_EQ(s.decided, 100000u);
+}
+
+TEST(Uncertainty, BitIdenticalForAnyThreadsAndChunkRanges) {
+  const auto inputs = std::vector<UncertainInput>{
+      {model_input_index("K"), numerics::Distribution::lognormal(3e7, 0.1)},
+      {model_input_index("C"), numerics::Distribution::normal(1.5e9, 1.5e8)},
+      {model_input_index("t1"), numerics::Distribution::triangular(1.0, 2.0, 3.0)}};
+  const UncertaintyProblem problem = problem_with(inputs, 5 * kUncertaintyChunkSize + 123);
+  const UncertaintySummary one = run_all(problem, 1);
+  UncertaintyPartial split = run_uncertainty_chunks(problem, 0, 2, 2);
+  split.merge(run_uncertainty_chunks(problem, 2, 3, 1));
+  split.merge(run_uncertainty_chunks(problem, 3, 6, 3));
+  const UncertaintySummary other = summarize_uncertainty(problem, split);
+  EXPECT_EQ(*one.mean.value, *other.mean.value);
+  EXPECT_EQ(*one.sd.value, *other.sd.value);
+  EXPECT_EQ(*one.quantiles[1].a_cr.value, *other.quantiles[1].a_cr.value);
+  EXPECT_EQ(one.below_required, other.below_required);
+  // A sample's inputs depend on (seed, index) only.
+  EXPECT_EQ(sample_inputs(problem, 77).K, sample_inputs(problem, 77).K);
+  EXPECT_NE(sample_inputs(problem, 77).K, sample_inputs(problem, 78).K);
+  EXPECT_THROW(split.merge(run_uncertainty_chunks(problem, 0, 1, 1)), std::invalid_argument);
+}
+
+TEST(Uncertainty, RejectsBadProblems) {
+  const UncertainInput k{model_input_index("K"), numerics::Distribution::normal(3e7, 1e6)};
+  EXPECT_THROW(problem_with({k, k}, 10), std::invalid_argument);
+  EXPECT_THROW(problem_with({k}, 0), std::invalid_argument);
+  EXPECT_THROW(problem_with({k}, 10, -1.0), std::invalid_argument);
+  EXPECT_THROW(parse_uncertainty_criterion("time"), std::invalid_argument);
+  // Truncation to the valid range: a normal K far into the negative keeps every sample > 0.
+  const UncertaintyProblem p =
+      problem_with({{model_input_index("K"), numerics::Distribution::normal(1e6, 5e6)}}, 2000);
+  for (std::uint64_t j = 0; j < 2000; ++j) ASSERT_GT(sample_inputs(p, j).K, 0.0);
+}
+
+}  // namespace
+}  // namespace liftdyn
