@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Paper 1's Figs. 3-9, the root locus in a and paper 2's Figs. 3-4 with the robustness curve and the
 # uncertainty figures (docs/uncertainty.md): runs the
-# liftdyn CLI into OUT/data/*.csv, then draws OUT/*.png with Debian's matplotlib (/usr/bin/python3, not a
+# liftdyn CLI into OUT/data/*.csv, then draws OUT/*.png (the crane extensions' figures by
+# scripts/plot_crane_extensions.py, which runs the CLI itself) with Debian's matplotlib (/usr/bin/python3, not a
 # pyenv python).
 # Usage: scripts/figures.sh [--data-only] [--out DIR] [path/to/liftdyn]
 #   --data-only  write the data files only (what the test docs.figure_data_is_current compares)
@@ -116,3 +117,4 @@ N_REQUIRED=1.9
 "${PYTHON}" scripts/plot_figures.py "${DATA}" "${OUT}"
 "${PYTHON}" scripts/plot_crane.py "${DATA}" "${OUT}"
 "${PYTHON}" scripts/plot_uncertainty.py "${DATA}" "${OUT}" 36.2 "${N_REQUIRED}"
+"${PYTHON}" scripts/plot_crane_extensions.py "${LIFTDYN}" "${OUT}"

@@ -47,7 +47,8 @@ int liftdyn::cli::run(int argc, char** argv) {
     if (argc > 1 && argv[1][0] != '-' && !known_command) {
       std::string known;
       for (const CLI::App* command : commands) known += (known.empty() ? "" : ", ") + command->get_name();
-      return error("unknown command '" + liftdyn::escape_for_message(argv[1]) + "' (commands: " + known + ")");
+      return error("unknown command '" + liftdyn::escape_for_message(argv[1]) + "' (commands: " + known +
+                   ")");
     }
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

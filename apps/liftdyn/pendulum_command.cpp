@@ -74,7 +74,7 @@ Manoeuvre plan_checked(const ManoeuvreOptions& o, Task task, Method method) {
   if (method == Method::kOptimal && o.model.any() && o.T)
     check_rope_length(o.model, make_sway_model(o.model, o.L), *o.T);
   Manoeuvre m = plan_manoeuvre(make_request(o, task, method));
-  check_plan(m);
+  require_planned(m);
   if (o.model.any()) check_rope_length(o.model, make_sway_model(o.model, o.L), m.T);
   return m;
 }

@@ -38,10 +38,6 @@ void check_rope_length(const SwayModelOptions& options, const crane::SwayModel& 
 nlohmann::json model_response_json(const SwayModelOptions& options, const crane::SwayModel& model,
                                    const crane::Manoeuvre& m);
 
-/// Throws std::invalid_argument naming --L, --V, --T and --u-max with their values when the plan's
-/// status is not kPlanned.
-void check_plan(const crane::Manoeuvre& m);
-
 /// The trajectory as CSV, columns t,psi,psi_dot,v,u,F_d.
 std::string trajectory_csv(const std::vector<crane::MotionPoint>& points);
 

@@ -57,7 +57,7 @@ void run_time_optimal(const TimeOptimalCommand& c) {
   request.V = c.V;
   request.u_max = c.u_max;
   const Manoeuvre m = plan_manoeuvre(request);
-  check_plan(m);
+  require_planned(m);
   const ManoeuvreSummary s = summarize(m, c.trolley);
   check_finite(s, request);
   if (c.format == "csv") {

@@ -189,8 +189,13 @@ void bind_crane(py::module_& m) {
         r.V = V;
         r.T = T;
         r.u_max = u_max;
-        py::gil_scoped_release release;
-        return plan_manoeuvre(r);
+        Manoeuvre m;
+        {
+          py::gil_scoped_release release;
+          m = plan_manoeuvre(r);
+        }
+        require_planned(m);
+        return m;
       },
       py::arg("task"), py::arg("method"), py::kw_only(), py::arg("L"), py::arg("V"),
       py::arg("T") = py::none(), py::arg("u_max") = py::none(), py::arg("g") = kStandardGravity,

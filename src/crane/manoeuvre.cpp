@@ -117,6 +117,43 @@ Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request) {
   return m;
 }
 
+void require_planned(const Manoeuvre& m) {
+  const ManoeuvreRequest& q = m.request;
+  const std::string T = q.T ? fmt::format("{}", *q.T) : std::string("?");
+  switch (m.status) {
+    case PlanStatus::kPlanned:
+      return;
+    case PlanStatus::kIllConditioned:
+      if (!std::isfinite(m.optimal.condition_number))
+        throw std::invalid_argument(
+            fmt::format("the optimal boundary-value problem overflows for L = {} m and T = {} s (L too small "
+                        "or T too long)",
+                        q.pendulum.L, T));
+      throw std::invalid_argument(fmt::format(
+          "T = {} s is too {} for L = {} m: the optimal boundary-value problem is ill-conditioned (condition "
+          "number {:.3g} > {:.0e})",
+          T, q.T && *q.T < q.pendulum.period() ? "short" : "long", q.pendulum.L, m.optimal.condition_number,
+          kMaxBoundaryConditionNumber));
+    case PlanStatus::kInfeasible:
+      if (q.method == Method::kTimeOptimal)
+        throw std::invalid_argument(
+            fmt::format("no time-optimal solution found for V = {} m/s and u_max = {} m/s^2", q.V,
+                        q.u_max ? *q.u_max : 0.0));
+      throw std::invalid_argument(
+          fmt::format("u_max = {} m/s^2 cannot be met in T = {} s (L = {} m, V = {} m/s): the shortest "
+                      "feasible T for that "
+                      "bound is {}",
+                      q.u_max ? *q.u_max : 0.0, T, q.pendulum.L, q.V,
+                      std::isnan(m.shortest_feasible_T)
+                          ? fmt::format("beyond {:.6g} s", kMaxDualPhase / q.pendulum.omega())
+                          : fmt::format("{:.6g} s", m.shortest_feasible_T)));
+    case PlanStatus::kNotConverged:
+      throw std::invalid_argument(fmt::format(
+          "the optimal control for L = {} m, V = {} m/s, T = {} s did not converge ({})", q.pendulum.L, q.V,
+          T, m.controlled ? m.controlled->report.brief_report() : std::string("no report")));
+  }
+}
+
 MotionPoint motion_at(const Manoeuvre& m, const TrolleyData& trolley, double t) {
   if (m.controlled) {
     const OptimalControlProblem& problem = m.controlled->problem;

@@ -15,9 +15,8 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "io/csv_lines.hpp"
-
 #include "internal/csv_fields.hpp"
+#include "io/csv_lines.hpp"
 
 namespace liftdyn {
 namespace detail {

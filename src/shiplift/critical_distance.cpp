@@ -68,7 +68,10 @@ CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOpti
                               o.a_max, o.a_max);
       break;
     case CriticalStatus::kFailed:
-      c.message = "det S(a) = 0 for every a: t1 = 0 or t2 = 0 leaves S singular, no critical distance";
+      c.message =
+          p.t1 > 0.0 && p.t2 > 0.0
+              ? "det S(a) = 0: a_cr^2 = 2 Cs / K + 2 Cs R^2 / ((2 + t1) C) is beyond the range of double"
+              : "det S(a) = 0 for every a: t1 = 0 or t2 = 0 leaves S singular, no critical distance";
       break;
   }
   return c;

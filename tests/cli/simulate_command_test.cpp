@@ -64,7 +64,8 @@ TEST(SimulateCommand, ErrorsAreCleanAndNameTheProblem) {
   expect_error(run_cli("simulate --lift GouPitan2 --a 20 --integrator euler"), "--integrator");
   expect_error(run_cli("simulate --lift GouPitan2 --a -1"), "--a");
   expect_error(run_cli("simulate --lift GouPitan2 --a 20 --dt 0"), "--dt");
-  expect_error(run_cli("simulate --lift GouPitan2 --a 20 --t-end 1 --alpha0 nan"), "non-finite");
+  expect_error(run_cli("simulate --lift GouPitan2 --a 20 --t-end 1 --alpha0 nan"),
+               "--alpha0: must be a finite number");
 }
 
 TEST(CriticalCommand, TimeMethodMatchesEigenWithinTheAgreementBand) {

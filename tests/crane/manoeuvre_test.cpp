@@ -131,6 +131,19 @@ TEST(Manoeuvre, NumericalOutcomesAreStatuses) {
   EXPECT_EQ(plan_manoeuvre(request(Method::kOptimal, 7.0, 1.05, 5.3)).status, PlanStatus::kPlanned);
 }
 
+TEST(Manoeuvre, RequirePlannedNamesTheRequestAndTheReason) {
+  EXPECT_NO_THROW(require_planned(plan_manoeuvre(request(Method::kOptimal, 7.0, 1.05, 5.3))));
+  expect_throws_with(
+      [] { require_planned(plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, 300.0))); },
+      "T = 300 s is too long for L = 7 m: the optimal boundary-value problem is ill-conditioned");
+  expect_throws_with([] { require_planned(plan_manoeuvre(request(Method::kOptimal, 1e-300, 1.05, 5.0))); },
+                     "overflows for L = 1e-300 m and T = 5 s");
+  ManoeuvreRequest r = request(Method::kOptimal, 7.0, 1.05, 5.3);
+  r.u_max = 0.05;
+  expect_throws_with([&] { require_planned(plan_manoeuvre(r)); },
+                     "u_max = 0.05 m/s^2 cannot be met in T = 5.3 s (L = 7 m, V = 1.05 m/s)");
+}
+
 TEST(Manoeuvre, OverflowIsNeverUninitialised) {
   // Tiny L overflows exp(A T): the condition number is infinite (never read from an SVD of a
   // non-finite matrix, whose singular values Eigen leaves unset), the costates are 0, not garbage.

@@ -49,7 +49,7 @@ def test_wrong_types_raise_type_error(lifts):
 def test_numerical_outcomes_are_statuses(lifts):
     p = lifts["GouPitan2"]
     c = liftdyn.a_cr_static(p, a_max=5.0)
-    assert c.status == "unstable_at_maximum" and c.a_cr is None and not c.found and c.message
+    assert c.status == "unstable-at-maximum" and c.a_cr is None and not c.found and c.message
     with pytest.raises(ValueError, match="no critical distance"):
         float(c)
     assert float(liftdyn.a_cr_eigen(p)) == liftdyn.a_cr_eigen(p).a_cr

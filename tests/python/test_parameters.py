@@ -41,7 +41,7 @@ def test_missing_and_unknown_fields_are_type_errors(lifts):
 def test_out_of_range_values_raise_the_library_message(lifts, field, value, requirement):
     with pytest.raises(ValueError) as error:
         lifts["ShuiKou"].replace(**{field: value})
-    assert str(error.value).startswith(f"LiftParameters ShuiKou: {field} must be {requirement}, got ")
+    assert str(error.value).startswith(f"lift ShuiKou: {field} must be {requirement}, got ")
 
 
 def test_a_malformed_lifts_file_gives_the_cli_message(cli, tmp_path, lifts):

@@ -68,7 +68,7 @@ def test_statuses_and_errors_of_many_designs(lifts):
     many = liftdyn.a_cr_static({**base, "K": [3e7, 3e7]}, a_max=5.0)
     assert list(many.status_names()) == [liftdyn.a_cr_static(lifts["GouPitan2"], a_max=5.0).status] * 2
     assert np.isnan(many.a_cr).all() and not many.found.any()
-    with pytest.raises(ValueError, match=r"^design 2: LiftParameters <unnamed>: K must be > 0, got -1$"):
+    with pytest.raises(ValueError, match=r"^design 2: lift <unnamed>: K must be > 0, got -1$"):
         liftdyn.a_cr_static({**base, "K": [3e7, 3e7, -1.0, -2.0]})
     with pytest.raises(ValueError, match="missing field 'Cs'"):
         liftdyn.a_cr_static({k: v for k, v in base.items() if k != "Cs"})

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "support/test_utils.hpp"
 
@@ -31,10 +33,13 @@ TEST(Batch, RowWhoseDataOverflowsTheModelGetsItsStatusNotAnException) {
   options.time_domain = true;
   const BatchRow row = evaluate_batch_row(record, options);
   EXPECT_EQ(row.status, BatchRowStatus::kInvalidInput);
-  EXPECT_EQ(row.message.rfind("static: ", 0), 0u) << row.message;
+  // The closed form of det S(a) = 0 needs no matrix and still has its root; the spectrum does not.
+  ASSERT_TRUE(row.a_cr_static.value()) << row.message;
+  EXPECT_TRUE(std::isfinite(*row.a_cr_static.value()));
+  EXPECT_EQ(row.message.rfind("eigen: ", 0), 0u) << row.message;
   EXPECT_NE(row.message.find("makes the model matrices overflow"), std::string::npos) << row.message;
   EXPECT_EQ(row.message.find("assemble_second_order"), std::string::npos) << row.message;
-  EXPECT_FALSE(row.a_cr_static.value() || row.a_cr_eigen.value() || row.a_cr_time_damped);
+  EXPECT_FALSE(row.a_cr_eigen.value() || row.a_cr_time_damped);
   EXPECT_STREQ(enum_name(row.status), "invalid-input");
   EXPECT_EQ(evaluate_batch_row(test::bundled_lifts().find("GouPitan2")).status, BatchRowStatus::kOk);
 }

@@ -49,5 +49,18 @@ TEST(StaticCriterion, StatusesAtTheEdgesOfTheRange) {
   EXPECT_EQ(static_critical_distance(x).status, CriticalStatus::kFailed);
 }
 
+TEST(StaticCriterion, HugeStiffnessDoesNotOverflowTheClosedForm) {
+  // K R^2 overflows for K = 1e308; the root does not: a_cr^2 -> 2 Cs R^2 / ((2 + t1) C).
+  LiftParameters p = test::goupitan();
+  p.K = 1e308;
+  const CriticalDistance c = a_cr_static(p);
+  ASSERT_EQ(c.status, CriticalStatus::kFound) << c.message;
+  EXPECT_TRUE(test::RelNear(c.a_cr, std::sqrt(2.0 * p.Cs * p.R * p.R / ((2.0 + p.t1) * p.C)), 1e-15));
+  p.Cs = 1e308;  // 2 Cs / K is fine, 2 Cs R^2 overflows: a failure that says so, not "t1 = 0"
+  const CriticalDistance overflow = a_cr_static(p);
+  EXPECT_EQ(overflow.status, CriticalStatus::kFailed);
+  EXPECT_NE(overflow.message.find("beyond the range of double"), std::string::npos) << overflow.message;
+}
+
 }  // namespace
 }  // namespace liftdyn

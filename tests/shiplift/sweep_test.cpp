@@ -121,15 +121,17 @@ TEST(Sweep, InvalidPointsGiveStatusRowsWithoutValues) {
 }
 
 TEST(Sweep, ValueThatOverflowsTheModelIsAStatusOfItsRow) {
-  // t2 = 5e299 and 1e300 make t2 K overflow: those rows say so, the first row is computed.
+  // t2 = 5e299 and 1e300 make t2 K overflow: those rows say so, the first row is computed. The
+  // closed-form static root does not depend on t2 > 0 and needs no matrix: it is the first row's.
   const auto rows = run_sweep(test::goupitan(), options("t2", 1.0, 1e300, 3));
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0].status, "ok");
   EXPECT_TRUE(rows[0].a_cr_static.has_value());
   for (const std::size_t k : {1u, 2u}) {
-    EXPECT_NE(rows[k].status.find("model: a = 1000 m makes the model matrices overflow"), std::string::npos)
-        << rows[k].status;
-    EXPECT_FALSE(rows[k].a_cr_static || rows[k].a_cr_eigen);
+    EXPECT_NE(rows[k].status.find("makes the model matrices overflow"), std::string::npos) << rows[k].status;
+    ASSERT_TRUE(rows[k].a_cr_static.has_value());
+    EXPECT_DOUBLE_EQ(*rows[k].a_cr_static, *rows[0].a_cr_static);
+    EXPECT_FALSE(rows[k].a_cr_eigen);
   }
 }
 

@@ -80,6 +80,11 @@ struct Manoeuvre {
 /// (time-optimal), or a limit on |u| a piecewise method cannot meet (damping.hpp).
 Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request);
 
+/// Throws std::invalid_argument unless manoeuvre.status is kPlanned, with one sentence naming the
+/// request's L, V, T and u_max and the reason (the condition number, the shortest feasible T, the
+/// shooting report): the CLI's error message and the Python binding's ValueError.
+void require_planned(const Manoeuvre& manoeuvre);
+
 /// One point of the trajectory of the planned pendulum.
 struct MotionPoint {
   double t = 0.0;        ///< Time [s].

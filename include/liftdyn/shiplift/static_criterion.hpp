@@ -37,10 +37,11 @@ StiffnessDeterminant<T> stiffness_determinant_coefficients(const ModelInputs<T>&
   return {-1.0 * F * x.Cs * (x.K * x.R * x.R + shafts), 0.5 * F * x.K * shafts};
 }
 
-/// a_cr^2 = (2 Cs / K) [1 + K R^2 / ((2 + t1) C)] [m^2], the root of det S = 0 where t1 > 0, t2 > 0.
+/// a_cr^2 = (2 Cs / K) [1 + K R^2 / ((2 + t1) C)] [m^2], the root of det S = 0 where t1 > 0, t2 > 0,
+/// evaluated as 2 Cs / K + 2 Cs R^2 / ((2 + t1) C), which has no product K R^2 to overflow.
 template <class T>
 T static_critical_distance_squared(const ModelInputs<T>& x) {
-  return 2.0 * x.Cs / x.K * (1.0 + x.K * x.R * x.R / ((2.0 + x.t1) * x.C));
+  return 2.0 * x.Cs / x.K + 2.0 * x.Cs * x.R * x.R / ((2.0 + x.t1) * x.C);
 }
 
 /// The outcome of the closed form without a message (for sampling loops).
@@ -50,7 +51,8 @@ struct StaticCriticalDistance {
 };
 
 /// The largest root of det S on [a_min, a_max] from the closed form, with the statuses of
-/// a_cr_static(): kFailed when t1 = 0 or t2 = 0 (det S = 0 for every a). Inputs must be valid.
+/// a_cr_static(): kFailed when t1 = 0 or t2 = 0 (det S = 0 for every a) or when a_cr^2 is beyond the
+/// range of double. Inputs must be valid.
 inline StaticCriticalDistance static_critical_distance(const ModelInputs<double>& x, double a_min = 1e-3,
                                                        double a_max = 1000.0) {
   if (!(x.t1 > 0.0 && x.t2 > 0.0)) return {CriticalStatus::kFailed, 0.0};
