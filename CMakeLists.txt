@@ -61,7 +61,8 @@ endif()
 
 # ---- install and CMake package -------------------------------------------------------------
 install(DIRECTORY include/liftdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES data/ship_lifts.csv data/uncertainty_example.csv data/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/liftdyn)
+install(FILES data/ship_lifts.csv data/lift_template.csv data/uncertainty_example.csv data/README.md
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/liftdyn)
 install(EXPORT liftdynTargets NAMESPACE liftdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
 # What a consumer's find_package(liftdyn) must find: Eigen for the public headers and, for a static
 # library only, the libraries it links privately (a shared library carries them itself).

@@ -45,7 +45,7 @@ COLUMNS = {
 JSON_KEYS = {
     "fig6_optimum.json": [("H", None), ("d", None), ("a_min", None), ("exact.H", None), ("exact.d", None),
                           ("exact.a_min", None)],
-    "root_locus.json": [("crossings.*.a", None), ("crossings.*.branch", None), ("crossings.*.eigenvalue", 1.0)],
+    "root_locus.json": [("crossings.*.a", None), ("crossings.*.branch", None), ("crossings.*.re", 1.0), ("crossings.*.im", 1.0)],
 }
 
 

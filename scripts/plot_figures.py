@@ -203,7 +203,7 @@ def root_locus(data, out):
                       textcoords="offset points", xytext=(-10, 8), fontsize=7)
     fig.colorbar(points, ax=left, label="distance of the lifting points a [m]")
     for c in summary["crossings"]:
-        left.plot([c["eigenvalue"][0]], [c["eigenvalue"][1]], "k*", ms=12, zorder=3,
+        left.plot([c["re"]], [c["im"]], "k*", ms=12, zorder=3,
                   label=f"crossing of Re = 0 at a = {c['a']:.4f} m")
     left.axvline(0.0, color="0.3", lw=0.8)
     left.axhline(0.0, color="0.7", lw=0.6)

@@ -1,13 +1,9 @@
 #include <fmt/format.h>
 
-#include <cmath>
-#include <stdexcept>
-
 #include "commands.hpp"
 #include "integrator_flags.hpp"
 #include "liftdyn/shiplift/batch.hpp"
 #include "options.hpp"
-#include "output.hpp"
 #include "progress.hpp"
 
 namespace liftdyn::cli {
@@ -26,136 +22,110 @@ std::optional<double> published(const LiftRecord& r, const std::string& key) {
   return it->second;
 }
 
-/// Relative deviation of the engine's value from the published one [%].
-std::optional<double> deviation_percent(const std::optional<double>& engine,
-                                        const std::optional<double>& paper) {
-  if (!engine || !paper || *paper == 0.0) return std::nullopt;
-  return 100.0 * (*engine - *paper) / *paper;
+/// Status of a printed formula's value: "ok", or "no-real-value" where it has none (or overflows).
+std::string formula_status(const std::optional<double>& v) {
+  return v && std::isfinite(*v) ? "ok" : "no-real-value";
 }
 
-struct Evaluated {
-  const LiftRecord* record;
-  BatchRow row;
+std::string time_status(bool computed, const std::optional<double>& v) {
+  return !computed ? "not-computed" : (v ? "found" : "not-found");
+}
+
+const std::vector<Column> kColumns = {
+    {"name", ""},
+    {"a0", "m"},
+    {"a_cr_eq18", "m"},
+    {"a_prime_eq23", "m"},
+    {"a_dprime_eq29", "m"},
+    {"a_cr_static", "m"},
+    {"a_cr_eigen", "m"},
+    {"a_cr_time_damped", "m"},
+    {"a_cr_time_undamped", "m"},
+    {"n_eq18", "-"},
+    {"n_eigen", "-"},
+    {"stable_at_a0", ""},
+    {"a_cr_eq18_status", ""},
+    {"a_prime_eq23_status", ""},
+    {"a_dprime_eq29_status", ""},
+    {"a_cr_static_status", ""},
+    {"a_cr_eigen_status", ""},
+    {"a_cr_time_damped_status", ""},
+    {"a_cr_time_undamped_status", ""},
+    {"pub_a_cr", "m"},
+    {"pub_a_prime", "m"},
+    {"pub_a_dprime", "m"},
+    {"pub_n", "-"},
+    {"dev_a_cr_eq18_pct", "%"},
+    {"dev_a_prime_pct", "%"},
+    {"dev_a_dprime_pct", "%"},
+    {"status", ""},
+    {"message", ""},
 };
 
-/// After the whole output: exit 2 when a row's input was refused, else 3 when a row's run failed.
-void report_failed_rows(const std::vector<Evaluated>& rows) {
-  int invalid = 0, failed = 0;
-  for (const auto& [record, row] : rows) {
-    invalid += row.status == BatchRowStatus::kInvalidInput;
-    failed += row.status == BatchRowStatus::kNumericalFailure;
-  }
-  if (invalid + failed == 0) return;
-  throw RowsFailed(
-      fmt::format("{} of {} lifts failed (see their status and message)", invalid + failed, rows.size()),
-      invalid > 0 ? 2 : 3);
-}
-
 void run(const BatchCommand& command) {
-  const LiftTable table = command.lifts.load();
+  const LiftTable lifts = command.lifts.load();
   BatchOptions options;
   options.variant = command.lifts.variant();
   options.time_domain = !command.no_time;
   options.time_integrator = command.integrator.options();
-  std::vector<Evaluated> evaluated;
-  {
-    Progress progress;
-    for (const auto& record : table.lifts) {
-      progress.update(fmt::format("batch: {} ({} of {})", record.parameters.name, evaluated.size() + 1,
-                                  table.lifts.size()));
-      evaluated.push_back({&record, evaluate_batch_row(record, options)});
-    }
-  }
 
-  if (command.format == "json") {
-    nlohmann::json rows = nlohmann::json::array();
-    for (const auto& [record, row] : evaluated) {
-      nlohmann::json published_values = nlohmann::json::object();
-      for (const auto& [key, value] : record->published) published_values[key] = value;
-      rows.push_back({{"name", row.name},
-                      {"a0", row.a0},
-                      {"a_cr_eq18", json_number(row.a_cr_eq18)},
-                      {"a_prime_eq23", json_number(row.a_prime_eq23)},
-                      {"a_dprime_eq29", row.a_dprime_eq29},
-                      {"a_cr_static", json_number(row.a_cr_static.value())},
-                      {"a_cr_static_status", enum_name(row.a_cr_static.status)},
-                      {"a_cr_eigen", json_number(row.a_cr_eigen.value())},
-                      {"a_cr_eigen_status", enum_name(row.a_cr_eigen.status)},
-                      {"a_cr_time_damped", json_number(row.a_cr_time_damped)},
-                      {"a_cr_time_undamped", json_number(row.a_cr_time_undamped)},
-                      {"n_eq18", json_number(row.n_eq18)},
-                      {"n_eigen", json_number(row.n_eigen)},
-                      {"stable_at_a0", row.stable_at_a0},
-                      {"status", enum_name(row.status)},
-                      {"message", row.message},
-                      {"published", published_values}});
+  Document d = command.lifts.document(lifts);
+  d.title = "every critical distance of every lift";
+  Table& table = d.add_table("lifts");
+  table.columns = kColumns;
+  Progress progress;
+  progress.count("batch", 0, lifts.lifts.size());
+  std::size_t refused = 0;
+  for (const LiftRecord& record : lifts.lifts) {
+    const BatchRow row = evaluate_batch_row(record, options);
+    const std::optional<double> a_dprime = row.a_dprime_eq29;
+    const auto pub_a_cr = published(record, "a_cr");
+    const auto pub_a_prime = published(record, "a_prime");
+    const auto pub_a_dprime = published(record, "a_dprime");
+    table.add_row({row.name,
+                   number(row.a0),
+                   number(row.a_cr_eq18),
+                   number(row.a_prime_eq23),
+                   number(a_dprime),
+                   number(row.a_cr_static.value()),
+                   number(row.a_cr_eigen.value()),
+                   number(row.a_cr_time_damped),
+                   number(row.a_cr_time_undamped),
+                   number(row.n_eq18),
+                   number(row.n_eigen),
+                   row.stable_at_a0,
+                   formula_status(row.a_cr_eq18),
+                   formula_status(row.a_prime_eq23),
+                   formula_status(a_dprime),
+                   enum_name(row.a_cr_static.status),
+                   enum_name(row.a_cr_eigen.status),
+                   time_status(options.time_domain, row.a_cr_time_damped),
+                   time_status(options.time_domain, row.a_cr_time_undamped),
+                   number(pub_a_cr),
+                   number(pub_a_prime),
+                   number(pub_a_dprime),
+                   number(published(record, "n")),
+                   number(deviation_percent(row.a_cr_eq18, pub_a_cr)),
+                   number(deviation_percent(row.a_prime_eq23, pub_a_prime)),
+                   number(deviation_percent(a_dprime, pub_a_dprime)),
+                   enum_name(row.status),
+                   row.message});
+    refused += row.status == BatchRowStatus::kInvalidInput;
+    for (const CriticalDistance* c : {&row.a_cr_static, &row.a_cr_eigen}) {
+      if (c->status == CriticalStatus::kFailed && !d.numerical_failure)
+        d.numerical_failure = fmt::format("batch: {}: {}", row.name, c->message);
     }
-    emit(nlohmann::json{{"lifts_file", table.file}, {"model", command.lifts.model}, {"lifts", rows}}.dump(2) +
-         "\n");
-    report_failed_rows(evaluated);
-    return;
+    if (row.status == BatchRowStatus::kNumericalFailure && !d.numerical_failure)
+      d.numerical_failure = fmt::format("batch: {}: {}", row.name, row.message);
+    progress.count("batch", table.rows.size(), lifts.lifts.size());
   }
-  TextTable out;
-  out.columns = {"name",
-                 "a0",
-                 "a_cr_eq18",
-                 "a_prime_eq23",
-                 "a_dprime_eq29",
-                 "a_cr_static",
-                 "a_cr_eigen",
-                 "a_cr_time_damped",
-                 "a_cr_time_undamped",
-                 "n_eq18",
-                 "n_eigen",
-                 "stable_at_a0",
-                 "pub_a_cr",
-                 "pub_a_prime",
-                 "pub_a_dprime",
-                 "pub_n",
-                 "dev_a_cr_eq18_pct",
-                 "dev_a_prime_pct",
-                 "dev_a_dprime_pct",
-                 "status",
-                 "message"};
-  for (const auto& [record, row] : evaluated) {
-    const auto pub_a_cr = published(*record, "a_cr");
-    const auto pub_a_prime = published(*record, "a_prime");
-    const auto pub_a_dprime = published(*record, "a_dprime");
-    auto percent = [](const std::optional<double>& v) {
-      return v ? fmt::format("{:.2f}", *v) : std::string();
-    };
-    out.rows.push_back({row.name,
-                        format_number(row.a0),
-                        format_number(row.a_cr_eq18),
-                        format_number(row.a_prime_eq23),
-                        format_number(row.a_dprime_eq29),
-                        format_number(row.a_cr_static.value()),
-                        format_number(row.a_cr_eigen.value()),
-                        format_number(row.a_cr_time_damped),
-                        format_number(row.a_cr_time_undamped),
-                        format_number(row.n_eq18),
-                        format_number(row.n_eigen),
-                        row.stable_at_a0 ? "true" : "false",
-                        format_number(pub_a_cr),
-                        format_number(pub_a_prime),
-                        format_number(pub_a_dprime),
-                        format_number(published(*record, "n")),
-                        percent(deviation_percent(row.a_cr_eq18, pub_a_cr)),
-                        percent(deviation_percent(row.a_prime_eq23, pub_a_prime)),
-                        percent(deviation_percent(row.a_dprime_eq29, pub_a_dprime)),
-                        enum_name(row.status),
-                        row.message});
-  }
-  if (command.format == "csv") {
-    emit(render_csv(out));
-  } else {
-    std::string text = render_table(out);
-    text +=
-        fmt::format("\nlifts file: {}; model: {}; a_cr_* in m; dev_* = (engine - published) / published\n",
-                    table.file, command.lifts.model);
-    emit(text);
-  }
-  report_failed_rows(evaluated);
+  progress.clear();
+  if (refused > 0)
+    d.refused_rows =
+        fmt::format("batch: the input of {} of {} lifts was refused (see their status and message)", refused,
+                    lifts.lifts.size());
+  d.notes = {"dev_* = 100 (engine / published - 1) [%]; pub_*: paper 1, Table 1"};
+  emit(d, parse_format(command.format));
 }
 
 }  // namespace

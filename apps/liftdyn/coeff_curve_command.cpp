@@ -19,36 +19,26 @@ struct CoeffCurveCommand {
 };
 
 void run(const CoeffCurveCommand& command) {
-  const LiftParameters p = command.lift.load_lift().parameters;
+  const LiftTable lifts = command.lift.load();
+  const LiftParameters p = lifts.find(command.lift.lift).parameters;
   const CoefficientCurve curve = coefficient_curve(p, command.a_min, command.a_max, command.steps,
                                                    command.lift.variant(), command.threads);
-  TextTable table;
-  table.columns = {"a"};
+  Document d = command.lift.document(lifts);
+  d.title = fmt::format("coefficients b10..b14 of {} against a", p.name);
+  d.add("lift", "", p.name);
+  Table& table = d.add_table("rows");
+  table.columns = {{"a", "m"}};
   for (int i = kFirstSearchedCoefficient; i <= kLastSearchedCoefficient; ++i)
-    table.columns.push_back(fmt::format("b{}", i));
+    table.columns.push_back({fmt::format("b{}", i), fmt::format("1/s^{}", i)});
   for (std::size_t k = 0; k < curve.a.size(); ++k) {
-    std::vector<std::string> row{format_number(curve.a[k])};
+    std::vector<Value> row{curve.a[k]};
     for (int i = kFirstSearchedCoefficient; i <= kLastSearchedCoefficient; ++i)
-      row.push_back(format_number(curve.b[k](i)));
-    table.rows.push_back(row);
+      row.push_back(number(curve.b[k](i)));
+    table.add_row(std::move(row));
   }
-  if (command.format == "csv") {
-    emit(render_csv(table));
-  } else if (command.format == "json") {
-    nlohmann::json out = nlohmann::json::array();
-    for (std::size_t k = 0; k < curve.a.size(); ++k) {
-      nlohmann::json row = {{"a", curve.a[k]}};
-      for (int i = kFirstSearchedCoefficient; i <= kLastSearchedCoefficient; ++i)
-        row[fmt::format("b{}", i)] = curve.b[k](i);
-      out.push_back(row);
-    }
-    emit(out.dump(2) + "\n");
-  } else {
-    emit(render_table(table) +
-         fmt::format("\nlift {}: b_i [1/s^i], SI units (monic, as `stability`); a = 0 is "
-                     "evaluated at {} m (the model needs a > 0)\n",
-                     p.name, format_number(kSmallestDistance)));
-  }
+  d.notes = {fmt::format("b_i monic, as `stability`; a = 0 is evaluated at {} m (the model needs a > 0)",
+                         kSmallestDistance)};
+  emit(d, parse_format(command.format));
 }
 
 }  // namespace
@@ -59,9 +49,9 @@ void register_coeff_curve_command(CLI::App& app) {
       "coeff-curve", "coefficients b10..b14 of the characteristic polynomial against a (Fig. 3)");
   add_lift_options(sub, command->lift);
   sub->add_option("--a-min", command->a_min, "first a [m], >= 0 (a = 0 is evaluated at 1e-6 m)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   sub->add_option("--a-max", command->a_max, "last a [m], > a-min")->check(positive_finite());
-  sub->add_option("--steps", command->steps, "number of values of a, >= 2");
+  sub->add_option("--steps", command->steps, "number of values of a, >= 2")->check(integer_at_least(2));
   add_threads_option(sub, command->threads);
   add_format_option(sub, command->format, {"table", "csv", "json"});
   sub->callback([command] { run(*command); });

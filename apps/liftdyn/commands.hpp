@@ -1,24 +1,15 @@
 #pragma once
 /// \file commands.hpp
 /// The subcommands of the `liftdyn` program (the fixed interface: docs/cli.md).
-/// Each registers itself on the application; its callback computes everything first and prints the
-/// whole result at once, so an error never leaves a partial result on stdout.
+/// Each registers itself on the application; its callback parses, makes one library call and emits one
+/// Document (output.hpp), so an error never leaves a partial result on stdout.
 
 #include <CLI/CLI.hpp>
-#include <stdexcept>
 
 namespace liftdyn::cli {
 
 /// The whole program: parses argv, runs the command, returns the exit code (docs/cli.md).
 int run(int argc, char** argv);
-
-/// Thrown by a command after it printed its complete output when some of its rows failed (each
-/// with its status in the output): the program exits with exit_code (2 when a row's input was
-/// refused, 3 when a row's computation failed) and what() on stderr.
-struct RowsFailed : std::runtime_error {
-  RowsFailed(const std::string& message, int code) : std::runtime_error(message), exit_code(code) {}
-  int exit_code;
-};
 
 void register_batch_command(CLI::App& app);
 void register_stability_command(CLI::App& app);
@@ -30,11 +21,31 @@ void register_coeff_curve_command(CLI::App& app);
 void register_optimize_hd_command(CLI::App& app);
 void register_sweep_command(CLI::App& app);
 void register_root_locus_command(CLI::App& app);
+void register_lifts_command(CLI::App& app);
 void register_report_command(CLI::App& app);
 void register_uncertainty_command(CLI::App& app);
 void register_sobol_command(CLI::App& app);
 void register_sensitivity_command(CLI::App& app);
 /// `pendulum time-optimal` (registered by register_pendulum_command under `pendulum`).
 void register_pendulum_time_optimal(CLI::App* pendulum);
+
+/// Every command above, in the order of `liftdyn --help`.
+inline void register_commands(CLI::App& app) {
+  register_batch_command(app);
+  register_stability_command(app);
+  register_critical_command(app);
+  register_simulate_command(app);
+  register_pendulum_command(app);
+  register_coeff_min_command(app);
+  register_coeff_curve_command(app);
+  register_optimize_hd_command(app);
+  register_sweep_command(app);
+  register_root_locus_command(app);
+  register_lifts_command(app);
+  register_report_command(app);
+  register_uncertainty_command(app);
+  register_sobol_command(app);
+  register_sensitivity_command(app);
+}
 
 }  // namespace liftdyn::cli

@@ -1,13 +1,9 @@
 #include <fmt/format.h>
 
-#include <stdexcept>
-
 #include "commands.hpp"
 #include "integrator_flags.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
-#include "liftdyn/shiplift/design_formulas.hpp"
 #include "options.hpp"
-#include "output.hpp"
 #include "progress.hpp"
 
 namespace liftdyn::cli {
@@ -22,53 +18,40 @@ struct CriticalCommand {
   double tolerance = 1e-3;     // --method time: bisection tolerance [m]
 };
 
-CriticalDistance compute(const CriticalCommand& command, const LiftParameters& p) {
-  CriticalDistanceOptions options;
-  options.variant = command.lift.variant();
-  if (command.method == "static") return a_cr_static(p, options);
-  if (command.method == "eigen") return a_cr_eigen(p, options);
-  if (command.method == "time") {
-    TimeCriticalDistanceOptions time;
-    time.variant = options.variant;
-    time.bisection.integrator = command.integrator.options();
-    time.bisection.tolerance = command.tolerance;
-    Progress progress;
-    if (progress.enabled()) {
-      time.bisection.progress = [&](int runs, double a_diverging, double a_stable) {
-        progress.update(fmt::format("critical --method time: run {}, bracket [{:.4f}, {:.4f}] m", runs,
-                                    a_diverging, a_stable));
-      };
-    }
-    return a_cr_time(p, time);
-  }
-  if (command.method == "eq18") return a_cr_eq18_result(p);
-  throw std::invalid_argument("critical: --method " + command.method + " is not available in this build");
-}
-
 void run(const CriticalCommand& command) {
-  const LiftRecord record = command.lift.load_lift();
+  const LiftTable table = command.lift.load();
+  const LiftRecord& record = table.find(command.lift.lift);
   const LiftParameters p = command.undamped ? record.parameters.undamped() : record.parameters;
-  const CriticalDistance c = compute(command, p);
-  const std::optional<double> a_cr = c.value();
-  if (command.format == "json") {
-    emit(
-        nlohmann::json{{"lift", p.name},
-                       {"method", command.method},
-                       {"model", command.lift.model},
-                       {"damped", !command.undamped},
-                       {"a_cr", json_number(a_cr)},
-                       {"status", enum_name(c.status)},
-                       {"evaluations", c.evaluations},
-                       {"integrator", command.method == "time" ? nlohmann::json(command.integrator.integrator)
-                                                               : nlohmann::json(nullptr)},
-                       {"message", c.message}}
-            .dump(2) +
-        "\n");
-    return;
+  const CriticalMethod method = parse_enum<CriticalMethod>(command.method);
+  CriticalDistanceOptions matrix;
+  matrix.variant = command.lift.variant();
+  TimeCriticalDistanceOptions time;
+  time.variant = matrix.variant;
+  time.bisection.integrator = command.integrator.options();
+  time.bisection.tolerance = command.tolerance;
+  Progress progress;
+  if (progress.enabled()) {
+    time.bisection.progress = [&](int runs, double a_diverging, double a_stable) {
+      progress.update(fmt::format("critical --method time: run {}, bracket [{:.4f}, {:.4f}] m", runs,
+                                  a_diverging, a_stable));
+    };
   }
-  emit(fmt::format("lift {}, method {}, model {}, {}: a_cr = {} m\n{}\n", p.name, command.method,
-                   command.lift.model, command.undamped ? "undamped" : "damped",
-                   a_cr ? format_number(*a_cr) : "none", c.message));
+  const CriticalDistance c = critical_distance(p, method, matrix, time);
+  progress.clear();
+
+  Document d = command.lift.document(table);
+  d.title = fmt::format("critical distance of {} by {}", p.name, enum_name(method));
+  d.add("lift", "", p.name);
+  d.add("method", "", enum_name(method));
+  d.add("damped", "", !command.undamped);
+  d.add("a_cr", "m", number(c.value()));
+  d.add("status", "", enum_name(c.status));
+  d.add("evaluations", "", std::int64_t{c.evaluations});
+  d.add("integrator", "",
+        method == CriticalMethod::kTime ? Value(command.integrator.integrator) : Value(nullptr));
+  d.add("message", "", c.message);
+  if (c.status == CriticalStatus::kFailed) d.numerical_failure = "critical distance: " + c.message;
+  emit(d, parse_format(command.format));
 }
 
 }  // namespace
@@ -86,7 +69,7 @@ void register_critical_command(CLI::App& app) {
   sub->add_option("--tolerance", command->tolerance, "--method time: bisection tolerance on a [m]")
       ->check(positive_finite())
       ->capture_default_str();
-  add_format_option(sub, command->format, {"table", "json"});
+  add_format_option(sub, command->format, {"table", "csv", "json"});
   sub->callback([command] { run(*command); });
 }
 

@@ -18,69 +18,69 @@ const char* active_bound(const HdVariableKkt& k) {
   return k.at_lower ? "lower" : (k.at_upper ? "upper" : "none");
 }
 
-nlohmann::json kkt_json(const HdVariableKkt& k) {
-  return {{"active", active_bound(k)}, {"derivative", k.derivative}, {"multiplier", k.multiplier}};
+Group kkt_group(const HdVariableKkt& k) {
+  return {{{"active", "", active_bound(k)},
+           {"derivative", "-", k.derivative},
+           {"multiplier", "-", k.multiplier}}};
 }
 
-nlohmann::json optimum_json(const HdOptimum& o) {
-  nlohmann::json active = nlohmann::json::array();
+/// The entries of one optimum (the eq18 one at the top level, the exact one under `exact`).
+std::vector<Entry> optimum_entries(const HdOptimum& o) {
+  Texts active;
   for (const auto& [k, name] : {std::pair{0, "H"}, std::pair{1, "d"}}) {
     const HdVariableKkt& v = o.kkt[static_cast<std::size_t>(k)];
     if (v.at_lower || v.at_upper) active.push_back(std::string(name) + (v.at_lower ? "_min" : "_max"));
   }
-  return {{"criterion", enum_name(o.criterion)},
-          {"active_bounds", active},
-          {"H", o.H},
-          {"d", o.d},
-          {"a_min", o.a_min},
-          {"K", o.K},
-          {"R", o.R},
-          {"kkt", {{"H", kkt_json(o.kkt[0])}, {"d", kkt_json(o.kkt[1])}}},
-          {"status", enum_name(o.summary.status)},
-          {"evaluations", o.summary.global_evaluations + o.summary.local_evaluations}};
+  // A failed search has no optimum: its K, R and KKT data are null.
+  const bool found = o.summary.status != numerics::SearchStatus::kFailed;
+  return {{"criterion", "", enum_name(o.criterion)},
+          {"active_bounds", "", active},
+          {"H", "m", number(o.H)},
+          {"d", "m", number(o.d)},
+          {"a_min", "m", number(o.a_min)},
+          {"K", "N/m", found ? number(o.K) : Value()},
+          {"R", "m", found ? number(o.R) : Value()},
+          {"kkt", "",
+           found ? Value(Group{{{"H", "", kkt_group(o.kkt[0])}, {"d", "", kkt_group(o.kkt[1])}}}) : Value()},
+          {"status", "", enum_name(o.summary.status)},
+          {"evaluations", "", std::int64_t{o.summary.global_evaluations + o.summary.local_evaluations}}};
 }
 
 void run(const OptimizeHdCommand& command) {
-  const LiftParameters base = command.lift.load_lift().parameters;
+  const LiftTable lifts = command.lift.load();
+  const LiftParameters base = lifts.find(command.lift.lift).parameters;
   HdDesignOptions options;
   options.box = command.box;
   options.variant = command.lift.variant();
   const HdDesign design = optimize_hd(base, options);
-  if (command.format == "json") {
-    nlohmann::json out = optimum_json(design.eq18);
-    out["lift"] = base.name;
-    out["box"] = {{"H_min", command.box.H_min},
-                  {"H_max", command.box.H_max},
-                  {"d_min", command.box.d_min},
-                  {"d_max", command.box.d_max}};
-    out["rope"] = {
-        {"N", options.N}, {"E", options.E}, {"hoist_diameter_ratio", options.hoist_diameter_ratio}};
-    out["exact"] = optimum_json(design.exact);
-    out["exact"]["a_cr_static_check"] = json_number(design.a_cr_static_check);
-    emit(out.dump(2) + "\n");
-    return;
-  }
-  TextTable table;
-  table.columns = {"criterion", "H",       "d",    "a_min", "K",     "R",     "H bound",
-                   "mu_H",      "d bound", "mu_d", "da/dH", "da/dd", "status"};
+
+  Document d = command.lift.document(lifts);
+  d.title = fmt::format("a(H, d) of {} minimised over the box (Eq. 18 and the exact criterion)", base.name);
+  d.add("lift", "", base.name);
+  d.add("box", "",
+        Group{{{"H_min", "m", command.box.H_min},
+               {"H_max", "m", command.box.H_max},
+               {"d_min", "m", command.box.d_min},
+               {"d_max", "m", command.box.d_max}}});
+  d.add("rope", "",
+        Group{{{"N", "-", options.N},
+               {"E", "Pa", options.E},
+               {"hoist_diameter_ratio", "-", options.hoist_diameter_ratio}}});
+  for (Entry& e : optimum_entries(design.eq18)) d.entries.push_back(std::move(e));
+  std::vector<Entry> exact = optimum_entries(design.exact);
+  exact.push_back({"a_cr_static_check", "m", number(design.a_cr_static_check)});
+  d.add("exact", "", Group{exact});
+  d.notes = {
+      "K by Eq. (32); R = hoist_diameter_ratio d / 2; multiplier: KKT multiplier of the active bound "
+      "[m/m] (>= 0 at a minimum)",
+      "eq18 search: " + design.eq18.summary.brief_report(),
+      "static search: " + design.exact.summary.brief_report()};
   for (const HdOptimum* o : {&design.eq18, &design.exact}) {
-    table.rows.push_back({enum_name(o->criterion), format_number(o->H), format_number(o->d),
-                          format_number(o->a_min), format_number(o->K), format_number(o->R),
-                          active_bound(o->kkt[0]), format_number(o->kkt[0].multiplier),
-                          active_bound(o->kkt[1]), format_number(o->kkt[1].multiplier),
-                          format_number(o->kkt[0].derivative), format_number(o->kkt[1].derivative),
-                          enum_name(o->summary.status)});
+    if (o->summary.status == numerics::SearchStatus::kFailed && !d.numerical_failure)
+      d.numerical_failure = fmt::format("the {} search found no optimum in the box: {}",
+                                        enum_name(o->criterion), o->summary.brief_report());
   }
-  emit(render_table(table) +
-       fmt::format(
-           "\nlift {}: a(H, d) minimised over H in [{}, {}] m, d in [{}, {}] m; K by Eq. (32) with N = {}, "
-           "E = {} Pa; R = {} d / 2.\nmu: KKT multiplier of the active bound [m/m] (>= 0 at a minimum); "
-           "a_cr_static at the static optimum: {} m\neq18 search: {}\nstatic search: {}\n",
-           base.name, format_number(command.box.H_min), format_number(command.box.H_max),
-           format_number(command.box.d_min), format_number(command.box.d_max), format_number(options.N),
-           format_number(options.E), format_number(options.hoist_diameter_ratio),
-           format_number(design.a_cr_static_check), design.eq18.summary.brief_report(),
-           design.exact.summary.brief_report()));
+  emit(d, parse_format(command.format));
 }
 
 }  // namespace
@@ -94,7 +94,7 @@ void register_optimize_hd_command(CLI::App& app) {
   sub->add_option("--H-max", command->box.H_max, "largest lifting height [m]")->check(positive_finite());
   sub->add_option("--d-min", command->box.d_min, "smallest rope diameter [m]")->check(positive_finite());
   sub->add_option("--d-max", command->box.d_max, "largest rope diameter [m]")->check(positive_finite());
-  add_format_option(sub, command->format, {"table", "json"});
+  add_format_option(sub, command->format, {"table", "csv", "json"});
   sub->callback([command] { run(*command); });
 }
 

@@ -1,14 +1,31 @@
 #include "options.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
+
+#include "liftdyn/shiplift/modal_damping.hpp"
 
 namespace liftdyn::cli {
 
 LiftTable LiftsFileOptions::load() const {
-  if (!lifts_file) return bundled_lift_table();
-  if (*lifts_file == "-") return parse_lift_table(std::cin, "standard input");
-  return read_lift_table(*lifts_file);
+  LiftTable table = !lifts_file          ? bundled_lift_table()
+                    : *lifts_file == "-" ? parse_lift_table(std::cin, "standard input")
+                                         : read_lift_table(*lifts_file);
+  if (damping_ratio) {
+    for (LiftRecord& record : table.lifts)
+      record.parameters = with_modal_damping(record.parameters, *damping_ratio);
+  }
+  return table;
+}
+
+Document LiftsFileOptions::document(const LiftTable& table) const {
+  Document d;
+  d.model = model;
+  d.add("lifts_file", "", table.file);
+  if (damping_ratio) d.add("damping_ratio", "-", *damping_ratio);
+  return d;
 }
 
 LiftRecord LiftOptions::load_lift() const { return load().find(lift); }
@@ -18,6 +35,12 @@ void add_lifts_file_options(CLI::App* command, LiftsFileOptions& options) {
                       "lifts file, - for standard input (default: the bundled data/ship_lifts.csv)");
   command->add_option("--model", options.model, "model variant: eq12 (Eqs. 12, default) or appendix-a")
       ->check(CLI::IsMember({"eq12", "appendix-a"}));
+  command
+      ->add_option(
+          "--damping-ratio", options.damping_ratio,
+          "replace the gammas by modal damping of this ratio [-], >= 0 (the rule of the bundled data, "
+          "which uses 0.02)")
+      ->check(non_negative_finite());
 }
 
 void add_lift_options(CLI::App* command, LiftOptions& options) {
@@ -27,20 +50,25 @@ void add_lift_options(CLI::App* command, LiftOptions& options) {
 
 void add_format_option(CLI::App* command, std::string& format, const std::vector<std::string>& allowed) {
   format = allowed.front();
-  command->add_option("--format", format, "output format")->check(CLI::IsMember(allowed));
+  std::string list;
+  for (const std::string& f : allowed) list += (list.empty() ? "" : ", ") + f;
+  command->add_option("--format", format, "output format: " + list + " (default " + allowed.front() + ")")
+      ->check(CLI::IsMember(allowed));
 }
 
 namespace {
 
-/// A CLI11 validator: the text must be a number that `accept` takes, else "must be <requirement>".
-CLI::Validator number_validator(bool (*accept)(double), const std::string& requirement,
-                                const std::string& name) {
+/// A CLI11 validator accepting a finite number for which `accept` holds; `requirement` names it.
+CLI::Validator finite_number_where(bool (*accept)(double), const std::string& requirement,
+                                   const std::string& name) {
   return CLI::Validator(
       [accept, requirement](std::string& text) -> std::string {
         char* end = nullptr;
+        errno = 0;
         const double v = std::strtod(text.c_str(), &end);
-        if (end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
-        if (!accept(v)) return "must be " + requirement + ", got " + text;
+        if (text.empty() || end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
+        if (!std::isfinite(v) || !accept(v))
+          return "must be a finite number" + (requirement.empty() ? "" : " " + requirement) + ", got " + text;
         return "";
       },
       name);
@@ -49,12 +77,29 @@ CLI::Validator number_validator(bool (*accept)(double), const std::string& requi
 }  // namespace
 
 CLI::Validator finite_number() {
-  return number_validator([](double v) { return std::isfinite(v); }, "a finite number", "FINITE");
+  return finite_number_where([](double) { return true; }, "", "FINITE");
 }
 
 CLI::Validator positive_finite() {
-  return number_validator([](double v) { return std::isfinite(v) && v > 0.0; }, "a finite number > 0",
-                          "POSITIVE");
+  return finite_number_where([](double v) { return v > 0.0; }, "> 0", "POSITIVE");
+}
+
+CLI::Validator non_negative_finite() {
+  return finite_number_where([](double v) { return v >= 0.0; }, ">= 0", "NON-NEGATIVE");
+}
+
+CLI::Validator integer_at_least(long minimum) {
+  return CLI::Validator(
+      [minimum](std::string& text) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const long long v = std::strtoll(text.c_str(), &end, 10);
+        if (text.empty() || end == text.c_str() || *end != '\0') return "'" + text + "' is not an integer";
+        if (errno == ERANGE || v < minimum || v > 2147483647LL)
+          return "must be an integer from " + std::to_string(minimum) + " to 2147483647, got " + text;
+        return "";
+      },
+      "INTEGER");
 }
 
 }  // namespace liftdyn::cli

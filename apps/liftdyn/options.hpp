@@ -1,6 +1,7 @@
 #pragma once
 /// \file options.hpp
-/// Options shared by the subcommands: lift selection (--lift, --lifts, --model) and --format.
+/// Options shared by the subcommands: lift selection (--lift, --lifts, --model, --damping-ratio),
+/// --format, and the first entries of every lift command's output.
 
 #include <CLI/CLI.hpp>
 #include <optional>
@@ -9,16 +10,21 @@
 
 #include "liftdyn/io/lift_data.hpp"
 #include "liftdyn/shiplift/model.hpp"
+#include "output.hpp"
 
 namespace liftdyn::cli {
 
-/// --lifts FILE and --model eq12|appendix-a.
+/// --lifts FILE, --model eq12|appendix-a and --damping-ratio Z.
 struct LiftsFileOptions {
   /// Not given: the bundled data/ship_lifts.csv; "-": standard input; "" is refused.
   std::optional<std::string> lifts_file;
   std::string model = "eq12";
+  /// Replaces every lift's gammas by the modal-damping rule with this ratio (with_modal_damping()).
+  std::optional<double> damping_ratio;
   LiftTable load() const;
   ModelVariant variant() const { return parse_enum<ModelVariant>(model); }
+  /// A document for this model, with `lifts_file` and (when given) `damping_ratio` entries.
+  Document document(const LiftTable& table) const;
 };
 
 /// --lift NAME plus the LiftsFileOptions.
@@ -31,9 +37,13 @@ void add_lifts_file_options(CLI::App* command, LiftsFileOptions& options);
 void add_lift_options(CLI::App* command, LiftOptions& options);
 /// --format with the allowed values, the first being the default.
 void add_format_option(CLI::App* command, std::string& format, const std::vector<std::string>& allowed);
-/// A required finite number > 0 (e.g. --a): CLI11 validator with the option's name in the message.
+/// A finite number > 0 (e.g. --a): CLI11 validator with the option's name in the message.
 CLI::Validator positive_finite();
 /// Any finite number (e.g. an initial displacement): refuses nan, inf and text.
 CLI::Validator finite_number();
+/// A finite number >= 0 (e.g. --a-min).
+CLI::Validator non_negative_finite();
+/// An integer >= minimum (e.g. --threads, --steps).
+CLI::Validator integer_at_least(long minimum);
 
 }  // namespace liftdyn::cli

@@ -4,74 +4,348 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
 
-#include "distributed.hpp"
+#include "liftdyn/version.hpp"
 
 namespace liftdyn::cli {
+namespace {
 
-std::string render_csv(const TextTable& table) {
-  std::string out;
-  auto append_row = [&](const std::vector<std::string>& cells) {
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      const bool quote = cells[i].find_first_of(",\"\n") != std::string::npos;
-      std::string cell = cells[i];
-      if (quote) {
-        std::string escaped;
-        for (char c : cell) escaped += c == '"' ? std::string("\"\"") : std::string(1, c);
-        cell = "\"" + escaped + "\"";
-      }
-      out += (i ? "," : "") + cell;
+using Json = nlohmann::ordered_json;
+
+/// Every name of one level is unique, and one name has one unit across the whole document.
+class NameCheck {
+ public:
+  void level(const std::vector<std::string>& names, const std::string& where) {
+    std::set<std::string> seen;
+    for (const std::string& name : names) {
+      if (!seen.insert(name).second)
+        throw std::logic_error(fmt::format("output: '{}' repeats in {}", name, where));
     }
-    out += '\n';
-  };
-  append_row(table.columns);
-  for (const auto& row : table.rows) append_row(row);
+  }
+  void unit(const std::string& name, const std::string& unit) {
+    if (unit.empty()) return;
+    const auto [it, inserted] = units_.emplace(name, unit);
+    if (!inserted && it->second != unit)
+      throw std::logic_error(fmt::format("output: '{}' has two units, {} and {}", name, it->second, unit));
+    if (inserted) order_.push_back(name);
+  }
+  Json units() const {
+    Json out = Json::object();
+    for (const std::string& name : order_) out[name] = units_.at(name);
+    return out;
+  }
+
+ private:
+  std::map<std::string, std::string> units_;
+  std::vector<std::string> order_;
+};
+
+void check_entries(const std::vector<Entry>& entries, const std::string& where, NameCheck& check);
+
+void check_value(const std::string& name, const Value& value, NameCheck& check) {
+  if (value.kind() == Value::Kind::kGroup) check_entries(value.group().entries, name, check);
+  if (value.kind() == Value::Kind::kTable) {
+    std::vector<std::string> names;
+    for (const Column& c : value.table().columns) {
+      names.push_back(c.name);
+      check.unit(c.name, c.unit);
+    }
+    check.level(names, name);
+  }
+}
+
+void check_entries(const std::vector<Entry>& entries, const std::string& where, NameCheck& check) {
+  std::vector<std::string> names;
+  for (const Entry& e : entries) {
+    names.push_back(e.name);
+    check.unit(e.name, e.unit);
+    check_value(e.name, e.value, check);
+  }
+  check.level(names, where);
+}
+
+// ---- text of one value -------------------------------------------------------------------------
+
+std::string full_number(double v) { return fmt::format("{}", v); }
+std::string short_number(double v) { return fmt::format("{:.10g}", v); }
+
+template <class T>
+std::string joined(const std::vector<T>& items, const std::function<std::string(const T&)>& text) {
+  std::string out;
+  for (const T& x : items) out += (out.empty() ? "" : " ") + text(x);
   return out;
 }
 
-std::string render_table(const TextTable& table) {
-  std::vector<std::size_t> width(table.columns.size());
-  for (std::size_t i = 0; i < table.columns.size(); ++i) width[i] = table.columns[i].size();
-  for (const auto& row : table.rows) {
-    for (std::size_t i = 0; i < row.size() && i < width.size(); ++i)
-      width[i] = std::max(width[i], row[i].size());
-  }
-  auto is_numeric = [](const std::string& s) {
-    return !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '+');
+std::string scalar_text(const Value& value, bool full) {
+  const std::function<std::string(const double&)> num = [full](const double& v) {
+    return full ? full_number(v) : short_number(v);
   };
+  switch (value.kind()) {
+    case Value::Kind::kNumber:
+      return num(value.number());
+    case Value::Kind::kInteger:
+      return std::to_string(value.integer());
+    case Value::Kind::kFlag:
+      return value.flag() ? "true" : "false";
+    case Value::Kind::kText:
+      return value.text();
+    case Value::Kind::kNumbers:
+      return joined(value.numbers(), num);
+    case Value::Kind::kNumberRows:
+      return fmt::format("({} rows, see --format json)", value.number_rows().size());
+    case Value::Kind::kTexts:
+      return joined<std::string>(value.texts(), [](const std::string& x) { return x; });
+    default:
+      return "";
+  }
+}
+
+// ---- JSON --------------------------------------------------------------------------------------
+
+Json json_value(const Value& value);
+
+Json json_entries(const std::vector<Entry>& entries) {
+  Json out = Json::object();
+  for (const Entry& e : entries) out[e.name] = json_value(e.value);
+  return out;
+}
+
+Json json_numbers(const Numbers& v) {
+  Json out = Json::array();
+  for (const double x : v) out.push_back(std::isfinite(x) ? Json(x) : Json(nullptr));
+  return out;
+}
+
+Json json_value(const Value& value) {
+  switch (value.kind()) {
+    case Value::Kind::kNull:
+      return nullptr;
+    case Value::Kind::kNumber:
+      return value.number();
+    case Value::Kind::kInteger:
+      return value.integer();
+    case Value::Kind::kFlag:
+      return value.flag();
+    case Value::Kind::kText:
+      return value.text();
+    case Value::Kind::kNumbers:
+      return json_numbers(value.numbers());
+    case Value::Kind::kNumberRows: {
+      Json out = Json::array();
+      for (const Numbers& row : value.number_rows()) out.push_back(json_numbers(row));
+      return out;
+    }
+    case Value::Kind::kTexts:
+      return value.texts();
+    case Value::Kind::kGroup:
+      return json_entries(value.group().entries);
+    case Value::Kind::kTable: {
+      const Table& table = value.table();
+      Json out = Json::array();
+      for (const auto& row : table.rows) {
+        Json object = Json::object();
+        for (std::size_t c = 0; c < row.size(); ++c) object[table.columns[c].name] = json_value(row[c]);
+        out.push_back(object);
+      }
+      return out;
+    }
+  }
+  return nullptr;
+}
+
+// ---- CSV and tables ----------------------------------------------------------------------------
+
+struct TextGrid {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+std::string csv_cell(const std::string& cell) {
+  if (cell.find_first_of(",\"\n\r") == std::string::npos) return cell;
+  std::string escaped = "\"";
+  for (const char c : cell) escaped += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return escaped + "\"";
+}
+
+std::string render_csv_grid(const TextGrid& grid) {
   std::string out;
-  auto append_row = [&](const std::vector<std::string>& cells, bool header) {
+  auto append = [&](const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + csv_cell(cells[i]);
+    out += '\n';
+  };
+  append(grid.header);
+  for (const auto& row : grid.rows) append(row);
+  return out;
+}
+
+bool is_numeric_text(const std::string& s) {
+  return !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '+');
+}
+
+std::string render_aligned(const TextGrid& grid) {
+  std::vector<std::size_t> width(grid.header.size());
+  for (std::size_t i = 0; i < width.size(); ++i) width[i] = grid.header[i].size();
+  for (const auto& row : grid.rows) {
+    if (row.size() > width.size()) width.resize(row.size(), 0);
+    for (std::size_t i = 0; i < row.size(); ++i)
+      width[i] = std::max(width[i], std::max<std::size_t>(row[i].size(), 1));
+  }
+  std::string out;
+  auto append = [&](const std::vector<std::string>& cells, bool header) {
+    std::string line;
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string cell = cells[i].empty() && !header ? "-" : cells[i];
-      const bool right = !header && is_numeric(cell);
-      out += (i ? "  " : "") +
-             (right ? fmt::format("{:>{}}", cell, width[i]) : fmt::format("{:<{}}", cell, width[i]));
+      const bool right = !header && is_numeric_text(cell);
+      line += (i ? "  " : "") +
+              (right ? fmt::format("{:>{}}", cell, width[i]) : fmt::format("{:<{}}", cell, width[i]));
     }
-    while (!out.empty() && out.back() == ' ') out.pop_back();
-    out += '\n';
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line + '\n';
   };
-  append_row(table.columns, true);
-  for (const auto& row : table.rows) append_row(row, false);
+  if (!grid.header.empty()) append(grid.header, true);
+  for (const auto& row : grid.rows) append(row, false);
   return out;
 }
 
-std::string format_number(double value) {
-  if (!std::isfinite(value)) return "";
-  return fmt::format("{:.10g}", value);
+TextGrid table_grid(const Table& table, bool full, bool units_in_header) {
+  TextGrid grid;
+  for (const Column& c : table.columns)
+    grid.header.push_back(units_in_header && !c.unit.empty() ? c.name + " [" + c.unit + "]" : c.name);
+  for (const auto& row : table.rows) {
+    std::vector<std::string> cells;
+    for (const Value& v : row) cells.push_back(scalar_text(v, full));
+    grid.rows.push_back(std::move(cells));
+  }
+  return grid;
 }
 
-std::string format_number(const std::optional<double>& value) { return value ? format_number(*value) : ""; }
-
-nlohmann::json json_number(const std::optional<double>& value) {
-  if (!value || !std::isfinite(*value)) return nullptr;
-  return *value;
+/// Flattened scalar entries (groups as "group.name") for the one-row CSV and the table format.
+void flatten(const std::vector<Entry>& entries, const std::string& prefix, std::vector<Entry>& out) {
+  for (const Entry& e : entries) {
+    if (e.value.kind() == Value::Kind::kTable) continue;
+    if (e.value.kind() == Value::Kind::kGroup) {
+      flatten(e.value.group().entries, prefix + e.name + ".", out);
+      continue;
+    }
+    out.push_back({prefix + e.name, e.unit, e.value});
+  }
 }
 
-void emit(const std::string& text) {
-  if (!is_root_process()) return;  // under mpirun rank 0 prints
-  std::fwrite(text.data(), 1, text.size(), stdout);
-  std::fflush(stdout);
+const Table* first_table(const Document& document) {
+  for (const Entry& e : document.entries) {
+    if (e.value.kind() == Value::Kind::kTable) return &e.value.table();
+  }
+  return nullptr;
+}
+
+std::string render_csv(const Document& document) {
+  if (const Table* table = first_table(document)) return render_csv_grid(table_grid(*table, true, false));
+  std::vector<Entry> flat;
+  flatten(document.entries, "", flat);
+  TextGrid grid;
+  grid.rows.emplace_back();
+  for (const Entry& e : flat) {
+    if (e.value.kind() == Value::Kind::kNumberRows)
+      throw std::logic_error("output: '" + e.name + "' has no CSV form");
+    if (e.value.kind() == Value::Kind::kNumbers) {
+      const Numbers& list = e.value.numbers();
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        grid.header.push_back(fmt::format("{}_{}", e.name, i));
+        grid.rows[0].push_back(std::isfinite(list[i]) ? full_number(list[i]) : "");
+      }
+      continue;
+    }
+    grid.header.push_back(e.name);
+    grid.rows[0].push_back(scalar_text(e.value, true));
+  }
+  return render_csv_grid(grid);
+}
+
+std::string render_table(const Document& document) {
+  std::string out = document.title.empty() ? "" : document.title + "\n";
+  std::vector<Entry> flat;
+  flatten(document.entries, "", flat);
+  if (!flat.empty()) {
+    // name, value and unit; a list of more than four numbers one element a line.
+    std::vector<std::pair<std::string, std::string>> lines;
+    for (const Entry& e : flat) {
+      const std::string unit = e.unit.empty() || e.unit == "-" ? "" : " " + e.unit;
+      if (e.value.kind() == Value::Kind::kNumbers && e.value.numbers().size() > 4) {
+        const Numbers& list = e.value.numbers();
+        for (std::size_t i = 0; i < list.size(); ++i)
+          lines.emplace_back(fmt::format("{}[{}]", e.name, i), scalar_text(Value(list[i]), false) + unit);
+        continue;
+      }
+      if (e.value.kind() == Value::Kind::kNumberRows && !e.value.number_rows().empty() &&
+          e.value.number_rows().front().size() <= 2) {
+        const NumberRows& rows = e.value.number_rows();
+        for (std::size_t i = 0; i < rows.size(); ++i)
+          lines.emplace_back(fmt::format("{}[{}]", e.name, i), scalar_text(Value(rows[i]), false) + unit);
+        continue;
+      }
+      const std::string text = scalar_text(e.value, false);
+      lines.emplace_back(e.name, (text.empty() ? "-" : text) + unit);
+    }
+    std::size_t width = 0;
+    for (const auto& line : lines) width = std::max(width, line.first.size());
+    out += out.empty() ? "" : "\n";
+    for (const auto& [name, text] : lines) out += fmt::format("{:<{}}  {}\n", name, width, text);
+  }
+  for (const Entry& e : document.entries) {
+    if (e.value.kind() == Value::Kind::kTable) {
+      const Table& table = e.value.table();
+      if (!table.show_in_table) continue;
+      out += (out.empty() ? "" : "\n") + (flat.empty() ? "" : e.name + ":\n");
+      out += render_aligned(table_grid(table, false, true));
+    }
+  }
+  if (!document.notes.empty()) {
+    out += "\n";
+    for (const std::string& note : document.notes) out += note + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* program_version() { return liftdyn::version(); }
+
+std::string render(const Document& document, Format format) {
+  NameCheck check;
+  std::vector<Entry> top = {
+      {"version", "", std::string()}, {"model", "", std::string()}, {"units", "", nullptr}};
+  top.insert(top.end(), document.entries.begin(), document.entries.end());
+  check_entries(top, "the document", check);
+  switch (format) {
+    case Format::kCsv: {
+      std::string out = render_csv(document);
+      std::vector<std::string> header;
+      std::string line = out.substr(0, out.find('\n'));
+      for (std::size_t start = 0;;) {
+        const std::size_t comma = line.find(',', start);
+        header.push_back(line.substr(start, comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      check.level(header, "the CSV header");
+      return out;
+    }
+    case Format::kJson: {
+      Json out = Json::object();
+      out["version"] = program_version();
+      out["model"] = document.model;
+      for (const Entry& e : document.entries) out[e.name] = json_value(e.value);
+      out["units"] = check.units();
+      return out.dump(2) + "\n";
+    }
+    case Format::kTable:
+    default:
+      return render_table(document);
+  }
 }
 
 }  // namespace liftdyn::cli

@@ -1,32 +1,159 @@
 #pragma once
 /// \file output.hpp
-/// Formatting of results: aligned tables for people, CSV and JSON for tools.
+/// The one way a command emits its result: it describes the result once, as a Document of named
+/// entries (name, unit, value), and emit() renders that description as an aligned table for people,
+/// CSV or JSON for tools. The same names reach every format; units are stated once per output (the
+/// `units` object of JSON, the headers of a table, docs/cli.md for CSV); numbers are written to
+/// shortest round-trip precision in CSV and JSON (10 significant digits in tables); a value that
+/// cannot be computed is null (JSON) / empty (CSV) / "-" (table), never inf or nan.
 
-#include <nlohmann/json.hpp>
+#include <cstdint>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace liftdyn::cli {
 
-/// A table of already formatted cells.
-struct TextTable {
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;
+/// --format.
+enum class Format { kTable, kCsv, kJson };
+Format parse_format(const std::string& text);
+
+struct Entry;
+struct Table;
+struct Group;
+
+/// Lists: numbers, number lists (eigenvalue pairs, a matrix), texts.
+using Numbers = std::vector<double>;
+using NumberRows = std::vector<std::vector<double>>;
+using Texts = std::vector<std::string>;
+
+/// One value: null (not computed), a number, an integer, a flag, a text, a list, a group of named
+/// entries or a table. A non-finite number is stored as null, -0 as 0.
+class Value {
+ public:
+  enum class Kind { kNull, kNumber, kInteger, kFlag, kText, kNumbers, kNumberRows, kTexts, kGroup, kTable };
+  Value() = default;
+  Value(std::nullptr_t) {}
+  Value(double v);
+  Value(std::int64_t v) : kind_(Kind::kInteger), integer_(v) {}
+  Value(bool v) : kind_(Kind::kFlag), flag_(v) {}
+  Value(std::string v) : kind_(Kind::kText), text_(std::move(v)) {}
+  Value(const char* v) : Value(std::string(v)) {}
+  Value(Numbers v);
+  Value(NumberRows v);
+  Value(Texts v);
+  Value(Group v);
+  Value(Table v);
+
+  Kind kind() const { return kind_; }
+  double number() const { return number_; }
+  std::int64_t integer() const { return integer_; }
+  bool flag() const { return flag_; }
+  const std::string& text() const { return text_; }
+  const Numbers& numbers() const { return *numbers_; }
+  const NumberRows& number_rows() const { return *number_rows_; }
+  const Texts& texts() const { return *texts_; }
+  const Group& group() const { return *group_; }
+  const Table& table() const { return *table_; }
+  Table& table() { return *table_; }
+
+ private:
+  Kind kind_ = Kind::kNull;
+  double number_ = 0.0;
+  std::int64_t integer_ = 0;
+  bool flag_ = false;
+  std::string text_;
+  std::shared_ptr<Numbers> numbers_;
+  std::shared_ptr<NumberRows> number_rows_;
+  std::shared_ptr<Texts> texts_;
+  std::shared_ptr<Group> group_;
+  std::shared_ptr<Table> table_;
 };
 
-/// Header row then one row per line, comma separated, no comment lines (contract).
-std::string render_csv(const TextTable& table);
-/// Columns padded to their widest cell, numbers right-aligned.
-std::string render_table(const TextTable& table);
+/// A number, or null when it is empty or not finite.
+Value number(double value);
+Value number(const std::optional<double>& value);
 
-/// Shortest round-trip-ish text of a number ("%.10g"); empty for an absent value.
-std::string format_number(double value);
-std::string format_number(const std::optional<double>& value);
-/// A number or null for JSON.
-nlohmann::json json_number(const std::optional<double>& value);
+/// A named value with its unit: SI symbol ("m", "1/s", "N m/rad"), "-" for dimensionless numbers,
+/// "" for text, flags, counts and groups.
+struct Entry {
+  std::string name;
+  std::string unit;
+  Value value;
+};
 
-/// Writes the whole text to stdout at once.
-void emit(const std::string& text);
+/// A column of a table.
+struct Column {
+  std::string name;
+  std::string unit;
+};
+
+/// Named entries nested under one key (JSON object; dotted names in tables and one-row CSV).
+struct Group {
+  std::vector<Entry> entries;
+};
+
+/// Rows of equal columns (JSON: an array of objects; CSV: a header row then one line per row).
+struct Table {
+  std::vector<Column> columns;
+  std::vector<std::vector<Value>> rows;
+  bool show_in_table = true;  ///< False: JSON and CSV only (long trajectories and grids).
+  /// Appends a row; throws std::logic_error unless it has one value per column.
+  void add_row(std::vector<Value> row);
+};
+
+/// The whole result of one command.
+struct Document {
+  std::string model;  ///< Model variant ("eq12", "appendix-a", "linear-pendulum"); JSON key `model`.
+  std::string title;  ///< First line of the table format (may be empty).
+  std::vector<Entry> entries;
+  std::vector<std::string> notes;  ///< Table format only: lines printed after everything else.
+  /// Exit code 3 after the output: a root finder or integrator gave up (the output says which value).
+  std::optional<std::string> numerical_failure;
+  /// Exit code 2 after the output (before numerical_failure): some rows' input was refused, each row
+  /// with its status and message in the output (batch over a lifts file).
+  std::optional<std::string> refused_rows;
+
+  void add(std::string name, std::string unit, Value value);
+  /// Adds a table under `name` (JSON array of row objects); the first table is the CSV of the document.
+  Table& add_table(std::string name);
+};
+
+/// The program's version and the entries every JSON document starts with.
+const char* program_version();
+
+/// Renders the document; throws std::logic_error when a name repeats at one level or one name has two
+/// units (a programming error, checked on every output).
+std::string render(const Document& document, Format format);
+
+/// Exit codes of the program (docs/cli.md).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUsage = 2;      ///< Bad usage or input, or the output could not be written.
+inline constexpr int kExitNumerical = 3;  ///< An integrator or root finder gave up.
+
+/// A write to stdout failed (disk full, closed stdout): exit code 2 with this message.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Writes text to stdout at once and flushes; throws OutputError when the write fails. Under mpirun
+/// only rank 0 writes (distributed.hpp); the other ranks write nothing.
+void write_stdout(const std::string& text);
+
+/// A failure with its exit code (kExitUsage or kExitNumerical): the program says what() on stderr and
+/// exits with exit_code. emit() throws it after the whole output for a document that reports refused
+/// rows or a numerical failure; a command throws it before any output when nothing can be shown.
+class CommandFailure : public std::runtime_error {
+ public:
+  CommandFailure(const std::string& message, int code) : std::runtime_error(message), exit_code(code) {}
+  int exit_code;
+};
+
+/// render() then write_stdout(); then throws CommandFailure for document.refused_rows (exit 2) or
+/// document.numerical_failure (exit 3).
+void emit(const Document& document, Format format);
 
 }  // namespace liftdyn::cli

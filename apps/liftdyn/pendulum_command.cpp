@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/model_response.hpp"
+#include "liftdyn/crane/studies.hpp"
 #include "liftdyn/numerics/grid.hpp"
 #include "liftdyn/numerics/work_limits.hpp"
 #include "options.hpp"
@@ -28,10 +28,6 @@ namespace liftdyn::cli {
 namespace {
 
 using namespace liftdyn::crane;
-
-/// Rope lengths and trolley speeds of paper 2, Tables 1-2 (the speeds 3, 3.78 and 4.8 km/h).
-constexpr double kTableLengths[] = {6.0, 7.0, 8.0};
-constexpr double kTableSpeeds[] = {5.0 / 6.0, 1.05, 4.0 / 3.0};
 
 /// Options shared by the manoeuvre commands.
 struct ManoeuvreOptions {
@@ -65,17 +61,26 @@ ManoeuvreRequest make_request(const ManoeuvreOptions& o, Task task, Method metho
   request.V = o.V;
   request.u_max = o.u_max;
   if (method == Method::kOptimal) request.T = o.T;
-  if (method == Method::kOptimal && o.model.any()) request.model = make_sway_model(o.model, o.L);
+  if (o.model.any()) request.model = make_sway_model(o.model, o.L);
   return request;
 }
 
-/// Plans and checks the plan's status (an error naming the flags otherwise).
+/// The rope of a hoisting model must stay longer than 0 for the whole plan (an error naming the flag).
+void check_rope_lengths(const ManoeuvreOptions& o, const std::vector<Manoeuvre>& plans) {
+  if (!o.model.any()) return;
+  const SwayModel model = make_sway_model(o.model, o.L);
+  for (const Manoeuvre& m : plans) check_rope_length(o.model, model, m.T);
+}
+
+/// Plans and checks the plan (require_planned(), the rope length).
 Manoeuvre plan_checked(const ManoeuvreOptions& o, Task task, Method method) {
   if (method == Method::kOptimal && o.model.any() && o.T)
     check_rope_length(o.model, make_sway_model(o.model, o.L), *o.T);
-  Manoeuvre m = plan_manoeuvre(make_request(o, task, method));
+  ManoeuvreRequest request = make_request(o, task, method);
+  if (method != Method::kOptimal) request.model.reset();  // the other methods are designed for L
+  Manoeuvre m = plan_manoeuvre(request);
   require_planned(m);
-  if (o.model.any()) check_rope_length(o.model, make_sway_model(o.model, o.L), m.T);
+  check_rope_lengths(o, {m});
   return m;
 }
 
@@ -88,27 +93,21 @@ struct ConstantsCommand {
 };
 
 void run_constants(const ConstantsCommand& c) {
-  if (!(std::isfinite(c.T_factor) && c.T_factor > 0.0))
-    throw std::invalid_argument(
-        fmt::format("pendulum constants: --T-factor must be > 0, got {}", c.T_factor));
-  TextTable table{{"L", "V", "C1", "C2", "C3", "C4", "C5", "C6"}, {}};
-  for (const double L : kTableLengths) {
-    const Pendulum p{L};
-    const double T = c.T_factor * p.period();
-    // The conditioning of the boundary-value problem depends on L and T only, not on V.
-    if (!solve_optimal_exact(p, Task::kBrake, 1.0, T).well_conditioned)
-      throw std::invalid_argument(fmt::format(
-          "pendulum constants: --T-factor {} gives T = {:.6g} s for L = {} m: the boundary-value problem is "
-          "ill-conditioned (condition number above {:.0e})",
-          c.T_factor, T, L, kMaxBoundaryConditionNumber));
-    for (const double V : kTableSpeeds) {
-      const IntegrationConstants C = integration_constants(p, parse_enum<crane::Task>(c.task), V, T);
-      std::vector<std::string> row{format_number(L), format_number(V)};
-      for (int i = 0; i < 6; ++i) row.push_back(format_number(C[i]));
-      table.rows.push_back(row);
-    }
+  const Task task = parse_enum<crane::Task>(c.task);
+  const std::vector<ConstantsRow> rows = integration_constants_table(c.T_factor, task);
+  Document d =
+      pendulum_document(fmt::format("integration constants of Eqs. (25)-(28), T = {} periods", c.T_factor));
+  d.add("task", "", enum_name(task));
+  d.add("T_factor", "-", c.T_factor);
+  Table& table = d.add_table("rows");
+  table.columns = {{"L", "m"}, {"V", "m/s"}};
+  for (int i = 1; i <= 6; ++i) table.columns.push_back({fmt::format("C{}", i), "SI"});
+  for (const ConstantsRow& r : rows) {
+    std::vector<Value> row{r.L, r.V};
+    for (int i = 0; i < 6; ++i) row.push_back(number(r.C[i]));
+    table.add_row(std::move(row));
   }
-  emit(c.format == "csv" ? render_csv(table) : render_table(table));
+  emit(d, parse_format(c.format));
 }
 
 // ---- brake | accelerate ----------------------------------------------------------------------
@@ -120,31 +119,19 @@ struct ManoeuvreCommand {
   double dt = 0.01;
 };
 
-nlohmann::json optimal_details(const Manoeuvre& m) {
-  const Pendulum& p = m.request.pendulum;
-  const OptimalShooting shot = solve_optimal_shooting(p, m.request.task, m.request.V, m.T);
-  const IntegrationConstants C = integration_constants(p, m.request.task, m.request.V, m.T);
-  // Largest difference between the closed form (25)-(28) and the exact solution on the summary grid.
-  const ClosedFormCoefficients cf = closed_form_coefficients(p);
-  double closed_form_deviation = 0.0;
-  for (int i = 0; i <= kSummaryPointsPerPeriod; ++i) {
-    const double t = m.T * i / kSummaryPointsPerPeriod;
-    const CostateVector X = optimal_state_at(m.optimal, t);
-    Eigen::Vector4d exact;
-    exact << X.head<3>(), control_row(p) * X;
-    closed_form_deviation =
-        std::max(closed_form_deviation, (closed_form_basis(p, cf, t) * C - exact).cwiseAbs().maxCoeff());
-  }
-  return {{"condition_number", m.optimal.condition_number},
-          {"constants", std::vector<double>(C.data(), C.data() + 6)},
-          {"closed_form_max_deviation", closed_form_deviation},
-          {"shooting",
-           {{"status", enum_name(shot.report.status)},
-            {"iterations", shot.report.iterations},
-            {"flow_evaluations", shot.report.flow_evaluations},
-            {"residual_norm", shot.report.residual_norm},
-            {"costate_max_deviation", (shot.solution.initial - m.optimal.initial).cwiseAbs().maxCoeff()},
-            {"cost", optimal_cost(shot.solution)}}}};
+Group optimal_group(const Manoeuvre& m) {
+  const OptimalCrossCheck check = cross_check_optimal(m);
+  const numerics::ShootingResult<6, 3>& report = check.shooting.report;
+  return {{{"condition_number", "-", check.condition_number},
+           {"constants", "SI", Numbers(check.constants.data(), check.constants.data() + 6)},
+           {"closed_form_max_deviation", "SI", check.closed_form_max_deviation},
+           {"shooting", "",
+            Group{{{"status", "", enum_name(report.status)},
+                   {"iterations", "", std::int64_t{report.iterations}},
+                   {"flow_evaluations", "", std::int64_t{report.flow_evaluations}},
+                   {"residual_norm", "SI", report.residual_norm},
+                   {"costate_max_deviation", "SI", check.costate_max_deviation},
+                   {"cost", "-", check.shooting_cost}}}}}};
 }
 
 void run_manoeuvre(const ManoeuvreCommand& c) {
@@ -153,57 +140,32 @@ void run_manoeuvre(const ManoeuvreCommand& c) {
   const TrolleyData& trolley = c.options.trolley;
   const ManoeuvreSummary s = summarize(m, trolley);
   check_finite(s, m.request);
-  const bool model = c.options.model.any();
-  if (c.options.format == "csv") {
-    emit(trajectory_csv(model
-                            ? sample_response(m, make_sway_model(c.options.model, c.options.L), trolley, c.dt)
-                            : sample_manoeuvre(m, trolley, c.dt)));
-    return;
-  }
-  if (c.options.format == "json") {
-    nlohmann::json j{{"task", enum_name(c.task)},
-                     {"method", enum_name(method)},
-                     {"L", c.options.L},
-                     {"V", c.options.V},
-                     {"u_max", json_number(c.options.u_max)},
-                     {"T", s.T},
-                     {"cost", s.cost},
-                     {"psi_max", s.psi_max},
-                     {"u_peak", s.u_peak},
-                     {"residual_psi", s.residual_psi},
-                     {"residual_psi_dot", s.residual_psi_dot},
-                     {"F_max", s.F_max},
-                     {"stages", nlohmann::json::array()}};
-    for (const ControlStage& stage : m.stages)
-      j["stages"].push_back({{"duration", stage.duration}, {"u", stage.u}});
-    if (method == Method::kOptimal) j["optimal"] = optimal_details(m);
-    if (m.controlled)
-      j["bounded"] = {{"status", enum_name(m.controlled->status)},
-                      {"continuation_steps", m.controlled->continuation_steps},
-                      {"iterations", m.controlled->report.iterations},
-                      {"flow_evaluations", m.controlled->report.flow_evaluations},
-                      {"residual_norm", m.controlled->report.residual_norm}};
-    if (model)
-      j["model"] = model_response_json(c.options.model, make_sway_model(c.options.model, c.options.L), m);
-    emit(j.dump(2) + "\n");
-    return;
-  }
-  TextTable table{{"quantity", "value", "unit"},
-                  {{"T", format_number(s.T), "s"},
-                   {"cost", format_number(s.cost), "-"},
-                   {"psi_max", format_number(s.psi_max), "rad"},
-                   {"u_peak", format_number(s.u_peak), "m/s^2"},
-                   {"residual_psi", format_number(s.residual_psi), "rad"},
-                   {"residual_psi_dot", format_number(s.residual_psi_dot), "rad/s"},
-                   {"F_max", format_number(s.F_max), "N"}}};
-  if (model) {
-    const ModelResponse r = model_response(m, make_sway_model(c.options.model, c.options.L));
-    table.rows.push_back({"residual_model", format_number(r.residual), "rad"});
-    table.rows.push_back({"psi_max_model", format_number(r.psi_max), "rad"});
-  }
-  emit(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s\n", enum_name(c.task), enum_name(method),
-                   format_number(c.options.L), format_number(c.options.V)) +
-       render_table(table));
+  const std::optional<SwayModel> model =
+      c.options.model.any() ? std::optional(make_sway_model(c.options.model, c.options.L)) : std::nullopt;
+  Document d = pendulum_document(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s",
+                                             enum_name(c.task), enum_name(method), c.options.L, c.options.V));
+  add_trajectory(d, model ? sample_response(m, *model, trolley, c.dt) : sample_manoeuvre(m, trolley, c.dt));
+  d.add("task", "", enum_name(c.task));
+  d.add("method", "", enum_name(method));
+  d.add("L", "m", c.options.L);
+  d.add("V", "m/s", c.options.V);
+  d.add("u_max", "m/s^2", number(c.options.u_max));
+  d.add("m1", "kg", trolley.m1);
+  d.add("m2", "kg", trolley.m2);
+  add_summary(d, s);
+  Table& stages = d.add_table("stages");
+  stages.columns = {{"duration", "s"}, {"u", "m/s^2"}};
+  for (const ControlStage& stage : m.stages) stages.add_row({stage.duration, stage.u});
+  if (method == Method::kOptimal) d.add("optimal", "", optimal_group(m));
+  if (m.controlled)
+    d.add("bounded", "",
+          Group{{{"status", "", enum_name(m.controlled->status)},
+                 {"continuation_steps", "", std::int64_t{m.controlled->continuation_steps}},
+                 {"iterations", "", std::int64_t{m.controlled->report.iterations}},
+                 {"flow_evaluations", "", std::int64_t{m.controlled->report.flow_evaluations}},
+                 {"residual_norm", "SI", m.controlled->report.residual_norm}}});
+  if (model) d.add("sway_model", "", model_response_group(c.options.model, *model, m));
+  emit(d, parse_format(c.options.format));
 }
 
 // ---- robustness and compare ------------------------------------------------------------------
@@ -215,75 +177,69 @@ struct StudyCommand {
   int steps = 41;
 };
 
-/// One plan per method; optimal at --T or, by default, at T = 2 pi sqrt(L/g) (Table 1's T) and, when
-/// `also_digital_time`, a second optimal plan at T = (3 pi/2) sqrt(L/g) (Table 2's T), so each
-/// paper method has an optimal plan of its own duration beside it.
-std::vector<Manoeuvre> plan_all(const StudyCommand& c, bool also_digital_time) {
-  const Task task = parse_enum<crane::Task>(c.task);
-  ManoeuvreOptions o = c.options;
-  const bool default_time = !o.T;
-  if (default_time) o.T = Pendulum{o.L}.period();
-  std::vector<Manoeuvre> plans;
-  for (const Method method : kAllMethods) plans.push_back(plan_checked(o, task, method));
-  if (default_time && also_digital_time) {
-    o.T = 0.75 * *o.T;
-    plans.push_back(plan_checked(o, task, Method::kOptimal));
-  }
-  if (also_digital_time && o.u_max) plans.push_back(plan_checked(o, task, Method::kTimeOptimal));
+/// Every method (optimal at both paper times when `comparison`, and time-optimal under --u-max).
+std::vector<Manoeuvre> plan_all(const StudyCommand& c, bool comparison) {
+  const ManoeuvreOptions& o = c.options;
+  if (o.model.any() && o.T) check_rope_length(o.model, make_sway_model(o.model, o.L), *o.T);
+  std::vector<Manoeuvre> plans = plan_every_method(
+      make_request(o, parse_enum<crane::Task>(c.task), Method::kOptimal), comparison, comparison);
+  check_rope_lengths(o, plans);
   return plans;
 }
 
 void run_robustness(const StudyCommand& c) {
   if (!(std::isfinite(c.error_max) && c.error_max > 0.0 && c.error_max < 1.0))
-    throw std::invalid_argument(
-        fmt::format("pendulum robustness: --error-max must be in (0, 1), got {}", c.error_max));
+    throw std::invalid_argument(fmt::format("--error-max must be in (0, 1), got {}", c.error_max));
   numerics::require_grid_points("--steps", c.steps);
   const std::vector<Manoeuvre> plans = plan_all(c, false);
-  TextTable table{{"length_error", "L_true"}, {}};
-  for (const Method method : kAllMethods) table.columns.push_back(enum_name(method));
+  Document d = pendulum_document(
+      fmt::format("residual sway amplitude [rad] against the rope-length error, L = {} m, V = {} m/s",
+                  c.options.L, c.options.V));
+  d.add("task", "", c.task);
+  d.add("L", "m", c.options.L);
+  d.add("V", "m/s", c.options.V);
+  d.add("T_optimal", "s", plans[static_cast<std::size_t>(Method::kOptimal)].T);
+  Table& table = d.add_table("rows");
+  table.columns = {{"length_error", "-"}, {"L_true", "m"}};
+  for (const Method method : kAllMethods) table.columns.push_back({enum_name(method), "rad"});
   for (int i = 0; i < c.steps; ++i) {
     const double e = numerics::grid_point(-c.error_max, c.error_max, i, c.steps);
-    std::vector<std::string> row{format_number(e), format_number(c.options.L * (1.0 + e))};
-    for (const Manoeuvre& m : plans) row.push_back(format_number(residual_sway(m, e)));
-    table.rows.push_back(row);
+    std::vector<Value> row{e, c.options.L * (1.0 + e)};
+    for (const Manoeuvre& m : plans) row.push_back(number(residual_sway(m, e)));
+    table.add_row(std::move(row));
   }
-  emit(c.options.format == "csv" ? render_csv(table) : render_table(table));
+  emit(d, parse_format(c.options.format));
 }
 
 void run_compare(const StudyCommand& c) {
   const std::vector<Manoeuvre> plans = plan_all(c, true);
   const TrolleyData& trolley = c.options.trolley;
-  TextTable table{
-      {"method", "T", "u_peak", "psi_max", "cost", "F_max", "residual_minus10", "residual_plus10"}, {}};
-  const bool model = c.options.model.any();
-  if (model) table.columns.push_back("residual_model");
-  nlohmann::json j = nlohmann::json::array();
+  Document d = pendulum_document(
+      fmt::format("every method side by side, L = {} m, V = {} m/s", c.options.L, c.options.V));
+  d.add("task", "", c.task);
+  d.add("L", "m", c.options.L);
+  d.add("V", "m/s", c.options.V);
+  Table& table = d.add_table("methods");
+  table.columns = {{"method", ""}, {"T", "s"},     {"u_peak", "m/s^2"},         {"psi_max", "rad"},
+                   {"cost", "-"},  {"F_max", "N"}, {"residual_minus10", "rad"}, {"residual_plus10", "rad"}};
+  const std::optional<SwayModel> model =
+      c.options.model.any() ? std::optional(make_sway_model(c.options.model, c.options.L)) : std::nullopt;
+  if (model) table.columns.push_back({"residual_model", "rad"});
   for (const Manoeuvre& m : plans) {
     const ManoeuvreSummary s = summarize(m, trolley);
     check_finite(s, m.request);
-    const double minus = residual_sway(m, -0.1);
-    const double plus = residual_sway(m, 0.1);
-    table.rows.push_back({enum_name(m.request.method), format_number(s.T), format_number(s.u_peak),
-                          format_number(s.psi_max), format_number(s.cost), format_number(s.F_max),
-                          format_number(minus), format_number(plus)});
-    j.push_back({{"method", enum_name(m.request.method)},
-                 {"T", s.T},
-                 {"u_peak", s.u_peak},
-                 {"psi_max", s.psi_max},
-                 {"cost", s.cost},
-                 {"F_max", s.F_max},
-                 {"residual_minus10", minus},
-                 {"residual_plus10", plus}});
-    if (model) {
-      const double r = model_response(m, make_sway_model(c.options.model, c.options.L)).residual;
-      table.rows.back().push_back(format_number(r));
-      j.back()["residual_model"] = r;
-    }
+    std::vector<Value> row{enum_name(m.request.method),
+                           s.T,
+                           s.u_peak,
+                           s.psi_max,
+                           s.cost,
+                           s.F_max,
+                           number(residual_sway(m, -0.1)),
+                           number(residual_sway(m, 0.1))};
+    if (model) row.push_back(number(model_response(m, *model).residual));
+    table.add_row(std::move(row));
   }
-  if (c.options.format == "json")
-    emit(j.dump(2) + "\n");
-  else
-    emit(c.options.format == "csv" ? render_csv(table) : render_table(table));
+  emit(d, parse_format(c.options.format));
 }
 
 void add_study_options(CLI::App* sub, StudyCommand& c) {
@@ -303,10 +259,11 @@ void register_pendulum_command(CLI::App& app) {
   CLI::App* sub =
       pendulum->add_subcommand("constants", "integration constants C1..C6 of Eqs. (25)-(28), Tables 1-2");
   sub->add_option("--T-factor", constants->T_factor, "T = F * 2 pi sqrt(L/g) (1: Table 1, 0.75: Table 2)")
-      ->required();
+      ->required()
+      ->check(positive_finite());
   sub->add_option("--task", constants->task, "brake (default, Tables 1-2) or accelerate")
       ->check(CLI::IsMember({"brake", "accelerate"}));
-  add_format_option(sub, constants->format, {"table", "csv"});
+  add_format_option(sub, constants->format, {"table", "csv", "json"});
   sub->callback([constants] { run_constants(*constants); });
 
   for (const Task task : {Task::kBrake, Task::kAccelerate}) {
@@ -329,8 +286,9 @@ void register_pendulum_command(CLI::App& app) {
   add_study_options(sub, *robustness);
   sub->add_option("--error-max", robustness->error_max, "largest relative length error (default 0.2)");
   sub->add_option("--steps", robustness->steps,
-                  "number of errors from -error-max to +error-max (default 41)");
-  add_format_option(sub, robustness->options.format, {"table", "csv"});
+                  "number of errors from -error-max to +error-max, >= 2 (default 41)")
+      ->check(integer_at_least(2));
+  add_format_option(sub, robustness->options.format, {"table", "csv", "json"});
   sub->callback([robustness] { run_robustness(*robustness); });
 
   auto compare = std::make_shared<StudyCommand>();

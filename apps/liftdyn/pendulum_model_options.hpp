@@ -1,17 +1,18 @@
 #pragma once
 /// \file pendulum_model_options.hpp
-/// The pendulum options beyond paper 2's model: --nonlinear, --hoist-speed S, --length-profile FILE
-/// (crane/sway_model.hpp), shared by `pendulum brake|accelerate|compare`, and the check that turns a
-/// plan's numerical status into a message naming the flags.
+/// What the pendulum commands share: the options beyond paper 2's model (--nonlinear, --hoist-speed S,
+/// --length-profile FILE, crane/sway_model.hpp) of `pendulum brake|accelerate|compare`, and the
+/// document pieces of a manoeuvre (trajectory table, summary entries) of `brake|accelerate` and
+/// `time-optimal`.
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/sway_model.hpp"
+#include "output.hpp"
 
 namespace liftdyn::cli {
 
@@ -34,12 +35,18 @@ crane::SwayModel make_sway_model(const SwayModelOptions& options, double L);
 /// manoeuvre's duration T [s].
 void check_rope_length(const SwayModelOptions& options, const crane::SwayModel& model, double T);
 
-/// JSON object describing the model and the response of `m` on it.
-nlohmann::json model_response_json(const SwayModelOptions& options, const crane::SwayModel& model,
-                                   const crane::Manoeuvre& m);
+/// The model and the response of `m` on it (the `sway_model` group of the pendulum documents).
+Group model_response_group(const SwayModelOptions& options, const crane::SwayModel& model,
+                           const crane::Manoeuvre& m);
 
-/// The trajectory as CSV, columns t,psi,psi_dot,v,u,F_d.
-std::string trajectory_csv(const std::vector<crane::MotionPoint>& points);
+/// A document of the pendulum model ("linear-pendulum": paper 2, Eq. 1 linearised) with its title.
+Document pendulum_document(const std::string& title);
+
+/// Adds the table `trajectory` (t, psi, psi_dot, v, u, F_d; CSV and JSON only) as the document's CSV.
+void add_trajectory(Document& d, const std::vector<crane::MotionPoint>& points);
+
+/// Adds the summary entries of a manoeuvre (T, cost, psi_max, u_peak, residuals, F_max; docs/cli.md).
+void add_summary(Document& d, const crane::ManoeuvreSummary& s);
 
 /// Throws std::invalid_argument naming --L and --V when a summary overflowed (extreme inputs).
 void check_finite(const crane::ManoeuvreSummary& s, const crane::ManoeuvreRequest& request);

@@ -60,53 +60,31 @@ void run_time_optimal(const TimeOptimalCommand& c) {
   require_planned(m);
   const ManoeuvreSummary s = summarize(m, c.trolley);
   check_finite(s, request);
-  if (c.format == "csv") {
-    emit(trajectory_csv(sample_manoeuvre(m, c.trolley, c.dt)));
-    return;
-  }
   const TimeOptimal fastest = time_optimal(request.pendulum, task, c.V, c.u_max);
-  const double dual_T = shortest_feasible_time(request.pendulum, c.V, c.u_max);
-  const Method others[] = {Method::kAdaptive, Method::kDigital, Method::kZv, Method::kZvd, Method::kEi};
-  if (c.format == "json") {
-    nlohmann::json j{{"task", enum_name(task)},
-                     {"L", c.L},
-                     {"V", c.V},
-                     {"u_max", c.u_max},
-                     {"T_min", fastest.T_min},
-                     {"T_min_dual", dual_T},
-                     {"pulses", fastest.pulses},
-                     {"pulse_width", fastest.pulse_width},
-                     {"switching", fastest.switching},
-                     {"cost", s.cost},
-                     {"psi_max", s.psi_max},
-                     {"u_peak", s.u_peak},
-                     {"F_max", s.F_max},
-                     {"residual_psi", s.residual_psi},
-                     {"residual_psi_dot", s.residual_psi_dot},
-                     {"stages", nlohmann::json::array()},
-                     {"T_fixed_methods", nlohmann::json::object()}};
-    for (const ControlStage& stage : m.stages)
-      j["stages"].push_back({{"duration", stage.duration}, {"u", stage.u}});
-    for (const Method method : others)
-      j["T_fixed_methods"][enum_name(method)] = json_number(duration_under_bound(c, task, method));
-    emit(j.dump(2) + "\n");
-    return;
-  }
-  TextTable table{{"quantity", "value", "unit"},
-                  {{"T_min", format_number(fastest.T_min), "s"},
-                   {"T_min_dual", format_number(dual_T), "s"},
-                   {"pulses", std::to_string(fastest.pulses), "-"},
-                   {"pulse_width", format_number(fastest.pulse_width), "s"},
-                   {"cost", format_number(s.cost), "-"},
-                   {"psi_max", format_number(s.psi_max), "rad"},
-                   {"F_max", format_number(s.F_max), "N"},
-                   {"residual_psi", format_number(s.residual_psi), "rad"}}};
-  for (const Method method : others)
-    table.rows.push_back(
-        {std::string("T_") + enum_name(method), format_number(duration_under_bound(c, task, method)), "s"});
-  emit(fmt::format("pendulum time-optimal {}, L = {} m, V = {} m/s, u_max = {} m/s^2\n", enum_name(task),
-                   format_number(c.L), format_number(c.V), format_number(c.u_max)) +
-       render_table(table));
+  Document d =
+      pendulum_document(fmt::format("pendulum time-optimal {}, L = {} m, V = {} m/s, u_max = {} m/s^2",
+                                    enum_name(task), c.L, c.V, c.u_max));
+  add_trajectory(d, sample_manoeuvre(m, c.trolley, c.dt));
+  d.add("task", "", enum_name(task));
+  d.add("L", "m", c.L);
+  d.add("V", "m/s", c.V);
+  d.add("u_max", "m/s^2", c.u_max);
+  d.add("m1", "kg", c.trolley.m1);
+  d.add("m2", "kg", c.trolley.m2);
+  d.add("T_min", "s", fastest.T_min);
+  d.add("T_min_dual", "s", shortest_feasible_time(request.pendulum, c.V, c.u_max));
+  d.add("pulses", "", std::int64_t{fastest.pulses});
+  d.add("pulse_width", "s", fastest.pulse_width);
+  d.add("switching", "s", Numbers(fastest.switching.begin(), fastest.switching.end()));
+  add_summary(d, s);
+  Table& stages = d.add_table("stages");
+  stages.columns = {{"duration", "s"}, {"u", "m/s^2"}};
+  for (const ControlStage& stage : m.stages) stages.add_row({stage.duration, stage.u});
+  Group fixed;
+  for (const Method method : {Method::kAdaptive, Method::kDigital, Method::kZv, Method::kZvd, Method::kEi})
+    fixed.entries.push_back({enum_name(method), "s", number(duration_under_bound(c, task, method))});
+  d.add("T_fixed_methods", "", fixed);
+  emit(d, parse_format(c.format));
 }
 
 }  // namespace

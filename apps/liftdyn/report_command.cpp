@@ -22,7 +22,7 @@ void register_report_command(CLI::App& app) {
     if (!output->empty() && !std::ofstream(*output, std::ios::app)) throw fail();
     const std::string report = liftdyn::report::reproduction_report();
     if (output->empty()) {
-      emit(report);
+      write_stdout(report);
       return;
     }
     std::ofstream file(*output, std::ios::binary);

@@ -3,13 +3,12 @@
 #include <fmt/format.h>
 
 #include "liftdyn/io/uncertainty_spec.hpp"
-#include "liftdyn/version.hpp"
 #include "threads_option.hpp"
 
 namespace liftdyn::cli {
 
-UncertaintyProblem SamplingOptions::problem(double n_required) const {
-  const LiftParameters nominal = lift.load_lift().parameters;
+UncertaintyProblem SamplingOptions::problem(const LiftTable& lifts, double n_required) const {
+  const LiftParameters nominal = lifts.find(lift.lift).parameters;
   return make_uncertainty_problem(nominal, read_uncertainty_spec(spec),
                                   parse_uncertainty_criterion(criterion), lift.variant(), samples, seed,
                                   n_required);
@@ -31,25 +30,19 @@ void add_sampling_options(CLI::App* command, SamplingOptions& options) {
   add_threads_option(command, options.threads);
 }
 
-nlohmann::json sampling_header(const SamplingOptions& options, const UncertaintyProblem& problem) {
-  nlohmann::json inputs = nlohmann::json::object();
+Document sampling_document(const SamplingOptions& options, const LiftTable& lifts,
+                           const UncertaintyProblem& problem) {
+  Document d = options.lift.document(lifts);
+  d.add("lift", "", problem.nominal.name);
+  d.add("criterion", "", uncertainty_criterion_name(problem.criterion));
+  d.add("spec", "", options.spec);
+  d.add("samples", "", std::int64_t(problem.samples));
+  d.add("seed", "", std::to_string(problem.seed));  // up to 2^64 - 1: text, exact in every format
+  Group inputs;
   for (const UncertainInput& in : problem.inputs)
-    inputs[model_input_name(in.input)] = in.distribution.describe();
-  return {{"version", version()},        {"lift", problem.nominal.name},
-          {"model", options.lift.model}, {"criterion", uncertainty_criterion_name(problem.criterion)},
-          {"spec", options.spec},        {"samples", problem.samples},
-          {"seed", problem.seed},        {"inputs", inputs}};
-}
-
-std::string sampling_summary(const SamplingOptions& options, const UncertaintyProblem& problem) {
-  std::string text =
-      fmt::format("lift {} (model {}), criterion {}, {} samples, seed {}, spec {}\n", problem.nominal.name,
-                  options.lift.model, uncertainty_criterion_name(problem.criterion), problem.samples,
-                  problem.seed, options.spec);
-  for (const UncertainInput& in : problem.inputs) {
-    text += fmt::format("  {:<7} {}\n", model_input_name(in.input), in.distribution.describe());
-  }
-  return text;
+    inputs.entries.push_back({model_input_name(in.input), "", in.distribution.describe()});
+  d.add("inputs", "", inputs);
+  return d;
 }
 
 }  // namespace liftdyn::cli

@@ -5,11 +5,11 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "liftdyn/shiplift/uncertainty.hpp"
 #include "options.hpp"
+#include "output.hpp"
 
 namespace liftdyn::cli {
 
@@ -20,15 +20,15 @@ struct SamplingOptions {
   std::uint64_t seed = 0;
   std::string criterion = "static";
   int threads = 0;
-  /// Loads the lift and the spec and builds the problem (make_uncertainty_problem()).
-  UncertaintyProblem problem(double n_required) const;
+  /// Reads the spec and builds the problem (make_uncertainty_problem()) for the lift in `lifts`.
+  UncertaintyProblem problem(const LiftTable& lifts, double n_required) const;
 };
 
 void add_sampling_options(CLI::App* command, SamplingOptions& options);
 
-/// JSON keys version, lift, model, criterion, spec, samples, seed, inputs (parameter -> distribution text).
-nlohmann::json sampling_header(const SamplingOptions& options, const UncertaintyProblem& problem);
-/// The same as text lines for the table format.
-std::string sampling_summary(const SamplingOptions& options, const UncertaintyProblem& problem);
+/// The document every sampling command starts from: the lifts file, the model, `lift`, `criterion`,
+/// `spec`, `samples`, `seed` and `inputs` (parameter -> its distribution).
+Document sampling_document(const SamplingOptions& options, const LiftTable& lifts,
+                           const UncertaintyProblem& problem);
 
 }  // namespace liftdyn::cli

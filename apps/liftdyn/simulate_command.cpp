@@ -1,7 +1,6 @@
 #include <fmt/format.h>
 
 #include <cstdio>
-#include <stdexcept>
 
 #include "commands.hpp"
 #include "integrator_flags.hpp"
@@ -24,34 +23,47 @@ struct SimulateCommand {
 };
 
 void run(const SimulateCommand& command) {
-  const LiftRecord record = command.lift.load_lift();
+  const LiftTable lifts = command.lift.load();
+  const LiftRecord& record = lifts.find(command.lift.lift);
   const LiftParameters p = command.undamped ? record.parameters.undamped() : record.parameters;
   SimulationOptions options = command.simulation;
   options.integrator = command.integrator.options();
   const Simulation s =
       simulate(state_matrix(p, command.a, command.lift.variant()), initial_state(command.q0), options);
   if (s.summary.status == numerics::IntegrationStatus::kOverflow) {
-    throw std::runtime_error(fmt::format(
-        "simulate: the response diverges beyond the range of double ({}); use --stop-on-divergence or a "
-        "shorter --t-end",
-        s.summary.message));
+    throw CommandFailure(
+        fmt::format(
+            "simulate: the response diverges beyond the range of double ({}); use --stop-on-divergence "
+            "or a shorter --t-end",
+            s.summary.message),
+        kExitNumerical);
   }
   if (s.summary.failed()) {
-    throw std::runtime_error(fmt::format("simulate: {} integrator failed ({}): {}",
-                                         command.integrator.integrator, enum_name(s.summary.status),
-                                         s.summary.message));
+    throw CommandFailure(
+        fmt::format("simulate: the {} integrator gave up ({}): {}", command.integrator.integrator,
+                    enum_name(s.summary.status), s.summary.message),
+        kExitNumerical);
   }
   if (s.stopped_on_divergence) std::fprintf(stderr, "liftdyn: simulate: %s\n", s.summary.message.c_str());
-  TextTable table;
-  table.columns = {"t", "phi1", "phi2", "alpha", "theta", "y1", "y2", "y3"};
+  Document d = command.lift.document(lifts);
+  d.title = fmt::format("time response of {} at a = {} m", p.name, command.a);
+  d.add("lift", "", p.name);
+  d.add("a", "m", command.a);
+  d.add("damped", "", !command.undamped);
+  d.add("integrator", "", command.integrator.integrator);
+  d.add("integration_status", "", enum_name(s.summary.status));
+  d.add("steps", "", std::int64_t{s.summary.steps});
+  Table& table = d.add_table("trajectory");
+  table.columns = {{"t", "s"}};
+  for (int i = 0; i < kNumDof; ++i)
+    table.columns.push_back({enum_name(static_cast<Dof>(i)), i < static_cast<int>(Dof::kY1) ? "rad" : "m"});
   table.rows.reserve(s.t.size());
   for (std::size_t k = 0; k < s.t.size(); ++k) {
-    std::vector<std::string> row{format_number(s.t[k])};
-    for (int i = 0; i < kNumDof; ++i)
-      row.push_back(format_number(s.x[k](position_index(static_cast<Dof>(i)))));
-    table.rows.push_back(std::move(row));
+    std::vector<Value> row{s.t[k]};
+    for (int i = 0; i < kNumDof; ++i) row.push_back(number(s.x[k](position_index(static_cast<Dof>(i)))));
+    table.add_row(std::move(row));
   }
-  emit(command.format == "csv" ? render_csv(table) : render_table(table));
+  emit(d, parse_format(command.format));
 }
 
 }  // namespace
@@ -85,7 +97,7 @@ void register_simulate_command(CLI::App& app) {
         ->check(finite_number())
         ->capture_default_str();
   }
-  add_format_option(sub, command->format, {"table", "csv"});
+  add_format_option(sub, command->format, {"table", "csv", "json"});
   sub->callback([command] { run(*command); });
 }
 

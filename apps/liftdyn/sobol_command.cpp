@@ -46,72 +46,45 @@ std::vector<numerics::SobolBlockSums> unflatten(const std::vector<double>& flat,
   return blocks;
 }
 
-void print(const SobolCommand& command, const UncertaintyProblem& problem, const numerics::SobolResult& r) {
-  const std::vector<std::string> columns = {
-      "parameter", "S1", "S1_ci95_lower", "S1_ci95_upper", "ST", "ST_ci95_lower", "ST_ci95_upper"};
-  auto values = [&](std::size_t i) {
-    return std::vector<std::optional<double>>{r.first[i].estimate, r.first[i].lower, r.first[i].upper,
-                                              r.total[i].estimate, r.total[i].lower, r.total[i].upper};
-  };
-  if (command.format == "json") {
-    nlohmann::json out = sampling_header(command.sampling, problem);
-    out["units"] = {{"S1", "1"}, {"ST", "1"}, {"mean", "m"}, {"variance", "m^2"}};
-    out["bootstrap"] = command.bootstrap;
-    out["rows"] = r.rows;
-    out["excluded_rows"] = r.excluded;
-    out["model_evaluations"] = problem.samples * (problem.inputs.size() + 2);
-    out["mean"] = json_number(r.ok ? std::optional<double>(r.mean) : std::nullopt);
-    out["variance"] = json_number(r.ok ? std::optional<double>(r.variance) : std::nullopt);
-    out["status"] = r.ok ? "ok" : "no variance: fewer than 2 rows with a value, or a_cr constant";
-    nlohmann::json indices = nlohmann::json::array();
-    for (std::size_t i = 0; r.ok && i < problem.inputs.size(); ++i) {
-      nlohmann::json row = {{"parameter", model_input_name(problem.inputs[i].input)}};
-      const auto v = values(i);
-      for (std::size_t c = 0; c < v.size(); ++c) row[columns[c + 1]] = json_number(v[c]);
-      indices.push_back(row);
-    }
-    out["indices"] = indices;
-    emit(out.dump(2) + "\n");
-    return;
-  }
-  TextTable table;
-  table.columns = columns;
+void print(const SobolCommand& command, const LiftTable& lifts, const UncertaintyProblem& problem,
+           const numerics::SobolResult& r) {
+  Document d = sampling_document(command.sampling, lifts, problem);
+  d.title = fmt::format("Sobol indices of a_cr of {} (Saltelli 2010, Jansen)", problem.nominal.name);
+  d.add("bootstrap", "", std::int64_t{command.bootstrap});
+  d.add("bootstrap_blocks", "", std::int64_t(numerics::sobol_block_count(problem.samples)));
+  d.add("rows", "", std::int64_t(r.rows));
+  d.add("excluded_rows", "", std::int64_t(r.excluded));
+  d.add("model_evaluations", "", std::int64_t(problem.samples * (problem.inputs.size() + 2)));
+  d.add("mean", "m", r.ok ? number(r.mean) : Value());
+  d.add("variance", "m^2", r.ok ? number(r.variance) : Value());
+  d.add("status", "", r.ok ? "ok" : "no variance: fewer than 2 rows with a value, or a_cr constant");
+  Table& table = d.add_table("indices");
+  table.columns = {{"parameter", ""},      {"S1", "-"}, {"S1_ci95_lower", "-"},
+                   {"S1_ci95_upper", "-"}, {"ST", "-"}, {"ST_ci95_lower", "-"},
+                   {"ST_ci95_upper", "-"}};
   for (std::size_t i = 0; i < problem.inputs.size(); ++i) {
-    std::vector<std::string> cells = {model_input_name(problem.inputs[i].input)};
-    if (r.ok) {
-      for (const auto& v : values(i)) cells.push_back(format_number(v));
-    } else {
-      cells.resize(columns.size());
+    const std::string name = model_input_name(problem.inputs[i].input);
+    if (!r.ok) {
+      table.add_row({name, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr});
+      continue;
     }
-    table.rows.push_back(cells);
+    table.add_row({name, number(r.first[i].estimate), number(r.first[i].lower), number(r.first[i].upper),
+                   number(r.total[i].estimate), number(r.total[i].lower), number(r.total[i].upper)});
   }
-  if (command.format == "csv") {
-    emit(render_csv(table));
-    return;
-  }
-  std::string text = sampling_summary(command.sampling, problem);
-  text += fmt::format(
-      "Saltelli sampling: {} rows x {} model evaluations, {} excluded (no a_cr); {} bootstrap "
-      "replicates over {} blocks\n",
-      r.rows + r.excluded, problem.inputs.size() + 2, r.excluded, command.bootstrap,
-      numerics::sobol_block_count(problem.samples));
-  text += r.ok ? fmt::format("mean a_cr {} m, variance {} m^2\n\n", format_number(r.mean),
-                             format_number(r.variance))
-               : "no variance: the indices are undefined\n\n";
-  text += render_table(table);
-  text +=
-      "\nS1: first-order index (Saltelli 2010); ST: total index (Jansen); 95 % block-bootstrap intervals.\n";
-  emit(text);
+  d.notes = {
+      "S1: first-order index (Saltelli 2010); ST: total index (Jansen); 95 % block-bootstrap intervals."};
+  emit(d, parse_format(command.format));
 }
 
 void run(const SobolCommand& command) {
-  const UncertaintyProblem problem = command.sampling.problem(1.0);
+  const LiftTable lifts = command.sampling.lift.load();
+  const UncertaintyProblem problem = command.sampling.problem(lifts, 1.0);
   const numerics::SobolPlan plan = sobol_plan(problem, command.bootstrap);
   const auto [first, end] = rank_range(numerics::sobol_block_count(plan.samples));
   const std::vector<double> all =
       gather_values(flatten(run_sobol_blocks(problem, plan, first, end, command.sampling.threads)));
   if (!is_root_process()) return;
-  print(command, problem, numerics::sobol_indices(plan, unflatten(all, problem.inputs.size())));
+  print(command, lifts, problem, numerics::sobol_indices(plan, unflatten(all, problem.inputs.size())));
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include "commands.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "options.hpp"
-#include "output.hpp"
 
 namespace liftdyn::cli {
 namespace {
@@ -16,93 +15,61 @@ struct StabilityCommand {
 };
 
 void run(const StabilityCommand& command) {
-  const LiftRecord record = command.lift.load_lift();
+  const LiftTable lifts = command.lift.load();
+  const LiftRecord& record = lifts.find(command.lift.lift);
   const LiftParameters p = command.undamped ? record.parameters.undamped() : record.parameters;
   const SecondOrderSystem system = assemble_second_order(p, command.a, command.lift.variant());
   const StateMatrix A = state_matrix(system);
   const StabilityReport report = analyze_stability(A);
   const std::vector<Mode> modes = modal_table(A, system.M.diagonal());
 
-  if (command.format == "json") {
-    nlohmann::json eig = nlohmann::json::array();
-    for (int i = 0; i < kNumStates; ++i)
-      eig.push_back({report.eigenvalues(i).real(), report.eigenvalues(i).imag()});
-    nlohmann::json coefficients = nlohmann::json::array();
-    for (int i = 0; i <= kPolynomialDegree; ++i) coefficients.push_back(report.coefficients(i));
-    nlohmann::json hurwitz = nlohmann::json::array();
-    for (int k = 0; k < kPolynomialDegree - 1; ++k) {
-      const ScaledValue& d = report.hurwitz.delta[k];
-      hurwitz.push_back({{"k", k + 1},
-                         {"sign", d.sign},
-                         {"log10_abs", d.sign == 0 ? nlohmann::json(nullptr) : nlohmann::json(d.log10_abs)},
-                         {"value", json_number(d.value())},
-                         {"relative_uncertainty", json_number(report.hurwitz.relative_uncertainty[k])}});
-    }
-    nlohmann::json mode_rows = nlohmann::json::array();
-    for (const Mode& m : modes) {
-      mode_rows.push_back({{"eigenvalue", {m.eigenvalue.real(), m.eigenvalue.imag()}},
-                           {"natural_frequency", m.natural_frequency},
-                           {"damping_ratio", m.damping_ratio},
-                           {"dominant_dof", enum_name(m.dominant_dof)}});
-    }
-    nlohmann::json matrix = nlohmann::json::array();
-    for (int i = 0; i < kNumStates; ++i) {
-      nlohmann::json row = nlohmann::json::array();
-      for (int j = 0; j < kNumStates; ++j) row.push_back(A(i, j));
-      matrix.push_back(row);
-    }
-    const nlohmann::json out = {{"lift", p.name},
-                                {"a", command.a},
-                                {"model", command.lift.model},
-                                {"damped", !command.undamped},
-                                {"eigenvalues", eig},
-                                {"spectral_abscissa", report.spectral_abscissa},
-                                {"coefficients", coefficients},
-                                {"b14_determinant_mismatch", report.b14_determinant_mismatch},
-                                {"sign_changes", report.sign_changes},
-                                {"hurwitz_positive", report.hurwitz.all_positive},
-                                {"hurwitz_determinants", hurwitz},
-                                {"verdict", enum_name(report.verdict)},
-                                {"hurwitz_verdict", enum_name(report.hurwitz_verdict)},
-                                {"verdicts_agree", report.verdicts_agree},
-                                {"modes", mode_rows},
-                                {"state_matrix", matrix}};
-    emit(out.dump(2) + "\n");
-    return;
-  }
-  std::string text = fmt::format("lift {} at a = {} m, model {}, {}\n\n", p.name, format_number(command.a),
-                                 command.lift.model, command.undamped ? "undamped" : "damped");
-  TextTable mode_table;
-  mode_table.columns = {"mode", "re [1/s]", "im [1/s]", "omega_n [rad/s]", "zeta [-]", "dominant"};
+  Document d = command.lift.document(lifts);
+  d.title = fmt::format("stability of {} at a = {} m", p.name, command.a);
+  d.add("lift", "", p.name);
+  d.add("a", "m", command.a);
+  d.add("damped", "", !command.undamped);
+  NumberRows eigenvalues;
+  for (int i = 0; i < kNumStates; ++i)
+    eigenvalues.push_back({report.eigenvalues(i).real(), report.eigenvalues(i).imag()});
+  d.add("eigenvalues", "1/s", eigenvalues);
+  d.add("spectral_abscissa", "1/s", report.spectral_abscissa);
+  d.add("coefficients", "1/s^i",
+        Numbers(report.coefficients.data(), report.coefficients.data() + kPolynomialDegree + 1));
+  d.add("b14_determinant_mismatch", "-", report.b14_determinant_mismatch);
+  d.add("sign_changes", "", std::int64_t{report.sign_changes});
+  d.add("hurwitz_positive", "", report.hurwitz.all_positive);
+  d.add("verdict", "", enum_name(report.verdict));
+  d.add("hurwitz_verdict", "", enum_name(report.hurwitz_verdict));
+  d.add("verdicts_agree", "", report.verdicts_agree);
+  Table& modes_table = d.add_table("modes");
+  modes_table.columns = {{"mode", ""},           {"re", "1/s"},
+                         {"im", "1/s"},          {"natural_frequency", "rad/s"},
+                         {"damping_ratio", "-"}, {"dominant_dof", ""}};
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const Mode& m = modes[i];
-    mode_table.rows.push_back({std::to_string(i + 1), format_number(m.eigenvalue.real()),
-                               format_number(m.eigenvalue.imag()), format_number(m.natural_frequency),
-                               format_number(m.damping_ratio), enum_name(m.dominant_dof)});
+    modes_table.add_row({static_cast<std::int64_t>(i + 1), m.eigenvalue.real(), m.eigenvalue.imag(),
+                         m.natural_frequency, m.damping_ratio, enum_name(m.dominant_dof)});
   }
-  text += render_table(mode_table);
-  text +=
-      fmt::format("\nspectral abscissa max Re(lambda) = {} 1/s\n", format_number(report.spectral_abscissa));
-  TextTable poly;
-  poly.columns = {"i", "b_i", "Delta_i (sign)", "log10|Delta_i|"};
-  for (int i = 0; i <= kPolynomialDegree; ++i) {
-    std::string sign, magnitude;
-    if (i >= 1 && i <= kPolynomialDegree - 1) {
-      const ScaledValue& d = report.hurwitz.delta[i - 1];
-      sign = d.sign > 0 ? "+" : (d.sign < 0 ? "-" : "0");
-      magnitude = d.sign == 0 ? "" : fmt::format("{:.3f}", d.log10_abs);
-    }
-    poly.rows.push_back({std::to_string(i), format_number(report.coefficients(i)), sign, magnitude});
+  Table& hurwitz = d.add_table("hurwitz_determinants");
+  hurwitz.columns = {
+      {"k", ""}, {"sign", ""}, {"log10_abs", "-"}, {"value", "SI"}, {"relative_uncertainty", "-"}};
+  for (int k = 0; k < kPolynomialDegree - 1; ++k) {
+    const ScaledValue& delta = report.hurwitz.delta[k];
+    hurwitz.add_row({std::int64_t{k + 1}, std::int64_t{delta.sign},
+                     delta.sign == 0 ? Value(nullptr) : Value(delta.log10_abs), number(delta.value()),
+                     number(report.hurwitz.relative_uncertainty[k])});
   }
-  text += "\n" + render_table(poly);
-  text += fmt::format(
-      "\nDescartes sign changes: {}\nall Hurwitz determinants > 0: {}\nb14 vs det(-A): relative mismatch "
-      "{:.2e}\n"
-      "verdict: {} (eigenvalues); Routh-Hurwitz: {}{}\n",
-      report.sign_changes, report.hurwitz.all_positive ? "yes" : "no", report.b14_determinant_mismatch,
-      enum_name(report.verdict), enum_name(report.hurwitz_verdict),
-      report.verdicts_agree ? "" : "  (DISAGREE: the eigenvalue verdict is reported)");
-  emit(text);
+  NumberRows matrix;
+  for (int i = 0; i < kNumStates; ++i) {
+    matrix.emplace_back();
+    for (int j = 0; j < kNumStates; ++j) matrix.back().push_back(A(i, j));
+  }
+  d.add("state_matrix", "SI", matrix);
+  d.notes = {
+      "coefficients: b0..b14 of the monic characteristic polynomial, b_i in 1/s^i; the verdict is the "
+      "eigenvalues'" +
+      std::string(report.verdicts_agree ? "" : " (the Routh-Hurwitz verdict DISAGREES)")};
+  emit(d, parse_format(command.format));
 }
 
 }  // namespace
@@ -116,7 +83,7 @@ void register_stability_command(CLI::App& app) {
       ->required()
       ->check(positive_finite());
   sub->add_flag("--undamped", command->undamped, "set gamma1 = gamma2 = gamma3 = 0");
-  add_format_option(sub, command->format, {"table", "json"});
+  add_format_option(sub, command->format, {"table", "csv", "json"});
   sub->callback([command] { run(*command); });
 }
 

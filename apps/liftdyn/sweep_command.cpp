@@ -11,6 +11,7 @@
 #include "liftdyn/shiplift/sweep.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "progress.hpp"
 #include "threads_option.hpp"
 
 namespace liftdyn::cli {
@@ -97,7 +98,8 @@ std::vector<SweepRow> distributed_sweep(const LiftParameters& p, SweepOptions op
 }
 
 void run(const SweepCommand& command) {
-  const LiftParameters p = command.lift.load_lift().parameters;
+  const LiftTable lifts = command.lift.load();
+  const LiftParameters p = lifts.find(command.lift.lift).parameters;
   SweepOptions options;
   options.parameter = command.parameter;
   options.from = command.from;
@@ -106,44 +108,48 @@ void run(const SweepCommand& command) {
   for (const std::string& s : command.settings) options.fixed.push_back(parse_setting(s));
   options.variant = command.lift.variant();
   options.threads = command.threads;
+  Progress progress;
+  if (progress.enabled() && is_root_process())
+    options.progress = [&](std::size_t done, std::size_t total) { progress.count("sweep", done, total); };
   const std::vector<SweepRow> rows = distributed_sweep(p, options);
+  progress.clear();
   if (!is_root_process()) return;
 
-  const std::vector<std::string> columns = {
-      command.parameter, "a_cr_eq18",  "a_prime_eq23", "a_dprime_eq29", "a_cr_static", "a_cr_eigen",
-      "eta_eq24",        "eta_static", "xi_eq30",      "xi_static",     "K",           "R",
-      "status"};
-  auto values = [](const SweepRow& r) {
-    return std::vector<std::optional<double>>{
-        r.value,    r.a_cr_eq18,  r.a_prime_eq23, r.a_dprime_eq29, r.a_cr_static, r.a_cr_eigen,
-        r.eta_eq24, r.eta_static, r.xi_eq30,      r.xi_static,     r.K,           r.R};
-  };
-  if (command.format == "json") {
-    nlohmann::json out_rows = nlohmann::json::array();
-    for (const SweepRow& r : rows) {
-      nlohmann::json row = nlohmann::json::object();
-      const auto v = values(r);
-      for (std::size_t c = 0; c < v.size(); ++c) row[columns[c]] = json_number(v[c]);
-      row["status"] = r.status;
-      out_rows.push_back(row);
-    }
-    emit(nlohmann::json{{"lift", p.name},
-                        {"model", command.lift.model},
-                        {"parameter", command.parameter},
-                        {"rows", out_rows}}
-             .dump(2) +
-         "\n");
-    return;
-  }
-  TextTable table;
+  // The swept value first; the K and R actually used after the criteria, except the one swept (the
+  // first column already holds it).
+  std::vector<Column> columns = {
+      {command.parameter, is_parameter_name(command.parameter) ? parameter_unit(command.parameter) : "-"},
+      {"a_cr_eq18", "m"},
+      {"a_prime_eq23", "m"},
+      {"a_dprime_eq29", "m"},
+      {"a_cr_static", "m"},
+      {"a_cr_eigen", "m"},
+      {"eta_eq24", "-"},
+      {"eta_static", "-"},
+      {"xi_eq30", "-"},
+      {"xi_static", "-"}};
+  const bool K_column = command.parameter != "K", R_column = command.parameter != "R";
+  if (K_column) columns.push_back({"K", "N/m"});
+  if (R_column) columns.push_back({"R", "m"});
+  columns.push_back({"status", ""});
+
+  Document d = command.lift.document(lifts);
+  d.title = fmt::format("sweep of {} over {}", p.name, command.parameter);
+  d.add("lift", "", p.name);
+  d.add("parameter", "", command.parameter);
+  Table& table = d.add_table("rows");
   table.columns = columns;
   for (const SweepRow& r : rows) {
-    std::vector<std::string> cells;
-    for (const auto& v : values(r)) cells.push_back(format_number(v));
-    cells.push_back(r.status);
-    table.rows.push_back(cells);
+    std::vector<Value> row = {number(r.value),         number(r.a_cr_eq18),   number(r.a_prime_eq23),
+                              number(r.a_dprime_eq29), number(r.a_cr_static), number(r.a_cr_eigen),
+                              number(r.eta_eq24),      number(r.eta_static),  number(r.xi_eq30),
+                              number(r.xi_static)};
+    if (K_column) row.push_back(number(r.K));
+    if (R_column) row.push_back(number(r.R));
+    row.push_back(r.status);
+    table.add_row(std::move(row));
   }
-  emit(command.format == "csv" ? render_csv(table) : render_table(table));
+  emit(d, parse_format(command.format));
 }
 
 }  // namespace
@@ -159,7 +165,9 @@ void register_sweep_command(CLI::App& app) {
       ->required();
   sub->add_option("--from", command->from, "first value")->required();
   sub->add_option("--to", command->to, "last value, > from")->required();
-  sub->add_option("--steps", command->steps, "number of values, >= 2")->required();
+  sub->add_option("--steps", command->steps, "number of values, >= 2")
+      ->required()
+      ->check(integer_at_least(2));
   sub->add_option("--set", command->settings,
                   "NAME=VALUE set before the sweep (repeatable, applied in order)");
   add_threads_option(sub, command->threads);

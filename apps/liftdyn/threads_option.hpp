@@ -5,12 +5,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include "options.hpp"
+
 namespace liftdyn::cli {
 
 inline void add_threads_option(CLI::App* command, int& threads) {
   threads = 0;
-  command->add_option("--threads", threads, "threads (0 = all cores); the output does not depend on it")
-      ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--threads", threads,
+                   "threads, an integer >= 0 (0 = all cores); the output does not depend on it")
+      ->check(integer_at_least(0));
 }
 
 }  // namespace liftdyn::cli

@@ -6,3 +6,4 @@
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/optimal.hpp"
 #include "liftdyn/crane/pendulum.hpp"
+#include "liftdyn/crane/studies.hpp"

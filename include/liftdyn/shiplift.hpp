@@ -14,6 +14,7 @@
 #include "liftdyn/shiplift/integrator.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/lti_problem.hpp"
+#include "liftdyn/shiplift/modal_damping.hpp"
 #include "liftdyn/shiplift/model.hpp"
 #include "liftdyn/shiplift/root_locus.hpp"
 #include "liftdyn/shiplift/simulation.hpp"

@@ -1,5 +1,6 @@
 #include "liftdyn/shiplift/batch.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -67,6 +68,15 @@ BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& option
     });
   }
   return row;
+}
+
+std::optional<double> deviation_percent(const std::optional<double>& engine,
+                                        const std::optional<double>& published) {
+  if (!engine || !published || !std::isfinite(*engine) || !std::isfinite(*published) || *published == 0.0)
+    return std::nullopt;
+  const double percent = 100.0 * (*engine / *published - 1.0);
+  if (!std::isfinite(percent)) return std::nullopt;
+  return percent;
 }
 
 }  // namespace liftdyn

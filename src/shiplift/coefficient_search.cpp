@@ -11,6 +11,7 @@
 #include "liftdyn/numerics/grid.hpp"
 #include "liftdyn/numerics/parallel_for.hpp"
 #include "liftdyn/numerics/work_limits.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 
@@ -119,6 +120,18 @@ numerics::RootSearchResult b14_root(const LiftParameters& p, const CoefficientSe
   // numerics::find_largest_root() wants g < 0 on the stable side (large a, b14 > 0).
   return numerics::find_largest_root(
       [&](double a) { return -coefficients_at(p, a, options.variant)(kPolynomialDegree); }, search);
+}
+
+B14RootCheck b14_root_check(const LiftParameters& p, const CoefficientSearchOptions& options) {
+  B14RootCheck check;
+  check.root = b14_root(p, options);
+  if (check.root.status == numerics::RootStatus::kConverged) check.b14_zero = check.root.root;
+  CriticalDistanceOptions critical;
+  critical.variant = options.variant;
+  check.a_cr_static = a_cr_static(p, critical).value();
+  if (check.b14_zero && check.a_cr_static)
+    check.relative_difference = std::abs(*check.b14_zero - *check.a_cr_static) / *check.a_cr_static;
+  return check;
 }
 
 }  // namespace liftdyn

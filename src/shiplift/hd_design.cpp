@@ -119,6 +119,8 @@ HdDesign optimize_hd(const LiftParameters& base, const HdDesignOptions& options)
   HdDesign design;
   design.eq18 = minimize(base, HdCriterion::kEq18, options);
   design.exact = minimize(base, HdCriterion::kStatic, options);
+  // A failed search has no optimum to check (its H and d are NaN).
+  if (design.exact.summary.status == numerics::SearchStatus::kFailed) return design;
   CriticalDistanceOptions check;
   check.variant = options.variant;
   const CriticalDistance c = a_cr_static(hd_lift(base, design.exact.H, design.exact.d, options), check);

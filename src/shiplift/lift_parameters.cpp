@@ -15,37 +15,39 @@ struct RequiredField {
   const char* name;
   double LiftParameters::*member;
   Range range;
+  const char* unit;
 };
 
 struct OptionalField {
   const char* name;
   std::optional<double> LiftParameters::*member;
+  const char* unit;
 };
 
 constexpr RequiredField kRequiredFields[] = {
-    {"a0", &LiftParameters::a0, Range::kPositive},
-    {"L", &LiftParameters::L, Range::kPositive},
-    {"h", &LiftParameters::h, Range::kPositive},
-    {"m1", &LiftParameters::m1, Range::kPositive},
-    {"m2", &LiftParameters::m2, Range::kPositive},
-    {"J1", &LiftParameters::J1, Range::kPositive},
-    {"J2", &LiftParameters::J2, Range::kPositive},
-    {"J3", &LiftParameters::J3, Range::kPositive},
-    {"Js", &LiftParameters::Js, Range::kPositive},
-    {"Cs", &LiftParameters::Cs, Range::kPositive},
-    {"K", &LiftParameters::K, Range::kPositive},
-    {"C", &LiftParameters::C, Range::kPositive},
-    {"R", &LiftParameters::R, Range::kPositive},
-    {"t1", &LiftParameters::t1, Range::kNonNegative},
-    {"t2", &LiftParameters::t2, Range::kNonNegative},
-    {"gamma1", &LiftParameters::gamma1, Range::kNonNegative},
-    {"gamma2", &LiftParameters::gamma2, Range::kNonNegative},
-    {"gamma3", &LiftParameters::gamma3, Range::kNonNegative},
+    {"a0", &LiftParameters::a0, Range::kPositive, "m"},
+    {"L", &LiftParameters::L, Range::kPositive, "m"},
+    {"h", &LiftParameters::h, Range::kPositive, "m"},
+    {"m1", &LiftParameters::m1, Range::kPositive, "kg"},
+    {"m2", &LiftParameters::m2, Range::kPositive, "kg"},
+    {"J1", &LiftParameters::J1, Range::kPositive, "kg m^2"},
+    {"J2", &LiftParameters::J2, Range::kPositive, "kg m^2"},
+    {"J3", &LiftParameters::J3, Range::kPositive, "kg m^2"},
+    {"Js", &LiftParameters::Js, Range::kPositive, "kg m^2"},
+    {"Cs", &LiftParameters::Cs, Range::kPositive, "N m/rad"},
+    {"K", &LiftParameters::K, Range::kPositive, "N/m"},
+    {"C", &LiftParameters::C, Range::kPositive, "N m/rad"},
+    {"R", &LiftParameters::R, Range::kPositive, "m"},
+    {"t1", &LiftParameters::t1, Range::kNonNegative, "-"},
+    {"t2", &LiftParameters::t2, Range::kNonNegative, "-"},
+    {"gamma1", &LiftParameters::gamma1, Range::kNonNegative, "N m s/rad"},
+    {"gamma2", &LiftParameters::gamma2, Range::kNonNegative, "N m s/rad"},
+    {"gamma3", &LiftParameters::gamma3, Range::kNonNegative, "N s/m"},
 };
 
 constexpr OptionalField kOptionalFields[] = {
-    {"H", &LiftParameters::H}, {"B", &LiftParameters::B}, {"d", &LiftParameters::d},
-    {"N", &LiftParameters::N}, {"E", &LiftParameters::E},
+    {"H", &LiftParameters::H, "m"}, {"B", &LiftParameters::B, "m"},  {"d", &LiftParameters::d, "m"},
+    {"N", &LiftParameters::N, "-"}, {"E", &LiftParameters::E, "Pa"},
 };
 
 std::string format_value(double v) {
@@ -122,6 +124,23 @@ void set_parameter_value(LiftParameters& p, const std::string& field, double val
     }
   }
   throw std::invalid_argument("unknown parameter '" + field + "'");
+}
+
+const char* parameter_unit(const std::string& field) {
+  for (const auto& f : kRequiredFields) {
+    if (field == f.name) return f.unit;
+  }
+  for (const auto& f : kOptionalFields) {
+    if (field == f.name) return f.unit;
+  }
+  throw std::invalid_argument("unknown parameter '" + field + "'");
+}
+
+std::vector<std::string> parameter_names() {
+  std::vector<std::string> names;
+  for (const auto& f : kRequiredFields) names.emplace_back(f.name);
+  for (const auto& f : kOptionalFields) names.emplace_back(f.name);
+  return names;
 }
 
 bool is_parameter_name(const std::string& field) {

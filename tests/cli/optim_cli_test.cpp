@@ -13,10 +13,11 @@ using test::run_cli;
 
 std::string header(const std::string& csv) { return csv.substr(0, csv.find('\n')); }
 
-TEST(OptimCli, CoeffMinJsonIsAnArrayOfTheContractKeys) {
+TEST(OptimCli, CoeffMinJsonHoldsAnArrayOfTheContractKeys) {
   const auto r = run_cli("coeff-min --lift goupitan2 --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto doc = nlohmann::json::parse(r.out);
+  const auto& j = doc["minima"];
   ASSERT_TRUE(j.is_array());
   ASSERT_EQ(j.size(), 5u);
   for (std::size_t k = 0; k < 5; ++k) {
@@ -25,10 +26,10 @@ TEST(OptimCli, CoeffMinJsonIsAnArrayOfTheContractKeys) {
     EXPECT_TRUE(j[k]["argmin"].is_number());
   }
   EXPECT_LT(j[4]["min"].get<double>(), 0.0);  // b14 < 0 for small a: the lift is unstable there
-  EXPECT_NEAR(j[4]["root"].get<double>(), j[4]["a_cr_static"].get<double>(),
-              1e-9 * j[4]["root"].get<double>());
+  EXPECT_NEAR(doc["b14_root"].get<double>(), doc["a_cr_static"].get<double>(),
+              1e-9 * doc["b14_root"].get<double>());
   EXPECT_EQ(header(run_cli("coeff-min --lift GouPitan2 --a-min 5 --a-max 50 --format csv").out),
-            "i,min,argmin,scale,status");
+            "i,min,argmin,scale,status,evaluations");
 }
 
 TEST(OptimCli, CoeffCurveCsvHasOneRowPerStep) {
@@ -62,7 +63,9 @@ TEST(OptimCli, SweepCsvHeaderAndBytesDoNotDependOnThreads) {
   const auto invalid =
       run_cli("sweep --lift GouPitan2 --param K --from -1e7 --to 1e8 --steps 2 --format csv");
   ASSERT_EQ(invalid.exit_code, 0) << invalid.err;
-  EXPECT_NE(invalid.out.find("\n-10000000,,,,,,,,,,,,\"invalid: "), std::string::npos) << invalid.out;
+  // The swept K is the first column; the K column of the stiffness used is left out (one name, one column).
+  EXPECT_EQ(header(invalid.out).find(",K,"), std::string::npos) << header(invalid.out);
+  EXPECT_NE(invalid.out.find("\n-10000000,,,,,,,,,,,\"invalid: "), std::string::npos) << invalid.out;
   EXPECT_EQ(invalid.out.find("nan"), std::string::npos);
 }
 
@@ -85,7 +88,7 @@ TEST(OptimCli, BadInputGivesOneLineErrorAndNothingOnStdout) {
   test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 1 --to 1 --steps 3"),
                            "empty or inverted");
   test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 0 --to 1 --steps 1"),
-                           "steps must be >= 2");
+                           "--steps: must be an integer from 2");
   test::expect_clean_error(run_cli("sweep --lift GouPitan2 --param t2 --from 0 --to 1 --steps 3 --set C"),
                            "--set");
   test::expect_clean_error(run_cli("sweep --lift GaoBazhou --param H --from 100 --to 200 --steps 3"),
@@ -98,7 +101,8 @@ TEST(OptimCli, BadInputGivesOneLineErrorAndNothingOnStdout) {
   test::expect_clean_error(run_cli("optimize-hd --lift ShuiKou --d-max 0.3"), "Eq. (23)");
   test::expect_clean_error(run_cli("coeff-min --lift GouPitan2 --a-min 50 --a-max 10"), "empty or inverted");
   test::expect_clean_error(run_cli("coeff-min --lift GouPitan2 --a-min -1"), "--a-min");
-  test::expect_clean_error(run_cli("coeff-curve --lift GouPitan2 --steps 1"), "steps must be >= 2");
+  test::expect_clean_error(run_cli("coeff-curve --lift GouPitan2 --steps 1"),
+                           "--steps: must be an integer from 2");
   test::expect_clean_error(run_cli("root-locus --lift GouPitan2 --from 30 --to 10 --steps 5"),
                            "empty or inverted");
   test::expect_clean_error(run_cli("root-locus --lift GouPitan2 --from 10 --to 30 --steps 5 --threads -1"),

@@ -100,6 +100,17 @@ TEST(BatchCommand, TimeColumnsAreFilled) {
   EXPECT_TRUE(no_time["lifts"][0]["a_cr_time_damped"].is_null());
 }
 
+/// Everything `command` (a shell command line) prints on stdout.
+std::string read_command(const std::string& command) {
+  std::string text;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
+    pclose(pipe);
+  }
+  return text;
+}
+
 TEST(Progress, ShownOnStderrOnlyWhenItIsATerminal) {
   // util-linux `script` runs the program on a pseudo-terminal and copies what it prints.
   if (std::system("test -x /usr/bin/script") != 0) GTEST_SKIP() << "/usr/bin/script not available";
@@ -110,17 +121,38 @@ TEST(Progress, ShownOnStderrOnlyWhenItIsATerminal) {
   const std::string arguments = "critical --lift GouPitan2 --method time --integrator exact";
   const std::string command =
       "/usr/bin/script -qec '" + std::string(LIFTDYN_CLI) + " " + arguments + "' /dev/null";
-  std::string terminal;
-  if (FILE* pipe = popen(command.c_str(), "r")) {
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) terminal.append(buffer, n);
-    pclose(pipe);
-  }
+  const std::string terminal = read_command(command);
   EXPECT_NE(terminal.find("critical --method time: run 1"), std::string::npos) << terminal;
   EXPECT_NE(terminal.find("a_cr = 18.01"), std::string::npos) << terminal;
   const auto piped = run_cli(arguments);  // stderr redirected to a file: silent
   EXPECT_EQ(piped.exit_code, 0);
   EXPECT_TRUE(piped.err.empty()) << piped.err;
+}
+
+}  // namespace
+}  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(Progress, SweepAndBatchShowCountRateAndTimeLeftOnATerminalOnly) {
+  if (std::system("/usr/bin/script -qec true /dev/null >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "no pseudo-terminal can be opened here (or no /usr/bin/script)";
+  }
+  for (const std::string arguments :
+       {"sweep --lift GouPitan2 --param t2 --from 1 --to 5 --steps 2000 --format csv",
+        "batch --format csv"}) {
+    const std::string command =
+        "/usr/bin/script -qec '" + std::string(LIFTDYN_CLI) + " " + arguments + " >/dev/null' /dev/null";
+    const std::string terminal = read_command(command);
+    const std::string label = arguments.substr(0, arguments.find(' ')) + ": ";
+    EXPECT_NE(terminal.find(label), std::string::npos) << arguments << ": " << terminal;
+    EXPECT_NE(terminal.find("/s, about "), std::string::npos) << arguments << ": " << terminal;
+    EXPECT_NE(terminal.find(" s left)"), std::string::npos) << arguments << ": " << terminal;
+    const auto piped = run_cli(arguments);
+    EXPECT_EQ(piped.exit_code, 0);
+    EXPECT_TRUE(piped.err.empty()) << piped.err;
+  }
 }
 
 }  // namespace

@@ -6,7 +6,8 @@
   error    exit 2 or 3, nothing on stdout, one line on stderr that matches the case's `field`;
   result   exit 0 and output on stdout;
   rows     exit 0 with output, or exit 2/3 with every row printed (the reference row "ok");
-  error-or-result   either error or result.
+  error-or-result   either error or result, or the whole output then exit 3 with one line on stderr
+                    (a numerical failure reported after the result).
 
 A case marked `pending` needs another change (named) for its expectation; its failure is reported as
 XFAIL and does not fail the run. Usage: run_cases.py LIFTDYN [--group G] [--timeout S] [--jobs N].
@@ -115,8 +116,10 @@ def check(case, code, out, err):
     elif expect == "result":
         problems += result_problems()
     elif expect == "error-or-result":
+        # A third outcome: the whole output, then exit 3 with one line naming the numerical failure.
         e, r = error_problems(), result_problems()
-        if e and r:
+        reported = code == 3 and out and len(lines) == 1
+        if e and r and not reported:
             problems += [f"neither an error ({'; '.join(e)}) nor a result ({'; '.join(r)})"]
     elif expect == "rows":
         if code not in (0, 2, 3):

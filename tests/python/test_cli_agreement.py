@@ -60,7 +60,7 @@ def test_stability(cli_json, lifts, lift, a, undamped):
     assert [h["log10_abs"] for h in out["hurwitz_determinants"] if h["sign"]] == [
         x for x, sign in zip(s.hurwitz_log10_abs, s.hurwitz_sign) if sign]
     assert [(m.eigenvalue, m.natural_frequency, m.damping_ratio, m.dominant_dof) for m in s.modes] == [
-        (complex(*m["eigenvalue"]), m["natural_frequency"], m["damping_ratio"], m["dominant_dof"]) for m in out["modes"]]
+        (complex(m["re"], m["im"]), m["natural_frequency"], m["damping_ratio"], m["dominant_dof"]) for m in out["modes"]]
 
 
 @pytest.mark.parametrize("integrator", ["rk45", "cvode", "exact"])

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "support/test_utils.hpp"
@@ -64,6 +65,22 @@ TEST(Batch, PublishedADoublePrimeAndAPrimeAreReproducedByConstruction) {
     EXPECT_NEAR(row.a_dprime_eq29, record.published.at("a_dprime"), 0.005) << row.name;
     EXPECT_NEAR(*row.a_prime_eq23, record.published.at("a_prime"), 0.005) << row.name;
   }
+}
+
+}  // namespace
+}  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(Batch, DeviationIsFiniteOrEmptyForEveryInput) {
+  EXPECT_DOUBLE_EQ(*deviation_percent(18.24, 18.73), 100.0 * (18.24 / 18.73 - 1.0));
+  EXPECT_NEAR(*deviation_percent(18.24, 1e308), -100.0, 1e-12);  // 100 (x - p) / p would overflow
+  EXPECT_FALSE(deviation_percent(1e308, 1e-308).has_value());    // the ratio overflows
+  EXPECT_FALSE(deviation_percent(std::nullopt, 18.73).has_value());
+  EXPECT_FALSE(deviation_percent(18.24, std::nullopt).has_value());
+  EXPECT_FALSE(deviation_percent(18.24, 0.0).has_value());
+  EXPECT_FALSE(deviation_percent(std::numeric_limits<double>::infinity(), 18.73).has_value());
 }
 
 }  // namespace

@@ -171,3 +171,26 @@ TEST(CoefficientSearch, RejectsBadIntervals) {
 
 }  // namespace
 }  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(CoefficientSearch, B14RootCheckPairsTheRootWithTheStaticCriticalDistance) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    const B14RootCheck check = b14_root_check(record.parameters);
+    ASSERT_TRUE(check.b14_zero && check.a_cr_static && check.relative_difference) << record.parameters.name;
+    EXPECT_EQ(*check.b14_zero, b14_root(record.parameters).root);
+    EXPECT_EQ(*check.a_cr_static, a_cr_static(record.parameters).a_cr);
+    EXPECT_LT(*check.relative_difference, 1e-9) << record.parameters.name;
+  }
+  // No root of b14 on [a_min, a_max] below the critical distance: nothing to compare.
+  CoefficientSearchOptions above;
+  above.a_min = 30.0;
+  above.a_max = 40.0;
+  const B14RootCheck none = b14_root_check(test::goupitan(), above);
+  EXPECT_FALSE(none.b14_zero.has_value());
+  EXPECT_FALSE(none.relative_difference.has_value());
+}
+
+}  // namespace
+}  // namespace liftdyn

@@ -149,5 +149,32 @@ TEST(CriticalDistance, EigenFromTheStaticRootAgreesWithTheBracketingSearch) {
   EXPECT_THROW(a_cr_eigen(test::goupitan(), bad), std::invalid_argument);
 }
 
+TEST(CriticalMethod, DispatchIsTheDirectCallAndNamesRoundTrip) {
+  const LiftParameters p = test::goupitan();
+  EXPECT_EQ(critical_distance(p, CriticalMethod::kStatic).a_cr, a_cr_static(p).a_cr);
+  EXPECT_EQ(critical_distance(p, CriticalMethod::kEigen).a_cr, a_cr_eigen(p).a_cr);
+  const CriticalDistance eq18 = critical_distance(p, CriticalMethod::kEq18);
+  ASSERT_EQ(eq18.status, CriticalStatus::kFound);
+  EXPECT_EQ(eq18.a_cr, *a_cr_eq18(p));
+  EXPECT_EQ(eq18.evaluations, 0);
+  for (const CriticalMethod m :
+       {CriticalMethod::kEq18, CriticalMethod::kStatic, CriticalMethod::kEigen, CriticalMethod::kTime}) {
+    EXPECT_EQ(parse_enum<CriticalMethod>(enum_name(m)), m);
+  }
+  EXPECT_THROW(parse_enum<CriticalMethod>("magic"), std::invalid_argument);
+}
+
+TEST(CriticalMethod, Eq18WithoutARealValueIsAFailedStatusNotAnException) {
+  LiftParameters p = test::goupitan();
+  p.R = 10.0;  // with t1 = t2 = 0 and a large hoist radius the radicand of Eq. (18) is negative
+  p.t1 = 0.0;
+  p.t2 = 0.0;
+  ASSERT_FALSE(a_cr_eq18(p).has_value());
+  const CriticalDistance c = a_cr_eq18_result(p);
+  EXPECT_EQ(c.status, CriticalStatus::kFailed);
+  EXPECT_FALSE(c.value().has_value());
+  EXPECT_NE(c.message.find("no real value"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace liftdyn

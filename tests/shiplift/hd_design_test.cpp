@@ -143,3 +143,19 @@ TEST(HdDesign, GridDoesNotDependOnThreads) {
 
 }  // namespace
 }  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(HdDesign, ABoxWithoutAnyStaticOptimumIsAFailedStatusNotAnException) {
+  // With H up to 1e300 m every DIRECT sample has K ~ 1e-290 N/m by Eq. (32), where det S has no root:
+  // the exact search finds no finite value, and its (NaN) optimum must not be evaluated.
+  HdDesignOptions o;
+  o.box.H_max = 1e300;
+  const HdDesign design = optimize_hd(test::goupitan(), o);
+  EXPECT_EQ(design.exact.summary.status, numerics::SearchStatus::kFailed);
+  EXPECT_TRUE(std::isnan(design.a_cr_static_check));
+}
+
+}  // namespace
+}  // namespace liftdyn

@@ -78,3 +78,23 @@ TEST(LiftParameters, SloshingTermOfEq5) {
 
 }  // namespace
 }  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(LiftParameters, EveryNamedFieldHasAUnit) {
+  const std::vector<std::string> names = parameter_names();
+  EXPECT_EQ(names.size(), 23u);  // 18 required numeric columns + H, B, d, N, E
+  for (const std::string& name : names) {
+    EXPECT_TRUE(is_parameter_name(name)) << name;
+    EXPECT_FALSE(std::string(parameter_unit(name)).empty()) << name;
+  }
+  EXPECT_STREQ(parameter_unit("K"), "N/m");
+  EXPECT_STREQ(parameter_unit("J3"), "kg m^2");
+  EXPECT_STREQ(parameter_unit("t2"), "-");
+  EXPECT_STREQ(parameter_unit("gamma3"), "N s/m");
+  EXPECT_THROW((void)parameter_unit("Q"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace liftdyn

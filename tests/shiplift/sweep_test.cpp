@@ -153,3 +153,28 @@ TEST(Sweep, RejectsBadInput) {
 
 }  // namespace
 }  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(Sweep, ProgressCountsEveryPointOnceAndEndsAtTheTotal) {
+  SweepOptions o;
+  o.parameter = "t2";
+  o.from = 1.0;
+  o.to = 5.0;
+  o.steps = 9;
+  o.threads = 3;
+  std::vector<std::size_t> seen;
+  o.progress = [&](std::size_t done, std::size_t total) {
+    EXPECT_EQ(total, 9u);
+    seen.push_back(done);  // serialised by run_sweep: no lock needed here
+  };
+  const std::vector<SweepRow> rows = run_sweep(test::goupitan(), o);
+  ASSERT_EQ(seen.size(), 9u);
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], i + 1);
+  o.progress = nullptr;
+  EXPECT_EQ(run_sweep(test::goupitan(), o).size(), rows.size());
+}
+
+}  // namespace
+}  // namespace liftdyn

@@ -60,4 +60,9 @@ struct BatchRow {
 /// stages still run, so one bad row of a lifts file does not lose the others.
 BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& options = {});
 
+/// Relative deviation 100 (engine / published - 1) [%] of an engine value from a published one; empty
+/// when either is absent or not finite, the published value is 0, or the ratio overflows.
+std::optional<double> deviation_percent(const std::optional<double>& engine,
+                                        const std::optional<double>& published);
+
 }  // namespace liftdyn

@@ -109,4 +109,15 @@ std::optional<double> a_cr_static_closed_form(const LiftParameters& p,
 /// (paper 1: a_cr is where b14 = 0), refined by Brent (root_finding.hpp) to relative 1e-13.
 numerics::RootSearchResult b14_root(const LiftParameters& p, const CoefficientSearchOptions& options = {});
 
+/// Paper 1's claim that a_cr is where b14 = 0, checked: the root of b14(a) beside the root of
+/// det S(a) = 0 (a_cr_static(), the same model variant). Since b14 = det(-A) = det S / det M (file
+/// comment), the two agree to the root finders' tolerance.
+struct B14RootCheck {
+  numerics::RootSearchResult root;            ///< b14_root().
+  std::optional<double> b14_zero;             ///< root.root when it converged [m].
+  std::optional<double> a_cr_static;          ///< a_cr_static() when found [m].
+  std::optional<double> relative_difference;  ///< |b14_zero - a_cr_static| / a_cr_static [-] when both exist.
+};
+B14RootCheck b14_root_check(const LiftParameters& p, const CoefficientSearchOptions& options = {});
+
 }  // namespace liftdyn

@@ -87,6 +87,21 @@ struct TimeCriticalDistanceOptions {
 /// Uses the damping of `p` as given (pass p.undamped() for the undamped model). evaluations = runs.
 CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOptions& options = {});
 
+/// The four ways to a critical distance.
+enum class CriticalMethod {
+  kEq18,    ///< a_cr_eq18_result(): Eq. (18) as printed.
+  kStatic,  ///< a_cr_static(): det S(a) = 0.
+  kEigen,   ///< a_cr_eigen(): max Re(lambda) = 0.
+  kTime,    ///< a_cr_time(): the divergence bisection of paper 1, Sec. 4.
+};
+
+/// The critical distance by `method`: `matrix` configures kStatic and kEigen, `time` configures kTime.
+CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod method,
+                                   const CriticalDistanceOptions& matrix,
+                                   const TimeCriticalDistanceOptions& time);
+/// The same with the default options of each method.
+CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod method);
+
 }  // namespace liftdyn
 
 namespace liftdyn {
@@ -99,6 +114,15 @@ struct EnumNames<CriticalStatus> {
                                        std::pair{CriticalStatus::kNoCrossing, "no-crossing"},
                                        std::pair{CriticalStatus::kUnstableAtMaximum, "unstable-at-maximum"},
                                        std::pair{CriticalStatus::kFailed, "failed"}};
+};
+
+/// Names of CriticalMethod (enum_names.hpp): the values of `critical --method`.
+template <>
+struct EnumNames<CriticalMethod> {
+  static constexpr const char* kWhat = "critical-distance method";
+  static constexpr std::array kEntries{
+      std::pair{CriticalMethod::kEq18, "eq18"}, std::pair{CriticalMethod::kStatic, "static"},
+      std::pair{CriticalMethod::kEigen, "eigen"}, std::pair{CriticalMethod::kTime, "time"}};
 };
 
 }  // namespace liftdyn

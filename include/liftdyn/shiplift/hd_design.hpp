@@ -8,6 +8,7 @@
 /// the active bounds are reported from the gradient at the optimum.
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -90,7 +91,8 @@ struct HdOptimum {
 struct HdDesign {
   HdOptimum eq18;
   HdOptimum exact;
-  double a_cr_static_check = 0.0;  ///< a_cr_static() at the exact optimum [m].
+  /// a_cr_static() at the exact optimum [m]; NaN when the exact search failed or a_cr_static finds none.
+  double a_cr_static_check = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Minimises a(H, d) over options.box for Eq. (18) and for the static criterion. Throws

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace liftdyn {
 
@@ -70,5 +71,10 @@ double parameter_value(const LiftParameters& p, const std::string& field);
 void set_parameter_value(LiftParameters& p, const std::string& field, double value);
 /// True when `field` names a numeric field of LiftParameters.
 bool is_parameter_name(const std::string& field);
+/// SI unit of a named numeric field ("m", "N/m", "kg m^2", "-" for ratios and counts); throws
+/// std::invalid_argument for an unknown name.
+const char* parameter_unit(const std::string& field);
+/// Names of the numeric fields: the required ones in the lifts file's order, then H, B, d, N, E.
+std::vector<std::string> parameter_names();
 
 }  // namespace liftdyn

@@ -1,0 +1,75 @@
+/// `liftdyn lifts check FILE`: reads a lifts file as every command does and prints what the engine
+/// reads from it (every numeric field with its unit, the published values, the source), or the one
+/// error that makes the file unusable.
+
+#include <fmt/format.h>
+
+#include <set>
+
+#include "commands.hpp"
+#include "options.hpp"
+
+namespace liftdyn::cli {
+namespace {
+
+struct LiftsCheckCommand {
+  LiftsFileOptions lifts;
+  std::string format;
+};
+
+void run_check(const LiftsCheckCommand& command) {
+  const LiftTable lifts = command.lifts.load();
+  Document d = command.lifts.document(lifts);
+  d.title = fmt::format("{}: {} lift(s), every value as the engine reads it", lifts.file, lifts.lifts.size());
+  d.add("lift_count", "", static_cast<std::int64_t>(lifts.lifts.size()));
+  std::set<std::string> published;
+  for (const LiftRecord& r : lifts.lifts) {
+    for (const auto& entry : r.published) published.insert(entry.first);
+  }
+  Table& table = d.add_table("lifts");
+  table.columns = {{"name", ""}, {"line", ""}};
+  const std::vector<std::string> names = parameter_names();
+  for (const std::string& name : names) table.columns.push_back({name, parameter_unit(name)});
+  for (const std::string& key : published) table.columns.push_back({"pub_" + key, ""});
+  table.columns.push_back({"source", ""});
+  for (const LiftRecord& r : lifts.lifts) {
+    std::vector<Value> row{r.parameters.name, std::int64_t{r.line}};
+    for (const std::string& name : names) {
+      const bool present = is_parameter_name(name);
+      try {
+        row.push_back(present ? number(parameter_value(r.parameters, name)) : Value(nullptr));
+      } catch (const std::invalid_argument&) {  // an optional field the row leaves empty
+        row.push_back(nullptr);
+      }
+    }
+    for (const std::string& key : published) {
+      const auto it = r.published.find(key);
+      row.push_back(it == r.published.end() ? Value(nullptr) : number(it->second));
+    }
+    row.push_back(r.source);
+    table.add_row(std::move(row));
+  }
+  d.notes = {
+      "the file is valid: every command reads these values (an empty cell: an optional column left "
+      "empty)"};
+  emit(d, parse_format(command.format));
+}
+
+}  // namespace
+
+void register_lifts_command(CLI::App& app) {
+  CLI::App* lifts = app.add_subcommand("lifts", "lifts files: check one before using it");
+  lifts->require_subcommand(1);
+  auto check = std::make_shared<LiftsCheckCommand>();
+  CLI::App* sub = lifts->add_subcommand(
+      "check",
+      "validate a lifts file (data/lift_template.csv shows the columns) and print what the engine reads");
+  sub->add_option("FILE", check->lifts.lifts_file, "the lifts file")->required();
+  sub->add_option("--damping-ratio", check->lifts.damping_ratio,
+                  "replace the gammas by modal damping of this ratio [-], >= 0 (as every lift command)")
+      ->check(non_negative_finite());
+  add_format_option(sub, check->format, {"table", "csv", "json"});
+  sub->callback([check] { run_check(*check); });
+}
+
+}  // namespace liftdyn::cli
