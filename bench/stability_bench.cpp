@@ -19,7 +19,7 @@ void BM_AssembleAndDecide(benchmark::State& state) {
   double a = p.a0;
   for (auto _ : state) {
     const liftdyn::StateMatrix A = liftdyn::state_matrix(p, a);
-    const liftdyn::Verdict v = liftdyn::spectral_verdict(liftdyn::eigenvalues(A));
+    const liftdyn::Verdict v = liftdyn::spectral_verdict(A);
     benchmark::DoNotOptimize(v);
   }
 }

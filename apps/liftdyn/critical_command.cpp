@@ -43,9 +43,10 @@ void run(const CriticalCommand& command) {
   d.title = fmt::format("critical distance of {} by {}", p.name, enum_name(method));
   d.add("lift", "", p.name);
   d.add("method", "", enum_name(method));
-  d.add("damped", "", !command.undamped);
+  d.add("damped", "", p.damped());
   d.add("a_cr", "m", number(c.value()));
   d.add("status", "", enum_name(c.status));
+  d.add("marginal", "", c.marginal);
   d.add("evaluations", "", std::int64_t{c.evaluations});
   d.add("integrator", "",
         method == CriticalMethod::kTime ? Value(command.integrator.integrator) : Value(nullptr));

@@ -14,7 +14,7 @@ struct IntegratorFlags {
   std::string integrator;
   double rtol = numerics::Rk45Options{}.rtol;  ///< RK45 and CVODE relative tolerance (their Options structs)
   double atol = numerics::Rk45Options{}.atol;  ///< RK45 and CVODE absolute tolerance
-  std::string cvode_method = "bdf";
+  std::string cvode_method = enum_name(CvodeOptions{}.method);
 
   /// The library options these flags select.
   IntegratorOptions options() const;

@@ -27,11 +27,13 @@ void run(const StabilityCommand& command) {
   d.title = fmt::format("stability of {} at a = {} m", p.name, command.a);
   d.add("lift", "", p.name);
   d.add("a", "m", command.a);
-  d.add("damped", "", !command.undamped);
+  d.add("damped", "", p.damped());
   NumberRows eigenvalues;
   for (int i = 0; i < kNumStates; ++i)
     eigenvalues.push_back({report.eigenvalues(i).real(), report.eigenvalues(i).imag()});
   d.add("eigenvalues", "1/s", eigenvalues);
+  d.add("eigenvalue_error_bounds", "1/s",
+        Numbers(report.eigenvalue_error_bounds.data(), report.eigenvalue_error_bounds.data() + kNumStates));
   d.add("spectral_abscissa", "1/s", report.spectral_abscissa);
   d.add("coefficients", "1/s^i",
         Numbers(report.coefficients.data(), report.coefficients.data() + kPolynomialDegree + 1));
@@ -40,6 +42,7 @@ void run(const StabilityCommand& command) {
   d.add("hurwitz_positive", "", report.hurwitz.all_positive);
   d.add("verdict", "", enum_name(report.verdict));
   d.add("hurwitz_verdict", "", enum_name(report.hurwitz_verdict));
+  d.add("hurwitz_resolved", "", report.hurwitz_resolved);
   d.add("verdicts_agree", "", report.verdicts_agree);
   Table& modes_table = d.add_table("modes");
   modes_table.columns = {{"mode", ""},           {"re", "1/s"},

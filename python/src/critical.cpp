@@ -146,7 +146,7 @@ void bind_critical(py::module_& m) {
       py::arg("p"), py::kw_only(), py::arg("integrator") = "rk45", py::arg("undamped") = false,
       py::arg("model") = "eq12", py::arg("tolerance") = 1e-3, py::arg("t_end") = kPaperSimulationTime,
       py::arg("growth_factor") = 2.0, py::arg("rtol") = Rk45Options{}.rtol,
-      py::arg("atol") = Rk45Options{}.atol, py::arg("cvode_method") = "bdf",
+      py::arg("atol") = Rk45Options{}.atol, py::arg("cvode_method") = enum_name(CvodeOptions{}.method),
       py::arg("step") = ExactPropagatorOptions{}.step,
       "Time-domain a_cr [m] of paper 1, Sec. 4: the smallest a whose run from alpha0 = 0.24 deg, theta0 = "
       "0.2 deg does not diverge in t_end [s], bisected to `tolerance` [m]. integrator: 'rk45', 'cvode' or "

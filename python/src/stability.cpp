@@ -38,7 +38,7 @@ double design_spectral_abscissa(const LiftParameters& p, double a, ModelVariant 
 }
 
 bool design_stable(const LiftParameters& p, double a, ModelVariant variant) {
-  return spectral_verdict(eigenvalues(state_matrix(p, a, variant))) == Verdict::kStable;
+  return spectral_verdict(state_matrix(p, a, variant)) == Verdict::kStable;
 }
 
 void bind_stability(py::module_& m) {

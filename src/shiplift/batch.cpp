@@ -49,8 +49,7 @@ BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& option
     if (const auto a = row.a_cr_eigen.value()) row.n_eigen = safety_factor(p.a0, *a);
   });
   attempt(row, "verdict at a0", [&] {
-    row.stable_at_a0 =
-        spectral_verdict(eigenvalues(state_matrix(p, p.a0, options.variant))) == Verdict::kStable;
+    row.stable_at_a0 = spectral_verdict(state_matrix(p, p.a0, options.variant)) == Verdict::kStable;
   });
   if (options.time_domain) {
     TimeCriticalDistanceOptions time;

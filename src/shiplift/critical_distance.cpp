@@ -47,8 +47,15 @@ CriticalDistance from_search(const numerics::RootSearchResult& r, const numerics
 
 }  // namespace
 
+void CriticalDistanceOptions::validate() const {
+  search.validate();
+  if (eigen_probes < 1)
+    throw std::invalid_argument(fmt::format("eigen_probes must be >= 1, got {}", eigen_probes));
+}
+
 CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOptions& options) {
   p.validate();
+  options.validate();
   const numerics::RootSearchOptions& o = options.search;
   const StaticCriticalDistance s = static_critical_distance(model_inputs(p), o.a_min, o.a_max);
   CriticalDistance c;
@@ -79,6 +86,7 @@ CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOpti
 
 CriticalDistance a_cr_static_search(const LiftParameters& p, const CriticalDistanceOptions& options) {
   p.validate();
+  options.validate();
   // g < 0 where det S > 0 (stable side, large a): the sign convention of find_largest_root().
   auto g = [&](double a) { return -assemble_second_order(p, a, options.variant).S.determinant(); };
   return from_search(numerics::find_largest_root(g, options.search), options.search, "det S(a) = 0");
@@ -86,52 +94,72 @@ CriticalDistance a_cr_static_search(const LiftParameters& p, const CriticalDista
 
 namespace {
 
-/// The spectral abscissa, less the marginal band for the undamped model: < 0 where A(a) is stable.
-double stability_margin(const LiftParameters& p, double a, ModelVariant variant, bool undamped) {
-  const ComplexStateVector lambda = eigenvalues(state_matrix(p, a, variant));
-  const double sigma = spectral_abscissa(lambda);
-  // The stable undamped model is marginal: accept Re <= tol, the band of spectral_verdict().
-  return undamped ? sigma - marginal_band(lambda) : sigma;
+/// max_i (Re lambda_i + side bound_i) of A(a), bound_i = eigenvalue_error_bounds(): with side = +1 it
+/// is < 0 exactly where spectral_verdict() says stable; with side = -1, < 0 where it says stable or
+/// marginal (no eigenvalue certainly in the right half-plane).
+double certified_abscissa(const LiftParameters& p, double a, ModelVariant variant, double side) {
+  const StateMatrix A = state_matrix(p, a, variant);
+  const ComplexStateVector lambda = eigenvalues(A);
+  return (lambda.real() + side * eigenvalue_error_bounds(A, lambda)).maxCoeff();
 }
 
-bool is_undamped(const LiftParameters& p) { return p.gamma1 == 0.0 && p.gamma2 == 0.0 && p.gamma3 == 0.0; }
-
-const char* eigen_criterion(bool undamped) {
-  return undamped ? "max Re(lambda) <= tol (undamped)" : "max Re(lambda) = 0";
-}
+constexpr const char* kStableCriterion = "max Re(lambda) + bound = 0";
+constexpr const char* kMarginalCriterion =
+    "max Re(lambda) - bound = 0 (marginal: some mode undamped, never asymptotically stable)";
 
 }  // namespace
 
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options) {
   p.validate();
-  if (options.eigen_probes < 1) {
-    throw std::invalid_argument(fmt::format("eigen_probes must be >= 1, got {}", options.eigen_probes));
-  }
+  options.validate();
   const double a_max = options.search.a_max;
   const StaticCriticalDistance s = static_critical_distance(model_inputs(p), options.search.a_min, a_max);
   if (s.status != CriticalStatus::kFound) return a_cr_eigen_search(p, options);
-  const bool undamped = is_undamped(p);
+  // Certified stable at every probe above a_s (a_max the last), else a flutter crossing or a marginal
+  // model: the whole search.
   const double ratio = std::pow(a_max / s.a_cr, 1.0 / options.eigen_probes);
-  for (int k = 1; k <= options.eigen_probes; ++k) {
+  double a_first = a_max, g_first = 0.0;
+  for (int k = options.eigen_probes; k >= 1; --k) {
     const double a = k == options.eigen_probes ? a_max : s.a_cr * std::pow(ratio, k);
-    const double margin = stability_margin(p, a, options.variant, undamped);
-    if (!(margin < 0.0)) return a_cr_eigen_search(p, options);  // not stable above a_s: search it all
+    const double g = certified_abscissa(p, a, options.variant, 1.0);
+    if (!(g < 0.0)) return a_cr_eigen_search(p, options);
+    a_first = a;
+    g_first = g;
   }
+  // Below a_s a real eigenvalue is positive (det S < 0); the verdict turns stable where that
+  // eigenvalue's |Re| exceeds its error bound, within rounding above a_s: Brent on [a_s, a_first].
   CriticalDistance c;
   c.status = CriticalStatus::kFound;
+  c.evaluations = options.eigen_probes + 1;
+  const double g_static = certified_abscissa(p, s.a_cr, options.variant, 1.0);
   c.a_cr = s.a_cr;
-  c.evaluations = options.eigen_probes;
-  c.message = fmt::format("{}: a_cr = {:.6f} m (the root of det S = 0; stable at {} probes up to {:g} m)",
-                          eigen_criterion(undamped), s.a_cr, options.eigen_probes, a_max);
+  if (g_static > 0.0) {
+    const numerics::RootSearchResult r = numerics::brent(
+        [&](double a) { return certified_abscissa(p, a, options.variant, 1.0); }, s.a_cr, a_first, g_static,
+        g_first, options.search.relative_tolerance, options.search.max_iterations);
+    c.evaluations += r.evaluations;
+    if (r.status != numerics::RootStatus::kConverged) return from_search(r, options.search, kStableCriterion);
+    c.a_cr = r.upper;  // the stable end of the final bracket: stable_at_a0 holds for every a0 > a_cr
+  }
+  c.message = fmt::format(
+      "{}: a_cr = {:.6f} m ({:.1e} relative above the root of det S = 0; stable at {} probes up to {:g} m)",
+      kStableCriterion, c.a_cr, c.a_cr / s.a_cr - 1.0, options.eigen_probes, a_max);
   return c;
 }
 
 CriticalDistance a_cr_eigen_search(const LiftParameters& p, const CriticalDistanceOptions& options) {
   p.validate();
-  const bool undamped = is_undamped(p);
-  auto g = [&](double a) { return stability_margin(p, a, options.variant, undamped); };
-  return from_search(numerics::find_largest_root(g, options.search), options.search,
-                     eigen_criterion(undamped));
+  options.validate();
+  const Verdict at_max = spectral_verdict(state_matrix(p, options.search.a_max, options.variant));
+  const bool marginal = at_max == Verdict::kMarginal;
+  const double side = marginal ? -1.0 : 1.0;
+  CriticalDistance c = from_search(
+      numerics::find_largest_root([&](double a) { return certified_abscissa(p, a, options.variant, side); },
+                                  options.search),
+      options.search, marginal ? kMarginalCriterion : kStableCriterion);
+  c.marginal = marginal;
+  ++c.evaluations;
+  return c;
 }
 
 CriticalDistance a_cr_eq18_result(const LiftParameters& p) {

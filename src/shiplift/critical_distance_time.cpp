@@ -2,13 +2,20 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "liftdyn/shiplift/critical_distance.hpp"
 
 namespace liftdyn {
 
+void TimeCriticalDistanceOptions::validate() const {
+  bisection.validate();
+  if (!x0.allFinite()) throw std::invalid_argument("time-domain critical distance: x0 must be finite");
+}
+
 CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOptions& options) {
   p.validate();
+  options.validate();
   // The bracket search starts at a0 when it lies in [a_min, a_max] and at the nearer end otherwise
   // (a lift built with a0 = 1001 m is still searched, from a_max down).
   const double a_start = std::clamp(p.a0, options.bisection.a_min, options.bisection.a_max);
@@ -30,6 +37,7 @@ CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOp
       c.status = CriticalStatus::kUnstableAtMaximum;
       break;
     case BisectionStatus::kFailed:
+    case BisectionStatus::kMaxRuns:
       c.status = CriticalStatus::kFailed;
       break;
   }

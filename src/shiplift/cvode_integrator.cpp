@@ -25,7 +25,7 @@ void CvodeOptions::validate() const {
   if (!(initial_step >= 0.0) || !std::isfinite(initial_step))
     fail("initial_step must be finite and >= 0", initial_step);
   if (!(min_step >= 0.0) || !std::isfinite(min_step)) fail("min_step must be finite and >= 0", min_step);
-  if (!(max_step >= 0.0) || !std::isfinite(max_step)) fail("max_step must be finite and >= 0", max_step);
+  if (!(max_step > 0.0)) fail("max_step must be > 0 (infinity: no limit)", max_step);
   if (max_order < 0) fail("max_order must be >= 0", max_order);
 }
 
@@ -207,7 +207,7 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
     return setup_failed("CVodeSetInitStep", flag);
   if (options.min_step > 0.0 && (flag = CVodeSetMinStep(memory, options.min_step)) != CV_SUCCESS)
     return setup_failed("CVodeSetMinStep", flag);
-  if (options.max_step > 0.0 && (flag = CVodeSetMaxStep(memory, options.max_step)) != CV_SUCCESS)
+  if (std::isfinite(options.max_step) && (flag = CVodeSetMaxStep(memory, options.max_step)) != CV_SUCCESS)
     return setup_failed("CVodeSetMaxStep", flag);
   if (options.max_order > 0 && (flag = CVodeSetMaxOrd(memory, options.max_order)) != CV_SUCCESS)
     return setup_failed("CVodeSetMaxOrd", flag);

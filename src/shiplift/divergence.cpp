@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -60,17 +61,27 @@ DivergenceRun classify_run(const StateMatrix& A, const StateVector& x0, const Di
   return run;
 }
 
+void DivergenceBisectionOptions::validate() const {
+  if (!std::isfinite(tolerance) || !(tolerance > 0.0))
+    throw std::invalid_argument(
+        fmt::format("time-domain bisection: tolerance must be finite and > 0, got {}", tolerance));
+  if (!(a_min > 0.0) || !(a_max > a_min) || !std::isfinite(a_max))
+    throw std::invalid_argument(
+        fmt::format("time-domain bisection: need 0 < a_min < a_max < inf, got [{}, {}]", a_min, a_max));
+  if (!(max_runs > 0))
+    throw std::invalid_argument(fmt::format("time-domain bisection: max_runs must be > 0, got {}", max_runs));
+  rule.validate();
+  integrator.validate();
+}
+
 DivergenceBisection bisect_divergence(const std::function<StateMatrix(double a)>& state_matrix_at,
                                       const StateVector& x0, double a_start,
                                       const DivergenceBisectionOptions& options) {
-  if (!std::isfinite(options.tolerance) || !(options.tolerance > 0.0))
-    throw std::invalid_argument(fmt::format("tolerance must be finite and > 0, got {}", options.tolerance));
-  if (!(options.a_min > 0.0) || !(options.a_max > options.a_min) || !std::isfinite(options.a_max))
-    throw std::invalid_argument(
-        fmt::format("need 0 < a_min < a_max < inf, got [{}, {}]", options.a_min, options.a_max));
+  options.validate();
   if (!std::isfinite(a_start) || !(a_start >= options.a_min && a_start <= options.a_max))
-    throw std::invalid_argument(fmt::format("a_start must lie in [a_min, a_max], got {}", a_start));
-  options.rule.validate();
+    throw std::invalid_argument(
+        fmt::format("time-domain bisection: the start a = {} m must lie in [a_min, a_max] = [{}, {}] m",
+                    a_start, options.a_min, options.a_max));
 
   DivergenceBisection result;
   double a_diverging = 0.0;
@@ -114,16 +125,29 @@ DivergenceBisection bisect_divergence(const std::function<StateMatrix(double a)>
     return fail(BisectionStatus::kNoDivergence,
                 fmt::format("no run diverges down to a_min = {} m", options.a_min));
 
-  while (a_stable - a_diverging > options.tolerance) {
+  // The narrowest bracket double resolves at a_stable: 4 ulp (a_stable only shrinks from here on).
+  const double resolution =
+      4.0 * (std::nextafter(a_stable, std::numeric_limits<double>::infinity()) - a_stable);
+  result.tolerance = std::max(options.tolerance, resolution);
+  const std::string clamped =
+      result.tolerance > options.tolerance
+          ? fmt::format("; tolerance {:g} m is below what double resolves at a = {:g} m, clamped to {:g} m",
+                        options.tolerance, a_stable, result.tolerance)
+          : std::string();
+  while (a_stable - a_diverging > result.tolerance) {
+    if (result.runs >= options.max_runs)
+      return fail(BisectionStatus::kMaxRuns,
+                  fmt::format("{} runs made, bracket [{}, {}] m still wider than {:g} m{}", result.runs,
+                              a_diverging, a_stable, result.tolerance, clamped));
     diverges(0.5 * (a_diverging + a_stable));
     if (!failure.empty()) return fail(BisectionStatus::kFailed, failure);
   }
   result.status = BisectionStatus::kFound;
   result.a_cr = a_stable;
   result.a_diverging = a_diverging;
-  result.message =
-      fmt::format("a_cr = {:.4f} m: diverging at {:.4f} m, not at {:.4f} m ({} runs of {} s, {})", a_stable,
-                  a_diverging, a_stable, result.runs, options.rule.t_end, enum_name(options.integrator.kind));
+  result.message = fmt::format(
+      "a_cr = {:.4f} m: diverging at {:.4f} m, not at {:.4f} m ({} runs of {} s, {}){}", a_stable,
+      a_diverging, a_stable, result.runs, options.rule.t_end, enum_name(options.integrator.kind), clamped);
   return result;
 }
 

@@ -76,7 +76,7 @@ std::array<int, n> assign(const CostMatrix& cost) {
   return column;
 }
 
-/// +1 / -1 outside the marginal band of spectral_verdict(), 0 inside it.
+/// +1 / -1 outside the band kMarginalRelativeTolerance |lambda| around Re = 0, 0 inside it.
 int real_sign(const std::complex<double>& lambda) {
   const double tol = kMarginalRelativeTolerance * std::max(1.0, std::abs(lambda));
   if (lambda.real() > tol) return 1;

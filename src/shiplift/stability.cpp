@@ -208,16 +208,49 @@ HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b,
   return h;
 }
 
-double marginal_band(const ComplexStateVector& lambda) {
-  return kMarginalRelativeTolerance * std::max(1.0, lambda.cwiseAbs().maxCoeff());
+StateVector eigenvalue_error_bounds(const StateMatrix& A, const ComplexStateVector& lambda) {
+  if (!A.allFinite())
+    throw std::invalid_argument("eigenvalue error bounds: the state matrix has non-finite entries");
+  StateMatrix B = A;
+  balance_in_place(B);  // a diagonal similarity: eigenvalues unchanged, condition numbers of B's vectors
+  Eigen::EigenSolver<StateMatrix> solver(B, /*computeEigenvectors=*/true);
+  using ComplexMatrix = Eigen::Matrix<std::complex<double>, kNumStates, kNumStates>;
+  const ComplexMatrix V = solver.eigenvectors();
+  const Eigen::PartialPivLU<ComplexMatrix> lu(V);
+  const ComplexMatrix W = lu.inverse();  // rows: left eigenvectors y_i^H with y_i^H x_i = 1
+  constexpr double u = 0.5 * std::numeric_limits<double>::epsilon();
+  const double backward_error = kNumStates * u * B.norm();
+  StateVector solver_bounds;
+  for (int i = 0; i < kNumStates; ++i) {
+    const double condition = V.col(i).norm() * W.row(i).norm();  // 1 / s_i
+    solver_bounds(i) =
+        std::isfinite(condition) ? backward_error * condition : std::numeric_limits<double>::infinity();
+  }
+  // lambda may come from another QR run in another order: take the bound of the nearest eigenvalue.
+  StateVector bounds;
+  for (int i = 0; i < kNumStates; ++i) {
+    int best = 0;
+    for (int j = 1; j < kNumStates; ++j) {
+      if (std::abs(solver.eigenvalues()(j) - lambda(i)) < std::abs(solver.eigenvalues()(best) - lambda(i)))
+        best = j;
+    }
+    bounds(i) = solver_bounds(best);
+  }
+  return bounds;
 }
 
-Verdict spectral_verdict(const ComplexStateVector& lambda) {
-  const double tol = marginal_band(lambda);
-  const double sigma = spectral_abscissa(lambda);
-  if (sigma > tol) return Verdict::kUnstable;
-  if (sigma >= -tol) return Verdict::kMarginal;
-  return Verdict::kStable;
+Verdict spectral_verdict(const ComplexStateVector& lambda, const StateVector& bounds) {
+  bool marginal = false;
+  for (int i = 0; i < kNumStates; ++i) {
+    if (lambda(i).real() > bounds(i)) return Verdict::kUnstable;
+    if (!(lambda(i).real() < -bounds(i))) marginal = true;
+  }
+  return marginal ? Verdict::kMarginal : Verdict::kStable;
+}
+
+Verdict spectral_verdict(const StateMatrix& A) {
+  const ComplexStateVector lambda = eigenvalues(A);
+  return spectral_verdict(lambda, eigenvalue_error_bounds(A, lambda));
 }
 
 Verdict hurwitz_verdict(const PolynomialCoefficients& b, const PolynomialCoefficients& scales,
@@ -252,9 +285,19 @@ StabilityReport analyze_stability(const StateMatrix& A) {
           : std::abs(report.coefficients(kPolynomialDegree) - det_minus_a) / std::abs(det_minus_a);
   report.sign_changes = descartes_sign_changes(report.coefficients, scales);
   report.hurwitz = hurwitz_determinants(report.coefficients, scales);
-  report.verdict = spectral_verdict(report.eigenvalues);
+  report.eigenvalue_error_bounds = eigenvalue_error_bounds(A, report.eigenvalues);
+  report.verdict = spectral_verdict(report.eigenvalues, report.eigenvalue_error_bounds);
   report.hurwitz_verdict = hurwitz_verdict(report.coefficients, scales, report.hurwitz);
-  report.verdicts_agree = report.verdict == report.hurwitz_verdict;
+  report.hurwitz_resolved = true;
+  for (int i = 1; i <= kPolynomialDegree; ++i)
+    report.hurwitz_resolved =
+        report.hurwitz_resolved && coefficient_sign(report.coefficients(i), scales(i)) != 0;
+  for (int k = 0; k < kPolynomialDegree - 1; ++k)
+    report.hurwitz_resolved = report.hurwitz_resolved && report.hurwitz.delta[k].sign != 0 &&
+                              report.hurwitz.relative_uncertainty[k] < 1.0;
+  report.verdicts_agree =
+      report.verdict == report.hurwitz_verdict ||
+      (!report.hurwitz_resolved && report.hurwitz.all_positive == (report.verdict == Verdict::kStable));
   return report;
 }
 

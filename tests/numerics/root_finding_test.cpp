@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace liftdyn::numerics {
 namespace {
@@ -35,6 +38,52 @@ TEST(RootFinding, BrentConvergesSuperlinearlyOnASmoothRoot) {
   ASSERT_EQ(r.status, RootStatus::kConverged);
   EXPECT_NEAR(r.root, 0.7390851332151607, 1e-14);
   EXPECT_LT(calls, 15);
+}
+
+// Issue 9 item 8: step_ratio = 1 made find_largest_root loop forever.
+TEST(RootFinding, InvalidOptionsAreRefusedBeforeTheSearch) {
+  auto g = [](double a) { return 1.0 - a; };
+  for (double ratio : {1.0, 1.0 + 1e-13, 0.5, std::numeric_limits<double>::quiet_NaN()}) {
+    RootSearchOptions options;
+    options.step_ratio = ratio;
+    try {
+      find_largest_root(g, options);
+      FAIL() << "step_ratio " << ratio << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("step_ratio"), std::string::npos) << e.what();
+    }
+  }
+  RootSearchOptions options;
+  options.a_min = 0.0;
+  EXPECT_THROW(find_largest_root(g, options), std::invalid_argument);
+  options = RootSearchOptions{};
+  options.a_max = options.a_min;
+  EXPECT_THROW(find_largest_root(g, options), std::invalid_argument);
+  options = RootSearchOptions{};
+  options.max_iterations = 0;
+  EXPECT_THROW(find_largest_root(g, options), std::invalid_argument);
+  options = RootSearchOptions{};
+  options.relative_tolerance = -1.0;
+  EXPECT_THROW(find_largest_root(g, options), std::invalid_argument);
+  EXPECT_NO_THROW(RootSearchOptions{}.validate());
+}
+
+// Issue 8 item 3: brent() took any bracket and returned a "root" of a function without a sign change.
+TEST(RootFinding, BrentRefusesABracketWithoutASignChange) {
+  auto g = [](double a) { return a * a + 1.0; };
+  try {
+    brent(g, 0.0, 1.0, g(0.0), g(1.0), 1e-12, 100);
+    FAIL() << "a bracket without a sign change was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("opposite signs"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(brent(g, 0.0, 1.0, -1.0, std::numeric_limits<double>::infinity(), 1e-12, 100),
+               std::invalid_argument);
+  auto h = [](double a) { return a - 0.25; };
+  EXPECT_THROW(brent(h, 0.0, 1.0, h(0.0), h(1.0), 1e-12, 0), std::invalid_argument);
+  const RootSearchResult r = brent(h, 0.0, 1.0, h(0.0), h(1.0), 1e-12, 100);
+  EXPECT_EQ(r.status, RootStatus::kConverged);
+  EXPECT_NEAR(r.root, 0.25, 1e-12);
 }
 
 }  // namespace

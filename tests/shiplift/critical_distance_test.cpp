@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <string>
 
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/stability.hpp"
@@ -40,8 +41,8 @@ TEST(CriticalDistance, UndampedEigenCriterionMatchesStatic) {
 TEST(CriticalDistance, StabilityChangesAcrossTheRoot) {
   const LiftParameters p = test::goupitan();
   const double a_cr = a_cr_eigen(p).a_cr;
-  EXPECT_EQ(spectral_verdict(eigenvalues(state_matrix(p, a_cr * (1 + 1e-4)))), Verdict::kStable);
-  EXPECT_EQ(spectral_verdict(eigenvalues(state_matrix(p, a_cr * (1 - 1e-4)))), Verdict::kUnstable);
+  EXPECT_EQ(spectral_verdict(state_matrix(p, a_cr * (1 + 1e-4))), Verdict::kStable);
+  EXPECT_EQ(spectral_verdict(state_matrix(p, a_cr * (1 - 1e-4))), Verdict::kUnstable);
   EXPECT_GT(assemble_second_order(p, a_cr * 1.01).S.determinant(), 0.0);
   EXPECT_LT(assemble_second_order(p, a_cr * 0.99).S.determinant(), 0.0);
 }
@@ -137,8 +138,16 @@ TEST(CriticalDistance, EigenFromTheStaticRootAgreesWithTheBracketingSearch) {
         const CriticalDistance fast = a_cr_eigen(p, options), search = a_cr_eigen_search(p, options);
         ASSERT_EQ(fast.status, CriticalStatus::kFound);
         ASSERT_EQ(search.status, CriticalStatus::kFound);
-        EXPECT_EQ(fast.evaluations, options.eigen_probes);  // no fall-back: certified by 5 spectra
-        EXPECT_GT(search.evaluations, 15);
+        EXPECT_EQ(fast.marginal, undamped);
+        if (undamped) {  // marginal: the probes are not stable, the whole search decides
+          EXPECT_EQ(fast.a_cr, search.a_cr);
+          continue;
+        }
+        // No fall-back: 5 certified spectra, then Brent just above the static root.
+        EXPECT_GT(fast.evaluations, options.eigen_probes);
+        EXPECT_LT(fast.evaluations, search.evaluations);
+        EXPECT_GE(fast.a_cr, a_cr_static(p, options).a_cr);
+        EXPECT_EQ(spectral_verdict(state_matrix(p, fast.a_cr, v)), Verdict::kStable);
         EXPECT_TRUE(
             test::RelNear(fast.a_cr, search.a_cr, 1e-11));  // Brent stops at 1e-13 of a noisy abscissa
       }
@@ -174,6 +183,48 @@ TEST(CriticalMethod, Eq18WithoutARealValueIsAFailedStatusNotAnException) {
   EXPECT_EQ(c.status, CriticalStatus::kFailed);
   EXPECT_FALSE(c.value().has_value());
   EXPECT_NE(c.message.find("no real value"), std::string::npos);
+}
+
+// Issue 9 item 7: K x 1e6 gave a_cr_eigen = 2.61 m < a0 = 36.2 m but verdict marginal (spectral
+// abscissa -3.4e-7 inside the fixed band 1e-10 max|lambda|), so stable_at_a0 = false. Now a_cr_eigen and
+// the verdict use the same per-eigenvalue bounds: the bundled design is stable; for K x 1e6 the bound of
+// the slow pitch mode (||B|| grows with K) exceeds |Re| = 3.4e-7, so both say marginal.
+TEST(CriticalDistance, VerdictAndEigenCriticalDistanceAgreeOnWeaklyDampedDesigns) {
+  for (double k_scale : {1.0, 1e6}) {
+    LiftParameters p = test::goupitan();
+    p.K *= k_scale;
+    const CriticalDistance c = a_cr_eigen(p);
+    ASSERT_EQ(c.status, CriticalStatus::kFound) << c.message;
+    ASSERT_LT(c.a_cr, p.a0);
+    const StabilityReport r = analyze_stability(state_matrix(p, p.a0));
+    EXPECT_EQ(c.marginal, r.verdict == Verdict::kMarginal) << "K x " << k_scale;
+    EXPECT_NE(r.verdict, Verdict::kUnstable);
+    if (k_scale == 1.0) {
+      EXPECT_EQ(r.verdict, Verdict::kStable);
+    }
+    EXPECT_TRUE(r.verdicts_agree) << "K x " << k_scale;
+    EXPECT_EQ(spectral_verdict(state_matrix(p, c.a_cr * (1 + 1e-9))), r.verdict);
+    EXPECT_EQ(spectral_verdict(state_matrix(p, c.a_cr * (1 - 1e-6))), Verdict::kUnstable);
+  }
+}
+
+// gamma1 = gamma3 = 0 with gamma2 > 0 leaves the symmetric modes undamped: never asymptotically stable;
+// critical said unstable_at_maximum.
+TEST(CriticalDistance, AModeLeftUndampedIsMarginalNotUnstable) {
+  LiftParameters p = test::goupitan();
+  p.gamma1 = 0.0;
+  p.gamma3 = 0.0;
+  const CriticalDistance c = a_cr_eigen(p);
+  ASSERT_EQ(c.status, CriticalStatus::kFound) << c.message;
+  EXPECT_TRUE(c.marginal);
+  EXPECT_NE(c.message.find("never asymptotically stable"), std::string::npos) << c.message;
+  EXPECT_EQ(spectral_verdict(state_matrix(p, p.a0)), Verdict::kMarginal);
+  EXPECT_EQ(spectral_verdict(state_matrix(p, c.a_cr * 0.99)), Verdict::kUnstable);
+  EXPECT_TRUE(p.damped());
+  EXPECT_FALSE(p.undamped().damped());
+  const CriticalDistance undamped = a_cr_eigen(p.undamped());
+  EXPECT_TRUE(undamped.marginal);
+  EXPECT_TRUE(test::RelNear(undamped.a_cr, a_cr_static(p).a_cr, 1e-6));
 }
 
 }  // namespace

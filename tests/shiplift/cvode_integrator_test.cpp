@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "liftdyn/numerics/rk45.hpp"
 #include "support/lti_test_systems.hpp"
 
 namespace liftdyn {
@@ -99,6 +100,12 @@ TEST(Cvode, OptionsAndNamesAreChecked) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("atol"), std::string::npos) << e.what();
   }
+  // "No limit" is infinity, as for Rk45Options; 0 is no longer a hidden "no limit".
+  EXPECT_EQ(CvodeOptions{}.max_step, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(CvodeOptions{}.max_step, numerics::Rk45Options{}.max_step);
+  bad = CvodeOptions{};
+  bad.max_step = 0.0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
   EXPECT_EQ(parse_enum<CvodeMethod>("adams"), CvodeMethod::kAdams);
   EXPECT_STREQ(enum_name(CvodeMethod::kBdf), "bdf");
   EXPECT_THROW(parse_enum<CvodeMethod>("rk4"), std::invalid_argument);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <stdexcept>
 
 #include "liftdyn/shiplift/critical_distance.hpp"
@@ -176,6 +177,30 @@ TEST(Divergence, NoCrossingIsReported) {
   const DivergenceBisection b = bisect_divergence([](double a) { return test::synthetic_family(a, 1.0); },
                                                   pitch_disturbance(), 10.0, options);
   EXPECT_EQ(b.status, BisectionStatus::kNoDivergence) << b.message;
+}
+
+// Issue 10 item 1: a tolerance below ulp(a_cr) (critical --method time --tolerance 3e-15) never ended.
+TEST(Divergence, AToleranceBelowWhatDoubleResolvesIsClampedAndSaidSo) {
+  auto family = [](double a) { return test::synthetic_family(a, 1.0); };
+  DivergenceBisectionOptions options;
+  options.integrator.kind = IntegratorKind::kExact;
+  options.tolerance = 1e-300;
+  const DivergenceBisection b = bisect_divergence(family, pitch_disturbance(), 10.0, options);
+  ASSERT_EQ(b.status, BisectionStatus::kFound) << b.message;
+  EXPECT_GT(b.tolerance, options.tolerance);
+  EXPECT_LE(b.a_cr - b.a_diverging, b.tolerance);
+  EXPECT_LE(b.tolerance, 4.0 * 2.0 * std::numeric_limits<double>::epsilon() * b.a_cr);
+  EXPECT_NE(b.message.find("clamped"), std::string::npos) << b.message;
+  EXPECT_LT(b.runs, 80);
+  // The run cap ends a bisection that has not reached its tolerance.
+  options.tolerance = 1e-3;
+  options.max_runs = 6;
+  const DivergenceBisection capped = bisect_divergence(family, pitch_disturbance(), 10.0, options);
+  EXPECT_EQ(capped.status, BisectionStatus::kMaxRuns) << capped.message;
+  EXPECT_EQ(capped.runs, 6);
+  EXPECT_STREQ(enum_name(capped.status), "max-runs");
+  options.max_runs = 0;
+  EXPECT_THROW(bisect_divergence(family, pitch_disturbance(), 10.0, options), std::invalid_argument);
 }
 
 TEST(Divergence, CallerMistakesThrow) {

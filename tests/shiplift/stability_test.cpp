@@ -110,7 +110,7 @@ TEST(Hurwitz, DetectsARightHalfPlanePair) {
   const HurwitzDeterminants h = hurwitz_determinants(b, coefficient_scales(roots));
   EXPECT_FALSE(h.all_positive);
   EXPECT_EQ(hurwitz_verdict(b, coefficient_scales(roots), h), Verdict::kUnstable);
-  EXPECT_EQ(spectral_verdict(roots), Verdict::kUnstable);
+  EXPECT_EQ(spectral_verdict(roots, StateVector::Zero()), Verdict::kUnstable);
 }
 
 TEST(Hurwitz, NoOverflowAtSiScale) {

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 #include "liftdyn/enum_names.hpp"
@@ -30,7 +32,31 @@ struct RootSearchOptions {
   double step_ratio = 1.25;
   /// Brent stops when the bracket is narrower than relative_tolerance * max(1, |root|).
   double relative_tolerance = 1e-13;
-  int max_iterations = 200;  ///< Brent iterations at most.
+  int max_iterations = 200;  ///< Brent iterations at most, > 0.
+
+  /// Largest number of geometric probes the options may ask for, log(a_max / a_min) / log(step_ratio);
+  /// more is refused (a step_ratio within 1e-12 of 1 would probe for days).
+  static constexpr double kMaxProbes = 1e6;
+
+  /// Throws std::invalid_argument("root search: step_ratio must be finite and > 1, got 1") for the
+  /// first bad field: 0 < a_min < a_max finite, step_ratio > 1 with at most kMaxProbes probes,
+  /// relative_tolerance finite and >= 0 (below 2 eps it acts as 2 eps), max_iterations > 0.
+  void validate() const {
+    auto fail = [](const char* what, double value) {
+      char buffer[200];
+      std::snprintf(buffer, sizeof buffer, "root search: %s, got %.17g", what, value);
+      throw std::invalid_argument(buffer);
+    };
+    if (!(a_min > 0.0) || !std::isfinite(a_min)) fail("a_min must be finite and > 0", a_min);
+    if (!(a_max > a_min) || !std::isfinite(a_max)) fail("a_max must be finite and > a_min", a_max);
+    if (!(step_ratio > 1.0) || !std::isfinite(step_ratio))
+      fail("step_ratio must be finite and > 1", step_ratio);
+    if (std::log(a_max / a_min) / std::log(step_ratio) > kMaxProbes)
+      fail("step_ratio asks for more than 1e6 probes of [a_min, a_max]", step_ratio);
+    if (!(relative_tolerance >= 0.0) || !std::isfinite(relative_tolerance))
+      fail("relative_tolerance must be finite and >= 0", relative_tolerance);
+    if (!(max_iterations > 0)) fail("max_iterations must be > 0", max_iterations);
+  }
 };
 
 struct RootSearchResult {
@@ -40,10 +66,28 @@ struct RootSearchResult {
   int evaluations = 0;              ///< Calls of g.
 };
 
-/// Brent's method (Brent 1973, ch. 4) on a bracket [a, b] with g(a), g(b) of opposite signs.
+/// Brent's method (Brent 1973, ch. 4) on a bracket [a, b] with g(a), g(b) of opposite signs (or one
+/// of them zero). A bracket without a sign change, a non-finite end or g value, or max_iterations <= 0
+/// is a precondition violation: std::invalid_argument naming the argument.
 template <class Function>
 RootSearchResult brent(Function&& g, double a, double b, double ga, double gb, double relative_tolerance,
                        int max_iterations) {
+  char buffer[240];
+  if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(ga) || !std::isfinite(gb)) {
+    std::snprintf(buffer, sizeof buffer, "root bracket: a, b, g(a), g(b) must be finite, got %g, %g, %g, %g",
+                  a, b, ga, gb);
+    throw std::invalid_argument(buffer);
+  }
+  if ((ga > 0.0 && gb > 0.0) || (ga < 0.0 && gb < 0.0)) {
+    std::snprintf(buffer, sizeof buffer,
+                  "root bracket: g(a) and g(b) must have opposite signs, got g(%.17g) = %g, g(%.17g) = %g", a,
+                  ga, b, gb);
+    throw std::invalid_argument(buffer);
+  }
+  if (!(max_iterations > 0)) {
+    std::snprintf(buffer, sizeof buffer, "root bracket: max_iterations must be > 0, got %d", max_iterations);
+    throw std::invalid_argument(buffer);
+  }
   RootSearchResult result;
   double c = a, gc = ga, d = b - a, e = d;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
@@ -109,9 +153,11 @@ RootSearchResult brent(Function&& g, double a, double b, double ga, double gb, d
 }
 
 /// The largest root of g on [a_min, a_max] where g changes from > 0 (below) to < 0 (at a_max):
-/// probes a_max, a_max / r, a_max / r^2, ... until g > 0, then refines with Brent.
+/// probes a_max, a_max / r, a_max / r^2, ... until g > 0, then refines with Brent. The options are
+/// validated first (RootSearchOptions::validate).
 template <class Function>
 RootSearchResult find_largest_root(Function&& g, const RootSearchOptions& options) {
+  options.validate();
   RootSearchResult result;
   double upper = options.a_max;
   double g_upper = g(upper);

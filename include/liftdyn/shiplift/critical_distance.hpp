@@ -29,6 +29,11 @@ struct CriticalDistance {
   double a_cr = 0.0;    ///< [m]; meaningful only when status == kFound.
   int evaluations = 0;  ///< Determinants or eigen decompositions computed.
   std::string message;  ///< One line for people: what was found, or why not.
+  /// a_cr_eigen only: the model is at best marginally stable (some mode keeps |Re lambda| within its
+  /// error bound at a_max: all gammas zero, or gamma1 = gamma3 = 0 with gamma2 > 0, which leaves the
+  /// symmetric modes undamped). It is then never asymptotically stable, and a_cr is the boundary between
+  /// unstable and marginal (bounded, not decaying) responses: verdict `marginal` above it.
+  bool marginal = false;
 
   /// a_cr [m] when status == kFound, empty otherwise.
   std::optional<double> value() const {
@@ -43,6 +48,9 @@ struct CriticalDistanceOptions {
   /// a_cr_eigen(): spectra computed on (a_static, a_max] to certify that the static root is the
   /// eigenvalue criterion's root (geometric spacing; a_max is the last).
   int eigen_probes = 5;
+
+  /// The search options' validate(); eigen_probes must be >= 1.
+  void validate() const;
 };
 
 /// The largest root of det S(a) on (0, a_max], S the stiffness matrix of Eqs. (12): below it the
@@ -55,17 +63,21 @@ CriticalDistance a_cr_static(const LiftParameters& p, const CriticalDistanceOpti
 /// the independent check of a_cr_static() in the tests.
 CriticalDistance a_cr_static_search(const LiftParameters& p, const CriticalDistanceOptions& options = {});
 
-/// The smallest a above which every eigenvalue of A(a) has Re < 0 (damped model), or Re <= tol
-/// (tol of spectral_verdict(), when gamma1 = gamma2 = gamma3 = 0 and the stable model is only
-/// marginally stable): the largest root of the spectral abscissa on (0, a_max].
+/// The critical distance of spectral_verdict(): the smallest a above which the verdict is that of
+/// a = a_max. Stable there: the largest root of max_i (Re lambda_i + bound_i) (every eigenvalue
+/// certainly in the left half-plane above it, so a0 > a_cr_eigen exactly when spectral_verdict(A(a0))
+/// is stable, up to the root tolerance). Marginal there: `marginal` is set and the root is that of
+/// max_i (Re lambda_i - bound_i) (no eigenvalue certainly in the right half-plane). Unstable there:
+/// kUnstableAtMaximum. bound_i: eigenvalue_error_bounds().
 ///
 /// det A(a) = det S(a) / det M, so a real eigenvalue crosses 0 exactly at the static root a_s, and
-/// below a_s det S < 0 leaves an odd number of positive real eigenvalues (unstable). The search
-/// therefore starts at a_s: when the spectrum is stable at `eigen_probes` geometrically spaced a in
-/// (a_s, a_max], a_cr = a_s (evaluations = probes). A probe that is not stable (a flutter crossing
-/// above a_s), or no static root, falls back to a_cr_eigen_search(). A flutter window narrower than
-/// the probe spacing (ratio (a_max / a_s)^(1 / probes), about 2.2 for GouPitan2) can be missed, as
-/// any sampling can miss it.
+/// below a_s det S < 0 leaves a positive real eigenvalue (unstable). The search therefore starts at
+/// a_s: when the verdict is stable at `eigen_probes` geometrically spaced a in (a_s, a_max], the root
+/// lies within rounding above a_s (where that eigenvalue's |Re| exceeds its bound) and Brent finds it
+/// on [a_s, first probe] (evaluations = probes + 1 + Brent's). A probe that is not stable (a flutter
+/// crossing above a_s, or a marginal model), or no static root, falls back to a_cr_eigen_search(). A
+/// flutter window narrower than the probe spacing (ratio (a_max / a_s)^(1 / probes), about 2.2 for
+/// GouPitan2) can be missed, as any sampling can miss it.
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
 
 /// Eq. (18) as printed (design_formulas.hpp) as a CriticalDistance: found with its value, or failed
@@ -80,6 +92,9 @@ struct TimeCriticalDistanceOptions {
   DivergenceBisectionOptions bisection;  ///< Rule (500 s, growth factor), integrator, 1 mm tolerance.
   ModelVariant variant = ModelVariant::kEq12;
   StateVector x0 = paper_initial_state();  ///< Initial disturbance, paper 1, Sec. 4.
+
+  /// The bisection's validate() and a finite x0; throws std::invalid_argument.
+  void validate() const;
 };
 
 /// The time-domain critical distance of paper 1, Sec. 4: the smallest a whose run from x0 does not

@@ -4,6 +4,7 @@
 /// model X' = A X, with a dense direct linear solver fed the exact Jacobian A and root finding for the
 /// stop threshold. SUNDIALS types stay in src/cvode_integrator.cpp.
 
+#include <limits>
 #include <string>
 
 #include "liftdyn/enum_names.hpp"
@@ -19,9 +20,12 @@ enum class CvodeMethod {
 
 /// Options of cvode_integrate.
 struct CvodeOptions {
-  CvodeMethod method = CvodeMethod::kBdf;
-  /// Relative tolerance rtol [-], >= 0. CVODE accepts a step when its local error estimate e satisfies
-  ///   sqrt( (1/n) sum_i ( e_i / (rtol |x_i| + atol) )^2 ) <= 1   (CVodeSStolerances).
+  /// Adams by default: the lift is a lightly damped oscillator, where BDF of order > 2 loses stability
+  /// near the imaginary axis and stays at low order (measured in bench/time_bench.cpp).
+  CvodeMethod method = CvodeMethod::kAdams;
+  /// Relative tolerance rtol [-], >= 0. CVODE accepts a step of size h when its local error estimate e
+  /// satisfies sqrt( (1/n) sum_i ( e_i / (rtol |x_i| + atol + h r_i) )^2 ) <= 1, with the rounding
+  /// floor r = LtiProblem::rounding_bound() |x| of RK45 (per-component weights, CVodeWFtolerances).
   double rtol = 1e-6;
   /// Absolute tolerance atol [state units], > 0 (see rtol).
   double atol = 1e-9;
@@ -32,8 +36,8 @@ struct CvodeOptions {
   double initial_step = 0.0;
   /// Smallest step [s], >= 0 (CVodeSetMinStep).
   double min_step = 0.0;
-  /// Largest step [s], >= 0; 0 means no limit (CVodeSetMaxStep).
-  double max_step = 0.0;
+  /// Largest step [s], > 0; infinity (the default) means no limit, as for Rk45Options (CVodeSetMaxStep).
+  double max_step = std::numeric_limits<double>::infinity();
   /// Maximum order, >= 0; 0 keeps CVODE's maximum (5 for BDF, 12 for Adams) (CVodeSetMaxOrd).
   int max_order = 0;
 

@@ -66,12 +66,20 @@ DivergenceRun classify_run(const StateMatrix& A, const StateVector& x0, const Di
 struct DivergenceBisectionOptions {
   DivergenceRule rule;
   IntegratorOptions integrator;
-  double tolerance = 1e-3;  ///< Final width of the bracket [m], > 0 (1 mm).
-  double a_min = 1e-3;      ///< Smallest a probed while searching the bracket [m], > 0.
-  double a_max = 1e3;       ///< Largest a probed while searching the bracket [m], > a_min.
+  /// Final width of the bracket [m], finite and > 0 (1 mm). A width below what double resolves at the
+  /// bracket (4 ulp(a_stable)) is clamped to it, and the message says so: a midpoint between two
+  /// neighbouring doubles is one of them, and the bisection would never end.
+  double tolerance = 1e-3;
+  double a_min = 1e-3;  ///< Smallest a probed while searching the bracket [m], > 0.
+  double a_max = 1e3;   ///< Largest a probed while searching the bracket [m], > a_min.
+  int max_runs = 200;   ///< Cap on the time-domain runs, > 0; reaching it gives kMaxRuns.
   /// Called after every run with the run count and the current bracket [a_diverging, a_stable] (0 or
   /// infinity while that end is unknown); may print progress. Empty: nothing is called.
   std::function<void(int runs, double a_diverging, double a_stable)> progress;
+
+  /// Throws std::invalid_argument("time-domain bisection: tolerance must be finite and > 0, got 0") for
+  /// the first bad field (the rule's and the integrator's included).
+  void validate() const;
 };
 
 /// Outcome of bisect_divergence.
@@ -80,12 +88,14 @@ enum class BisectionStatus {
   kNoDivergence,        ///< No run diverged down to a_min.
   kDivergingAtMaximum,  ///< Runs diverge up to a_max.
   kFailed,              ///< A run failed (message has the integrator's message).
+  kMaxRuns,             ///< max_runs runs were made before the bracket reached the tolerance.
 };
 
 struct DivergenceBisection {
   BisectionStatus status = BisectionStatus::kFailed;
   double a_cr = 0.0;         ///< The smallest non-diverging a found, = a_stable [m] (paper's convention).
   double a_diverging = 0.0;  ///< The largest diverging a found [m]; a_cr - a_diverging <= tolerance.
+  double tolerance = 0.0;    ///< The bracket width used [m]: the option, or its clamp (see there).
   int runs = 0;              ///< Time-domain runs made.
   long rhs_evaluations = 0;  ///< Right-hand-side evaluations over all runs.
   std::string message;       ///< One line: the result or why there is none.
@@ -118,7 +128,7 @@ struct EnumNames<BisectionStatus> {
   static constexpr std::array kEntries{
       std::pair{BisectionStatus::kFound, "found"}, std::pair{BisectionStatus::kNoDivergence, "no-divergence"},
       std::pair{BisectionStatus::kDivergingAtMaximum, "diverging-at-maximum"},
-      std::pair{BisectionStatus::kFailed, "failed"}};
+      std::pair{BisectionStatus::kFailed, "failed"}, std::pair{BisectionStatus::kMaxRuns, "max-runs"}};
 };
 
 }  // namespace liftdyn

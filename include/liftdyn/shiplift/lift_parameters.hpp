@@ -53,6 +53,8 @@ struct LiftParameters {
   /// The first field validate() would reject, or nothing when every field is in range.
   std::optional<ParameterProblem> first_problem() const;
 
+  /// True when some gamma is non-zero (the JSON outputs' "damped"); false for gamma1 = gamma2 = gamma3 = 0.
+  bool damped() const { return gamma1 != 0.0 || gamma2 != 0.0 || gamma3 != 0.0; }
   /// A copy with gamma1 = gamma2 = gamma3 = 0 (the undamped model of paper 1, Sec. 4).
   LiftParameters undamped() const;
 

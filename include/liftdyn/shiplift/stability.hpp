@@ -81,19 +81,26 @@ struct HurwitzDeterminants {
 HurwitzDeterminants hurwitz_determinants(
     const PolynomialCoefficients& b, const PolynomialCoefficients& scales = PolynomialCoefficients::Zero());
 
-/// Relative band around Re = 0, in units of the spectral radius, inside which the spectral abscissa
-/// counts as zero (marginal): about 1e4 times the backward error of the QR algorithm.
+/// Relative band around Re = 0, in units of |lambda|, inside which root_locus() counts a locus branch
+/// as on the imaginary axis while it tracks crossings.
 inline constexpr double kMarginalRelativeTolerance = 1e-10;
 
-/// Half-width of the band around Re = 0 inside which the spectral abscissa counts as zero [1/s]:
-/// kMarginalRelativeTolerance * max(1, max |lambda|).
-double marginal_band(const ComplexStateVector& lambda);
+/// First-order bound on the error of each computed eigenvalue [1/s], in the order of `lambda` (=
+/// eigenvalues(A)): |dlambda_i| <= ||E||_2 / s_i with the backward error ||E||_2 <= 14 u ||B||_F of the
+/// QR algorithm on the balanced matrix B (u = 2^-53) and s_i = |y_i^H x_i| / (||x_i|| ||y_i||) the
+/// eigenvalue's condition from its right and left eigenvectors (Wilkinson; Golub & Van Loan, 4th ed.,
+/// Sec. 7.2.2). A defective or nearly defective eigenvalue gets an infinite or huge bound.
+StateVector eigenvalue_error_bounds(const StateMatrix& A, const ComplexStateVector& lambda);
 
 enum class Verdict { kStable, kMarginal, kUnstable };
 
-/// Verdict from the eigenvalues: unstable when max Re > tol, marginal when |max Re| <= tol, stable
-/// otherwise, with tol = marginal_band(lambda).
-Verdict spectral_verdict(const ComplexStateVector& lambda);
+/// Verdict from the eigenvalues and their error bounds: unstable when some Re(lambda_i) > bound_i
+/// (certainly in the right half-plane), else marginal when some |Re(lambda_i)| <= bound_i (the
+/// computation cannot tell its sign: an undamped mode), else stable (every Re(lambda_i) < -bound_i).
+Verdict spectral_verdict(const ComplexStateVector& lambda, const StateVector& bounds);
+/// spectral_verdict(eigenvalues(A), eigenvalue_error_bounds(A, eigenvalues(A))).
+Verdict spectral_verdict(const StateMatrix& A);
+
 /// Verdict from the Routh-Hurwitz criterion: stable when b1..b14 > 0 and every Delta_k > 0; marginal
 /// when none is negative but some is zero (b_i relative to `scales`, Delta_k when its sign is
 /// indeterminate: relative_uncertainty >= 1); unstable otherwise.
@@ -110,9 +117,17 @@ struct StabilityReport {
   double b14_determinant_mismatch = 0.0;
   int sign_changes = 0;
   HurwitzDeterminants hurwitz;
+  StateVector eigenvalue_error_bounds;   ///< [1/s], eigenvalue_error_bounds().
   Verdict verdict = Verdict::kUnstable;  ///< The spectral verdict (eigenvalues are the reference).
   Verdict hurwitz_verdict = Verdict::kUnstable;
-  bool verdicts_agree = false;  ///< The Routh-Hurwitz verdict equals the spectral verdict.
+  /// The Routh-Hurwitz test decided: no b_i or Delta_k has a sign its uncertainty cannot certify. When
+  /// it did not (Delta_13 of a weakly damped design is smaller than its first-order bound although
+  /// every computed determinant is positive) it says marginal, and cannot confirm or contradict the
+  /// eigenvalues.
+  bool hurwitz_resolved = false;
+  /// The Routh-Hurwitz verdict equals the spectral verdict, or the Hurwitz test is unresolved and no
+  /// computed determinant contradicts the spectral verdict (all positive for stable, some <= 0 else).
+  bool verdicts_agree = false;
 };
 StabilityReport analyze_stability(const StateMatrix& A);
 
