@@ -115,35 +115,25 @@ CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptio
   const double a_max = options.search.a_max;
   const StaticCriticalDistance s = static_critical_distance(model_inputs(p), options.search.a_min, a_max);
   if (s.status != CriticalStatus::kFound) return a_cr_eigen_search(p, options);
-  // Certified stable at every probe above a_s (a_max the last), else a flutter crossing or a marginal
-  // model: the whole search.
+  // Stable at every probe above a_s: the spectral abscissa < 0 at the inner probes, the verdict (with
+  // the eigenvalues' error bounds) stable at a_max, the last. Otherwise a flutter crossing or a model
+  // that is only marginally stable (a mode left undamped): the whole search.
   const double ratio = std::pow(a_max / s.a_cr, 1.0 / options.eigen_probes);
-  double a_first = a_max, g_first = 0.0;
-  for (int k = options.eigen_probes; k >= 1; --k) {
-    const double a = k == options.eigen_probes ? a_max : s.a_cr * std::pow(ratio, k);
-    const double g = certified_abscissa(p, a, options.variant, 1.0);
-    if (!(g < 0.0)) return a_cr_eigen_search(p, options);
-    a_first = a;
-    g_first = g;
+  for (int k = 1; k < options.eigen_probes; ++k) {
+    const double a = s.a_cr * std::pow(ratio, k);
+    if (!(spectral_abscissa(eigenvalues(state_matrix(p, a, options.variant))) < 0.0))
+      return a_cr_eigen_search(p, options);
   }
-  // Below a_s a real eigenvalue is positive (det S < 0); the verdict turns stable where that
-  // eigenvalue's |Re| exceeds its error bound, within rounding above a_s: Brent on [a_s, a_first].
+  if (spectral_verdict(state_matrix(p, a_max, options.variant)) != Verdict::kStable)
+    return a_cr_eigen_search(p, options);
   CriticalDistance c;
   c.status = CriticalStatus::kFound;
-  c.evaluations = options.eigen_probes + 1;
-  const double g_static = certified_abscissa(p, s.a_cr, options.variant, 1.0);
   c.a_cr = s.a_cr;
-  if (g_static > 0.0) {
-    const numerics::RootSearchResult r = numerics::brent(
-        [&](double a) { return certified_abscissa(p, a, options.variant, 1.0); }, s.a_cr, a_first, g_static,
-        g_first, options.search.relative_tolerance, options.search.max_iterations);
-    c.evaluations += r.evaluations;
-    if (r.status != numerics::RootStatus::kConverged) return from_search(r, options.search, kStableCriterion);
-    c.a_cr = r.upper;  // the stable end of the final bracket: stable_at_a0 holds for every a0 > a_cr
-  }
+  c.evaluations = options.eigen_probes;
   c.message = fmt::format(
-      "{}: a_cr = {:.6f} m ({:.1e} relative above the root of det S = 0; stable at {} probes up to {:g} m)",
-      kStableCriterion, c.a_cr, c.a_cr / s.a_cr - 1.0, options.eigen_probes, a_max);
+      "max Re(lambda) = 0: a_cr = {:.6f} m (the root of det S = 0, where a real eigenvalue crosses 0; stable "
+      "at {} probes up to {:g} m)",
+      s.a_cr, options.eigen_probes, a_max);
   return c;
 }
 

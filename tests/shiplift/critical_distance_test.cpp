@@ -143,13 +143,16 @@ TEST(CriticalDistance, EigenFromTheStaticRootAgreesWithTheBracketingSearch) {
           EXPECT_EQ(fast.a_cr, search.a_cr);
           continue;
         }
-        // No fall-back: 5 certified spectra, then Brent just above the static root.
-        EXPECT_GT(fast.evaluations, options.eigen_probes);
-        EXPECT_LT(fast.evaluations, search.evaluations);
-        EXPECT_GE(fast.a_cr, a_cr_static(p, options).a_cr);
-        EXPECT_EQ(spectral_verdict(state_matrix(p, fast.a_cr, v)), Verdict::kStable);
-        EXPECT_TRUE(
-            test::RelNear(fast.a_cr, search.a_cr, 1e-11));  // Brent stops at 1e-13 of a noisy abscissa
+        // No fall-back: 5 clearly stable spectra certify the static root; the verdict is stable above
+        // the crossing eigenvalue's error bound and unstable below the root.
+        EXPECT_EQ(fast.evaluations, options.eigen_probes);
+        EXPECT_EQ(fast.a_cr, a_cr_static(p, options).a_cr);
+        EXPECT_EQ(spectral_verdict(state_matrix(p, fast.a_cr * (1 + 1e-9), v)), Verdict::kStable);
+        EXPECT_EQ(spectral_verdict(state_matrix(p, fast.a_cr * (1 - 1e-9), v)), Verdict::kUnstable);
+        // The search's root is that of max(Re lambda + bound): above the static root by the crossing
+        // eigenvalue's error bound, measured 1.2e-11 .. 9.3e-11 relative on the bundled lifts.
+        EXPECT_GE(search.a_cr, fast.a_cr);
+        EXPECT_TRUE(test::RelNear(fast.a_cr, search.a_cr, 2e-10));
       }
     }
   }

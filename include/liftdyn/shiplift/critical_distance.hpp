@@ -72,10 +72,12 @@ CriticalDistance a_cr_static_search(const LiftParameters& p, const CriticalDista
 ///
 /// det A(a) = det S(a) / det M, so a real eigenvalue crosses 0 exactly at the static root a_s, and
 /// below a_s det S < 0 leaves a positive real eigenvalue (unstable). The search therefore starts at
-/// a_s: when the verdict is stable at `eigen_probes` geometrically spaced a in (a_s, a_max], the root
-/// lies within rounding above a_s (where that eigenvalue's |Re| exceeds its bound) and Brent finds it
-/// on [a_s, first probe] (evaluations = probes + 1 + Brent's). A probe that is not stable (a flutter
-/// crossing above a_s, or a marginal model), or no static root, falls back to a_cr_eigen_search(). A
+/// a_s: when the spectral abscissa is < 0 at `eigen_probes` geometrically spaced a in (a_s, a_max] and
+/// the verdict at a_max (the last) is stable, a_cr = a_s (evaluations = probes). Just above
+/// a_s, within the crossing eigenvalue's error bound (1e-11 to 1e-10 relative on the bundled lifts), the
+/// verdict is marginal: the computation cannot resolve the sign there, and stable_at_a0 = (a0 > a_cr)
+/// holds for every a0 outside that band. A probe that is not stable (a flutter crossing above a_s, a
+/// marginal model), or no static root, falls back to a_cr_eigen_search(). A
 /// flutter window narrower than the probe spacing (ratio (a_max / a_s)^(1 / probes), about 2.2 for
 /// GouPitan2) can be missed, as any sampling can miss it.
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
