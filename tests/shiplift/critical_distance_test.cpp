@@ -230,5 +230,35 @@ TEST(CriticalDistance, AModeLeftUndampedIsMarginalNotUnstable) {
   EXPECT_TRUE(test::RelNear(undamped.a_cr, a_cr_static(p).a_cr, 1e-6));
 }
 
+// Issue 10 item 7: with C x 1e-6 GaoBazhou's a_cr_eigen is 803 m while the time rule finds 139 m: the
+// modes between grow too slowly to double in 500 s from the disturbance. The time method's message says so.
+TEST(CriticalDistance, TimeRuleSaysWhenItCannotSeeTheGrowth) {
+  LiftParameters p = test::bundled_lifts().find("GaoBazhou").parameters;
+  p.C *= 1e-6;
+  TimeCriticalDistanceOptions time;
+  time.bisection.integrator.kind = IntegratorKind::kExact;
+  const CriticalDistance t = a_cr_time(p, time);
+  ASSERT_EQ(t.status, CriticalStatus::kFound) << t.message;
+  const CriticalDistance e = a_cr_eigen(p);
+  ASSERT_EQ(e.status, CriticalStatus::kFound) << e.message;
+  EXPECT_GT(e.a_cr, 4.0 * t.a_cr);
+  EXPECT_NE(t.message.find("does not see: the eigenvalue criterion is the reference"), std::string::npos)
+      << t.message;
+  EXPECT_EQ(spectral_verdict(state_matrix(p, t.a_cr)), Verdict::kUnstable);
+}
+
+// Issue 10 item 7: t2 = 0 makes S singular for every a: the static criterion fails, the spectrum keeps a
+// zero eigenvalue, so the eigen criterion is the unstable/marginal boundary (said, not unstable-at-maximum).
+TEST(CriticalDistance, RigidModeOfT2ZeroIsMarginalForTheEigenCriterion) {
+  LiftParameters p = test::goupitan();
+  p.t2 = 0.0;
+  EXPECT_EQ(a_cr_static(p).status, CriticalStatus::kFailed);
+  const CriticalDistance e = a_cr_eigen(p);
+  ASSERT_EQ(e.status, CriticalStatus::kFound) << e.message;
+  EXPECT_TRUE(e.marginal);
+  EXPECT_EQ(spectral_verdict(state_matrix(p, 1.01 * e.a_cr)), Verdict::kMarginal);
+  EXPECT_EQ(spectral_verdict(state_matrix(p, 0.99 * e.a_cr)), Verdict::kUnstable);
+}
+
 }  // namespace
 }  // namespace liftdyn
