@@ -3,23 +3,41 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "liftdyn/liftdyn.hpp"
 
 namespace liftdyn {
 namespace {
 
+// The spelling convention: lower-case words of letters and digits joined by single hyphens, starting with
+// a letter ("unstable-at-maximum", "eq12", "appendix-a").
+bool is_kebab_case(std::string_view name) {
+  if (name.empty() || !(name.front() >= 'a' && name.front() <= 'z') || name.back() == '-') return false;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    const bool word = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
+    if (!word && !(c == '-' && name[i - 1] != '-')) return false;
+  }
+  return true;
+}
+
+TEST(EnumNames, KebabCaseConventionIsCheckedExactly) {
+  for (const char* good : {"found", "unstable-at-maximum", "eq12", "appendix-a", "q1"})
+    EXPECT_TRUE(is_kebab_case(good)) << good;
+  for (const char* bad : {"", "no_crossing", "Found", "-a", "a-", "a--b", "1a", "a b"})
+    EXPECT_FALSE(is_kebab_case(bad)) << bad;
+}
+
 template <class E>
 void expect_complete_table() {
-  const std::regex convention("[a-z][a-z0-9]*(-[a-z0-9]+)*");
   std::set<std::string> names;
   std::set<int> values;
   for (const auto& [value, name] : EnumNames<E>::kEntries) {
-    EXPECT_TRUE(std::regex_match(name, convention)) << EnumNames<E>::kWhat << ": '" << name << "'";
+    EXPECT_TRUE(is_kebab_case(name)) << EnumNames<E>::kWhat << ": '" << name << "'";
     EXPECT_TRUE(names.insert(name).second) << "duplicate name " << name;
     EXPECT_TRUE(values.insert(static_cast<int>(value)).second) << "duplicate value for " << name;
     EXPECT_STREQ(enum_name(value), name);
