@@ -25,6 +25,26 @@ enum class ShootingStatus {
   kNoDescent,         ///< Backtracking could not reduce ||r|| (noise floor of the integrator).
 };
 
+}  // namespace liftdyn::numerics
+
+namespace liftdyn {
+
+/// Names of numerics::ShootingStatus (enum_names.hpp).
+template <>
+struct EnumNames<numerics::ShootingStatus> {
+  static constexpr const char* kWhat = "shooting status";
+  static constexpr std::array kEntries{
+      std::pair{numerics::ShootingStatus::kConverged, "converged"},
+      std::pair{numerics::ShootingStatus::kMaxIterations, "max-iterations"},
+      std::pair{numerics::ShootingStatus::kSingularJacobian, "singular-jacobian"},
+      std::pair{numerics::ShootingStatus::kFlowFailed, "flow-failed"},
+      std::pair{numerics::ShootingStatus::kNoDescent, "no-descent"}};
+};
+
+}  // namespace liftdyn
+
+namespace liftdyn::numerics {
+
 /// Options of shoot(); defaults suit O(1) unknowns and an integrator accurate to about 1e-10.
 struct ShootingOptions {
   int max_iterations = 20;
@@ -139,19 +159,3 @@ ShootingResult<N, M> shoot(Flow&& flow, InitialState&& initial_state, TerminalRe
 }
 
 }  // namespace liftdyn::numerics
-
-namespace liftdyn {
-
-/// Names of numerics::ShootingStatus (enum_names.hpp).
-template <>
-struct EnumNames<numerics::ShootingStatus> {
-  static constexpr const char* kWhat = "shooting status";
-  static constexpr std::array kEntries{
-      std::pair{numerics::ShootingStatus::kConverged, "converged"},
-      std::pair{numerics::ShootingStatus::kMaxIterations, "max-iterations"},
-      std::pair{numerics::ShootingStatus::kSingularJacobian, "singular-jacobian"},
-      std::pair{numerics::ShootingStatus::kFlowFailed, "flow-failed"},
-      std::pair{numerics::ShootingStatus::kNoDescent, "no-descent"}};
-};
-
-}  // namespace liftdyn
