@@ -181,8 +181,9 @@ TemplateValues paper1_time_domain_values(const ReportContext& context) {
   }
   for (const auto& [key, lift, damping] :
        {std::tuple{"fig8_paper_verdicts", p, "damped"}, {"fig9_paper_verdicts", p.undamped(), "undamped"}}) {
-    const auto verdict = [&](const char* which) {
-      return enum_name(run_at(lift, context.pub(fmt::format("p1.sec4.{}_{}", which, damping))).verdict);
+    // Init-captures: a structured binding is not capturable before C++20.
+    const auto verdict = [&context, &model = lift, suffix = damping](const char* which) {
+      return enum_name(run_at(model, context.pub(fmt::format("p1.sec4.{}_{}", which, suffix))).verdict);
     };
     const std::string below = verdict("a_diverging"), at = verdict("a_cr");
     v[key] = below == at ? "both " + below : fmt::format("{} below and {} at the paper's value", below, at);
