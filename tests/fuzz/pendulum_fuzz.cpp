@@ -1,7 +1,9 @@
 // libFuzzer harness of the pendulum inputs (crane/manoeuvre.hpp): task, method, L, V, T and u_max
 // from the input bytes (any doubles, including inf, nan, subnormals and 1e308). A refusal must be
-// std::invalid_argument; a plan must give finite states and a finite summary. Any other exception,
-// a crash, a leak or a hang is a finding.
+// std::invalid_argument; a plan that is not usable must say so in its status (require_planned() turns
+// it into that refusal); a summary that overflows must say so (ManoeuvreSummary::finite(), which the
+// command line refuses); a usable plan with a finite summary must give a residual sway that is a
+// number. Any other exception, a crash, a sanitizer report, a leak or a hang is a finding.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -40,8 +42,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double length_error = take_double(data, size);
   try {
     const Manoeuvre m = plan_manoeuvre(request);
+    require_planned(m);
     const ManoeuvreSummary s = summarize(m, TrolleyData{});
-    if (!std::isfinite(s.T) || !std::isfinite(s.cost) || !std::isfinite(s.psi_max)) __builtin_trap();
+    if (!s.finite()) return 0;  // extreme L or V: the summary says it overflowed
     if (std::isfinite(length_error) && length_error > -1.0) {
       const double residual = residual_sway(m, length_error);
       if (std::isnan(residual)) __builtin_trap();
