@@ -52,7 +52,17 @@ void add_manoeuvre_options(CLI::App* sub, ManoeuvreOptions& o, const std::string
   add_sway_model_options(sub, o.model);
 }
 
-ManoeuvreRequest make_request(const ManoeuvreOptions& o, Task task, Method method) {
+/// The plant of --nonlinear, --hoist-speed or --length-profile, built (its file read) once per command;
+/// empty without those flags.
+std::optional<SwayModel> sway_model(const ManoeuvreOptions& o) {
+  if (!o.model.any()) return std::nullopt;
+  return make_sway_model(o.model, o.L);
+}
+
+/// The request for `method`; `model` is the plant of an optimal plan (plan_every_method() keeps it for
+/// the optimal plans only).
+ManoeuvreRequest make_request(const ManoeuvreOptions& o, const std::optional<SwayModel>& model, Task task,
+                              Method method) {
   o.trolley.validate();
   ManoeuvreRequest request;
   request.task = task;
@@ -61,26 +71,25 @@ ManoeuvreRequest make_request(const ManoeuvreOptions& o, Task task, Method metho
   request.V = o.V;
   request.u_max = o.u_max;
   if (method == Method::kOptimal) request.T = o.T;
-  if (o.model.any()) request.model = make_sway_model(o.model, o.L);
+  request.model = model;
   return request;
 }
 
-/// The rope of a hoisting model must stay longer than 0 for the whole plan (an error naming the flag).
-void check_rope_lengths(const ManoeuvreOptions& o, const std::vector<Manoeuvre>& plans) {
-  if (!o.model.any()) return;
-  const SwayModel model = make_sway_model(o.model, o.L);
-  for (const Manoeuvre& m : plans) check_rope_length(o.model, model, m.T);
+/// The rope of a hoisting model must stay longer than 0 for T [s] (an error naming the flag).
+void check_rope(const ManoeuvreOptions& o, const std::optional<SwayModel>& model, double T) {
+  if (model) check_rope_length(o.model, *model, T);
 }
 
-/// Plans and checks the plan (require_planned(), the rope length).
-Manoeuvre plan_checked(const ManoeuvreOptions& o, Task task, Method method) {
-  if (method == Method::kOptimal && o.model.any() && o.T)
-    check_rope_length(o.model, make_sway_model(o.model, o.L), *o.T);
-  ManoeuvreRequest request = make_request(o, task, method);
-  if (method != Method::kOptimal) request.model.reset();  // the other methods are designed for L
-  Manoeuvre m = plan_manoeuvre(request);
+/// Plans and checks the plan (require_planned(), the rope length; before an optimal plan too, which
+/// would otherwise integrate a rope shorter than 0).
+Manoeuvre plan_checked(const ManoeuvreOptions& o, const std::optional<SwayModel>& model, Task task,
+                       Method method) {
+  const bool optimal = method == Method::kOptimal;
+  if (optimal && o.T) check_rope(o, model, *o.T);
+  // The other methods are designed for the constant rope length L.
+  Manoeuvre m = plan_manoeuvre(make_request(o, optimal ? model : std::nullopt, task, method));
   require_planned(m);
-  check_rope_lengths(o, {m});
+  check_rope(o, model, m.T);
   return m;
 }
 
@@ -136,12 +145,11 @@ Group optimal_group(const Manoeuvre& m) {
 
 void run_manoeuvre(const ManoeuvreCommand& c) {
   const Method method = parse_enum<crane::Method>(c.method);
-  const Manoeuvre m = plan_checked(c.options, c.task, method);
+  const std::optional<SwayModel> model = sway_model(c.options);
+  const Manoeuvre m = plan_checked(c.options, model, c.task, method);
   const TrolleyData& trolley = c.options.trolley;
   const ManoeuvreSummary s = summarize(m, trolley);
   check_finite(s, m.request);
-  const std::optional<SwayModel> model =
-      c.options.model.any() ? std::optional(make_sway_model(c.options.model, c.options.L)) : std::nullopt;
   Document d = pendulum_document(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s",
                                              enum_name(c.task), enum_name(method), c.options.L, c.options.V));
   add_trajectory(d, model ? sample_response(m, *model, trolley, c.dt) : sample_manoeuvre(m, trolley, c.dt));
@@ -178,12 +186,13 @@ struct StudyCommand {
 };
 
 /// Every method (optimal at both paper times when `comparison`, and time-optimal under --u-max).
-std::vector<Manoeuvre> plan_all(const StudyCommand& c, bool comparison) {
+std::vector<Manoeuvre> plan_all(const StudyCommand& c, const std::optional<SwayModel>& model,
+                                bool comparison) {
   const ManoeuvreOptions& o = c.options;
-  if (o.model.any() && o.T) check_rope_length(o.model, make_sway_model(o.model, o.L), *o.T);
+  if (o.T) check_rope(o, model, *o.T);
   std::vector<Manoeuvre> plans = plan_every_method(
-      make_request(o, parse_enum<crane::Task>(c.task), Method::kOptimal), comparison, comparison);
-  check_rope_lengths(o, plans);
+      make_request(o, model, parse_enum<crane::Task>(c.task), Method::kOptimal), comparison, comparison);
+  for (const Manoeuvre& m : plans) check_rope(o, model, m.T);
   return plans;
 }
 
@@ -191,7 +200,7 @@ void run_robustness(const StudyCommand& c) {
   if (!(std::isfinite(c.error_max) && c.error_max > 0.0 && c.error_max < 1.0))
     throw std::invalid_argument(fmt::format("--error-max must be in (0, 1), got {}", c.error_max));
   numerics::require_grid_points("--steps", c.steps);
-  const std::vector<Manoeuvre> plans = plan_all(c, false);
+  const std::vector<Manoeuvre> plans = plan_all(c, sway_model(c.options), false);
   Document d = pendulum_document(
       fmt::format("residual sway amplitude [rad] against the rope-length error, L = {} m, V = {} m/s",
                   c.options.L, c.options.V));
@@ -212,7 +221,8 @@ void run_robustness(const StudyCommand& c) {
 }
 
 void run_compare(const StudyCommand& c) {
-  const std::vector<Manoeuvre> plans = plan_all(c, true);
+  const std::optional<SwayModel> model = sway_model(c.options);
+  const std::vector<Manoeuvre> plans = plan_all(c, model, true);
   const TrolleyData& trolley = c.options.trolley;
   Document d = pendulum_document(
       fmt::format("every method side by side, L = {} m, V = {} m/s", c.options.L, c.options.V));
@@ -222,8 +232,6 @@ void run_compare(const StudyCommand& c) {
   Table& table = d.add_table("methods");
   table.columns = {{"method", ""}, {"T", "s"},     {"u_peak", "m/s^2"},         {"psi_max", "rad"},
                    {"cost", "-"},  {"F_max", "N"}, {"residual_minus10", "rad"}, {"residual_plus10", "rad"}};
-  const std::optional<SwayModel> model =
-      c.options.model.any() ? std::optional(make_sway_model(c.options.model, c.options.L)) : std::nullopt;
   if (model) table.columns.push_back({"residual_model", "rad"});
   for (const Manoeuvre& m : plans) {
     const ManoeuvreSummary s = summarize(m, trolley);
