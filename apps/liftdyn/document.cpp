@@ -18,15 +18,28 @@ Format parse_format(const std::string& text) {
   throw std::invalid_argument("--format must be table, csv or json, got '" + text + "'");
 }
 
+namespace {
+
+/// -0 is written as 0, in single numbers and in lists alike.
+Numbers without_negative_zero(Numbers v) {
+  for (double& x : v) x += 0.0;
+  return v;
+}
+
+}  // namespace
+
 Value::Value(double v) {
   if (std::isfinite(v)) {
     kind_ = Kind::kNumber;
-    number_ = v + 0.0;  // -0 is written as 0
+    number_ = v + 0.0;
   }
 }
-Value::Value(Numbers v) : kind_(Kind::kNumbers), numbers_(std::make_shared<Numbers>(std::move(v))) {}
-Value::Value(NumberRows v)
-    : kind_(Kind::kNumberRows), number_rows_(std::make_shared<NumberRows>(std::move(v))) {}
+Value::Value(Numbers v)
+    : kind_(Kind::kNumbers), numbers_(std::make_shared<Numbers>(without_negative_zero(std::move(v)))) {}
+Value::Value(NumberRows v) : kind_(Kind::kNumberRows) {
+  for (Numbers& row : v) row = without_negative_zero(std::move(row));
+  number_rows_ = std::make_shared<NumberRows>(std::move(v));
+}
 Value::Value(Texts v) : kind_(Kind::kTexts), texts_(std::make_shared<Texts>(std::move(v))) {}
 Value::Value(Group v) : kind_(Kind::kGroup), group_(std::make_shared<Group>(std::move(v))) {}
 Value::Value(Table v) : kind_(Kind::kTable), table_(std::make_shared<Table>(std::move(v))) {}
