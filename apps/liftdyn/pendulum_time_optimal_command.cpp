@@ -32,16 +32,21 @@ struct TimeOptimalCommand {
   std::string format;
 };
 
-/// T of `method` under the bound, or nothing when the method refuses it.
-std::optional<double> duration_under_bound(const TimeOptimalCommand& c, Task task, Method method) {
+/// The request of the command for `method`.
+ManoeuvreRequest request_for(const TimeOptimalCommand& c, Task task, Method method) {
   ManoeuvreRequest request;
   request.task = task;
   request.method = method;
   request.pendulum.L = c.L;
   request.V = c.V;
   request.u_max = c.u_max;
+  return request;
+}
+
+/// T of `method` under the bound, or nothing when the method refuses it.
+std::optional<double> duration_under_bound(const TimeOptimalCommand& c, Task task, Method method) {
   try {
-    return plan_manoeuvre(request).T;
+    return plan_manoeuvre(request_for(c, task, method)).T;
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // digital damping: the bound needs a first stage beyond T_n / 2
   }
@@ -50,12 +55,7 @@ std::optional<double> duration_under_bound(const TimeOptimalCommand& c, Task tas
 void run_time_optimal(const TimeOptimalCommand& c) {
   c.trolley.validate();
   const Task task = parse_enum<Task>(c.task);
-  ManoeuvreRequest request;
-  request.task = task;
-  request.method = Method::kTimeOptimal;
-  request.pendulum.L = c.L;
-  request.V = c.V;
-  request.u_max = c.u_max;
+  const ManoeuvreRequest request = request_for(c, task, Method::kTimeOptimal);
   const Manoeuvre m = plan_manoeuvre(request);
   require_planned(m);
   const ManoeuvreSummary s = summarize(m, c.trolley);
