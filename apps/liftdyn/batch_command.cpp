@@ -131,14 +131,13 @@ void run(const BatchCommand& command) {
 }  // namespace
 
 void register_batch_command(CLI::App& app) {
-  auto command = std::make_shared<BatchCommand>();
-  CLI::App* sub = app.add_subcommand("batch", "every critical distance of every lift in the lifts file");
+  auto [sub, command] =
+      add_command<BatchCommand>(app, "batch", "every critical distance of every lift in the lifts file", run);
   add_lifts_file_options(sub, command->lifts);
   add_format_option(sub, command->format, {"table", "csv", "json"});
   sub->add_flag("--no-time", command->no_time, "leave the time-domain columns empty");
   // exact by default: 14 bisections of ~17 runs of 500 s each fit the 2 s budget with room to spare.
   add_integrator_flags(sub, command->integrator, IntegratorKind::kExact);
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

@@ -44,9 +44,8 @@ void run(const CoeffCurveCommand& command) {
 }  // namespace
 
 void register_coeff_curve_command(CLI::App& app) {
-  auto command = std::make_shared<CoeffCurveCommand>();
-  CLI::App* sub = app.add_subcommand(
-      "coeff-curve", "coefficients b10..b14 of the characteristic polynomial against a (Fig. 3)");
+  auto [sub, command] = add_command<CoeffCurveCommand>(
+      app, "coeff-curve", "coefficients b10..b14 of the characteristic polynomial against a (Fig. 3)", run);
   add_lift_options(sub, command->lift);
   sub->add_option("--a-min", command->a_min, "first a [m], >= 0 (a = 0 is evaluated at 1e-6 m)")
       ->check(non_negative_finite());
@@ -54,7 +53,6 @@ void register_coeff_curve_command(CLI::App& app) {
   sub->add_option("--steps", command->steps, "number of values of a, >= 2")->check(integer_at_least(2));
   add_threads_option(sub, command->threads);
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

@@ -56,17 +56,15 @@ void run(const CoeffMinCommand& command) {
 }  // namespace
 
 void register_coeff_min_command(CLI::App& app) {
-  auto command = std::make_shared<CoeffMinCommand>();
-  CLI::App* sub = app.add_subcommand(
-      "coeff-min",
-      "minima of the characteristic-polynomial coefficients b10..b14 over a (NLopt), root of b14");
+  auto [sub, command] = add_command<CoeffMinCommand>(
+      app, "coeff-min",
+      "minima of the characteristic-polynomial coefficients b10..b14 over a (NLopt), root of b14", run);
   add_lift_options(sub, command->lift);
   sub->add_option("--a-min", command->a_min, "lower end of a [m], >= 0 (a = 0 is evaluated at 1e-6 m)")
       ->check(non_negative_finite());
   sub->add_option("--a-max", command->a_max, "upper end of a [m], > a-min")->check(positive_finite());
   add_threads_option(sub, command->threads);
   add_format_option(sub, command->format, {"table", "json", "csv"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

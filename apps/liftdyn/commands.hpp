@@ -5,8 +5,22 @@
 /// Document (output.hpp), so an error never leaves a partial result on stdout.
 
 #include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+#include <utility>
 
 namespace liftdyn::cli {
+
+/// Adds the subcommand `name` of `parent` that calls `run` on its options struct when chosen. Returns
+/// the subcommand, to register the options on, and the struct they fill (owned by the callback).
+template <class Command>
+std::pair<CLI::App*, Command*> add_command(CLI::App& parent, const std::string& name,
+                                           const std::string& description, void (*run)(const Command&)) {
+  auto command = std::make_shared<Command>();
+  CLI::App* sub = parent.add_subcommand(name, description);
+  sub->callback([command, run] { run(*command); });
+  return {sub, command.get()};
+}
 
 /// The whole program: parses argv, runs the command, returns the exit code (docs/cli.md).
 int run(int argc, char** argv);

@@ -58,8 +58,8 @@ void run(const CriticalCommand& command) {
 }  // namespace
 
 void register_critical_command(CLI::App& app) {
-  auto command = std::make_shared<CriticalCommand>();
-  CLI::App* sub = app.add_subcommand("critical", "critical distance of the lifting points a_cr");
+  auto [sub, command] =
+      add_command<CriticalCommand>(app, "critical", "critical distance of the lifting points a_cr", run);
   add_lift_options(sub, command->lift);
   sub->add_option("--method", command->method,
                   "eq18 (as printed), static (det S = 0), eigen (max Re = 0), time")
@@ -71,7 +71,6 @@ void register_critical_command(CLI::App& app) {
       ->check(positive_finite())
       ->capture_default_str();
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

@@ -60,16 +60,15 @@ void run_check(const LiftsCheckCommand& command) {
 void register_lifts_command(CLI::App& app) {
   CLI::App* lifts = app.add_subcommand("lifts", "lifts files: check one before using it");
   lifts->require_subcommand(1);
-  auto check = std::make_shared<LiftsCheckCommand>();
-  CLI::App* sub = lifts->add_subcommand(
-      "check",
-      "validate a lifts file (data/lift_template.csv shows the columns) and print what the engine reads");
+  auto [sub, check] = add_command<LiftsCheckCommand>(
+      *lifts, "check",
+      "validate a lifts file (data/lift_template.csv shows the columns) and print what the engine reads",
+      run_check);
   sub->add_option("FILE", check->lifts.lifts_file, "the lifts file")->required();
   sub->add_option("--damping-ratio", check->lifts.damping_ratio,
                   "replace the gammas by modal damping of this ratio [-], >= 0 (as every lift command)")
       ->check(non_negative_finite());
   add_format_option(sub, check->format, {"table", "csv", "json"});
-  sub->callback([check] { run_check(*check); });
 }
 
 }  // namespace liftdyn::cli

@@ -86,16 +86,15 @@ void run(const OptimizeHdCommand& command) {
 }  // namespace
 
 void register_optimize_hd_command(CLI::App& app) {
-  auto command = std::make_shared<OptimizeHdCommand>();
-  CLI::App* sub = app.add_subcommand(
-      "optimize-hd", "minimise the critical distance over lifting height H and rope diameter d (Sec. 3.4)");
+  auto [sub, command] = add_command<OptimizeHdCommand>(
+      app, "optimize-hd",
+      "minimise the critical distance over lifting height H and rope diameter d (Sec. 3.4)", run);
   add_lift_options(sub, command->lift);
   sub->add_option("--H-min", command->box.H_min, "smallest lifting height [m]")->check(positive_finite());
   sub->add_option("--H-max", command->box.H_max, "largest lifting height [m]")->check(positive_finite());
   sub->add_option("--d-min", command->box.d_min, "smallest rope diameter [m]")->check(positive_finite());
   sub->add_option("--d-max", command->box.d_max, "largest rope diameter [m]")->check(positive_finite());
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

@@ -263,49 +263,48 @@ void register_pendulum_command(CLI::App& app) {
       app.add_subcommand("pendulum", "crane trolley with a constant-length pendulum (paper 2)");
   pendulum->require_subcommand(1);
 
-  auto constants = std::make_shared<ConstantsCommand>();
-  CLI::App* sub =
-      pendulum->add_subcommand("constants", "integration constants C1..C6 of Eqs. (25)-(28), Tables 1-2");
+  auto [sub, constants] = add_command<ConstantsCommand>(
+      *pendulum, "constants", "integration constants C1..C6 of Eqs. (25)-(28), Tables 1-2", run_constants);
   sub->add_option("--T-factor", constants->T_factor, "T = F * 2 pi sqrt(L/g) (1: Table 1, 0.75: Table 2)")
       ->required()
       ->check(positive_finite());
   sub->add_option("--task", constants->task, "brake (default, Tables 1-2) or accelerate")
       ->check(CLI::IsMember({"brake", "accelerate"}));
   add_format_option(sub, constants->format, {"table", "csv", "json"});
-  sub->callback([constants] { run_constants(*constants); });
 
   for (const Task task : {Task::kBrake, Task::kAccelerate}) {
-    auto command = std::make_shared<ManoeuvreCommand>();
+    auto [manoeuvre_sub, command] = add_command<ManoeuvreCommand>(
+        *pendulum, enum_name(task),
+        task == Task::kBrake ? "brake from V to rest (Eq. 7)" : "accelerate from rest to V (Eq. 6)",
+        run_manoeuvre);
     command->task = task;
-    sub =
-        pendulum->add_subcommand(enum_name(task), task == Task::kBrake ? "brake from V to rest (Eq. 7)"
-                                                                       : "accelerate from rest to V (Eq. 6)");
-    sub->add_option("--method", command->method, "adaptive, digital, optimal, zv, zvd or ei")->required();
-    add_manoeuvre_options(sub, command->options,
+    manoeuvre_sub->add_option("--method", command->method, "adaptive, digital, optimal, zv, zvd or ei")
+        ->required();
+    add_manoeuvre_options(manoeuvre_sub, command->options,
                           "manoeuvre time [s], required by optimal, ignored by the others");
-    sub->add_option("--dt", command->dt, "sampling step of the csv trajectory [s] (default 0.01)");
-    add_format_option(sub, command->options.format, {"table", "csv", "json"});
-    sub->callback([command] { run_manoeuvre(*command); });
+    manoeuvre_sub->add_option("--dt", command->dt, "sampling step of the csv trajectory [s] (default 0.01)");
+    add_format_option(manoeuvre_sub, command->options.format, {"table", "csv", "json"});
   }
 
-  auto robustness = std::make_shared<StudyCommand>();
-  sub = pendulum->add_subcommand("robustness",
-                                 "residual sway amplitude [rad] of every method vs rope-length error");
-  add_study_options(sub, *robustness);
-  sub->add_option("--error-max", robustness->error_max, "largest relative length error (default 0.2)");
-  sub->add_option("--steps", robustness->steps,
-                  "number of errors from -error-max to +error-max, >= 2 (default 41)")
+  auto [robustness_sub, robustness] = add_command<StudyCommand>(
+      *pendulum, "robustness", "residual sway amplitude [rad] of every method vs rope-length error",
+      run_robustness);
+  add_study_options(robustness_sub, *robustness);
+  robustness_sub->add_option("--error-max", robustness->error_max,
+                             "largest relative length error (default 0.2)");
+  robustness_sub
+      ->add_option("--steps", robustness->steps,
+                   "number of errors from -error-max to +error-max, >= 2 (default 41)")
       ->check(integer_at_least(2));
-  add_format_option(sub, robustness->options.format, {"table", "csv", "json"});
-  sub->callback([robustness] { run_robustness(*robustness); });
+  add_format_option(robustness_sub, robustness->options.format, {"table", "csv", "json"});
 
-  auto compare = std::make_shared<StudyCommand>();
-  sub = pendulum->add_subcommand("compare",
-                                 "every method side by side (residuals at -10 % and +10 % length error); "
-                                 "without --T, optimal at both paper times");
-  add_study_options(sub, *compare);
-  add_format_option(sub, compare->options.format, {"table", "csv", "json"});
-  sub->callback([compare] { run_compare(*compare); });
+  auto [compare_sub, compare] = add_command<StudyCommand>(
+      *pendulum, "compare",
+      "every method side by side (residuals at -10 % and +10 % length error); without --T, optimal at "
+      "both paper times",
+      run_compare);
+  add_study_options(compare_sub, *compare);
+  add_format_option(compare_sub, compare->options.format, {"table", "csv", "json"});
 
   register_pendulum_time_optimal(pendulum);
 }

@@ -90,9 +90,9 @@ void run_time_optimal(const TimeOptimalCommand& c) {
 }  // namespace
 
 void register_pendulum_time_optimal(CLI::App* pendulum) {
-  auto command = std::make_shared<TimeOptimalCommand>();
-  CLI::App* sub = pendulum->add_subcommand(
-      "time-optimal", "shortest zero-sway braking or acceleration under |u| <= u_max (bang-bang)");
+  auto [sub, command] = add_command<TimeOptimalCommand>(
+      *pendulum, "time-optimal", "shortest zero-sway braking or acceleration under |u| <= u_max (bang-bang)",
+      run_time_optimal);
   sub->add_option("--L", command->L, "rope length L [m], > 0")->required();
   sub->add_option("--V", command->V, "stationary trolley speed V [m/s], >= 0")->required();
   sub->add_option("--u-max", command->u_max, "limit on |u| [m/s^2], > 0")->required();
@@ -102,7 +102,6 @@ void register_pendulum_time_optimal(CLI::App* pendulum) {
   sub->add_option("--m1", command->trolley.m1, "mass of grab and cargo m1 [kg] (default 12500)");
   sub->add_option("--m2", command->trolley.m2, "mass of the trolley m2 [kg] (default 15000)");
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run_time_optimal(*command); });
 }
 
 }  // namespace liftdyn::cli

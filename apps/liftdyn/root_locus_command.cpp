@@ -60,9 +60,9 @@ void run(const RootLocusCommand& command) {
 }  // namespace
 
 void register_root_locus_command(CLI::App& app) {
-  auto command = std::make_shared<RootLocusCommand>();
-  CLI::App* sub = app.add_subcommand(
-      "root-locus", "the 14 eigenvalues as continuous branches in a, and their crossings of Re = 0");
+  auto [sub, command] = add_command<RootLocusCommand>(
+      app, "root-locus", "the 14 eigenvalues as continuous branches in a, and their crossings of Re = 0",
+      run);
   add_lift_options(sub, command->lift);
   sub->add_option("--from", command->locus.from, "first a [m], > 0")->required()->check(positive_finite());
   sub->add_option("--to", command->locus.to, "last a [m], > from")->required()->check(positive_finite());
@@ -71,7 +71,6 @@ void register_root_locus_command(CLI::App& app) {
       ->check(integer_at_least(2));
   add_threads_option(sub, command->locus.threads);
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

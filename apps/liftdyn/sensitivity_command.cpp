@@ -51,14 +51,12 @@ void run(const SensitivityCommand& command) {
 }  // namespace
 
 void register_sensitivity_command(CLI::App& app) {
-  auto command = std::make_shared<SensitivityCommand>();
-  CLI::App* sub =
-      app.add_subcommand("sensitivity", "exact local sensitivities of a_cr to every parameter (forward AD)");
+  auto [sub, command] = add_command<SensitivityCommand>(
+      app, "sensitivity", "exact local sensitivities of a_cr to every parameter (forward AD)", run);
   add_lift_options(sub, command->lift);
   sub->add_option("--a", command->a, "distance [m] where d(max Re lambda)/dp is evaluated (default a0)")
       ->check(positive_finite());
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

@@ -69,10 +69,9 @@ void run(const SimulateCommand& command) {
 }  // namespace
 
 void register_simulate_command(CLI::App& app) {
-  auto command = std::make_shared<SimulateCommand>();
-  CLI::App* sub = app.add_subcommand(
-      "simulate",
-      "time response X' = A X from the disturbance of paper 1, Sec. 4 (angles in rad, lengths in m)");
+  auto [sub, command] = add_command<SimulateCommand>(
+      app, "simulate",
+      "time response X' = A X from the disturbance of paper 1, Sec. 4 (angles in rad, lengths in m)", run);
   add_lift_options(sub, command->lift);
   sub->add_option("--a", command->a, "distance of the lifting points a [m]")
       ->required()
@@ -98,7 +97,6 @@ void register_simulate_command(CLI::App& app) {
         ->capture_default_str();
   }
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

@@ -90,15 +90,13 @@ void run(const SobolCommand& command) {
 }  // namespace
 
 void register_sobol_command(CLI::App& app) {
-  auto command = std::make_shared<SobolCommand>();
-  CLI::App* sub =
-      app.add_subcommand("sobol", "first-order and total Sobol indices of a_cr over the spec's inputs");
+  auto [sub, command] = add_command<SobolCommand>(
+      app, "sobol", "first-order and total Sobol indices of a_cr over the spec's inputs", run);
   add_sampling_options(sub, command->sampling);
   sub->add_option("--bootstrap", command->bootstrap,
                   "bootstrap replicates for the intervals (>= 10, default 1000)")
       ->check(CLI::Range(10, 100000));
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

@@ -78,16 +78,14 @@ void run(const StabilityCommand& command) {
 }  // namespace
 
 void register_stability_command(CLI::App& app) {
-  auto command = std::make_shared<StabilityCommand>();
-  CLI::App* sub =
-      app.add_subcommand("stability", "eigenvalues, characteristic polynomial and Hurwitz test at one a");
+  auto [sub, command] = add_command<StabilityCommand>(
+      app, "stability", "eigenvalues, characteristic polynomial and Hurwitz test at one a", run);
   add_lift_options(sub, command->lift);
   sub->add_option("--a", command->a, "distance of the lifting points a [m], > 0")
       ->required()
       ->check(positive_finite());
   sub->add_flag("--undamped", command->undamped, "set gamma1 = gamma2 = gamma3 = 0");
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

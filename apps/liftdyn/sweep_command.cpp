@@ -155,9 +155,8 @@ void run(const SweepCommand& command) {
 }  // namespace
 
 void register_sweep_command(CLI::App& app) {
-  auto command = std::make_shared<SweepCommand>();
-  CLI::App* sub =
-      app.add_subcommand("sweep", "every critical distance while one parameter runs over a range");
+  auto [sub, command] = add_command<SweepCommand>(
+      app, "sweep", "every critical distance while one parameter runs over a range", run);
   add_lift_options(sub, command->lift);
   sub->add_option("--param", command->parameter,
                   "swept parameter: any numeric column of the lifts file; H and d recompute K by Eq. (32), d "
@@ -172,7 +171,6 @@ void register_sweep_command(CLI::App& app) {
                   "NAME=VALUE set before the sweep (repeatable, applied in order)");
   add_threads_option(sub, command->threads);
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

@@ -74,15 +74,13 @@ void run(const UncertaintyCommand& command) {
 }  // namespace
 
 void register_uncertainty_command(CLI::App& app) {
-  auto command = std::make_shared<UncertaintyCommand>();
-  CLI::App* sub = app.add_subcommand(
-      "uncertainty",
-      "Monte Carlo distribution of a_cr and the probability that a0 or its margin falls short");
+  auto [sub, command] = add_command<UncertaintyCommand>(
+      app, "uncertainty",
+      "Monte Carlo distribution of a_cr and the probability that a0 or its margin falls short", run);
   add_sampling_options(sub, command->sampling);
   sub->add_option("--n-required", command->n_required, "required safety factor n = a0 / a_cr (default 1)")
       ->check(positive_finite());
   add_format_option(sub, command->format, {"table", "csv", "json"});
-  sub->callback([command] { run(*command); });
 }
 
 }  // namespace liftdyn::cli

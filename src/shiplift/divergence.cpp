@@ -23,17 +23,8 @@ void DivergenceRule::validate() const {
 DivergenceRun classify_run(const StateMatrix& A, const StateVector& x0, const DivergenceRule& rule,
                            const IntegratorOptions& integrator) {
   rule.validate();
-  LtiProblem problem;
-  problem.A = A;
-  problem.x0 = x0;
-  problem.t_end = rule.t_end;
-  problem.output_step = rule.sample_step;
-  problem.stop_weights = rule.weights;
-  const double norm0 = problem.stop_norm(x0);
-  if (!std::isfinite(norm0) || !(norm0 > 0.0))
-    throw std::invalid_argument(
-        fmt::format("the initial norm ||x0||_w must be finite and > 0, got {}", norm0));
-  problem.stop_threshold = rule.growth_factor * norm0;
+  LtiProblem problem{A, x0, rule.t_end, rule.sample_step};
+  const double norm0 = problem.stop_on_growth(rule.weights, rule.growth_factor, "the weighted norm ||x0||_w");
 
   // Largest norm on the first and on the last fifth of the run.
   const double early_end = 0.2 * rule.t_end;

@@ -21,6 +21,16 @@ void LtiProblem::validate(const char* caller) const {
         fmt::format("{}: stop_threshold must be > 0, got {}", caller, stop_threshold));
 }
 
+double LtiProblem::stop_on_growth(const StateVector& weights, double growth_factor, const char* watched) {
+  stop_weights = weights;
+  const double norm0 = stop_norm(x0);
+  if (!std::isfinite(norm0) || !(norm0 > 0.0))
+    throw std::invalid_argument(fmt::format(
+        "the growth rule watches {}, which must be finite and > 0 at t = 0, got {}", watched, norm0));
+  stop_threshold = growth_factor * norm0;
+  return norm0;
+}
+
 namespace detail {
 
 std::optional<LtiResult> start_lti_run(const LtiProblem& problem, const LtiObserver& observer,

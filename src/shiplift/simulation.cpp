@@ -45,20 +45,9 @@ void SimulationOptions::validate() const {
 
 Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options) {
   options.validate();
-  LtiProblem problem;
-  problem.A = A;
-  problem.x0 = x0;
-  problem.t_end = options.t_end;
-  problem.output_step = options.dt;
-  if (options.stop_on_divergence) {
-    problem.stop_weights = pitch_norm_weights();
-    const double norm0 = problem.stop_norm(x0);
-    if (!(norm0 > 0.0) || !std::isfinite(norm0))
-      throw std::invalid_argument(
-          "the stop-on-divergence rule watches sqrt(alpha^2 + theta^2) and needs a non-zero, "
-          "finite initial alpha or theta");
-    problem.stop_threshold = options.divergence_factor * norm0;
-  }
+  LtiProblem problem{A, x0, options.t_end, options.dt};
+  if (options.stop_on_divergence)
+    problem.stop_on_growth(pitch_norm_weights(), options.divergence_factor, "sqrt(alpha^2 + theta^2)");
   Simulation simulation;
   const auto points = static_cast<std::size_t>(numerics::time_grid_size(options.t_end, options.dt));
   simulation.t.reserve(points);

@@ -56,5 +56,26 @@ TEST(LtiProblem, StopNormNeitherOverflowsNorStopsOnAnInfiniteThreshold) {
   EXPECT_EQ(problem.stop_norm(StateVector::Zero()), 0.0);
 }
 
+TEST(LtiProblem, StopOnGrowthScalesTheInitialNormAndRefusesAZeroStart) {
+  LtiProblem problem;
+  problem.x0(0) = 3.0;
+  problem.x0(1) = 4.0;
+  StateVector weights = StateVector::Zero();
+  weights(0) = 1.0;
+  EXPECT_DOUBLE_EQ(problem.stop_on_growth(weights, 10.0, "alpha"), 3.0);
+  EXPECT_DOUBLE_EQ(problem.stop_threshold, 30.0);
+  EXPECT_EQ(problem.stop_weights, weights);
+  weights(0) = 0.0;
+  try {
+    problem.stop_on_growth(weights, 10.0, "the pitch norm");
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("watches the pitch norm, which must be finite and > 0 at t = 0, got 0"),
+        std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace liftdyn

@@ -52,6 +52,11 @@ struct LtiProblem {
   bool stop_reached(const StateVector& x) const {
     return std::isfinite(stop_threshold) && stop_norm(x) >= stop_threshold;
   }
+  /// Makes the run stop once ||x||_w has grown by `growth_factor` (> 1) over ||x0||_w: sets
+  /// stop_weights = weights and stop_threshold = growth_factor ||x0||_w, and returns ||x0||_w.
+  /// Throws std::invalid_argument naming `watched` (what the weights measure) when ||x0||_w is not
+  /// finite and > 0: growth from a zero start is undefined.
+  double stop_on_growth(const StateVector& weights, double growth_factor, const char* watched);
 };
 
 /// Called with (t [s], x(t)) at every output grid point; returns false to stop the run (kStopped).
