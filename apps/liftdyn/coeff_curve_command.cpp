@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "commands.hpp"
 #include "liftdyn/shiplift/coefficient_search.hpp"
 #include "options.hpp"
@@ -19,11 +21,11 @@ struct CoeffCurveCommand {
 };
 
 void run(const CoeffCurveCommand& command) {
-  const LiftTable lifts = command.lift.load();
-  const LiftParameters p = lifts.find(command.lift.lift).parameters;
+  ChosenLift lift = command.lift.load_lift();
+  const LiftParameters& p = lift.record.parameters;
   const CoefficientCurve curve = coefficient_curve(p, command.a_min, command.a_max, command.steps,
                                                    command.lift.variant(), command.threads);
-  Document d = command.lift.document(lifts);
+  Document d = std::move(lift.document);
   d.title = fmt::format("coefficients b10..b14 of {} against a", p.name);
   d.add("lift", "", p.name);
   Table& table = d.add_table("rows");

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <utility>
 
 #include "commands.hpp"
 #include "liftdyn/shiplift/coefficient_search.hpp"
@@ -13,30 +14,25 @@ namespace {
 
 struct CoeffMinCommand {
   LiftOptions lift;
-  double a_min = 0.0;
-  double a_max = 200.0;
-  int threads = 0;
+  CoefficientSearchOptions search;  ///< Filled by the options, apart from `variant`.
   std::string format;
 };
 
 void run(const CoeffMinCommand& command) {
-  const LiftTable lifts = command.lift.load();
-  const LiftParameters p = lifts.find(command.lift.lift).parameters;
-  CoefficientSearchOptions options;
-  options.a_min = command.a_min;
-  options.a_max = command.a_max;
+  ChosenLift lift = command.lift.load_lift();
+  const LiftParameters& p = lift.record.parameters;
+  CoefficientSearchOptions options = command.search;
   options.variant = command.lift.variant();
-  options.threads = command.threads;
   const std::vector<CoefficientMinimum> minima = minimize_coefficients(p, options);
   const B14RootCheck check = b14_root_check(p, options);
 
-  Document d = command.lift.document(lifts);
+  Document d = std::move(lift.document);
   d.title =
-      fmt::format("minima of b10..b14 of {} over a in [{}, {}] m", p.name, command.a_min, command.a_max);
+      fmt::format("minima of b10..b14 of {} over a in [{}, {}] m", p.name, options.a_min, options.a_max);
   d.add("lift", "", p.name);
-  d.add("a_min", "m", command.a_min);
-  d.add("a_max", "m", command.a_max);
-  d.add("a_evaluated_from", "m", std::max(command.a_min, kSmallestDistance));
+  d.add("a_min", "m", options.a_min);
+  d.add("a_max", "m", options.a_max);
+  d.add("a_evaluated_from", "m", std::max(options.a_min, kSmallestDistance));
   Table& table = d.add_table("minima");
   table.columns = {{"i", ""},          {"min", "1/s^i"}, {"argmin", "m"},
                    {"scale", "1/s^i"}, {"status", ""},   {"evaluations", ""}};
@@ -60,10 +56,10 @@ void register_coeff_min_command(CLI::App& app) {
       app, "coeff-min",
       "minima of the characteristic-polynomial coefficients b10..b14 over a (NLopt), root of b14", run);
   add_lift_options(sub, command->lift);
-  sub->add_option("--a-min", command->a_min, "lower end of a [m], >= 0 (a = 0 is evaluated at 1e-6 m)")
+  sub->add_option("--a-min", command->search.a_min, "lower end of a [m], >= 0 (a = 0 is evaluated at 1e-6 m)")
       ->check(non_negative_finite());
-  sub->add_option("--a-max", command->a_max, "upper end of a [m], > a-min")->check(positive_finite());
-  add_threads_option(sub, command->threads);
+  sub->add_option("--a-max", command->search.a_max, "upper end of a [m], > a-min")->check(positive_finite());
+  add_threads_option(sub, command->search.threads);
   add_format_option(sub, command->format, {"table", "json", "csv"});
 }
 

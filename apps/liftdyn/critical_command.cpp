@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "commands.hpp"
 #include "integrator_flags.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
@@ -19,8 +21,8 @@ struct CriticalCommand {
 };
 
 void run(const CriticalCommand& command) {
-  const LiftTable table = command.lift.load();
-  const LiftRecord& record = table.find(command.lift.lift);
+  ChosenLift lift = command.lift.load_lift();
+  const LiftRecord& record = lift.record;
   const LiftParameters p = command.undamped ? record.parameters.undamped() : record.parameters;
   const CriticalMethod method = parse_enum<CriticalMethod>(command.method);
   CriticalDistanceOptions matrix;
@@ -39,7 +41,7 @@ void run(const CriticalCommand& command) {
   const CriticalDistance c = critical_distance(p, method, matrix, time);
   progress.clear();
 
-  Document d = command.lift.document(table);
+  Document d = std::move(lift.document);
   d.title = fmt::format("critical distance of {} by {}", p.name, enum_name(method));
   d.add("lift", "", p.name);
   d.add("method", "", enum_name(method));

@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "commands.hpp"
 #include "liftdyn/shiplift/hd_design.hpp"
 #include "options.hpp"
@@ -47,14 +49,14 @@ std::vector<Entry> optimum_entries(const HdOptimum& o) {
 }
 
 void run(const OptimizeHdCommand& command) {
-  const LiftTable lifts = command.lift.load();
-  const LiftParameters base = lifts.find(command.lift.lift).parameters;
+  ChosenLift lift = command.lift.load_lift();
+  const LiftParameters& base = lift.record.parameters;
   HdDesignOptions options;
   options.box = command.box;
   options.variant = command.lift.variant();
   const HdDesign design = optimize_hd(base, options);
 
-  Document d = command.lift.document(lifts);
+  Document d = std::move(lift.document);
   d.title = fmt::format("a(H, d) of {} minimised over the box (Eq. 18 and the exact criterion)", base.name);
   d.add("lift", "", base.name);
   d.add("box", "",

@@ -28,7 +28,10 @@ Document LiftsFileOptions::document(const LiftTable& table) const {
   return d;
 }
 
-LiftRecord LiftOptions::load_lift() const { return load().find(lift); }
+ChosenLift LiftOptions::load_lift() const {
+  const LiftTable table = load();
+  return {table.find(lift), document(table)};
+}
 
 void add_lifts_file_options(CLI::App* command, LiftsFileOptions& options) {
   command->add_option("--lifts", options.lifts_file,

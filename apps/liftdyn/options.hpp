@@ -27,10 +27,17 @@ struct LiftsFileOptions {
   Document document(const LiftTable& table) const;
 };
 
+/// The lift a command works on and the document its output starts from.
+struct ChosenLift {
+  LiftRecord record;
+  Document document;  ///< LiftsFileOptions::document() of the table the lift came from.
+};
+
 /// --lift NAME plus the LiftsFileOptions.
 struct LiftOptions : LiftsFileOptions {
   std::string lift;
-  LiftRecord load_lift() const;
+  /// Loads the table and finds --lift in it (LiftTable::find's error names the known lifts).
+  ChosenLift load_lift() const;
 };
 
 void add_lifts_file_options(CLI::App* command, LiftsFileOptions& options);

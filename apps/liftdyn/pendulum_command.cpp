@@ -30,25 +30,19 @@ namespace {
 using namespace liftdyn::crane;
 
 /// Options shared by the manoeuvre commands.
-struct ManoeuvreOptions {
-  double L = 0.0;
-  double V = 0.0;
+struct ManoeuvreOptions : TrolleyOptions {
   std::optional<double> T;
   std::optional<double> u_max;
-  TrolleyData trolley;  ///< Paper 2, Sec. 3 unless --m1 / --m2 override.
   SwayModelOptions model;
   std::string format;
 };
 
 void add_manoeuvre_options(CLI::App* sub, ManoeuvreOptions& o, const std::string& T_help) {
-  sub->add_option("--L", o.L, "rope length L [m], > 0")->required();
-  sub->add_option("--V", o.V, "stationary trolley speed V [m/s], >= 0")->required();
+  add_trolley_options(sub, o);
   sub->add_option("--T", o.T, T_help);
   sub->add_option("--u-max", o.u_max,
                   "limit on |u| [m/s^2], > 0: optimal solves the bounded problem, the others respect it or "
                   "refuse");
-  sub->add_option("--m1", o.trolley.m1, "mass of grab and cargo m1 [kg] (default 12500, paper 2 Sec. 3)");
-  sub->add_option("--m2", o.trolley.m2, "mass of the trolley m2 [kg] (default 15000, paper 2 Sec. 3)");
   add_sway_model_options(sub, o.model);
 }
 
@@ -63,13 +57,7 @@ std::optional<SwayModel> sway_model(const ManoeuvreOptions& o) {
 /// the optimal plans only).
 ManoeuvreRequest make_request(const ManoeuvreOptions& o, const std::optional<SwayModel>& model, Task task,
                               Method method) {
-  o.trolley.validate();
-  ManoeuvreRequest request;
-  request.task = task;
-  request.method = method;
-  request.pendulum.L = o.L;
-  request.V = o.V;
-  request.u_max = o.u_max;
+  ManoeuvreRequest request = o.request(task, method, o.u_max);
   if (method == Method::kOptimal) request.T = o.T;
   request.model = model;
   return request;

@@ -14,6 +14,26 @@ namespace liftdyn::cli {
 
 using namespace liftdyn::crane;
 
+crane::ManoeuvreRequest TrolleyOptions::request(crane::Task task, crane::Method method,
+                                                std::optional<double> u_max) const {
+  trolley.validate();
+  crane::ManoeuvreRequest request;
+  request.task = task;
+  request.method = method;
+  request.pendulum.L = L;
+  request.V = V;
+  request.u_max = u_max;
+  return request;
+}
+
+void add_trolley_options(CLI::App* sub, TrolleyOptions& options) {
+  sub->add_option("--L", options.L, "rope length L [m], > 0")->required();
+  sub->add_option("--V", options.V, "stationary trolley speed V [m/s], >= 0")->required();
+  sub->add_option("--m1", options.trolley.m1,
+                  "mass of grab and cargo m1 [kg] (default 12500, paper 2 Sec. 3)");
+  sub->add_option("--m2", options.trolley.m2, "mass of the trolley m2 [kg] (default 15000, paper 2 Sec. 3)");
+}
+
 void add_sway_model_options(CLI::App* sub, SwayModelOptions& o) {
   sub->add_flag("--nonlinear", o.nonlinear,
                 "drive the full nonlinear pendulum (sin psi, cos psi); optimal is then solved on it");

@@ -1,6 +1,7 @@
 #pragma once
 /// \file pendulum_model_options.hpp
-/// What the pendulum commands share: the options beyond paper 2's model (--nonlinear, --hoist-speed S,
+/// What the pendulum commands share: --L, --V, --m1, --m2, the options beyond paper 2's model (--nonlinear,
+/// --hoist-speed S,
 /// --length-profile FILE, crane/sway_model.hpp) of `pendulum brake|accelerate|compare`, and the
 /// document pieces of a manoeuvre (trajectory table, summary entries) of `brake|accelerate` and
 /// `time-optimal`.
@@ -15,6 +16,19 @@
 #include "output.hpp"
 
 namespace liftdyn::cli {
+
+/// --L, --V, --m1 and --m2: the pendulum and the trolley of every manoeuvre command.
+struct TrolleyOptions {
+  double L = 0.0;              ///< Rope length [m], > 0.
+  double V = 0.0;              ///< Stationary trolley speed [m/s], >= 0.
+  crane::TrolleyData trolley;  ///< Paper 2, Sec. 3 unless --m1 / --m2 override.
+
+  /// The request of `method` for `task` with these L and V under the bound u_max [m/s^2] (none:
+  /// unbounded); throws std::invalid_argument naming --m1 or --m2 for a bad trolley.
+  crane::ManoeuvreRequest request(crane::Task task, crane::Method method, std::optional<double> u_max) const;
+};
+
+void add_trolley_options(CLI::App* sub, TrolleyOptions& options);
 
 struct SwayModelOptions {
   bool nonlinear = false;

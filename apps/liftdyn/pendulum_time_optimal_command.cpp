@@ -22,40 +22,25 @@ namespace {
 
 using namespace liftdyn::crane;
 
-struct TimeOptimalCommand {
-  double L = 0.0;
-  double V = 0.0;
+struct TimeOptimalCommand : TrolleyOptions {
   double u_max = 0.0;
   std::string task = "brake";
   double dt = 0.01;
-  TrolleyData trolley;
   std::string format;
 };
-
-/// The request of the command for `method`.
-ManoeuvreRequest request_for(const TimeOptimalCommand& c, Task task, Method method) {
-  ManoeuvreRequest request;
-  request.task = task;
-  request.method = method;
-  request.pendulum.L = c.L;
-  request.V = c.V;
-  request.u_max = c.u_max;
-  return request;
-}
 
 /// T of `method` under the bound, or nothing when the method refuses it.
 std::optional<double> duration_under_bound(const TimeOptimalCommand& c, Task task, Method method) {
   try {
-    return plan_manoeuvre(request_for(c, task, method)).T;
+    return plan_manoeuvre(c.request(task, method, c.u_max)).T;
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // digital damping: the bound needs a first stage beyond T_n / 2
   }
 }
 
 void run_time_optimal(const TimeOptimalCommand& c) {
-  c.trolley.validate();
   const Task task = parse_enum<Task>(c.task);
-  const ManoeuvreRequest request = request_for(c, task, Method::kTimeOptimal);
+  const ManoeuvreRequest request = c.request(task, Method::kTimeOptimal, c.u_max);
   const Manoeuvre m = plan_manoeuvre(request);
   require_planned(m);
   const ManoeuvreSummary s = summarize(m, c.trolley);
@@ -93,14 +78,11 @@ void register_pendulum_time_optimal(CLI::App* pendulum) {
   auto [sub, command] = add_command<TimeOptimalCommand>(
       *pendulum, "time-optimal", "shortest zero-sway braking or acceleration under |u| <= u_max (bang-bang)",
       run_time_optimal);
-  sub->add_option("--L", command->L, "rope length L [m], > 0")->required();
-  sub->add_option("--V", command->V, "stationary trolley speed V [m/s], >= 0")->required();
+  add_trolley_options(sub, *command);
   sub->add_option("--u-max", command->u_max, "limit on |u| [m/s^2], > 0")->required();
   sub->add_option("--task", command->task, "brake (default) or accelerate")
       ->check(CLI::IsMember({"brake", "accelerate"}));
   sub->add_option("--dt", command->dt, "sampling step of the csv trajectory [s] (default 0.01)");
-  sub->add_option("--m1", command->trolley.m1, "mass of grab and cargo m1 [kg] (default 12500)");
-  sub->add_option("--m2", command->trolley.m2, "mass of the trolley m2 [kg] (default 15000)");
   add_format_option(sub, command->format, {"table", "csv", "json"});
 }
 

@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "commands.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/root_locus.hpp"
@@ -17,8 +19,8 @@ struct RootLocusCommand {
 };
 
 void run(const RootLocusCommand& command) {
-  const LiftTable lifts = command.lift.load();
-  const LiftParameters p = lifts.find(command.lift.lift).parameters;
+  ChosenLift lift = command.lift.load_lift();
+  const LiftParameters& p = lift.record.parameters;
   RootLocusOptions options = command.locus;
   options.variant = command.lift.variant();
   const RootLocus locus = root_locus(p, options);
@@ -32,7 +34,7 @@ void run(const RootLocusCommand& command) {
     return false;
   };
 
-  Document d = command.lift.document(lifts);
+  Document d = std::move(lift.document);
   d.title = fmt::format("root locus of {}: {} values of a in [{}, {}] m, {} crossing(s) of Re = 0", p.name,
                         locus.a.size(), options.from, options.to, locus.crossings.size());
   d.add("lift", "", p.name);

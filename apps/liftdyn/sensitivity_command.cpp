@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "commands.hpp"
 #include "liftdyn/shiplift/sensitivity.hpp"
 #include "options.hpp"
@@ -15,10 +17,10 @@ struct SensitivityCommand {
 };
 
 void run(const SensitivityCommand& command) {
-  const LiftTable lifts = command.lift.load();
-  const LiftParameters p = lifts.find(command.lift.lift).parameters;
+  ChosenLift lift = command.lift.load_lift();
+  const LiftParameters& p = lift.record.parameters;
   const SensitivityReport r = sensitivity_report(p, command.a, command.lift.variant());
-  Document d = command.lift.document(lifts);
+  Document d = std::move(lift.document);
   d.title = fmt::format("local sensitivities of the critical distance of {} (forward-mode AD)", r.lift);
   d.add("lift", "", r.lift);
   d.add("a", "m", r.a);

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <utility>
 
 #include "commands.hpp"
 #include "integrator_flags.hpp"
@@ -23,8 +24,8 @@ struct SimulateCommand {
 };
 
 void run(const SimulateCommand& command) {
-  const LiftTable lifts = command.lift.load();
-  const LiftRecord& record = lifts.find(command.lift.lift);
+  ChosenLift lift = command.lift.load_lift();
+  const LiftRecord& record = lift.record;
   const LiftParameters p = command.undamped ? record.parameters.undamped() : record.parameters;
   SimulationOptions options = command.simulation;
   options.integrator = command.integrator.options();
@@ -45,7 +46,7 @@ void run(const SimulateCommand& command) {
         kExitNumerical);
   }
   if (s.stopped_on_divergence) std::fprintf(stderr, "liftdyn: simulate: %s\n", s.summary.message.c_str());
-  Document d = command.lift.document(lifts);
+  Document d = std::move(lift.document);
   d.title = fmt::format("time response of {} at a = {} m", p.name, command.a);
   d.add("lift", "", p.name);
   d.add("a", "m", command.a);

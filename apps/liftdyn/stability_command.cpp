@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "commands.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "options.hpp"
@@ -15,15 +17,15 @@ struct StabilityCommand {
 };
 
 void run(const StabilityCommand& command) {
-  const LiftTable lifts = command.lift.load();
-  const LiftRecord& record = lifts.find(command.lift.lift);
+  ChosenLift lift = command.lift.load_lift();
+  const LiftRecord& record = lift.record;
   const LiftParameters p = command.undamped ? record.parameters.undamped() : record.parameters;
   const SecondOrderSystem system = assemble_second_order(p, command.a, command.lift.variant());
   const StateMatrix A = state_matrix(system);
   const StabilityReport report = analyze_stability(A);
   const std::vector<Mode> modes = modal_table(A, system.M.diagonal());
 
-  Document d = command.lift.document(lifts);
+  Document d = std::move(lift.document);
   d.title = fmt::format("stability of {} at a = {} m", p.name, command.a);
   d.add("lift", "", p.name);
   d.add("a", "m", command.a);

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "commands.hpp"
 #include "distributed.hpp"
@@ -19,12 +20,8 @@ namespace {
 
 struct SweepCommand {
   LiftOptions lift;
-  std::string parameter;
-  double from = 0.0;
-  double to = 0.0;
-  int steps = 0;
+  SweepOptions sweep;  ///< Filled by the options, apart from `fixed`, `variant` and `progress`.
   std::vector<std::string> settings;
-  int threads = 0;
   std::string format;
 };
 
@@ -98,16 +95,11 @@ std::vector<SweepRow> distributed_sweep(const LiftParameters& p, SweepOptions op
 }
 
 void run(const SweepCommand& command) {
-  const LiftTable lifts = command.lift.load();
-  const LiftParameters p = lifts.find(command.lift.lift).parameters;
-  SweepOptions options;
-  options.parameter = command.parameter;
-  options.from = command.from;
-  options.to = command.to;
-  options.steps = command.steps;
+  ChosenLift lift = command.lift.load_lift();
+  const LiftParameters& p = lift.record.parameters;
+  SweepOptions options = command.sweep;
   for (const std::string& s : command.settings) options.fixed.push_back(parse_setting(s));
   options.variant = command.lift.variant();
-  options.threads = command.threads;
   Progress progress;
   if (progress.enabled() && is_root_process())
     options.progress = [&](std::size_t done, std::size_t total) { progress.count("sweep", done, total); };
@@ -118,7 +110,7 @@ void run(const SweepCommand& command) {
   // The swept value first; the K and R actually used after the criteria, except the one swept (the
   // first column already holds it).
   std::vector<Column> columns = {
-      {command.parameter, is_parameter_name(command.parameter) ? parameter_unit(command.parameter) : "-"},
+      {options.parameter, is_parameter_name(options.parameter) ? parameter_unit(options.parameter) : "-"},
       {"a_cr_eq18", "m"},
       {"a_prime_eq23", "m"},
       {"a_dprime_eq29", "m"},
@@ -128,15 +120,15 @@ void run(const SweepCommand& command) {
       {"eta_static", "-"},
       {"xi_eq30", "-"},
       {"xi_static", "-"}};
-  const bool K_column = command.parameter != "K", R_column = command.parameter != "R";
+  const bool K_column = options.parameter != "K", R_column = options.parameter != "R";
   if (K_column) columns.push_back({"K", "N/m"});
   if (R_column) columns.push_back({"R", "m"});
   columns.push_back({"status", ""});
 
-  Document d = command.lift.document(lifts);
-  d.title = fmt::format("sweep of {} over {}", p.name, command.parameter);
+  Document d = std::move(lift.document);
+  d.title = fmt::format("sweep of {} over {}", p.name, options.parameter);
   d.add("lift", "", p.name);
-  d.add("parameter", "", command.parameter);
+  d.add("parameter", "", options.parameter);
   Table& table = d.add_table("rows");
   table.columns = columns;
   for (const SweepRow& r : rows) {
@@ -158,18 +150,18 @@ void register_sweep_command(CLI::App& app) {
   auto [sub, command] = add_command<SweepCommand>(
       app, "sweep", "every critical distance while one parameter runs over a range", run);
   add_lift_options(sub, command->lift);
-  sub->add_option("--param", command->parameter,
+  sub->add_option("--param", command->sweep.parameter,
                   "swept parameter: any numeric column of the lifts file; H and d recompute K by Eq. (32), d "
                   "also R = 33 d")
       ->required();
-  sub->add_option("--from", command->from, "first value")->required();
-  sub->add_option("--to", command->to, "last value, > from")->required();
-  sub->add_option("--steps", command->steps, "number of values, >= 2")
+  sub->add_option("--from", command->sweep.from, "first value")->required();
+  sub->add_option("--to", command->sweep.to, "last value, > from")->required();
+  sub->add_option("--steps", command->sweep.steps, "number of values, >= 2")
       ->required()
       ->check(integer_at_least(2));
   sub->add_option("--set", command->settings,
                   "NAME=VALUE set before the sweep (repeatable, applied in order)");
-  add_threads_option(sub, command->threads);
+  add_threads_option(sub, command->sweep.threads);
   add_format_option(sub, command->format, {"table", "csv", "json"});
 }
 
