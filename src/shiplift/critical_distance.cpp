@@ -94,13 +94,12 @@ CriticalDistance a_cr_static_search(const LiftParameters& p, const CriticalDista
 
 namespace {
 
-/// max_i (Re lambda_i + side bound_i) of A(a), bound_i = eigenvalue_error_bounds(): with side = +1 it
-/// is < 0 exactly where spectral_verdict() says stable; with side = -1, < 0 where it says stable or
-/// marginal (no eigenvalue certainly in the right half-plane).
+/// max_i (Re lambda_i + side bound_i) of bounded_spectrum(A(a)): with side = +1 it is < 0 exactly where
+/// spectral_verdict(A(a)) says stable; with side = -1, < 0 where it says stable or marginal (no
+/// eigenvalue certainly in the right half-plane).
 double certified_abscissa(const LiftParameters& p, double a, ModelVariant variant, double side) {
-  const StateMatrix A = state_matrix(p, a, variant);
-  const ComplexStateVector lambda = eigenvalues(A);
-  return (lambda.real() + side * eigenvalue_error_bounds(A, lambda)).maxCoeff();
+  const BoundedSpectrum spectrum = bounded_spectrum(state_matrix(p, a, variant));
+  return (spectrum.eigenvalues.real() + side * spectrum.error_bounds).maxCoeff();
 }
 
 constexpr const char* kStableCriterion = "max Re(lambda) + bound = 0";

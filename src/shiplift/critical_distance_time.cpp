@@ -45,11 +45,10 @@ CriticalDistance a_cr_time(const LiftParameters& p, const TimeCriticalDistanceOp
   if (c.status == CriticalStatus::kFound) {
     // A mode that grows too slowly, or starts too small, to pass the factor within t_end is invisible
     // to the rule: say so when the spectrum is (certainly) unstable at the a_cr found.
-    const StateMatrix A = state_matrix(p, c.a_cr, options.variant);
-    const ComplexStateVector lambda = eigenvalues(A);
-    if (spectral_verdict(lambda, eigenvalue_error_bounds(A, lambda)) == Verdict::kUnstable) {
+    const BoundedSpectrum spectrum = bounded_spectrum(state_matrix(p, c.a_cr, options.variant));
+    if (spectral_verdict(spectrum.eigenvalues, spectrum.error_bounds) == Verdict::kUnstable) {
       const DivergenceRule& rule = options.bisection.rule;
-      const double sigma = spectral_abscissa(lambda);
+      const double sigma = spectral_abscissa(spectrum.eigenvalues);
       c.message += fmt::format(
           "; the spectrum is unstable at this a (max Re lambda = {:.3g} 1/s, e-folding time {:.3g} s), a "
           "divergence the rule (growth factor {:g} within {:g} s from x0) does not see: the eigenvalue "

@@ -3,11 +3,13 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "liftdyn/numerics/hessenberg_qr-inl.hpp"
+#include "liftdyn/numerics/schur_conditions.hpp"
 
 namespace liftdyn {
 namespace {
@@ -47,12 +49,14 @@ StateVector balance_in_place(StateMatrix& A) {
   return d;
 }
 
+/// The order of eigenvalues(): decreasing real part, then decreasing imaginary part.
+bool descending(const std::complex<double>& x, const std::complex<double>& y) {
+  if (x.real() != y.real()) return x.real() > y.real();
+  return x.imag() > y.imag();
+}
+
 void sort_eigenvalues(ComplexStateVector& lambda) {
-  std::sort(lambda.data(), lambda.data() + kNumStates,
-            [](const std::complex<double>& x, const std::complex<double>& y) {
-              if (x.real() != y.real()) return x.real() > y.real();
-              return x.imag() > y.imag();
-            });
+  std::sort(lambda.data(), lambda.data() + kNumStates, descending);
 }
 
 }  // namespace
@@ -208,33 +212,56 @@ HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b,
   return h;
 }
 
-StateVector eigenvalue_error_bounds(const StateMatrix& A, const ComplexStateVector& lambda) {
+BoundedSpectrum bounded_spectrum(const StateMatrix& A) {
   if (!A.allFinite())
     throw std::invalid_argument("eigenvalue error bounds: the state matrix has non-finite entries");
   StateMatrix B = A;
-  balance_in_place(B);  // a diagonal similarity: eigenvalues unchanged, condition numbers of B's vectors
-  Eigen::EigenSolver<StateMatrix> solver(B, /*computeEigenvectors=*/true);
-  using ComplexMatrix = Eigen::Matrix<std::complex<double>, kNumStates, kNumStates>;
-  const ComplexMatrix V = solver.eigenvectors();
-  const Eigen::PartialPivLU<ComplexMatrix> lu(V);
-  const ComplexMatrix W = lu.inverse();  // rows: left eigenvectors y_i^H with y_i^H x_i = 1
+  balance_in_place(B);  // a diagonal similarity: eigenvalues unchanged, better conditioned vectors
+  bool converged = false;
+  const numerics::SchurConditions<kNumStates> schur = numerics::eigenvalue_conditions(B, converged);
+  BoundedSpectrum out;
+  if (!converged) {  // no Schur form to bound: the eigenvalues of the other QR, unresolved
+    out.eigenvalues = eigenvalues(A);
+    out.error_bounds.setConstant(std::numeric_limits<double>::infinity());
+    return out;
+  }
   constexpr double u = 0.5 * std::numeric_limits<double>::epsilon();
   const double backward_error = kNumStates * u * B.norm();
-  StateVector solver_bounds;
+  std::array<int, kNumStates> order;
+  for (int i = 0; i < kNumStates; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](int i, int j) { return descending(schur.eigenvalues(i), schur.eigenvalues(j)); });
+  StateVector first_order;
   for (int i = 0; i < kNumStates; ++i) {
-    const double condition = V.col(i).norm() * W.row(i).norm();  // 1 / s_i
-    solver_bounds(i) =
-        std::isfinite(condition) ? backward_error * condition : std::numeric_limits<double>::infinity();
+    out.eigenvalues(i) = schur.eigenvalues(order[i]);
+    first_order(i) = backward_error * schur.conditions(order[i]);  // infinite for an infinite condition
   }
-  // lambda may come from another QR run in another order: take the bound of the nearest eigenvalue.
+  // Second order: |dlambda_i| <= b_i (1 + sum_j b_j / |lambda_i - lambda_j|) while that sum is below 1/2;
+  // beyond it the discs of a cluster touch and the expansion says nothing. A defective neighbour (b_j
+  // infinite) has no such term: its own bound already says it is unresolved.
+  for (int i = 0; i < kNumStates; ++i) {
+    double coupling = 0.0;
+    for (int j = 0; j < kNumStates; ++j)
+      if (j != i && std::isfinite(first_order(j)))
+        coupling += first_order(j) / std::abs(out.eigenvalues(i) - out.eigenvalues(j));
+    out.error_bounds(i) = std::isfinite(first_order(i)) && coupling < 0.5
+                              ? first_order(i) * (1.0 + coupling)
+                              : std::numeric_limits<double>::infinity();
+  }
+  return out;
+}
+
+StateVector eigenvalue_error_bounds(const StateMatrix& A, const ComplexStateVector& lambda) {
+  const BoundedSpectrum spectrum = bounded_spectrum(A);
+  // lambda may come from the other QR (eigenvalues()): take the bound of the nearest eigenvalue.
   StateVector bounds;
   for (int i = 0; i < kNumStates; ++i) {
     int best = 0;
     for (int j = 1; j < kNumStates; ++j) {
-      if (std::abs(solver.eigenvalues()(j) - lambda(i)) < std::abs(solver.eigenvalues()(best) - lambda(i)))
+      if (std::abs(spectrum.eigenvalues(j) - lambda(i)) < std::abs(spectrum.eigenvalues(best) - lambda(i)))
         best = j;
     }
-    bounds(i) = solver_bounds(best);
+    bounds(i) = spectrum.error_bounds(best);
   }
   return bounds;
 }
@@ -249,8 +276,8 @@ Verdict spectral_verdict(const ComplexStateVector& lambda, const StateVector& bo
 }
 
 Verdict spectral_verdict(const StateMatrix& A) {
-  const ComplexStateVector lambda = eigenvalues(A);
-  return spectral_verdict(lambda, eigenvalue_error_bounds(A, lambda));
+  const BoundedSpectrum spectrum = bounded_spectrum(A);
+  return spectral_verdict(spectrum.eigenvalues, spectrum.error_bounds);
 }
 
 Verdict hurwitz_verdict(const PolynomialCoefficients& b, const PolynomialCoefficients& scales,
@@ -274,7 +301,8 @@ Verdict hurwitz_verdict(const PolynomialCoefficients& b, const PolynomialCoeffic
 
 StabilityReport analyze_stability(const StateMatrix& A) {
   StabilityReport report;
-  report.eigenvalues = eigenvalues(A);
+  const BoundedSpectrum spectrum = bounded_spectrum(A);
+  report.eigenvalues = spectrum.eigenvalues;
   report.spectral_abscissa = spectral_abscissa(report.eigenvalues);
   report.coefficients = characteristic_polynomial(report.eigenvalues);
   const PolynomialCoefficients scales = coefficient_scales(report.eigenvalues);
@@ -285,7 +313,7 @@ StabilityReport analyze_stability(const StateMatrix& A) {
           : std::abs(report.coefficients(kPolynomialDegree) - det_minus_a) / std::abs(det_minus_a);
   report.sign_changes = descartes_sign_changes(report.coefficients, scales);
   report.hurwitz = hurwitz_determinants(report.coefficients, scales);
-  report.eigenvalue_error_bounds = eigenvalue_error_bounds(A, report.eigenvalues);
+  report.eigenvalue_error_bounds = spectrum.error_bounds;
   report.verdict = spectral_verdict(report.eigenvalues, report.eigenvalue_error_bounds);
   report.hurwitz_verdict = hurwitz_verdict(report.coefficients, scales, report.hurwitz);
   report.hurwitz_resolved = true;

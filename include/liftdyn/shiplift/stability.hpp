@@ -85,11 +85,25 @@ HurwitzDeterminants hurwitz_determinants(
 /// as on the imaginary axis while it tracks crossings.
 inline constexpr double kMarginalRelativeTolerance = 1e-10;
 
-/// First-order bound on the error of each computed eigenvalue [1/s], in the order of `lambda` (=
-/// eigenvalues(A)): |dlambda_i| <= ||E||_2 / s_i with the backward error ||E||_2 <= 14 u ||B||_F of the
-/// QR algorithm on the balanced matrix B (u = 2^-53) and s_i = |y_i^H x_i| / (||x_i|| ||y_i||) the
-/// eigenvalue's condition from its right and left eigenvectors (Wilkinson; Golub & Van Loan, 4th ed.,
-/// Sec. 7.2.2). A defective or nearly defective eigenvalue gets an infinite or huge bound.
+/// The eigenvalues of A, in the order of eigenvalues(), with a first-order bound on the error of each
+/// [1/s], both from one real Schur decomposition of the balanced matrix B (without Q):
+/// |dlambda_i| <= ||E||_2 / s_i with the backward error ||E||_2 <= 14 u ||B||_F of the QR algorithm
+/// (u = 2^-53) and s_i = |y_i^H x_i| / (||x_i|| ||y_i||) the eigenvalue's condition from its right and
+/// left eigenvectors (Wilkinson; Golub & Van Loan, 4th ed., Sec. 7.2.2), computed on the Schur form
+/// (numerics/schur_conditions.hpp), times 1 + sum_j b_j / |lambda_i - lambda_j| (b: those first-order
+/// bounds), the second-order term of the perturbation expansion (Wilkinson, The Algebraic Eigenvalue
+/// Problem, Sec. 2.10), which matters when two ill-conditioned eigenvalues are close. A defective or
+/// nearly defective eigenvalue, one whose neighbours' bounds reach half its distance to them (sum >= 1/2,
+/// where the expansion says nothing), and every eigenvalue when the QR iteration does not converge get
+/// an infinite bound.
+struct BoundedSpectrum {
+  ComplexStateVector eigenvalues;
+  StateVector error_bounds;
+};
+BoundedSpectrum bounded_spectrum(const StateMatrix& A);
+
+/// The bounds of bounded_spectrum(A) in the order of `lambda` (e.g. eigenvalues(A), from the other QR):
+/// each lambda_i takes the bound of the nearest eigenvalue of the Schur form.
 StateVector eigenvalue_error_bounds(const StateMatrix& A, const ComplexStateVector& lambda);
 
 enum class Verdict { kStable, kMarginal, kUnstable };
@@ -98,7 +112,7 @@ enum class Verdict { kStable, kMarginal, kUnstable };
 /// (certainly in the right half-plane), else marginal when some |Re(lambda_i)| <= bound_i (the
 /// computation cannot tell its sign: an undamped mode), else stable (every Re(lambda_i) < -bound_i).
 Verdict spectral_verdict(const ComplexStateVector& lambda, const StateVector& bounds);
-/// spectral_verdict(eigenvalues(A), eigenvalue_error_bounds(A, eigenvalues(A))).
+/// The verdict of bounded_spectrum(A): its eigenvalues with their bounds.
 Verdict spectral_verdict(const StateMatrix& A);
 
 /// Verdict from the Routh-Hurwitz criterion: stable when b1..b14 > 0 and every Delta_k > 0; marginal
@@ -117,7 +131,7 @@ struct StabilityReport {
   double b14_determinant_mismatch = 0.0;
   int sign_changes = 0;
   HurwitzDeterminants hurwitz;
-  StateVector eigenvalue_error_bounds;   ///< [1/s], eigenvalue_error_bounds().
+  StateVector eigenvalue_error_bounds;   ///< [1/s], bounded_spectrum() (with `eigenvalues`).
   Verdict verdict = Verdict::kUnstable;  ///< The spectral verdict (eigenvalues are the reference).
   Verdict hurwitz_verdict = Verdict::kUnstable;
   /// The Routh-Hurwitz test decided: no b_i or Delta_k has a sign its uncertainty cannot certify. When
