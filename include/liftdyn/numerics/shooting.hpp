@@ -2,8 +2,9 @@
 /// \file shooting.hpp
 /// Generic single shooting for two-point boundary-value problems x' = f(t, x) on [t0, t1]: the
 /// unknown part p of the initial state is found by Newton's method on the terminal residual
-/// r(x(t1; p)) = 0, with a forward-difference Jacobian. The integration is supplied by the caller as a
-/// flow map x0 -> x(t1), so any integrator (liftdyn's RK45, an exact propagator) can be used.
+/// r(x(t1; p)) = 0, with a forward-difference Jacobian or one the flow supplies. The integration is supplied
+/// by the caller as a flow map x0 -> x(t1), so any integrator (liftdyn's RK45, an exact propagator) can be
+/// used.
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -65,7 +66,7 @@ struct ShootingResult {
   Eigen::Matrix<double, N, 1> initial_state;   ///< x(t0) assembled from p.
   Eigen::Matrix<double, N, 1> terminal_state;  ///< x(t1) by the flow.
   Eigen::Matrix<double, M, 1> residual;        ///< r(x(t1)).
-  Eigen::Matrix<double, M, M> jacobian;        ///< Last finite-difference Jacobian dr/dp (zero if none).
+  Eigen::Matrix<double, M, M> jacobian;        ///< Last Jacobian dr/dp (difference or exact; zero if none).
   double residual_norm = 0.0;                  ///< ||r||_2.
   int iterations = 0;                          ///< Newton steps taken.
   int flow_evaluations = 0;                    ///< Calls of the flow map.
@@ -80,28 +81,27 @@ struct ShootingResult {
   }
 };
 
-/// Solves r(flow(initial_state(p))) = 0 for p by Newton's method with backtracking.
-///  - flow: bool(const Eigen::Matrix<double, N, 1>& x0, Eigen::Matrix<double, N, 1>& x1), false on failure;
-///  - initial_state: Eigen::Matrix<double, N, 1>(const Eigen::Matrix<double, M, 1>& p);
-///  - terminal_residual: Eigen::Matrix<double, M, 1>(const Eigen::Matrix<double, N, 1>& x1).
-/// Fixed sizes throughout: no heap allocation.
-template <int N, int M, class Flow, class InitialState, class TerminalResidual>
-ShootingResult<N, M> shoot(Flow&& flow, InitialState&& initial_state, TerminalResidual&& terminal_residual,
-                           const Eigen::Matrix<double, M, 1>& guess, const ShootingOptions& options = {}) {
+namespace detail {
+
+/// Newton's method with backtracking on r(p) = 0, the core of shoot() and shoot_with_jacobian():
+///  - evaluate: bool(const VectorM& p, StateN& x0, StateN& x1, VectorM& r), one flow, false on failure;
+///  - jacobian: bool(ShootingResult<N, M>& at), writes dr/dp at at.unknowns into at.jacobian (adding
+///    the flows it uses to at.flow_evaluations), false on failure. It is called right after the
+///    evaluation at at.unknowns (the guess or the accepted Newton iterate), so a caller whose
+///    evaluate also computes dr/dp can return that one.
+template <int N, int M, class Evaluate, class Jacobian>
+ShootingResult<N, M> newton_shoot(Evaluate&& evaluate, Jacobian&& jacobian,
+                                  const Eigen::Matrix<double, M, 1>& guess, const ShootingOptions& options) {
   using StateN = Eigen::Matrix<double, N, 1>;
   using VectorM = Eigen::Matrix<double, M, 1>;
   ShootingResult<N, M> result;
   result.unknowns = guess;
   result.jacobian.setZero();
-  // Evaluates the residual at p; false when the flow fails.
-  const auto evaluate = [&](const VectorM& p, StateN& x0, StateN& x1, VectorM& r) {
-    x0 = initial_state(p);
+  const auto evaluate_counted = [&](const VectorM& p, StateN& x0, StateN& x1, VectorM& r) {
     ++result.flow_evaluations;
-    if (!flow(x0, x1)) return false;
-    r = terminal_residual(x1);
-    return true;
+    return evaluate(p, x0, x1, r);
   };
-  if (!evaluate(result.unknowns, result.initial_state, result.terminal_state, result.residual)) {
+  if (!evaluate_counted(result.unknowns, result.initial_state, result.terminal_state, result.residual)) {
     result.status = ShootingStatus::kFlowFailed;
     return result;
   }
@@ -111,21 +111,11 @@ ShootingResult<N, M> shoot(Flow&& flow, InitialState&& initial_state, TerminalRe
       result.status = ShootingStatus::kMaxIterations;
       return result;
     }
-    Eigen::Matrix<double, M, M>& jacobian = result.jacobian;
-    StateN x0;
-    StateN x1;
-    VectorM r;
-    for (int j = 0; j < M; ++j) {
-      VectorM p = result.unknowns;
-      const double h = options.fd_step * std::max(1.0, std::abs(p[j]));
-      p[j] += h;
-      if (!evaluate(p, x0, x1, r)) {
-        result.status = ShootingStatus::kFlowFailed;
-        return result;
-      }
-      jacobian.col(j) = (r - result.residual) / h;
+    if (!jacobian(result)) {
+      result.status = ShootingStatus::kFlowFailed;
+      return result;
     }
-    const Eigen::FullPivLU<Eigen::Matrix<double, M, M>> lu(jacobian);
+    const Eigen::FullPivLU<Eigen::Matrix<double, M, M>> lu(result.jacobian);
     if (!lu.isInvertible()) {
       result.status = ShootingStatus::kSingularJacobian;
       return result;
@@ -134,9 +124,12 @@ ShootingResult<N, M> shoot(Flow&& flow, InitialState&& initial_state, TerminalRe
     ++result.iterations;
     double scale = 1.0;
     bool descended = false;
+    StateN x0;
+    StateN x1;
+    VectorM r;
     for (int k = 0; k <= options.max_backtracks && !descended; ++k, scale *= 0.5) {
       const VectorM p = result.unknowns + scale * step;
-      if (!evaluate(p, x0, x1, r)) {
+      if (!evaluate_counted(p, x0, x1, r)) {
         result.status = ShootingStatus::kFlowFailed;
         return result;
       }
@@ -156,6 +149,59 @@ ShootingResult<N, M> shoot(Flow&& flow, InitialState&& initial_state, TerminalRe
   }
   result.status = ShootingStatus::kConverged;
   return result;
+}
+
+}  // namespace detail
+
+/// Solves r(flow(initial_state(p))) = 0 for p by Newton's method with backtracking and a
+/// forward-difference Jacobian (M extra flows per Newton step).
+///  - flow: bool(const Eigen::Matrix<double, N, 1>& x0, Eigen::Matrix<double, N, 1>& x1), false on failure;
+///  - initial_state: Eigen::Matrix<double, N, 1>(const Eigen::Matrix<double, M, 1>& p);
+///  - terminal_residual: Eigen::Matrix<double, M, 1>(const Eigen::Matrix<double, N, 1>& x1).
+/// Fixed sizes throughout: no heap allocation.
+template <int N, int M, class Flow, class InitialState, class TerminalResidual>
+ShootingResult<N, M> shoot(Flow&& flow, InitialState&& initial_state, TerminalResidual&& terminal_residual,
+                           const Eigen::Matrix<double, M, 1>& guess, const ShootingOptions& options = {}) {
+  using StateN = Eigen::Matrix<double, N, 1>;
+  using VectorM = Eigen::Matrix<double, M, 1>;
+  const auto evaluate = [&](const VectorM& p, StateN& x0, StateN& x1, VectorM& r) {
+    x0 = initial_state(p);
+    if (!flow(x0, x1)) return false;
+    r = terminal_residual(x1);
+    return true;
+  };
+  const auto jacobian = [&](ShootingResult<N, M>& at) {
+    StateN x0;
+    StateN x1;
+    VectorM r;
+    for (int j = 0; j < M; ++j) {
+      VectorM p = at.unknowns;
+      const double h = options.fd_step * std::max(1.0, std::abs(p[j]));
+      p[j] += h;
+      ++at.flow_evaluations;
+      if (!evaluate(p, x0, x1, r)) return false;
+      at.jacobian.col(j) = (r - at.residual) / h;
+    }
+    return true;
+  };
+  return detail::newton_shoot<N, M>(evaluate, jacobian, guess, options);
+}
+
+/// As shoot(), for a flow that also gives the exact Jacobian (one flow per Newton step and no
+/// difference step): evaluate is bool(const VectorM& p, StateN& x0, StateN& x1, VectorM& r,
+/// Eigen::Matrix<double, M, M>& dr_dp), the initial state, the flow, the residual and dr/dp at p.
+template <int N, int M, class Evaluate>
+ShootingResult<N, M> shoot_with_jacobian(Evaluate&& evaluate, const Eigen::Matrix<double, M, 1>& guess,
+                                         const ShootingOptions& options = {}) {
+  Eigen::Matrix<double, M, M> last = Eigen::Matrix<double, M, M>::Zero();  // dr/dp of the last evaluation
+  const auto value = [&](const Eigen::Matrix<double, M, 1>& p, Eigen::Matrix<double, N, 1>& x0,
+                         Eigen::Matrix<double, N, 1>& x1,
+                         Eigen::Matrix<double, M, 1>& r) { return evaluate(p, x0, x1, r, last); };
+  const auto jacobian = [&](ShootingResult<N, M>& at) {
+    at.jacobian = last;
+    return true;
+  };
+  return detail::newton_shoot<N, M>(value, jacobian, guess, options);
 }
 
 }  // namespace liftdyn::numerics
