@@ -6,6 +6,7 @@
 
 #include "internal/argument_checks.hpp"
 #include "liftdyn/crane/optimal.hpp"
+#include "liftdyn/crane/optimal_arcs.hpp"
 #include "liftdyn/crane/time_optimal.hpp"
 
 namespace liftdyn::crane {
@@ -98,9 +99,11 @@ double linear_peak(const OptimalSolution& linear) {
   return peak;
 }
 
-numerics::ShootingResult<7, 3> shoot_problem(const OptimalControlProblem& problem,
-                                             const Eigen::Vector3d& guess,
-                                             const OptimalControlOptions& options, IntegrationStatus& last) {
+// Shooting with the RK45 (or CVODE) flow and difference Jacobian: the nonlinear or varying-length model.
+numerics::ShootingResult<7, 3> shoot_integrated(const OptimalControlProblem& problem,
+                                                const Eigen::Vector3d& guess,
+                                                const OptimalControlOptions& options,
+                                                IntegrationStatus& last) {
   const double v_end = velocity_change(problem.task, problem.V).v_end;
   const auto rhs = [&](double t, const ControlState& x, ControlState& dxdt) {
     dxdt = optimal_control_rhs(problem, t, x);
@@ -128,6 +131,25 @@ numerics::ShootingResult<7, 3> shoot_problem(const OptimalControlProblem& proble
   return numerics::shoot<7, 3>(flow, initial_state, residual, guess, options.shooting);
 }
 
+// Shooting with the exact arc flow and its exact Jacobian: the paper model. The seventh state (the
+// cost) is left 0 here; it is integrated once for the solution.
+numerics::ShootingResult<7, 3> shoot_arcs(const OptimalControlProblem& problem, const ArcPropagator& arcs,
+                                          const Eigen::Vector3d& guess, const OptimalControlOptions& options,
+                                          IntegrationStatus& last) {
+  const double v_end = velocity_change(problem.task, problem.V).v_end;
+  const auto evaluate = [&](const Eigen::Vector3d& lambda0, ControlState& x0, ControlState& x1,
+                            Eigen::Vector3d& r, Eigen::Matrix3d& dr_dlambda0) {
+    x0 = optimal_control_start(problem, lambda0);
+    const ArcFlow flow = arcs.flow(x0.head<6>(), problem.u_max, false);
+    last = flow.status;
+    x1 << flow.X_end, 0.0;
+    r = Eigen::Vector3d(x1[0], x1[1], x1[2] - v_end);
+    dr_dlambda0 = flow.dX_dlambda0.topRows<3>();
+    return last == IntegrationStatus::kSuccess;
+  };
+  return numerics::shoot_with_jacobian<7, 3>(evaluate, guess, options.shooting);
+}
+
 }  // namespace
 
 OptimalControl solve_optimal_control(const OptimalControlProblem& problem,
@@ -146,6 +168,9 @@ OptimalControl solve_optimal_control(const OptimalControlProblem& problem,
   Eigen::Vector3d guess = linear.initial.tail<3>();
   if (!guess.allFinite()) guess.setZero();
   const double peak = problem.u_max && guess.allFinite() ? linear_peak(linear) : 0.0;
+  const bool exact = problem.model.is_paper_model();
+  const std::optional<ArcPropagator> arcs =
+      exact ? std::optional<ArcPropagator>(std::in_place, p0, problem.T) : std::nullopt;
   for (const int n : options.continuation_steps) {
     Eigen::Vector3d lambda = guess / n;
     bool converged = true;
@@ -155,7 +180,8 @@ OptimalControl solve_optimal_control(const OptimalControlProblem& problem,
       sub.V = s * problem.V;
       if (problem.u_max) sub.u_max = s * (*problem.u_max + (1.0 - s) * std::max(0.0, peak - *problem.u_max));
       if (j > 1) lambda *= s / ((j - 1.0) / n);
-      out.report = shoot_problem(sub, lambda, options, out.last_integration);
+      out.report = exact ? shoot_arcs(sub, *arcs, lambda, options, out.last_integration)
+                         : shoot_integrated(sub, lambda, options, out.last_integration);
       converged = out.report.status == numerics::ShootingStatus::kConverged;
       lambda = out.report.unknowns;
     }
@@ -163,6 +189,13 @@ OptimalControl solve_optimal_control(const OptimalControlProblem& problem,
       out.status = OptimalControlStatus::kConverged;
       out.continuation_steps = n;
       out.lambda0 = lambda;
+      if (exact) {
+        const ArcFlow flow = arcs->flow(out.report.initial_state.head<6>(), problem.u_max, true);
+        out.report.terminal_state[6] = flow.cost;
+        out.cost = flow.cost;
+        out.u_peak = flow.u_peak;
+        return out;
+      }
       out.cost = out.report.terminal_state[6];
       trace_optimal_control(problem, lambda, options.rk45, [&](double, const ControlState&, double u) {
         out.u_peak = std::max(out.u_peak, std::abs(u));

@@ -2,7 +2,9 @@
 /// \file optimal_control.hpp
 /// Paper 2's optimal damping problem, cost (8) with the boundary conditions (6) / (7), generalised to
 /// a bound |u| <= u_max, the nonlinear pendulum and a varying rope length (sway_model.hpp), solved by
-/// shooting on the initial costates with liftdyn's RK45.
+/// shooting on the initial costates: for paper 2's linear constant-length model with the exact arc
+/// flow and its exact Jacobian (optimal_arcs.hpp), for the others with liftdyn's RK45 (or CVODE) and a
+/// difference Jacobian.
 ///
 /// Pontryagin (paper 2, Eqs. 9-12, with the model's f2 = psi''): H = lambda1 psi' + lambda2 f2 +
 /// lambda3 u - (psi^2 + psi'^2 + u^2)/2 is maximised over |u| <= u_max by the saturation of the
@@ -60,7 +62,9 @@ enum class OptimalControlStatus {
 };
 
 /// Options: RK45 tolerances, Newton, and the number of continuation steps tried when Newton from the
-/// linear constant-length solution does not converge directly.
+/// linear constant-length solution does not converge directly. The integrator options (rk45,
+/// use_cvode, cvode) apply to the nonlinear and varying-length models; the linear constant-length
+/// model is always flowed exactly (optimal_arcs.hpp).
 struct OptimalControlOptions {
   numerics::Rk45Options rk45 = [] {
     numerics::Rk45Options o;
@@ -93,8 +97,12 @@ struct OptimalControl {
   OptimalControlProblem problem;
   OptimalControlStatus status = OptimalControlStatus::kNotConverged;
   Eigen::Vector3d lambda0 = Eigen::Vector3d::Zero();  ///< lambda(0) found.
-  double cost = 0.0;                                  ///< Eq. (8) [-] (RK45 quadrature of the seventh state).
-  double u_peak = 0.0;  ///< Peak |u| [m/s^2], on the RK45 steps and their midpoints.
+  /// Eq. (8) [-]: exact on the arcs for the linear constant-length model, else the RK45 quadrature of
+  /// the seventh state (also in report.terminal_state[6]).
+  double cost = 0.0;
+  /// Peak |u| [m/s^2]: the exact maximum for the linear constant-length model, else the largest on
+  /// the RK45 steps and their midpoints.
+  double u_peak = 0.0;
   /// Shortest T [s] at which the bound is feasible (kInfeasible, linear constant-length model only;
   /// NaN otherwise).
   double shortest_feasible_T = std::numeric_limits<double>::quiet_NaN();
