@@ -12,6 +12,8 @@
 #include <exception>
 #include <stdexcept>
 
+#include "internal/sundials_serial_ops.hpp"
+
 namespace liftdyn::numerics {
 namespace {
 
@@ -84,6 +86,7 @@ CvodeOdeResult cvode_solve(const OdeRhs& rhs, const std::vector<double>& x0, dou
   s.y = N_VNew_Serial(data.n, s.context);
   s.matrix = SUNDenseMatrix(data.n, data.n, s.context);
   if (s.y == nullptr || s.matrix == nullptr) return fail("N_VNew_Serial");
+  liftdyn::detail::use_compiled_serial_ops(s.y);  // CVODE's work vectors are clones of y
   std::copy(x0.begin(), x0.end(), N_VGetArrayPointer(s.y));
   s.solver = SUNLinSol_Dense(s.y, s.matrix, s.context);
   s.memory = CVodeCreate(options.adams ? CV_ADAMS : CV_BDF, s.context);

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "internal/lti_run_start.hpp"
+#include "internal/sundials_serial_ops.hpp"
 
 namespace liftdyn {
 
@@ -176,6 +177,7 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
   if (session.y == nullptr || session.matrix == nullptr)
     return finish(numerics::IntegrationStatus::kSolverFailure, 0.0,
                   "SUNDIALS could not allocate the state vector or matrix");
+  detail::use_compiled_serial_ops(session.y);  // CVODE's work vectors are clones of y
   Eigen::Map<StateVector> y(N_VGetArrayPointer(session.y));
   y = problem.x0;
   session.solver = SUNLinSol_Dense(session.y, session.matrix, session.context);
