@@ -6,6 +6,7 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <cstdlib>
 #include <limits>
@@ -46,7 +47,7 @@ int rhs(sunrealtype, N_Vector y, N_Vector ydot, void* user_data) {
   auto* data = static_cast<CallbackData*>(user_data);
   Eigen::Map<const StateVector> x(N_VGetArrayPointer(y));
   Eigen::Map<StateVector> dxdt(N_VGetArrayPointer(ydot));
-  dxdt.noalias() = data->problem->A * x;
+  dxdt.noalias() = data->problem->A.lazyProduct(x);  // unrolled (Eigen's gemv kernel: ~2x slower here)
   if (dxdt.allFinite()) return 0;
   data->overflow = data->overflow || x.allFinite();  // a finite A maps a finite x to a finite A x
   return 1;                                          // recoverable: CVODE retries with a smaller step
@@ -70,7 +71,7 @@ int error_weights(N_Vector y, N_Vector ewt, void* user_data) {
   if (CVodeGetCurrentStep(data->memory, &h) != CV_SUCCESS) h = 0.0;
   const StateVector x_abs = x.cwiseAbs();
   w = (data->options->atol + data->options->rtol * x_abs.array() +
-       std::abs(h) * (data->rounding * x_abs).array())
+       std::abs(h) * data->rounding.lazyProduct(x_abs).array())
           .inverse()
           .matrix();
   if (w.allFinite() && (w.array() > 0.0).all()) return 0;
@@ -96,7 +97,8 @@ struct CvodeSession {
   SUNContext context = nullptr;
   N_Vector y = nullptr;
   SUNMatrix matrix = nullptr;
-  SUNLinearSolver solver = nullptr;
+  SUNLinearSolver solver = nullptr;        // BDF: Newton's dense direct solver
+  SUNNonlinearSolver nonlinear = nullptr;  // Adams: the fixed-point iteration
   void* memory = nullptr;
 
   CvodeSession() = default;
@@ -104,6 +106,7 @@ struct CvodeSession {
   CvodeSession& operator=(const CvodeSession&) = delete;
   ~CvodeSession() {
     if (memory != nullptr) CVodeFree(&memory);
+    if (nonlinear != nullptr) SUNNonlinSolFree(nonlinear);
     if (solver != nullptr) SUNLinSolFree(solver);
     if (matrix != nullptr) SUNMatDestroy(matrix);
     if (y != nullptr) N_VDestroy(y);
@@ -153,6 +156,8 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
     if (CVodeGetNumSteps(session.memory, &value) == CV_SUCCESS) summary.steps = value;
     if (CVodeGetNumErrTestFails(session.memory, &value) == CV_SUCCESS) summary.rejected_steps = value;
     if (CVodeGetNumRhsEvals(session.memory, &value) == CV_SUCCESS) summary.rhs_evaluations = value;
+    if (session.solver != nullptr && CVodeGetNumLinSolvSetups(session.memory, &value) == CV_SUCCESS)
+      summary.linear_solver_setups = value;
   };
   auto finish = [&](numerics::IntegrationStatus status, double t, std::string message) {
     collect_counters();
@@ -172,19 +177,28 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
 
   if (SUNContext_Create(nullptr, &session.context) != 0)
     return finish(numerics::IntegrationStatus::kSolverFailure, 0.0, "SUNContext_Create failed");
+  // Adams on the lightly damped lift is non-stiff: its corrector converges by fixed-point iteration
+  // (one evaluation of A x per iteration), and a Newton iteration would only add the linear solves.
+  // BDF, for stiff problems, keeps Newton with the dense solver and the exact Jacobian A.
+  const bool newton = options.method == CvodeMethod::kBdf;
   session.y = N_VNew_Serial(kNumStates, session.context);
-  session.matrix = SUNDenseMatrix(kNumStates, kNumStates, session.context);
-  if (session.y == nullptr || session.matrix == nullptr)
+  if (session.y == nullptr)
     return finish(numerics::IntegrationStatus::kSolverFailure, 0.0,
-                  "SUNDIALS could not allocate the state vector or matrix");
+                  "SUNDIALS could not allocate the state vector");
   detail::use_compiled_serial_ops(session.y);  // CVODE's work vectors are clones of y
   Eigen::Map<StateVector> y(N_VGetArrayPointer(session.y));
   y = problem.x0;
-  session.solver = SUNLinSol_Dense(session.y, session.matrix, session.context);
-  session.memory = CVodeCreate(options.method == CvodeMethod::kBdf ? CV_BDF : CV_ADAMS, session.context);
-  if (session.solver == nullptr || session.memory == nullptr)
+  if (newton) {
+    session.matrix = SUNDenseMatrix(kNumStates, kNumStates, session.context);
+    if (session.matrix != nullptr)
+      session.solver = SUNLinSol_Dense(session.y, session.matrix, session.context);
+  } else {
+    session.nonlinear = SUNNonlinSol_FixedPoint(session.y, 0, session.context);
+  }
+  session.memory = CVodeCreate(newton ? CV_BDF : CV_ADAMS, session.context);
+  if ((newton ? session.solver == nullptr : session.nonlinear == nullptr) || session.memory == nullptr)
     return finish(numerics::IntegrationStatus::kSolverFailure, 0.0,
-                  "SUNDIALS could not create the linear solver or CVODE");
+                  "SUNDIALS could not create the nonlinear or linear solver or CVODE");
 
   void* memory = session.memory;
   data.memory = memory;
@@ -194,13 +208,17 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
   if ((flag = CVodeSetUserData(memory, &data)) != CV_SUCCESS) return setup_failed("CVodeSetUserData", flag);
   if ((flag = CVodeWFtolerances(memory, error_weights)) != CV_SUCCESS)
     return setup_failed("CVodeWFtolerances", flag);
-  if ((flag = CVodeSetLinearSolver(memory, session.solver, session.matrix)) != CV_SUCCESS)
-    return setup_failed("CVodeSetLinearSolver", flag);
-  if ((flag = CVodeSetJacFn(memory, jacobian)) != CV_SUCCESS) return setup_failed("CVodeSetJacFn", flag);
-  // The Jacobian of X' = A X is the constant A: evaluated once, never again (only I - gamma A is
-  // refactored when the step size changes).
-  if ((flag = CVodeSetJacEvalFrequency(memory, std::numeric_limits<long>::max())) != CV_SUCCESS)
-    return setup_failed("CVodeSetJacEvalFrequency", flag);
+  if (newton) {
+    if ((flag = CVodeSetLinearSolver(memory, session.solver, session.matrix)) != CV_SUCCESS)
+      return setup_failed("CVodeSetLinearSolver", flag);
+    if ((flag = CVodeSetJacFn(memory, jacobian)) != CV_SUCCESS) return setup_failed("CVodeSetJacFn", flag);
+    // The Jacobian of X' = A X is the constant A: evaluated once, never again (only I - gamma A is
+    // refactored when the step size changes).
+    if ((flag = CVodeSetJacEvalFrequency(memory, std::numeric_limits<long>::max())) != CV_SUCCESS)
+      return setup_failed("CVodeSetJacEvalFrequency", flag);
+  } else if ((flag = CVodeSetNonlinearSolver(memory, session.nonlinear)) != CV_SUCCESS) {
+    return setup_failed("CVodeSetNonlinearSolver", flag);
+  }
   if ((flag = CVodeSetMaxNumSteps(memory, options.max_steps)) != CV_SUCCESS)
     return setup_failed("CVodeSetMaxNumSteps", flag);
   if ((flag = CVodeSetStopTime(memory, problem.t_end)) != CV_SUCCESS)

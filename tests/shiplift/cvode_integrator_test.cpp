@@ -7,7 +7,11 @@
 #include <stdexcept>
 
 #include "liftdyn/numerics/rk45.hpp"
+#include "liftdyn/shiplift/exact_propagator.hpp"
+#include "liftdyn/shiplift/model.hpp"
+#include "liftdyn/shiplift/simulation.hpp"
 #include "support/lti_test_systems.hpp"
+#include "support/test_utils.hpp"
 
 namespace liftdyn {
 namespace {
@@ -39,6 +43,51 @@ TEST_P(CvodeMethods, MatchesClosedFormToTolerance) {
 
 INSTANTIATE_TEST_SUITE_P(BdfAndAdams, CvodeMethods,
                          ::testing::Values(CvodeMethod::kBdf, CvodeMethod::kAdams));
+
+// The Adams configuration (cvode_integrator.hpp): fixed-point iteration, no linear solver, about two
+// evaluations of A x per step. One 500 s run of GouPitan2 at a0 from the paper's disturbance (the run
+// of BM_Run500s) against the exact propagator on the 1 s grid of the divergence rule.
+TEST(Cvode, AdamsLiftRunSolvesNoLinearSystemAndMatchesTheExactPropagator) {
+  const LiftParameters p = test::goupitan();
+  LtiProblem problem;
+  problem.A = state_matrix(p, p.a0);
+  problem.x0 = paper_initial_state();  // |x0| = 4.2e-3 (0.24 deg)
+  problem.t_end = kPaperSimulationTime;
+  problem.output_step = 1.0;
+  std::vector<StateVector> exact;
+  const LtiResult reference = propagate_exact(problem, {}, [&](double, const StateVector& x) {
+    exact.push_back(x);
+    return true;
+  });
+  ASSERT_EQ(reference.summary.status, numerics::IntegrationStatus::kSuccess) << reference.summary.message;
+  std::size_t k = 0;
+  double worst = 0.0;
+  const LtiResult run = cvode_integrate(problem, CvodeOptions{}, [&](double, const StateVector& x) {
+    if (k < exact.size()) worst = std::max(worst, (x - exact[k]).cwiseAbs().maxCoeff());
+    ++k;
+    return true;
+  });
+  ASSERT_EQ(run.summary.status, numerics::IntegrationStatus::kSuccess) << run.summary.message;
+  EXPECT_EQ(k, exact.size());
+  EXPECT_EQ(run.summary.linear_solver_setups, 0);
+  // Measured 1.93 evaluations per step and 13 635 steps: h |lambda_max| ~ 0.66 (18.1 rad/s), the
+  // stability limit of the Adams corrector's fixed-point iteration, not the tolerances.
+  EXPECT_LT(static_cast<double>(run.summary.rhs_evaluations), 2.1 * static_cast<double>(run.summary.steps));
+  EXPECT_LT(run.summary.steps, 16'000);
+  // Measured 3.1e-7 (RK45 at the same rtol 1e-6, atol 1e-9: 1.3e-7).
+  constexpr double kGridError = 1e-6;
+  EXPECT_LT(worst, kGridError);
+  EXPECT_LT((run.x_final - reference.x_final).cwiseAbs().maxCoeff(), kGridError);
+}
+
+TEST(Cvode, BdfSolvesNewtonSystemsWithTheDenseSolver) {
+  CvodeOptions options;
+  options.method = CvodeMethod::kBdf;
+  const LtiResult result = cvode_integrate(test::oscillator_problem(30.0, 0.5), options);
+  ASSERT_EQ(result.summary.status, numerics::IntegrationStatus::kSuccess) << result.summary.message;
+  EXPECT_GT(result.summary.linear_solver_setups, 0);
+  EXPECT_LT(result.summary.linear_solver_setups, result.summary.steps);  // I - gamma A is reused
+}
 
 TEST(Cvode, RootStopsRunAtThreshold) {
   const LtiProblem problem = test::cosh_threshold_problem();

@@ -28,8 +28,11 @@ struct IntegrationSummary {
   long steps = 0;            ///< Accepted steps.
   long rejected_steps = 0;   ///< Steps rejected by the error test (and retried with a smaller step).
   long rhs_evaluations = 0;  ///< Evaluations of the right-hand side f(t, x).
-  double t_final = 0.0;      ///< Time reached [time units of the problem, s for the lift].
-  std::string message;       ///< One line saying what happened, e.g. "reached t = 500 in 812 steps ...".
+  /// Set-ups (factorizations) of the linear solver of a Newton iteration; 0 for the explicit
+  /// integrators and CVODE's fixed-point iteration, which solve no linear system.
+  long linear_solver_setups = 0;
+  double t_final = 0.0;  ///< Time reached [time units of the problem, s for the lift].
+  std::string message;   ///< One line saying what happened, e.g. "reached t = 500 in 812 steps ...".
 
   /// True for the outcomes that mean the integrator could not go on (underflow, max steps, non-finite
   /// state, solver failure, overflow); false for kSuccess and kStopped.
