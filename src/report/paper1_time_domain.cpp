@@ -49,7 +49,7 @@ TemplateValues paper1_time_domain_values(const ReportContext& context) {
   const std::vector<LiftRecord>& lifts = context.lifts.lifts;
   std::vector<LiftBisections> runs(lifts.size());
   const std::size_t count = lifts.size() * 6;
-  // CVODE (BDF with a dense Newton solve per step) costs about 25 times RK45 on this stiff-free problem:
+  // CVODE (Adams, fixed-point iteration) costs about 4 times RK45 on this non-stiff problem:
   // it runs on the published lift only, RK45 and the exact propagator on every lift.
   numerics::parallel_for(count, numerics::resolve_threads(0, count, "report"), [&](std::size_t j) {
     const LiftParameters& p = lifts[j / 6].parameters;
