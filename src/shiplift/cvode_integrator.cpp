@@ -141,9 +141,8 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
                           const LtiObserver& observer) {
   options.validate();
   if (auto finished = detail::start_lti_run(problem, observer, "cvode_integrate")) return *finished;
-  LtiResult result;
+  LtiResult result{{}, problem.x0};
   numerics::IntegrationSummary& summary = result.summary;
-  result.x_final = problem.x0;
   CallbackData data;
   data.problem = &problem;
   data.options = &options;
@@ -161,10 +160,7 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
   };
   auto finish = [&](numerics::IntegrationStatus status, double t, std::string message) {
     collect_counters();
-    summary.status = status;
-    summary.t_final = t;
-    summary.message = std::move(message);
-    return result;
+    return result.finish(status, t, std::move(message));
   };
   // A failed SUNDIALS set-up call is a solver failure with CVODE's message.
   auto setup_failed = [&](const char* call, int flag) {

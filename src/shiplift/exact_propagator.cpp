@@ -16,23 +16,16 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
                           const LtiObserver& observer) {
   options.validate();
   if (auto finished = detail::start_lti_run(problem, observer, "propagate_exact")) return *finished;
-  LtiResult result;
+  LtiResult result{{}, problem.x0};
   numerics::IntegrationSummary& summary = result.summary;
   StateVector& x = result.x_final;
-  x = problem.x0;
-  auto finish = [&](numerics::IntegrationStatus status, double t, std::string message) {
-    summary.status = status;
-    summary.t_final = t;
-    summary.message = std::move(message);
-    return result;
-  };
   const bool grid = problem.output_step > 0.0 && observer;
   const double h = problem.output_step > 0.0 ? problem.output_step : options.step;
 
   const StateMatrix phi = (problem.A * h).exp();
   if (!phi.allFinite())
-    return finish(numerics::IntegrationStatus::kOverflow, 0.0,
-                  fmt::format("exp(A h) overflows the range of double for h = {} s", h));
+    return result.finish(numerics::IntegrationStatus::kOverflow, 0.0,
+                         fmt::format("exp(A h) overflows the range of double for h = {} s", h));
   const long full_steps = numerics::time_grid_size(problem.t_end, h) - 1;
   StateVector next;
   double t = 0.0;
@@ -50,18 +43,18 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
     }
     ++summary.steps;
     if (!next.allFinite())
-      return finish(numerics::IntegrationStatus::kOverflow, t_prev,
-                    fmt::format("the state overflows the range of double after t = {} s", t_prev));
+      return result.finish(numerics::IntegrationStatus::kOverflow, t_prev,
+                           fmt::format("the state overflows the range of double after t = {} s", t_prev));
     x = next;
     if (grid && !remainder && !observer(t, x))
-      return finish(numerics::IntegrationStatus::kStopped, t,
-                    fmt::format("stopped by the observer at t = {} s", t));
+      return result.finish(numerics::IntegrationStatus::kStopped, t,
+                           fmt::format("stopped by the observer at t = {} s", t));
     if (problem.stop_reached(x))
-      return finish(numerics::IntegrationStatus::kStopped, t,
-                    fmt::format("stop threshold {:g} reached at t = {} s after {} steps",
-                                problem.stop_threshold, t, summary.steps));
+      return result.finish(numerics::IntegrationStatus::kStopped, t,
+                           fmt::format("stop threshold {:g} reached at t = {} s after {} steps",
+                                       problem.stop_threshold, t, summary.steps));
   }
-  return finish(
+  return result.finish(
       numerics::IntegrationStatus::kSuccess, problem.t_end,
       fmt::format("reached t = {} s in {} steps of exp(A h), h = {} s", problem.t_end, summary.steps, h));
 }

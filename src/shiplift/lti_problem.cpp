@@ -36,12 +36,9 @@ namespace detail {
 std::optional<LtiResult> start_lti_run(const LtiProblem& problem, const LtiObserver& observer,
                                        const char* caller) {
   problem.validate(caller);
-  LtiResult result;
-  result.x_final = problem.x0;
+  LtiResult result{{}, problem.x0};
   auto finished = [&](numerics::IntegrationStatus status, const char* message) {
-    result.summary.status = status;
-    result.summary.message = message;
-    return std::optional<LtiResult>(result);
+    return std::optional<LtiResult>(result.finish(status, 0.0, message));
   };
   if (!problem.x0.allFinite())
     return finished(numerics::IntegrationStatus::kNonFiniteState, "non-finite initial state at t = 0");

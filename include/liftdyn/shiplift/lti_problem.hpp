@@ -7,6 +7,8 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "liftdyn/numerics/grid.hpp"
 #include "liftdyn/numerics/integration_summary.hpp"
@@ -66,6 +68,14 @@ using LtiObserver = std::function<bool(double t, const StateVector& x)>;
 struct LtiResult {
   numerics::IntegrationSummary summary;       ///< Status, counters, t_final, message.
   StateVector x_final = StateVector::Zero();  ///< State at summary.t_final.
+
+  /// Ends a run: sets the summary's status, t_final [s] and message, and returns the result.
+  const LtiResult& finish(numerics::IntegrationStatus status, double t, std::string message) {
+    summary.status = status;
+    summary.t_final = t;
+    summary.message = std::move(message);
+    return *this;
+  }
 };
 
 }  // namespace liftdyn
