@@ -12,11 +12,14 @@ namespace {
 
 constexpr double kSqrt2 = 1.41421356237309504880;
 
-/// Horner evaluation of c[0] + c[1] x + ... + c[7] x^7.
+/// c[0] + c[1] x + ... + c[7] x^7 by Estrin's scheme: three levels of independent multiply-adds instead
+/// of Horner's chain of seven, so numerator and denominator of a quantile overlap in the pipeline.
 double polynomial(const double (&c)[8], double x) {
-  double v = c[7];
-  for (int i = 6; i >= 0; --i) v = v * x + c[i];
-  return v;
+  const double x2 = x * x;
+  const double x4 = x2 * x2;
+  const double low = (c[0] + c[1] * x) + x2 * (c[2] + c[3] * x);
+  const double high = (c[4] + c[5] * x) + x2 * (c[6] + c[7] * x);
+  return low + x4 * high;
 }
 
 // Wichura (1988), Algorithm AS 241 (PPND16), Applied Statistics 37, 477-484: the coefficients as published.
@@ -64,10 +67,15 @@ bool finite(double x) { return std::isfinite(x); }
 
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / kSqrt2); }
 
-double normal_quantile(double p) {
-  if (!(p > 0.0 && p < 1.0)) {
-    throw std::invalid_argument(fmt::format("normal quantile: p must be in (0, 1), got {}", p));
-  }
+namespace {
+
+/// Out of line and cold: the check costs the sampling loop nothing.
+[[noreturn, gnu::cold, gnu::noinline]] void throw_bad_probability(double p) {
+  throw std::invalid_argument(fmt::format("normal quantile: p must be in (0, 1), got {}", p));
+}
+
+/// AS 241 for p in (0, 1), unchecked: the body of normal_quantile() and of the sampling loop.
+[[gnu::always_inline]] inline double quantile_in_open_unit(double p) {
   const double q = p - 0.5;
   if (std::abs(q) <= 0.425) {
     const double r = 0.180625 - q * q;
@@ -77,6 +85,13 @@ double normal_quantile(double p) {
   const double x = r <= 5.0 ? polynomial(kC, r - 1.6) / polynomial(kD, r - 1.6)
                             : polynomial(kE, r - 5.0) / polynomial(kF, r - 5.0);
   return q < 0.0 ? -x : x;
+}
+
+}  // namespace
+
+double normal_quantile(double p) {
+  if (!(p > 0.0 && p < 1.0)) throw_bad_probability(p);
+  return quantile_in_open_unit(p);
 }
 
 const char* distribution_kind_name(DistributionKind kind) {
@@ -165,9 +180,9 @@ double Distribution::cdf(double x) const {
 double Distribution::quantile(double p) const {
   switch (kind_) {
     case DistributionKind::kNormal:
-      return p1_ + p2_ * normal_quantile(p);
+      return p1_ + p2_ * quantile_in_open_unit(p);  // sample() keeps p in (0, 1)
     case DistributionKind::kLognormal:
-      return p1_ * std::exp(p2_ * normal_quantile(p));
+      return p1_ * std::exp(p2_ * quantile_in_open_unit(p));
     case DistributionKind::kUniform:
       return p1_ + p * (p2_ - p1_);
     case DistributionKind::kTriangular: {
