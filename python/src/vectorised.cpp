@@ -2,10 +2,14 @@
 /// for n designs given as columns (one array per field of LiftParameters, equal length or broadcast),
 /// evaluated by the library's deterministic parallel loop without the GIL.
 
+#include <atomic>
+#include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "bindings.hpp"
 #include "liftdyn/numerics/parallel_for.hpp"
+#include "liftdyn/shiplift/static_criterion.hpp"
 
 namespace liftdyn::python {
 namespace {
@@ -16,37 +20,54 @@ using Column = py::array_t<double>;
 class Designs {
  public:
   Designs(const std::vector<Column>& required, const std::vector<std::optional<Column>>& optional) {
-    for (const std::string& c : required_lift_columns())
-      if (c != "name") names_.push_back(c);
-    if (required.size() != names_.size())
-      throw py::value_error("designs: expected " + std::to_string(names_.size()) + " required columns, got " +
-                            std::to_string(required.size()));
+    for (const std::string& c : required_lift_columns()) {
+      if (c == "name") continue;
+      fields_.emplace_back(c);
+      input_index_.push_back(model_input_index(c.c_str()));
+    }
+    if (required.size() != fields_.size())
+      throw py::value_error("designs: expected " + std::to_string(fields_.size()) +
+                            " required columns, got " + std::to_string(required.size()));
     if (optional.size() != std::size(kOptional))
       throw py::value_error("designs: expected 5 optional columns (H, B, d, N, E)");
     for (const Column& c : required) add(c);
-    for (const auto& c : optional) {
-      present_.push_back(c.has_value());
-      if (c)
-        add(*c);
-      else
-        columns_.push_back(nullptr), strides_.push_back(0);
+    for (std::size_t j = 0; j < optional.size(); ++j) {
+      if (!optional[j]) continue;
+      fields_.emplace_back(kOptional[j]);
+      input_index_.push_back(-1);
+      add(*optional[j]);
     }
   }
   py::ssize_t size() const { return n_; }
 
-  /// Design i, validated; a problem throws std::invalid_argument("design 3: LiftParameters : K must be ...").
+  /// Design i, not validated (valid(i) is the check).
   LiftParameters at(py::ssize_t i) const {
     LiftParameters p;
-    std::size_t k = 0;
-    for (; k < names_.size(); ++k) set_parameter_value(p, names_[k], value(k, i));
-    for (std::size_t j = 0; j < std::size(kOptional); ++j, ++k)
-      if (present_[j]) set_parameter_value(p, kOptional[j], value(k, i));
+    for (std::size_t k = 0; k < fields_.size(); ++k) fields_[k].set(p, views_[k].at(i));
+    return p;
+  }
+
+  /// True when LiftParameters::validate() accepts design i: the ranges of first_problem(), finite and
+  /// > 0, or >= 0 for the inputs that may be zero, checked on the columns without building the design.
+  /// Also writes the design's 18 model inputs (the required columns) to `x` when it is given.
+  bool valid(py::ssize_t i, ModelInputs<double>* x = nullptr) const {
+    for (const ColumnView& c : views_) {
+      const double v = c.at(i);
+      if (!std::isfinite(v) || !(v > 0.0 || (c.may_be_zero && v == 0.0))) return false;
+      if (x != nullptr && c.input >= 0) (*x)[c.input] = v;
+    }
+    return true;
+  }
+
+  /// Throws what the scalar call says for design i, which valid(i) refused:
+  /// std::invalid_argument("design 3: lift <unnamed>: K must be > 0, got -1").
+  [[noreturn]] void throw_problem(py::ssize_t i) const {
     try {
-      p.validate();
+      at(i).validate();
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("design " + std::to_string(i) + ": " + e.what());
     }
-    return p;
+    throw std::logic_error("designs: the column check and LiftParameters::validate() disagree");
   }
 
  private:
@@ -58,36 +79,80 @@ class Designs {
     if (c.shape(0) != n_)
       throw py::value_error("designs: columns of different lengths (" + std::to_string(n_) + " and " +
                             std::to_string(c.shape(0)) + ")");
-    columns_.push_back(reinterpret_cast<const char*>(c.data()));
-    strides_.push_back(c.strides(0));
+    const int input = input_index_[views_.size()];  // this column's entry
+    views_.push_back({reinterpret_cast<const char*>(c.data()), c.strides(0), input,
+                      input >= 0 && model_input_may_be_zero(input)});
     keep_.push_back(c);
   }
-  double value(std::size_t column, py::ssize_t i) const {
-    return *reinterpret_cast<const double*>(columns_[column] + i * strides_[column]);
-  }
 
-  std::vector<std::string> names_;
-  std::vector<bool> present_;
-  std::vector<const char*> columns_;
-  std::vector<py::ssize_t> strides_;
-  std::vector<Column> keep_;  ///< Holds the arrays the pointers refer to.
+  /// One column: where its values are, and what its field is.
+  struct ColumnView {
+    const char* data;
+    py::ssize_t stride;  ///< [bytes]
+    int input;           ///< model_input_index(), -1 for H, B, d, N, E.
+    bool may_be_zero;    ///< The field accepts 0 (t1, t2, gamma1..3).
+    double at(py::ssize_t i) const { return *reinterpret_cast<const double*>(data + i * stride); }
+  };
+
+  std::vector<ParameterField> fields_;  ///< One a column: the required fields, then the optional given.
+  std::vector<int> input_index_;        ///< model_input_index() of each field, -1 for H, B, d, N, E.
+  std::vector<ColumnView> views_;       ///< One a field, in the order of fields_.
+  std::vector<Column> keep_;            ///< Holds the arrays the pointers refer to.
   py::ssize_t n_ = -1;
 };
 
-/// Calls body(i) for every design in parallel without the GIL.
+/// Calls body(i, model inputs of design i) for every valid design in parallel without the GIL; then, if some
+/// design is not valid, throws the problem of the first (lowest index) of them, so each array is read once.
 template <class Body>
 void for_each_design(const Designs& designs, int threads, const char* caller, const Body& body) {
   const auto n = static_cast<std::size_t>(designs.size());
   const int t = numerics::resolve_threads(threads, n, caller);
-  py::gil_scoped_release release;
-  numerics::parallel_for(n, t, [&](std::size_t i) { body(static_cast<py::ssize_t>(i)); });
+  std::atomic<std::size_t> first_invalid{n};
+  {
+    py::gil_scoped_release release;
+    numerics::parallel_for(n, t, [&](std::size_t i) {
+      ModelInputs<double> x;
+      if (designs.valid(static_cast<py::ssize_t>(i), &x)) {
+        body(static_cast<py::ssize_t>(i), x);
+        return;
+      }
+      std::size_t seen = first_invalid.load();
+      while (i < seen && !first_invalid.compare_exchange_weak(seen, i)) {
+      }
+    });
+  }
+  if (first_invalid.load() < n) designs.throw_problem(static_cast<py::ssize_t>(first_invalid.load()));
+}
+
+/// One design's critical distance for critical_many().
+using CriticalOfDesign = CriticalDistance (*)(const Designs&, py::ssize_t, const ModelInputs<double>&,
+                                              const CriticalDistanceOptions&, bool);
+
+/// a_cr_eigen of design i.
+CriticalDistance eigen_of_design(const Designs& designs, py::ssize_t i, const ModelInputs<double>&,
+                                 const CriticalDistanceOptions& options, bool undamped) {
+  return with_damping(designs.at(i), undamped,
+                      [&](const LiftParameters& q) { return a_cr_eigen(q, options); });
+}
+
+/// a_cr_static of design i from its model inputs: the closed form of static_criterion.hpp that a_cr_static()
+/// evaluates, without building the design or formatting its message. The gammas do not enter S, so
+/// `undamped` changes nothing.
+CriticalDistance static_of_design(const Designs&, py::ssize_t, const ModelInputs<double>& x,
+                                  const CriticalDistanceOptions& options, bool) {
+  const StaticCriticalDistance s = static_critical_distance(x, options.search.a_min, options.search.a_max);
+  CriticalDistance c;
+  c.status = s.status;
+  c.a_cr = s.a_cr;
+  c.evaluations = 0;
+  return c;
 }
 
 /// a_cr_static or a_cr_eigen over the designs: (a_cr with NaN where not found, status code, evaluations).
-template <class Method>
-py::tuple critical_many(Method method, const char* caller, const std::vector<Column>& required,
+py::tuple critical_many(CriticalOfDesign of_design, const char* caller, const std::vector<Column>& required,
                         const std::vector<std::optional<Column>>& optional,
                         const CriticalDistanceOptions& options, bool undamped, int threads) {
+  options.validate();
   const Designs designs(required, optional);
   py::array_t<double> a_cr(designs.size());
   py::array_t<std::int8_t> status(designs.size());
@@ -95,9 +160,8 @@ py::tuple critical_many(Method method, const char* caller, const std::vector<Col
   double* a = a_cr.mutable_data();
   std::int8_t* s = status.mutable_data();
   std::int32_t* e = evaluations.mutable_data();
-  for_each_design(designs, threads, caller, [&](py::ssize_t i) {
-    const CriticalDistance c =
-        with_damping(designs.at(i), undamped, [&](const LiftParameters& q) { return method(q, options); });
+  for_each_design(designs, threads, caller, [&](py::ssize_t i, const ModelInputs<double>& x) {
+    const CriticalDistance c = of_design(designs, i, x, options, undamped);
     a[i] = c.value().value_or(std::numeric_limits<double>::quiet_NaN());
     s[i] = static_cast<std::int8_t>(c.status);
     e[i] = c.evaluations;
@@ -117,7 +181,7 @@ py::array_t<T> at_distance_many(Function f, const char* caller, const std::vecto
   py::array_t<T> out(designs.size());
   T* o = out.mutable_data();
   const auto a_at = a.unchecked<1>();
-  for_each_design(designs, threads, caller, [&](py::ssize_t i) {
+  for_each_design(designs, threads, caller, [&](py::ssize_t i, const ModelInputs<double>&) {
     o[i] = with_damping(designs.at(i), undamped,
                         [&](const LiftParameters& q) { return f(q, a_at(i), variant); });
   });
@@ -143,8 +207,7 @@ void bind_vectorised(py::module_& m) {
                             [&](const LiftParameters& q) { return design_stable(q, a, variant); });
       },
       py::arg("p"), py::arg("a"), py::arg("model"), py::arg("undamped"));
-  const auto critical = [&m](const char* name, CriticalDistance (*method)(const LiftParameters&,
-                                                                          const CriticalDistanceOptions&)) {
+  const auto critical = [&m](const char* name, CriticalOfDesign method) {
     m.def(
         name,
         [method, name](const std::vector<Column>& required,
@@ -158,8 +221,8 @@ void bind_vectorised(py::module_& m) {
         py::arg("required"), py::arg("optional"), py::arg("model"), py::arg("undamped"), py::arg("a_min"),
         py::arg("a_max"), py::arg("step_ratio"), py::arg("relative_tolerance"), py::arg("threads"));
   };
-  critical("_a_cr_static_many", &a_cr_static);
-  critical("_a_cr_eigen_many", &a_cr_eigen);
+  critical("_a_cr_static_many", &static_of_design);
+  critical("_a_cr_eigen_many", &eigen_of_design);
   m.def(
       "_spectral_abscissa_many",
       [](const std::vector<Column>& required, const std::vector<std::optional<Column>>& optional,

@@ -110,20 +110,24 @@ double parameter_value(const LiftParameters& p, const std::string& field) {
   throw std::invalid_argument("unknown parameter '" + field + "'");
 }
 
-void set_parameter_value(LiftParameters& p, const std::string& field, double value) {
+ParameterField::ParameterField(const std::string& field) {
   for (const auto& f : kRequiredFields) {
     if (field == f.name) {
-      p.*f.member = value;
+      required_ = f.member;
       return;
     }
   }
   for (const auto& f : kOptionalFields) {
     if (field == f.name) {
-      p.*f.member = value;
+      optional_ = f.member;
       return;
     }
   }
   throw std::invalid_argument("unknown parameter '" + field + "'");
+}
+
+void set_parameter_value(LiftParameters& p, const std::string& field, double value) {
+  ParameterField(field).set(p, value);
 }
 
 const char* parameter_unit(const std::string& field) {

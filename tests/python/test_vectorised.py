@@ -70,6 +70,16 @@ def test_statuses_and_errors_of_many_designs(lifts):
     assert np.isnan(many.a_cr).all() and not many.found.any()
     with pytest.raises(ValueError, match=r"^design 2: lift <unnamed>: K must be > 0, got -1$"):
         liftdyn.a_cr_static({**base, "K": [3e7, 3e7, -1.0, -2.0]})
+    # The columns are checked one by one: the first bad design wins, and in it the first bad field in
+    # the lifts file's order, in the scalar call's words; zeros pass where the scalar call allows them.
+    bad = {**base, "K": [3e7, 3e7, -1.0], "gamma1": [0.0, np.nan, 0.0], "a0": [36.2, -5.0, 36.2]}
+    with pytest.raises(ValueError, match=r"^design 1: lift <unnamed>: a0 must be > 0, got -5$"):
+        liftdyn.a_cr_static(bad)
+    with pytest.raises(ValueError, match=r"^design 1: lift <unnamed>: gamma1 must be finite, got nan$"):
+        liftdyn.a_cr_eigen({**bad, "a0": 36.2})
+    with pytest.raises(ValueError, match=r"^design 0: lift <unnamed>: H must be > 0, got 0$"):
+        liftdyn.a_cr_static({**base, "K": [3e7], "H": [0.0]})
+    assert liftdyn.a_cr_static({**base, "t1": [0.0, 2.0]}).status_names()[1] == "found"
     with pytest.raises(ValueError, match="missing field 'Cs'"):
         liftdyn.a_cr_static({k: v for k, v in base.items() if k != "Cs"})
     with pytest.raises(ValueError, match="unknown field 'Kx'"):

@@ -71,6 +71,23 @@ struct LiftParameters {
 double parameter_value(const LiftParameters& p, const std::string& field);
 /// Sets a named numeric field; throws std::invalid_argument for an unknown name. Does not validate.
 void set_parameter_value(LiftParameters& p, const std::string& field, double value);
+/// A named numeric field resolved once, for loops that set it on many designs: set() is
+/// set_parameter_value() without the name lookup. The constructor throws std::invalid_argument for an
+/// unknown name.
+class ParameterField {
+ public:
+  explicit ParameterField(const std::string& field);
+  void set(LiftParameters& p, double value) const {
+    if (required_ != nullptr)
+      p.*required_ = value;
+    else
+      p.*optional_ = value;
+  }
+
+ private:
+  double LiftParameters::*required_ = nullptr;
+  std::optional<double> LiftParameters::*optional_ = nullptr;
+};
 /// True when `field` names a numeric field of LiftParameters.
 bool is_parameter_name(const std::string& field);
 /// SI unit of a named numeric field ("m", "N/m", "kg m^2", "-" for ratios and counts); throws
