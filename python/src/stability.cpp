@@ -34,7 +34,7 @@ Eigen::Matrix<double, kPolynomialDegree - 1, 1> hurwitz_column(F&& f) {
 }  // namespace
 
 double design_spectral_abscissa(const LiftParameters& p, double a, ModelVariant variant) {
-  return spectral_abscissa(eigenvalues(state_matrix(p, a, variant)));
+  return spectral_abscissa(state_matrix(p, a, variant));
 }
 
 bool design_stable(const LiftParameters& p, double a, ModelVariant variant) {

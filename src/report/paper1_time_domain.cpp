@@ -31,9 +31,7 @@ DivergenceBisection bisect(const LiftParameters& p, IntegratorKind kind) {
                            options);
 }
 
-double sigma_at(const LiftParameters& p, double a) {
-  return spectral_abscissa(eigenvalues(state_matrix(p, a)));
-}
+double sigma_at(const LiftParameters& p, double a) { return spectral_abscissa(state_matrix(p, a)); }
 
 DivergenceRun run_at(const LiftParameters& p, double a, const DivergenceRule& rule = {}) {
   return classify_run(state_matrix(p, a), paper_initial_state(), rule,

@@ -120,8 +120,7 @@ CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptio
   const double ratio = std::pow(a_max / s.a_cr, 1.0 / options.eigen_probes);
   for (int k = 1; k < options.eigen_probes; ++k) {
     const double a = s.a_cr * std::pow(ratio, k);
-    if (!(spectral_abscissa(eigenvalues(state_matrix(p, a, options.variant))) < 0.0))
-      return a_cr_eigen_search(p, options);
+    if (!(spectral_abscissa(state_matrix(p, a, options.variant)) < 0.0)) return a_cr_eigen_search(p, options);
   }
   if (spectral_verdict(state_matrix(p, a_max, options.variant)) != Verdict::kStable)
     return a_cr_eigen_search(p, options);

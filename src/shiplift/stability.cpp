@@ -86,7 +86,10 @@ StateMatrix balance(const StateMatrix& A) {
   return B;
 }
 
-ComplexStateVector eigenvalues(const StateMatrix& A) {
+namespace {
+
+/// The eigenvalues of eigenvalues(), in the QR's order.
+ComplexStateVector unsorted_eigenvalues(const StateMatrix& A) {
   if (!A.allFinite()) throw std::invalid_argument("the state matrix has non-finite entries");
   StateMatrix B = A;
   balance_in_place(B);
@@ -94,11 +97,20 @@ ComplexStateVector eigenvalues(const StateMatrix& A) {
   if (!numerics::hessenberg_qr_eigenvalues(B, lambda)) {
     lambda = Eigen::EigenSolver<StateMatrix>(B, /*computeEigenvectors=*/false).eigenvalues();
   }
+  return lambda;
+}
+
+}  // namespace
+
+ComplexStateVector eigenvalues(const StateMatrix& A) {
+  ComplexStateVector lambda = unsorted_eigenvalues(A);
   sort_eigenvalues(lambda);
   return lambda;
 }
 
 double spectral_abscissa(const ComplexStateVector& lambda) { return lambda.real().maxCoeff(); }
+
+double spectral_abscissa(const StateMatrix& A) { return spectral_abscissa(unsorted_eigenvalues(A)); }
 
 std::vector<Mode> modal_table(const StateMatrix& A, const DofVector& mass_diagonal) {
   if (!A.allFinite()) throw std::invalid_argument("the state matrix has non-finite entries");
@@ -241,9 +253,13 @@ BoundedSpectrum bounded_spectrum(const StateMatrix& A) {
   // infinite) has no such term: its own bound already says it is unresolved.
   for (int i = 0; i < kNumStates; ++i) {
     double coupling = 0.0;
-    for (int j = 0; j < kNumStates; ++j)
-      if (j != i && std::isfinite(first_order(j)))
-        coupling += first_order(j) / std::abs(out.eigenvalues(i) - out.eigenvalues(j));
+    for (int j = 0; j < kNumStates; ++j) {
+      // sqrt(norm()) rather than abs(), whose hypot is slow; abs() where the square overflows.
+      const std::complex<double> gap = out.eigenvalues(i) - out.eigenvalues(j);
+      double distance = std::sqrt(std::norm(gap));
+      if (!std::isfinite(distance)) distance = std::abs(gap);
+      if (j != i && std::isfinite(first_order(j))) coupling += first_order(j) / distance;
+    }
     out.error_bounds(i) = std::isfinite(first_order(i)) && coupling < 0.5
                               ? first_order(i) * (1.0 + coupling)
                               : std::numeric_limits<double>::infinity();

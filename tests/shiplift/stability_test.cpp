@@ -70,6 +70,15 @@ TEST(Balance, KeepsEigenvaluesAndEqualisesNorms) {
   }
 }
 
+TEST(Eigenvalues, SpectralAbscissaOfTheMatrixIsThatOfTheSortedEigenvalues) {
+  const LiftParameters p = test::goupitan();
+  for (double a : {5.0, 18.0, 36.2, 500.0}) {
+    const StateMatrix A = state_matrix(p, a);
+    EXPECT_EQ(spectral_abscissa(A), spectral_abscissa(eigenvalues(A))) << a;
+    EXPECT_EQ(spectral_abscissa(A), eigenvalues(A)(0).real()) << "sorted by decreasing real part";
+  }
+}
+
 TEST(Eigenvalues, NonFiniteMatrixIsACallerError) {
   StateMatrix A = state_matrix(test::goupitan(), 30.0);
   A(3, 4) = std::numeric_limits<double>::infinity();

@@ -29,6 +29,13 @@ namespace detail {
 
 using Complex = std::complex<double>;
 
+/// a / b by a conj(b) / |b|^2 where |b|^2 neither underflows nor overflows (std::complex's division,
+/// with its scaling, elsewhere): the substitutions divide about 200 times per matrix.
+inline Complex divide(Complex a, Complex b) {
+  const double n = std::norm(b);
+  return n > 1e-290 && n < 1e290 ? a * std::conj(b) / n : a / b;
+}
+
 /// Solves z (M - lambda I) = r (left = true) or (M - lambda I) z = r for the 1x1 or 2x2 diagonal
 /// block M of T at rows [k, k + size). Returns false when the shifted block is exactly singular.
 template <int N>
@@ -37,7 +44,7 @@ bool solve_shifted_block(const Eigen::Matrix<double, N, N>& T, int k, int size, 
   if (size == 1) {
     const Complex d = T(k, k) - lambda;
     if (d == 0.0) return false;
-    r[0] /= d;
+    r[0] = divide(r[0], d);
     return true;
   }
   const Complex a = T(k, k) - lambda, d = T(k + 1, k + 1) - lambda;
@@ -46,8 +53,8 @@ bool solve_shifted_block(const Eigen::Matrix<double, N, N>& T, int k, int size, 
   const Complex det = a * d - b * c;
   if (det == 0.0) return false;
   const Complex r0 = r[0], r1 = r[1];
-  r[0] = (d * r0 - b * r1) / det;
-  r[1] = (a * r1 - c * r0) / det;
+  r[0] = divide(d * r0 - b * r1, det);
+  r[1] = divide(a * r1 - c * r0, det);
   return true;
 }
 

@@ -24,6 +24,8 @@ ComplexStateVector eigenvalues(const StateMatrix& A);
 
 /// Spectral abscissa max Re(lambda_i) [1/s].
 double spectral_abscissa(const ComplexStateVector& lambda);
+/// spectral_abscissa(eigenvalues(A)) without sorting the eigenvalues (the same value).
+double spectral_abscissa(const StateMatrix& A);
 
 /// One mode of A: a real eigenvalue or one of a complex-conjugate pair (the one with Im > 0).
 struct Mode {
