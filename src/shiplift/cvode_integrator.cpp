@@ -18,16 +18,7 @@
 namespace liftdyn {
 
 void CvodeOptions::validate() const {
-  auto fail = [](const char* what, double value) {
-    throw std::invalid_argument(fmt::format("{}, got {}", what, value));
-  };
-  if (!(rtol >= 0.0) || !std::isfinite(rtol)) fail("rtol must be finite and >= 0", rtol);
-  if (!(atol > 0.0) || !std::isfinite(atol)) fail("atol must be finite and > 0", atol);
-  if (!(max_steps > 0)) fail("max_steps must be > 0", static_cast<double>(max_steps));
-  if (!(initial_step >= 0.0) || !std::isfinite(initial_step))
-    fail("initial_step must be finite and >= 0", initial_step);
-  if (!(min_step >= 0.0) || !std::isfinite(min_step)) fail("min_step must be finite and >= 0", min_step);
-  if (!(max_step > 0.0)) fail("max_step must be > 0 (infinity: no limit)", max_step);
+  StepControl::validate();
   if (max_order < 0) fail("max_order must be >= 0", max_order);
 }
 
@@ -215,8 +206,6 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
   } else if ((flag = CVodeSetNonlinearSolver(memory, session.nonlinear)) != CV_SUCCESS) {
     return setup_failed("CVodeSetNonlinearSolver", flag);
   }
-  if ((flag = CVodeSetMaxNumSteps(memory, options.max_steps)) != CV_SUCCESS)
-    return setup_failed("CVodeSetMaxNumSteps", flag);
   if ((flag = CVodeSetStopTime(memory, problem.t_end)) != CV_SUCCESS)
     return setup_failed("CVodeSetStopTime", flag);
   if (options.initial_step > 0.0 && (flag = CVodeSetInitStep(memory, options.initial_step)) != CV_SUCCESS)
@@ -240,6 +229,15 @@ LtiResult cvode_integrate(const LtiProblem& problem, const CvodeOptions& options
     const double t_out =
         on_grid ? numerics::time_grid_point(k, problem.t_end, problem.output_step) : problem.t_end;
     if (t_out <= t) break;  // the last grid point was t_end
+    // max_steps is for the whole run; CVODE's limit is per call: give it what is left.
+    long taken = 0;
+    if ((flag = CVodeGetNumSteps(memory, &taken)) != CV_SUCCESS)
+      return setup_failed("CVodeGetNumSteps", flag);
+    if (taken >= options.max_steps)
+      return finish(numerics::IntegrationStatus::kMaxSteps, t,
+                    fmt::format("CVODE reached max_steps = {} at t = {} s", options.max_steps, t));
+    if ((flag = CVodeSetMaxNumSteps(memory, options.max_steps - taken)) != CV_SUCCESS)
+      return setup_failed("CVodeSetMaxNumSteps", flag);
     flag = CVode(memory, t_out, session.y, &t, CV_NORMAL);
     if (flag < 0) {
       if (y.allFinite()) result.x_final = y;  // CVODE returns the last successful state

@@ -22,13 +22,13 @@ TEST(Rk45Options, EveryBadFieldIsNamedWithItsValue) {
     std::string expected;
   };
   const std::vector<Case> cases = {
-      {[](Rk45Options& o) { o.rtol = -1.0; }, "rtol must be >= 0, got -1"},
-      {[&](Rk45Options& o) { o.rtol = nan; }, "rtol must be >= 0"},
+      {[](Rk45Options& o) { o.rtol = -1.0; }, "rtol must be finite and >= 0, got -1"},
+      {[&](Rk45Options& o) { o.rtol = nan; }, "rtol must be finite and >= 0"},
       {[](Rk45Options& o) { o.atol = 0.0; }, "atol must be finite and > 0, got 0"},
       {[&](Rk45Options& o) { o.atol = inf; }, "atol must be finite and > 0"},
       {[](Rk45Options& o) { o.max_steps = 0; }, "max_steps must be > 0, got 0"},
-      {[](Rk45Options& o) { o.initial_step = -1.0; }, "initial_step must be >= 0"},
-      {[](Rk45Options& o) { o.min_step = -1.0; }, "min_step must be >= 0"},
+      {[](Rk45Options& o) { o.initial_step = -1.0; }, "initial_step must be finite and >= 0"},
+      {[](Rk45Options& o) { o.min_step = -1.0; }, "min_step must be finite and >= 0"},
       {[](Rk45Options& o) { o.max_step = 0.0; }, "max_step must be > 0"},
       {[](Rk45Options& o) { o.safety = 1.0; }, "safety must be in (0, 1)"},
       {[](Rk45Options& o) { o.min_factor = 0.0; }, "min_factor must be in (0, 1)"},

@@ -140,6 +140,23 @@ TEST(Cvode, ObserverStopsRun) {
   EXPECT_DOUBLE_EQ(result.summary.t_final, 2.0);
 }
 
+// max_steps bounds the whole run, as for RK45 (StepControl), not each output interval: the 1 s grid of
+// GouPitan2 needs about 27 Adams steps an interval, so 100 steps end the run after a few seconds.
+TEST(Cvode, MaxStepsBoundsTheWholeRunNotEachOutputInterval) {
+  const LiftParameters p = test::goupitan();
+  LtiProblem problem;
+  problem.A = state_matrix(p, p.a0);
+  problem.x0 = paper_initial_state();
+  problem.t_end = kPaperSimulationTime;
+  problem.output_step = 1.0;
+  CvodeOptions options;
+  options.max_steps = 100;
+  const LtiResult run = cvode_integrate(problem, options, [](double, const StateVector&) { return true; });
+  EXPECT_EQ(run.summary.status, numerics::IntegrationStatus::kMaxSteps) << run.summary.message;
+  EXPECT_LE(run.summary.steps, 100);
+  EXPECT_LT(run.summary.t_final, 20.0);
+}
+
 TEST(Cvode, OptionsAndNamesAreChecked) {
   CvodeOptions bad;
   bad.atol = -1.0;

@@ -5,31 +5,23 @@
 /// compile the integrator.
 
 #include <cmath>
-#include <cstdio>
-#include <limits>
-#include <stdexcept>
+
+#include "liftdyn/numerics/step_control.hpp"
 
 namespace liftdyn::numerics {
 
 /// Options of rk45_integrate. The defaults suit a smooth, non-stiff problem with states of order one.
-struct Rk45Options {
-  /// Relative tolerance rtol [-], >= 0. A step from x to x_new with the embedded error estimate
-  /// e = x5 - x4 (5th- minus 4th-order solution) is accepted when the scaled RMS norm
-  ///   err = sqrt( (1/N) sum_i ( e_i / (atol + rtol * max(|x_i|, |x_new_i|)) )^2 ) <= 1.
-  double rtol = 1e-6;
-  /// Absolute tolerance atol [state units], > 0; the error floor of components near zero (see rtol).
-  double atol = 1e-9;
-  /// Maximum number of attempted (accepted + rejected) steps, > 0; reaching it gives kMaxSteps.
-  long max_steps = 1'000'000;
-  /// First trial step [time units], >= 0; 0 selects it automatically by Hairer's starting-step
-  /// algorithm (HNW I, Sec. II.4): h0 = 0.01 ||x0|| / ||f0||, then h = min(100 h0, (0.01 / max(||f'||,
-  /// ||f0||))^(1/5)) with ||f'|| the difference quotient of f over one explicit Euler step of h0.
-  double initial_step = 0.0;
-  /// Smallest step [time units], >= 0. The run ends with kStepSizeUnderflow when the controller asks
-  /// for a step h < max(min_step, 10 * ulp(t)) (ulp(t): spacing of doubles at t).
-  double min_step = 0.0;
-  /// Largest step [time units], > 0 (infinity: no limit).
-  double max_step = std::numeric_limits<double>::infinity();
+/// StepControl (step_control.hpp) for RK45:
+/// - rtol, atol: a step from x to x_new with the embedded error estimate e = x5 - x4 (5th- minus
+///   4th-order solution) is accepted when the scaled RMS norm
+///     err = sqrt( (1/N) sum_i ( e_i / (atol + rtol * max(|x_i|, |x_new_i|)) )^2 ) <= 1;
+/// - max_steps counts attempted (accepted + rejected) steps;
+/// - initial_step = 0 selects the first step by Hairer's starting-step algorithm (HNW I, Sec. II.4):
+///   h0 = 0.01 ||x0|| / ||f0||, then h = min(100 h0, (0.01 / max(||f'||, ||f0||))^(1/5)) with ||f'||
+///   the difference quotient of f over one explicit Euler step of h0;
+/// - the run ends with kStepSizeUnderflow when the controller asks for a step
+///   h < max(min_step, 10 * ulp(t)) (ulp(t): spacing of doubles at t).
+struct Rk45Options : StepControl {
   /// Safety factor of the step-size controller, in (0, 1).
   double safety = 0.9;
   /// Bounds of the step-size ratio h_new / h per step: min_factor in (0, 1), max_factor > 1.
@@ -40,20 +32,10 @@ struct Rk45Options {
   /// h_new = h * safety * err^-1/5.
   double beta = 0.04;
 
-  /// Throws std::invalid_argument("rtol must be >= 0, got -1") for the first bad field.
+  /// StepControl::validate(), then the controller's fields: throws std::invalid_argument("safety must
+  /// be in (0, 1), got 1") for the first bad field.
   void validate() const {
-    auto fail = [](const char* what, double value) {
-      char buffer[160];
-      std::snprintf(buffer, sizeof buffer, "%s, got %g", what, value);
-      throw std::invalid_argument(buffer);
-    };
-    if (!(rtol >= 0.0)) fail("rtol must be >= 0", rtol);
-    if (!(atol > 0.0) || !std::isfinite(atol)) fail("atol must be finite and > 0", atol);
-    if (!(max_steps > 0)) fail("max_steps must be > 0", static_cast<double>(max_steps));
-    if (!(initial_step >= 0.0) || !std::isfinite(initial_step))
-      fail("initial_step must be >= 0", initial_step);
-    if (!(min_step >= 0.0) || !std::isfinite(min_step)) fail("min_step must be >= 0", min_step);
-    if (!(max_step > 0.0)) fail("max_step must be > 0", max_step);
+    StepControl::validate();
     if (!(safety > 0.0 && safety < 1.0)) fail("safety must be in (0, 1)", safety);
     if (!(min_factor > 0.0 && min_factor < 1.0)) fail("min_factor must be in (0, 1)", min_factor);
     if (!(max_factor > 1.0) || !std::isfinite(max_factor))

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/numerics/step_control.hpp"
 #include "liftdyn/shiplift/lti_problem.hpp"
 
 namespace liftdyn {
@@ -23,32 +24,25 @@ enum class CvodeMethod {
   kAdams,
 };
 
-/// Options of cvode_integrate.
-struct CvodeOptions {
+/// Options of cvode_integrate. StepControl (numerics/step_control.hpp) for CVODE:
+/// - rtol, atol: CVODE accepts a step of size h when its local error estimate e satisfies
+///   sqrt( (1/n) sum_i ( e_i / (rtol |x_i| + atol + h r_i) )^2 ) <= 1, with the rounding floor
+///   r = LtiProblem::rounding_bound() |x| of RK45 (per-component weights, CVodeWFtolerances);
+/// - max_steps counts CVODE's internal steps over the whole run (CVodeSetMaxNumSteps is set to what
+///   is left before each output interval; CVODE's own default of 500 per interval is far too few);
+/// - initial_step (CVodeSetInitStep; 0: CVODE estimates it), min_step (CVodeSetMinStep), max_step
+///   (CVodeSetMaxStep; infinity: not set).
+struct CvodeOptions : numerics::StepControl {
   /// Adams by default: the lift is a lightly damped oscillator, where BDF of order > 2 loses stability
   /// near the imaginary axis and stays at low order (measured in bench/time_bench.cpp). On GouPitan2
   /// Adams' step is set by the stability of its fixed-point iteration (h |lambda_max| ~ 0.66), not by
   /// the tolerances (docs/benchmarks.md).
   CvodeMethod method = CvodeMethod::kAdams;
-  /// Relative tolerance rtol [-], >= 0. CVODE accepts a step of size h when its local error estimate e
-  /// satisfies sqrt( (1/n) sum_i ( e_i / (rtol |x_i| + atol + h r_i) )^2 ) <= 1, with the rounding
-  /// floor r = LtiProblem::rounding_bound() |x| of RK45 (per-component weights, CVodeWFtolerances).
-  double rtol = 1e-6;
-  /// Absolute tolerance atol [state units], > 0 (see rtol).
-  double atol = 1e-9;
-  /// Maximum number of internal steps per output interval, > 0 (CVodeSetMaxNumSteps; CVODE's
-  /// default of 500 is far too few for 500 s). Exceeding it gives kMaxSteps.
-  long max_steps = 1'000'000;
-  /// First step [s], >= 0; 0 lets CVODE estimate it (CVodeSetInitStep).
-  double initial_step = 0.0;
-  /// Smallest step [s], >= 0 (CVodeSetMinStep).
-  double min_step = 0.0;
-  /// Largest step [s], > 0; infinity (the default) means no limit, as for Rk45Options (CVodeSetMaxStep).
-  double max_step = std::numeric_limits<double>::infinity();
   /// Maximum order, >= 0; 0 keeps CVODE's maximum (5 for BDF, 12 for Adams) (CVodeSetMaxOrd).
   int max_order = 0;
 
-  /// Throws std::invalid_argument("rtol must be >= 0, got -1") for the first bad field.
+  /// StepControl::validate(), then max_order: throws std::invalid_argument("max_order must be >= 0,
+  /// got -1") for the first bad field.
   void validate() const;
 };
 
