@@ -2,6 +2,7 @@
 /// for n designs given as columns (one array per field of LiftParameters, equal length or broadcast),
 /// evaluated by the library's deterministic parallel loop without the GIL.
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -40,26 +41,29 @@ class Designs {
   }
   py::ssize_t size() const { return n_; }
 
-  /// Design i, not validated (valid(i) is the check).
+  /// Design i, not validated (read_block() is the check).
   LiftParameters at(py::ssize_t i) const {
     LiftParameters p;
     for (std::size_t k = 0; k < fields_.size(); ++k) fields_[k].set(p, views_[k].at(i));
     return p;
   }
 
-  /// True when LiftParameters::validate() accepts design i: the ranges of first_problem(), finite and
-  /// > 0, or >= 0 for the inputs that may be zero, checked on the columns without building the design.
-  /// Also writes the design's 18 model inputs (the required columns) to `x` when it is given.
-  bool valid(py::ssize_t i, ModelInputs<double>* x = nullptr) const {
+  /// Designs [begin, begin + m), read column by column (one sequential pass over each array's stretch):
+  /// ok[j] is true when LiftParameters::validate() accepts design begin + j (the ranges of
+  /// first_problem(): finite and > 0, or >= 0 for the inputs that may be zero), x[j] its 18 model
+  /// inputs (the required columns).
+  void read_block(py::ssize_t begin, int m, ModelInputs<double>* x, bool* ok) const {
+    std::fill(ok, ok + m, true);
     for (const ColumnView& c : views_) {
-      const double v = c.at(i);
-      if (!std::isfinite(v) || !(v > 0.0 || (c.may_be_zero && v == 0.0))) return false;
-      if (x != nullptr && c.input >= 0) (*x)[c.input] = v;
+      for (int j = 0; j < m; ++j) {
+        const double v = c.at(begin + j);
+        ok[j] = ok[j] && std::isfinite(v) && (v > 0.0 || (c.may_be_zero && v == 0.0));
+        if (c.input >= 0) x[j][c.input] = v;
+      }
     }
-    return true;
   }
 
-  /// Throws what the scalar call says for design i, which valid(i) refused:
+  /// Throws what the scalar call says for design i, which read_block() refused:
   /// std::invalid_argument("design 3: lift <unnamed>: K must be > 0, got -1").
   [[noreturn]] void throw_problem(py::ssize_t i) const {
     try {
@@ -101,23 +105,33 @@ class Designs {
   py::ssize_t n_ = -1;
 };
 
-/// Calls body(i, model inputs of design i) for every valid design in parallel without the GIL; then, if some
-/// design is not valid, throws the problem of the first (lowest index) of them, so each array is read once.
+/// Calls body(i, model inputs of design i) for every valid design in parallel without the GIL, in blocks
+/// of kBlock designs read column by column; then, if some design is not valid, throws the problem of the
+/// first (lowest index) of them.
 template <class Body>
 void for_each_design(const Designs& designs, int threads, const char* caller, const Body& body) {
+  constexpr int kBlock = 256;  // 23 columns x 256 doubles: 46 kB, in L2 while the block is evaluated
   const auto n = static_cast<std::size_t>(designs.size());
-  const int t = numerics::resolve_threads(threads, n, caller);
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  const int t = numerics::resolve_threads(threads, blocks, caller);
   std::atomic<std::size_t> first_invalid{n};
   {
     py::gil_scoped_release release;
-    numerics::parallel_for(n, t, [&](std::size_t i) {
-      ModelInputs<double> x;
-      if (designs.valid(static_cast<py::ssize_t>(i), &x)) {
-        body(static_cast<py::ssize_t>(i), x);
-        return;
-      }
-      std::size_t seen = first_invalid.load();
-      while (i < seen && !first_invalid.compare_exchange_weak(seen, i)) {
+    numerics::parallel_for(blocks, t, [&](std::size_t b) {
+      const std::size_t begin = b * kBlock;
+      const int m = static_cast<int>(std::min<std::size_t>(kBlock, n - begin));
+      ModelInputs<double> x[kBlock];
+      bool ok[kBlock];
+      designs.read_block(static_cast<py::ssize_t>(begin), m, x, ok);
+      for (int j = 0; j < m; ++j) {
+        const std::size_t i = begin + static_cast<std::size_t>(j);
+        if (ok[j]) {
+          body(static_cast<py::ssize_t>(i), x[j]);
+          continue;
+        }
+        std::size_t seen = first_invalid.load();
+        while (i < seen && !first_invalid.compare_exchange_weak(seen, i)) {
+        }
       }
     });
   }
