@@ -2,9 +2,12 @@
 """Side-by-side: deciding stability of one ship-lift design from its eigenvalues, liftdyn vs NumPy.
 
 Both work on the same 14x14 state matrix A (GouPitan2 at a = a0, exported by `liftdyn stability
---format json`). NumPy's task: numpy.linalg.eigvals(A) and max(Re) < 0 on the ready matrix. liftdyn's:
-BM_AssembleAndDecide (assembles A from the parameters too) and BM_EigenvaluesOnly of
-bench/stability_bench. The two are timed alternately in one run; medians and ratios are printed.
+--format json`). liftdyn's decision (BM_AssembleAndDecide of bench/stability_bench, which assembles A
+from the parameters too) is spectral_verdict(A): every eigenvalue with its error bound 14 u ||A||_F
+kappa_i from the right and left eigenvectors. The same work in SciPy: scipy.linalg.eig(A, left=True)
+and kappa_i = ||x_i|| ||y_i|| / |y_i^H x_i|, then Re(lambda_i) + bound_i < 0 for all i. NumPy's
+uncertified numpy.linalg.eigvals(A) and max(Re) < 0 is set beside BM_EigenvaluesOnly. The sides are
+timed alternately in one run; medians and ratios are printed.
 Run with Debian's python3 (/usr/bin/python3) after building with -DLIFTDYN_BUILD_BENCHMARKS=ON.
 """
 import json
@@ -14,6 +17,7 @@ import sys
 import timeit
 
 import numpy as np
+import scipy.linalg
 
 BUILD = sys.argv[1] if len(sys.argv) > 1 else "build-bench"
 CLI = f"{BUILD}/apps/liftdyn/liftdyn"
@@ -24,6 +28,17 @@ ROUNDS = 5
 def numpy_decide_us(A, number=20000):
     def decide():
         return np.linalg.eigvals(A).real.max() < 0.0
+    return timeit.timeit(decide, number=number) / number * 1e6
+
+
+def scipy_certified_decide_us(A, number=5000):
+    u = np.finfo(float).eps / 2
+    backward_error = 14 * u * np.linalg.norm(A)
+
+    def decide():
+        lam, y, x = scipy.linalg.eig(A, left=True, right=True)
+        kappa = np.linalg.norm(x, axis=0) * np.linalg.norm(y, axis=0) / np.abs(np.sum(y.conj() * x, axis=0))
+        return bool(np.all(lam.real + backward_error * kappa < 0.0))
     return timeit.timeit(decide, number=number) / number * 1e6
 
 
@@ -41,16 +56,18 @@ def main():
     ours = np.sort_complex(np.array([complex(*z) for z in report["eigenvalues"]]))
     theirs = np.sort_complex(np.linalg.eigvals(A))
     print(f"max |lambda_liftdyn - lambda_numpy| = {np.abs(ours - theirs).max():.2e} 1/s")
-    numpy_times, decide_times, eig_times = [], [], []
+    numpy_times, certified_times, decide_times, eig_times = [], [], [], []
     for _ in range(ROUNDS):
         numpy_times.append(numpy_decide_us(A))
+        certified_times.append(scipy_certified_decide_us(A))
         t = liftdyn_us()
         decide_times.append(t["BM_AssembleAndDecide"])
         eig_times.append(t["BM_EigenvaluesOnly"])
-    n, d, e = (statistics.median(x) for x in (numpy_times, decide_times, eig_times))
-    print(f"numpy.linalg.eigvals + decide      median {n:8.2f} us")
-    print(f"liftdyn assemble A + decide         median {d:8.2f} us   ratio numpy/liftdyn = {n / d:.2f}x")
-    print(f"liftdyn eigenvalues only            median {e:8.2f} us   ratio numpy/liftdyn = {n / e:.2f}x")
+    n, c, d, e = (statistics.median(x) for x in (numpy_times, certified_times, decide_times, eig_times))
+    print(f"scipy eig (left, right) + bounds + decide  median {c:8.2f} us")
+    print(f"liftdyn assemble A + certified decide      median {d:8.2f} us   ratio scipy/liftdyn = {c / d:.2f}x")
+    print(f"numpy.linalg.eigvals + max Re < 0          median {n:8.2f} us")
+    print(f"liftdyn eigenvalues only                   median {e:8.2f} us   ratio numpy/liftdyn = {n / e:.2f}x")
 
 
 if __name__ == "__main__":
