@@ -110,12 +110,16 @@ def vectorised(p):
     d = {f: np.full(N, float(v)) for f, v in base.items()}
     for f in ("K", "C", "t2", "Cs"):
         d[f] = d[f] * rng.uniform(0.8, 1.25, N)
+    # Seven calls, the median: steady state, as in a loop that rebinds one result. The first two calls
+    # also pay for fresh pages for their 13 MB of outputs (the previous result is alive during a call),
+    # 16-30 ms on the development VM; they are printed too.
     times = []
-    for _ in range(3):
+    for _ in range(7):
         start = time.perf_counter()
         result = liftdyn.a_cr_static(d)
         times.append(time.perf_counter() - start)
     t_vec = statistics.median(times)
+    t_first = times[0]
     assert result.found.all()
     ps = [liftdyn.LiftParameters(**{f: v[i] for f, v in d.items()}) for i in range(LOOP)]
     start = time.perf_counter()
@@ -132,7 +136,8 @@ def vectorised(p):
     dev_scipy = np.max(np.abs(np.array(scipy_roots) / result.a_cr[:SCIPY] - 1))
     best = min(t_scipy, t_numpy)
     print(f"a_cr_static over {N} designs ({os.cpu_count()} cores)")
-    print(f"  liftdyn vectorised (one call)       {t_vec:9.3f} s   median of 3")
+    print(f"  liftdyn vectorised (one call)       {t_vec:9.3f} s   median of 7 (the first call: {t_first:.3f} s,"
+          f" {t_loop / t_first:.1f}x the loop)")
     print(f"  Python loop of the scalar call      {t_loop:9.3f} s   ({LOOP} designs timed)   ratio {t_loop / t_vec:7.1f}x"
           f" (target >= 50x: {'met' if t_loop / t_vec >= 50 else 'NOT met'})")
     print(f"  NumPy det + SciPy brentq per design {t_scipy:9.3f} s   ({SCIPY} designs timed)    ratio {t_scipy / t_vec:7.1f}x"
