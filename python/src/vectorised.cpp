@@ -21,23 +21,16 @@ using Column = py::array_t<double>;
 class Designs {
  public:
   Designs(const std::vector<Column>& required, const std::vector<std::optional<Column>>& optional) {
-    for (const std::string& c : required_lift_columns()) {
-      if (c == "name") continue;
-      fields_.emplace_back(c);
-      input_index_.push_back(model_input_index(c.c_str()));
-    }
-    if (required.size() != fields_.size())
-      throw py::value_error("designs: expected " + std::to_string(fields_.size()) +
-                            " required columns, got " + std::to_string(required.size()));
+    std::vector<std::string> names = required_lift_columns();
+    names.erase(std::remove(names.begin(), names.end(), "name"), names.end());
+    if (required.size() != names.size())
+      throw py::value_error("designs: expected " + std::to_string(names.size()) + " required columns, got " +
+                            std::to_string(required.size()));
     if (optional.size() != std::size(kOptional))
       throw py::value_error("designs: expected 5 optional columns (H, B, d, N, E)");
-    for (const Column& c : required) add(c);
-    for (std::size_t j = 0; j < optional.size(); ++j) {
-      if (!optional[j]) continue;
-      fields_.emplace_back(kOptional[j]);
-      input_index_.push_back(-1);
-      add(*optional[j]);
-    }
+    for (std::size_t k = 0; k < required.size(); ++k) add(names[k], required[k]);
+    for (std::size_t j = 0; j < optional.size(); ++j)
+      if (optional[j]) add(kOptional[j], *optional[j]);
   }
   py::ssize_t size() const { return n_; }
 
@@ -77,13 +70,15 @@ class Designs {
  private:
   static constexpr const char* kOptional[] = {"H", "B", "d", "N", "E"};
 
-  void add(const Column& c) {
+  /// The column of `field`.
+  void add(const std::string& field, const Column& c) {
     if (c.ndim() != 1) throw py::value_error("designs: every column must be one-dimensional");
     if (n_ < 0) n_ = c.shape(0);
     if (c.shape(0) != n_)
       throw py::value_error("designs: columns of different lengths (" + std::to_string(n_) + " and " +
                             std::to_string(c.shape(0)) + ")");
-    const int input = input_index_[views_.size()];  // this column's entry
+    fields_.emplace_back(field);
+    const int input = model_input_index(field.c_str());  // -1 for H, B, d, N, E
     views_.push_back({reinterpret_cast<const char*>(c.data()), c.strides(0), input,
                       input >= 0 && model_input_may_be_zero(input)});
     keep_.push_back(c);
@@ -99,7 +94,6 @@ class Designs {
   };
 
   std::vector<ParameterField> fields_;  ///< One a column: the required fields, then the optional given.
-  std::vector<int> input_index_;        ///< model_input_index() of each field, -1 for H, B, d, N, E.
   std::vector<ColumnView> views_;       ///< One a field, in the order of fields_.
   std::vector<Column> keep_;            ///< Holds the arrays the pointers refer to.
   py::ssize_t n_ = -1;

@@ -254,32 +254,18 @@ BoundedSpectrum bounded_spectrum(const StateMatrix& A) {
   for (int i = 0; i < kNumStates; ++i) {
     double coupling = 0.0;
     for (int j = 0; j < kNumStates; ++j) {
+      if (j == i || !std::isfinite(first_order(j))) continue;
       // sqrt(norm()) rather than abs(), whose hypot is slow; abs() where the square overflows.
       const std::complex<double> gap = out.eigenvalues(i) - out.eigenvalues(j);
       double distance = std::sqrt(std::norm(gap));
       if (!std::isfinite(distance)) distance = std::abs(gap);
-      if (j != i && std::isfinite(first_order(j))) coupling += first_order(j) / distance;
+      coupling += first_order(j) / distance;
     }
     out.error_bounds(i) = std::isfinite(first_order(i)) && coupling < 0.5
                               ? first_order(i) * (1.0 + coupling)
                               : std::numeric_limits<double>::infinity();
   }
   return out;
-}
-
-StateVector eigenvalue_error_bounds(const StateMatrix& A, const ComplexStateVector& lambda) {
-  const BoundedSpectrum spectrum = bounded_spectrum(A);
-  // lambda may come from the other QR (eigenvalues()): take the bound of the nearest eigenvalue.
-  StateVector bounds;
-  for (int i = 0; i < kNumStates; ++i) {
-    int best = 0;
-    for (int j = 1; j < kNumStates; ++j) {
-      if (std::abs(spectrum.eigenvalues(j) - lambda(i)) < std::abs(spectrum.eigenvalues(best) - lambda(i)))
-        best = j;
-    }
-    bounds(i) = spectrum.error_bounds(best);
-  }
-  return bounds;
 }
 
 Verdict spectral_verdict(const ComplexStateVector& lambda, const StateVector& bounds) {

@@ -54,9 +54,10 @@ def test_stability(cli_json, lifts, lift, a, undamped):
     assert np.array_equal(s.coefficients, np.array(out["coefficients"]))
     assert s.spectral_abscissa == out["spectral_abscissa"]
     # The report's eigenvalues come from the Schur form that bounds their errors, the fast
-    # spectral_abscissa from the eigenvalue-only QR: equal to rounding, not bit for bit.
+    # spectral_abscissa from the eigenvalue-only QR: two computations of the leading eigenvalue, each
+    # within that eigenvalue's error bound of the exact one, so within twice the bound of each other.
     fast = liftdyn.spectral_abscissa(lifts[lift], a, undamped=undamped)
-    assert abs(s.spectral_abscissa - fast) <= 1e-12 * np.abs(s.eigenvalues).max()
+    assert abs(s.spectral_abscissa - fast) <= 2 * out["eigenvalue_error_bounds"][0]
     assert (s.sign_changes, s.hurwitz_positive, s.verdict, s.hurwitz_verdict, s.verdicts_agree) == (
         out["sign_changes"], out["hurwitz_positive"], out["verdict"], out["hurwitz_verdict"], out["verdicts_agree"])
     assert s.b14_determinant_mismatch == out["b14_determinant_mismatch"]

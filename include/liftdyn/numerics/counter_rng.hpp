@@ -9,13 +9,13 @@
 
 namespace liftdyn::numerics {
 
-namespace counter_rng_detail {
+namespace detail {
 
 inline constexpr std::uint32_t kMultiplier0 = 0xD2511F53u, kMultiplier1 = 0xCD9E8D57u;
 inline constexpr std::uint32_t kWeyl0 = 0x9E3779B9u, kWeyl1 = 0xBB67AE85u;
 
-inline std::uint32_t high(std::uint64_t x) { return static_cast<std::uint32_t>(x >> 32); }
-inline std::uint32_t low(std::uint64_t x) { return static_cast<std::uint32_t>(x); }
+inline std::uint32_t high_word(std::uint64_t x) { return static_cast<std::uint32_t>(x >> 32); }
+inline std::uint32_t low_word(std::uint64_t x) { return static_cast<std::uint32_t>(x); }
 
 /// The top 52 of 64 random bits to (k + 1/2) 2^-52: exact in double, strictly inside (0, 1).
 inline double to_open_unit(std::uint32_t hi, std::uint32_t lo) {
@@ -23,21 +23,21 @@ inline double to_open_unit(std::uint32_t hi, std::uint32_t lo) {
   return (static_cast<double>(bits) + 0.5) * 0x1p-52;
 }
 
-}  // namespace counter_rng_detail
+}  // namespace detail
 
 /// One Philox4x32-10 block: 10 rounds of the bijection keyed by `key` applied to `counter` (inline: the
 /// Monte Carlo draws five blocks per sample).
 inline std::array<std::uint32_t, 4> philox4x32_10(std::array<std::uint32_t, 4> c,
                                                   std::array<std::uint32_t, 2> key) {
-  using namespace counter_rng_detail;
   for (int round = 0; round < 10; ++round) {
     if (round > 0) {
-      key[0] += kWeyl0;
-      key[1] += kWeyl1;
+      key[0] += detail::kWeyl0;
+      key[1] += detail::kWeyl1;
     }
-    const std::uint64_t p0 = static_cast<std::uint64_t>(kMultiplier0) * c[0];
-    const std::uint64_t p1 = static_cast<std::uint64_t>(kMultiplier1) * c[2];
-    c = {high(p1) ^ c[1] ^ key[0], low(p1), high(p0) ^ c[3] ^ key[1], low(p0)};
+    const std::uint64_t p0 = static_cast<std::uint64_t>(detail::kMultiplier0) * c[0];
+    const std::uint64_t p1 = static_cast<std::uint64_t>(detail::kMultiplier1) * c[2];
+    c = {detail::high_word(p1) ^ c[1] ^ key[0], detail::low_word(p1), detail::high_word(p0) ^ c[3] ^ key[1],
+         detail::low_word(p0)};
   }
   return c;
 }
@@ -50,9 +50,9 @@ class CounterRng {
   /// Two independent uniforms in (0, 1) for (index, block): counter = (index, block), key = seed.
   /// Each is (k + 1/2) 2^-52 with k the top 52 bits of 64 random bits, so never 0 or 1.
   std::array<double, 2> uniform_pair(std::uint64_t index, std::uint32_t block) const {
-    using namespace counter_rng_detail;
-    const auto r = philox4x32_10({low(index), high(index), block, 0u}, {low(seed_), high(seed_)});
-    return {to_open_unit(r[0], r[1]), to_open_unit(r[2], r[3])};
+    const auto r = philox4x32_10({detail::low_word(index), detail::high_word(index), block, 0u},
+                                 {detail::low_word(seed_), detail::high_word(seed_)});
+    return {detail::to_open_unit(r[0], r[1]), detail::to_open_unit(r[2], r[3])};
   }
 
   /// The uniform number `stream` of sample `index`: half of uniform_pair(index, stream / 2).

@@ -68,7 +68,7 @@ CriticalDistance a_cr_static_search(const LiftParameters& p, const CriticalDista
 /// certainly in the left half-plane above it, so a0 > a_cr_eigen exactly when spectral_verdict(A(a0))
 /// is stable, up to the root tolerance). Marginal there: `marginal` is set and the root is that of
 /// max_i (Re lambda_i - bound_i) (no eigenvalue certainly in the right half-plane). Unstable there:
-/// kUnstableAtMaximum. bound_i: eigenvalue_error_bounds().
+/// kUnstableAtMaximum. bound_i: the error bounds of bounded_spectrum().
 ///
 /// det A(a) = det S(a) / det M, so a real eigenvalue crosses 0 exactly at the static root a_s, and
 /// below a_s det S < 0 leaves a positive real eigenvalue (unstable). The search therefore starts at

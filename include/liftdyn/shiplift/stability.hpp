@@ -104,10 +104,6 @@ struct BoundedSpectrum {
 };
 BoundedSpectrum bounded_spectrum(const StateMatrix& A);
 
-/// The bounds of bounded_spectrum(A) in the order of `lambda` (e.g. eigenvalues(A), from the other QR):
-/// each lambda_i takes the bound of the nearest eigenvalue of the Schur form.
-StateVector eigenvalue_error_bounds(const StateMatrix& A, const ComplexStateVector& lambda);
-
 enum class Verdict { kStable, kMarginal, kUnstable };
 
 /// Verdict from the eigenvalues and their error bounds: unstable when some Re(lambda_i) > bound_i
