@@ -59,20 +59,49 @@ if(LIFTDYN_PYTHON)
   add_subdirectory(python)
 endif()
 
-# ---- install and CMake package -------------------------------------------------------------
-install(DIRECTORY include/liftdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# ---- install, CMake package and pkg-config file -------------------------------------------------
+install(DIRECTORY include/liftdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT Development)
 install(FILES data/ship_lifts.csv data/lift_template.csv data/uncertainty_example.csv data/README.md
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/liftdyn)
-install(EXPORT liftdynTargets NAMESPACE liftdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/liftdyn COMPONENT Runtime)
+install(EXPORT liftdynTargets NAMESPACE liftdyn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn
+        COMPONENT Development)
 # What a consumer's find_package(liftdyn) must find: Eigen for the public headers and, for a static
-# library only, the libraries it links privately (a shared library carries them itself).
+# library only, the libraries it links privately (a shared library carries them itself). A static
+# consumer therefore needs the SUNDIALS, NLopt and fmt development packages as well (README.md).
 set(LIFTDYN_PRIVATE_DEPENDENCIES "")
 if(NOT BUILD_SHARED_LIBS)
   set(LIFTDYN_PRIVATE_DEPENDENCIES "find_dependency(SUNDIALS 6)\nfind_dependency(NLopt 2.7)\nfind_dependency(fmt)")
 endif()
 configure_package_config_file(cmake/liftdynConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/liftdynConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
+# While the major version is 0, every minor version may break the interface: a request for 0.1 accepts
+# 0.1.x only (SameMajorVersion would accept 0.9).
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(LIFTDYN_VERSION_COMPATIBILITY SameMinorVersion)
+else()
+  set(LIFTDYN_VERSION_COMPATIBILITY SameMajorVersion)
+endif()
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/liftdynConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion)
+  COMPATIBILITY ${LIFTDYN_VERSION_COMPATIBILITY})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/liftdynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/liftdynConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/liftdyn COMPONENT Development)
+# liftdyn.pc (cmake/liftdyn.pc.in), relocatable: its prefix is found from where the file lies. The
+# static library's own dependencies go on Libs (every consumer links them); the shared one keeps them
+# to itself.
+file(RELATIVE_PATH LIFTDYN_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" LIFTDYN_PC_TO_PREFIX "${LIFTDYN_PC_TO_PREFIX}")
+set(LIFTDYN_PC_DEPENDENCY_LIBS "-lsundials_cvode -lsundials_nvecserial -lsundials_sunmatrixdense -lsundials_sunlinsoldense")
+if(BUILD_SHARED_LIBS)
+  set(LIFTDYN_PC_LIBS "")
+  set(LIFTDYN_PC_LIBS_PRIVATE "${LIFTDYN_PC_DEPENDENCY_LIBS}")
+  set(LIFTDYN_PC_REQUIRES_PRIVATE "nlopt fmt")
+  set(LIFTDYN_PC_REQUIRES "eigen3 >= 3.4")
+else()
+  set(LIFTDYN_PC_LIBS "${LIFTDYN_PC_DEPENDENCY_LIBS}")
+  set(LIFTDYN_PC_LIBS_PRIVATE "")
+  set(LIFTDYN_PC_REQUIRES_PRIVATE "")
+  set(LIFTDYN_PC_REQUIRES "eigen3 >= 3.4, nlopt, fmt")
+endif()
+configure_file(cmake/liftdyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/liftdyn.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/liftdyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig
+        COMPONENT Development)

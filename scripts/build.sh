@@ -1,13 +1,38 @@
 #!/usr/bin/env bash
-# Configures and builds liftdyn (Release, two jobs) in build/, or in the directory given by
-# LIFTDYN_BUILD_DIR, with the Python module for Debian's /usr/bin/python3 (the interpreter
-# pybind11-dev, python3-numpy and python3-pytest serve), so ctest also runs the pytest suite. Extra
-# arguments go to the configure step (e.g. -DLIFTDYN_PYTHON=OFF). Uses ccache when it is installed.
+# Configures and builds liftdyn (Release, two jobs) in build/, or in the directory LIFTDYN_BUILD_DIR names.
+#   build.sh              the library, the program, the tests and the Python module for Debian's
+#                         /usr/bin/python3 (pybind11-dev, python3-numpy and python3-pytest serve it), so
+#                         ctest also runs the pytest suite
+#   build.sh --program    the library and the program only (the main job, scripts/batch.sh), as one
+#                         unity build per directory
+# Further arguments go to the configure step (e.g. -DLIFTDYN_PYTHON=OFF). Uses ccache when it is installed.
+# With LIFTDYN_BUILD_LOG=FILE the configure and build output goes to FILE, and its end is shown on failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir="${LIFTDYN_BUILD_DIR:-build}"
-launcher=()
-if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DLIFTDYN_PYTHON=ON -DPython_EXECUTABLE=/usr/bin/python3 \
-  "${launcher[@]}" "$@" >&2
-cmake --build "$dir" -j2 >&2
+# ccache hashes paths relative to the checkout, so another clone of the same tree reuses its objects.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+configure=(-DCMAKE_BUILD_TYPE=Release -DLIFTDYN_PYTHON=ON -DPython_EXECUTABLE=/usr/bin/python3)
+targets=()
+if [ "${1:-}" = --program ]; then
+  shift
+  configure=(-DCMAKE_BUILD_TYPE=Release -DLIFTDYN_BUILD_TESTS=OFF -DLIFTDYN_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON)
+  targets=(--target liftdyn_cli)
+else
+  configure+=(-DCMAKE_UNITY_BUILD=OFF)
+fi
+if command -v ccache > /dev/null; then configure+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+run() {
+  if [ -n "${LIFTDYN_BUILD_LOG:-}" ]; then
+    if ! "$@" >> "$LIFTDYN_BUILD_LOG" 2>&1; then
+      tail -n 40 "$LIFTDYN_BUILD_LOG" >&2
+      echo "build.sh: '$*' failed; the whole log is $LIFTDYN_BUILD_LOG" >&2
+      exit 1
+    fi
+  else
+    "$@" >&2
+  fi
+}
+if [ -n "${LIFTDYN_BUILD_LOG:-}" ]; then mkdir -p "$(dirname "$LIFTDYN_BUILD_LOG")" && : > "$LIFTDYN_BUILD_LOG"; fi
+run cmake -S . -B "$dir" "${configure[@]}" "$@"
+run cmake --build "$dir" -j2 "${targets[@]}"

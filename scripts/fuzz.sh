@@ -6,6 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${LIFTDYN_FUZZ_SECONDS:-60}"
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 launcher=()
 if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DLIFTDYN_FUZZ=ON \

@@ -1,18 +1,29 @@
 #!/usr/bin/env bash
-# Install, build and run the whole test suite (ctest) in the Release build, then the suite again in the
-# ASan + UBSan build (scripts/sanitize.sh) and every fuzz harness for a minute (scripts/fuzz.sh).
-# LIFTDYN_EXTENDED_CHECKS=0 stops after the Release suite (a quick local run); docs/reliability.md has
-# the measured times.
+# Installs, builds and passes the test suite.
+#   test.sh              the complete Release suite (ctest: the C++ tests, the CLI golden outputs, the hostile
+#                        inputs, the documented snippets, the packaging consumers, MPI and pytest)
+#   test.sh --extended   the same, then the whole suite again under ASan + UBSan (scripts/sanitize.sh) and every
+#                        libFuzzer harness for a minute (scripts/fuzz.sh); .ci/run calls this form
+# Prints the time of each stage; README.md states the measured totals.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+extended=0
+case "${1:-}" in
+  "") ;;
+  --extended) extended=1 ;;
+  *) echo "test.sh: unknown option '$1' (none, or --extended)" >&2; exit 2 ;;
+esac
 start=$(date +%s)
-bash scripts/install-deps.sh
+stage() { echo "test.sh: $1 after $(( $(date +%s) - start )) s" >&2; }
+if [ $extended = 1 ]; then bash scripts/install-deps.sh extended; else bash scripts/install-deps.sh test; fi
+stage "packages present"
 bash scripts/build.sh
+stage "release build done"
 ctest --test-dir build --output-on-failure -j2
-echo "test.sh: release build and tests done after $(( $(date +%s) - start )) s" >&2
-if [ "${LIFTDYN_EXTENDED_CHECKS:-1}" != 0 ]; then
+stage "release suite passed"
+if [ $extended = 1 ]; then
   bash scripts/sanitize.sh
-  echo "test.sh: sanitizer build and tests done after $(( $(date +%s) - start )) s" >&2
+  stage "sanitizer suite passed"
   bash scripts/fuzz.sh
-  echo "test.sh: fuzzing done, total $(( $(date +%s) - start )) s" >&2
+  stage "fuzzing done"
 fi

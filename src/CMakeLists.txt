@@ -29,7 +29,8 @@ target_compile_features(liftdyn PUBLIC cxx_std_17)
 # liftdyn/version.hpp is generated from cmake/version.hpp.in into the build tree (and installed).
 set(LIFTDYN_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/generated/include)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${LIFTDYN_GENERATED_INCLUDE_DIR}/liftdyn/version.hpp @ONLY)
-install(FILES ${LIFTDYN_GENERATED_INCLUDE_DIR}/liftdyn/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/liftdyn)
+install(FILES ${LIFTDYN_GENERATED_INCLUDE_DIR}/liftdyn/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/liftdyn
+  COMPONENT Development)
 target_include_directories(liftdyn PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${LIFTDYN_GENERATED_INCLUDE_DIR}>
@@ -42,6 +43,9 @@ target_link_libraries(liftdyn
           $<BUILD_INTERFACE:liftdyn_warnings>)
 set_target_properties(liftdyn PROPERTIES POSITION_INDEPENDENT_CODE ON VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR})
+# Components: Runtime (the shared library, the program, the data files) and Development (headers, the
+# static library or the .so link, the CMake package and liftdyn.pc).
 install(TARGETS liftdyn EXPORT liftdynTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Runtime NAMELINK_COMPONENT Development
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)

@@ -26,12 +26,13 @@ endforeach()
 # The installed CMake package works for a consumer project (install + find_package + link + run).
 # Not in sanitizer builds: the consumer is not linked with the sanitizer runtime.
 if(NOT LIFTDYN_SANITIZE)
-# The static case installs this build tree; the shared one builds the library and program again with
-# -DBUILD_SHARED_LIBS=ON (a few minutes on two cores) and runs the same consumers against it.
+# The static case installs this build tree; the shared one builds the library alone again with
+# -DBUILD_SHARED_LIBS=ON (a few minutes on two cores without ccache) and runs the same consumers against it.
 foreach(kind static shared)
   string(COMPARE EQUAL ${kind} shared shared)
   add_test(NAME packaging.find_package_consumer_${kind}
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSHARED=${shared}
+            "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging_${kind}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
   set_tests_properties(packaging.find_package_consumer_${kind} PROPERTIES TIMEOUT 1200)
@@ -84,6 +85,19 @@ if(LIFTDYN_PYTHON3)
   add_test(NAME docs.figures_script_draws_every_figure
     COMMAND bash -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/figures && bash ${PROJECT_SOURCE_DIR}/scripts/figures.sh --out ${CMAKE_CURRENT_BINARY_DIR}/figures $<TARGET_FILE:liftdyn_cli> && test $(ls ${CMAKE_CURRENT_BINARY_DIR}/figures/*.png | wc -l) -eq $(ls ${PROJECT_SOURCE_DIR}/docs/figures/*.png | wc -l)")
   set_tests_properties(docs.figure_data_is_current docs.figures_script_draws_every_figure PROPERTIES TIMEOUT 300)
+endif()
+
+# Every code block of README.md and docs/*.md that claims to run does (tests/docs/run_snippets.py says
+# which blocks claim it); the Python blocks need the module, so they are skipped in a build without it.
+if(LIFTDYN_PYTHON3)
+  set(snippet_flags "")
+  if(NOT LIFTDYN_PYTHON)
+    set(snippet_flags --no-python)
+  endif()
+  add_test(NAME docs.snippets_run
+    COMMAND ${LIFTDYN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_snippets.py ${PROJECT_SOURCE_DIR}
+            ${PROJECT_BINARY_DIR} $<TARGET_FILE:liftdyn_cli> ${snippet_flags})
+  set_tests_properties(docs.snippets_run PROPERTIES TIMEOUT 600)
 endif()
 
 # Byte-identical outputs under mpirun for 1, 2 and 4 ranks (the program is built with MPI where CMake

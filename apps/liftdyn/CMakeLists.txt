@@ -21,4 +21,5 @@ if(MPI_CXX_FOUND)
 endif()
 set(LIFTDYN_MPIEXEC "${MPIEXEC_EXECUTABLE}" PARENT_SCOPE)
 set(LIFTDYN_HAVE_MPI "${MPI_CXX_FOUND}" PARENT_SCOPE)
-install(TARGETS liftdyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# OPTIONAL: a tree where only the library was built (cmake --build --target liftdyn) still installs.
+install(TARGETS liftdyn_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime OPTIONAL)

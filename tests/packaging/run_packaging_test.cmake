@@ -1,7 +1,10 @@
 # Installs the project into a scratch prefix, builds tests/packaging and examples/ (the design tool)
-# against it and runs both. Invoked by ctest with -DBUILD_DIR -DSOURCE_DIR -DWORK_DIR and -DSHARED:
-#   SHARED=OFF: installs the build tree under test (the static library of the default build);
-#   SHARED=ON:  first configures and builds the library and the program with -DBUILD_SHARED_LIBS=ON.
+# against it with CMake, and tests/packaging/consumer.cpp once more with pkg-config alone, and runs them.
+# Invoked by ctest with -DBUILD_DIR -DSOURCE_DIR -DWORK_DIR -DSHARED and -DLAUNCHER (the compiler launcher, e.g. ccache):
+#   SHARED=OFF: installs the build tree under test (the static library and the program of the default build);
+#   SHARED=ON:  first configures and builds the shared library alone (-DBUILD_SHARED_LIBS=ON, no program), so
+#               installing a tree where only the library was built is covered too.
+# Also checks the version rule: 0.MINOR accepts requests for 0.MINOR only.
 # The installed liftdynConfig.cmake asks only for what that build needs (no nlohmann_json ever; no
 # SUNDIALS, NLopt or fmt for a shared library).
 function(run)
@@ -17,8 +20,8 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 if(SHARED)
   run(${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/shared" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON
-      -DLIFTDYN_BUILD_TESTS=OFF -DLIFTDYN_PYTHON=OFF)
-  run(${CMAKE_COMMAND} --build "${WORK_DIR}/shared" -j2)
+      -DLIFTDYN_BUILD_TESTS=OFF -DLIFTDYN_PYTHON=OFF "-DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER}")
+  run(${CMAKE_COMMAND} --build "${WORK_DIR}/shared" -j2 --target liftdyn)
   set(BUILD_DIR "${WORK_DIR}/shared")
 endif()
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
@@ -34,9 +37,35 @@ endif()
 if(NOT SHARED AND NOT config_text MATCHES "find_dependency\\(SUNDIALS")
   message(FATAL_ERROR "${config} of a static library does not ask for SUNDIALS, which it links")
 endif()
-foreach(installed bin/liftdyn share/liftdyn/ship_lifts.csv include/liftdyn/liftdyn.hpp)
+set(expected share/liftdyn/ship_lifts.csv include/liftdyn/liftdyn.hpp)
+if(NOT SHARED)
+  list(APPEND expected bin/liftdyn)
+endif()
+foreach(installed ${expected})
   if(NOT EXISTS "${prefix}/${installed}")
     message(FATAL_ERROR "not installed: ${installed}")
+  endif()
+endforeach()
+
+# The version file: this version accepts a request for its own MAJOR.MINOR and refuses the next minor.
+file(GLOB version_file "${prefix}/lib*/cmake/liftdyn/liftdynConfigVersion.cmake")
+file(STRINGS "${SOURCE_DIR}/CMakeLists.txt" project_line REGEX "project\\(liftdyn VERSION")
+string(REGEX MATCH "VERSION ([0-9]+)\\.([0-9]+)" _ "${project_line}")
+set(own "${CMAKE_MATCH_1}.${CMAKE_MATCH_2}")
+math(EXPR next_minor "${CMAKE_MATCH_2} + 1")
+foreach(request "${own}" "${CMAKE_MATCH_1}.${next_minor}")
+  set(PACKAGE_FIND_VERSION "${request}")
+  string(REPLACE "." ";" parts "${request}")
+  list(GET parts 0 PACKAGE_FIND_VERSION_MAJOR)
+  list(GET parts 1 PACKAGE_FIND_VERSION_MINOR)
+  set(PACKAGE_FIND_VERSION_PATCH 0)
+  set(PACKAGE_FIND_VERSION_COUNT 2)
+  unset(PACKAGE_VERSION_COMPATIBLE)
+  include("${version_file}")
+  if(request STREQUAL own AND NOT PACKAGE_VERSION_COMPATIBLE)
+    message(FATAL_ERROR "${version_file} refuses a request for its own version ${request}")
+  elseif(NOT request STREQUAL own AND PACKAGE_VERSION_COMPATIBLE)
+    message(FATAL_ERROR "${version_file} (${PACKAGE_VERSION}) accepts a request for ${request}")
   endif()
 endforeach()
 
@@ -52,10 +81,29 @@ foreach(consumer packaging examples)
 endforeach()
 run("${WORK_DIR}/packaging/consumer" "${prefix}/share/liftdyn/ship_lifts.csv")
 message(STATUS "consumer: ${out}")
+
+# The same consumer with pkg-config alone (no CMake package): liftdyn.pc gives the flags and libraries.
+find_program(PKG_CONFIG pkg-config REQUIRED)
+file(GLOB pc_dir "${prefix}/lib*/pkgconfig")
+set(ENV{PKG_CONFIG_PATH} "${pc_dir}")
+run(${PKG_CONFIG} --cflags --libs liftdyn)
+string(STRIP "${out}" pc_flags)
+separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+find_program(CXX NAMES c++ g++ REQUIRED)
+set(rpath "")
+if(SHARED)
+  set(rpath "-Wl,-rpath,${pc_dir}/..")
+endif()
+run(${CXX} -std=c++17 "${SOURCE_DIR}/tests/packaging/consumer.cpp" -o "${WORK_DIR}/pkg_config_consumer" ${pc_flags}
+    ${rpath})
+run("${WORK_DIR}/pkg_config_consumer" "${prefix}/share/liftdyn/ship_lifts.csv")
+message(STATUS "pkg-config consumer: ${out}")
 run("${WORK_DIR}/examples/design_tool" "${prefix}/share/liftdyn/ship_lifts.csv" GouPitan2 0.5 1 2)
 if(NOT out MATCHES "\n1,30000000,18.02238758")
   message(FATAL_ERROR "design_tool: unexpected output:\n${out}")
 endif()
 message(STATUS "design_tool:\n${out}")
-run("${prefix}/bin/liftdyn" critical --lift GouPitan2 --method static)
-message(STATUS "installed program: ${out}")
+if(NOT SHARED)
+  run("${prefix}/bin/liftdyn" critical --lift GouPitan2 --method static)
+  message(STATUS "installed program: ${out}")
+endif()
