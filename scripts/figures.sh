@@ -65,7 +65,10 @@ done
 
 # Figs. 8-9: 500 s responses of GouPitan2 from the paper's disturbance (Sec. 4), damped (Fig. 8) and
 # undamped (Fig. 9), at the paper's a just below / at its critical distance and 1 cm (the paper's
-# bisection step) below / above the engine's time-domain critical distance (rounded to 0.1 mm).
+# bisection step) below / above the engine's time-domain critical distance (rounded to 0.1 mm). The
+# engine's cases, drawn on linear axes, are sampled every 0.25 s (about 17 points per 4.2 s period of
+# the slow pitch-sloshing mode): at 1 s steps the sampled peaks of that oscillation beat with a period
+# of about 100 s that the motion does not have. The paper's cases, drawn as |angle| on log axes, keep 1 s.
 pub() { grep "^$1," data/published_values.csv | cut -d, -f2; }  # a number printed in the papers
 distances="${DATA}/fig8_9_distances.csv"
 echo "figure,case,a" >"${distances}"
@@ -80,8 +83,9 @@ for figure in 8 9; do
   echo "${figure},engine_critical,${a_cr}" >>"${distances}"
   for case in paper_below paper_above engine_below engine_above; do
     a="${!case}"
+    if [[ ${case} == engine_* ]]; then dt=0.25; else dt=1; fi
     echo "${figure},${case},${a}" >>"${distances}"
-    "${LIFTDYN}" simulate --lift GouPitan2 --a "${a}" --t-end 500 --dt 1 --integrator exact "${flag[@]}" \
+    "${LIFTDYN}" simulate --lift GouPitan2 --a "${a}" --t-end 500 --dt "${dt}" --integrator exact "${flag[@]}" \
       --format csv >"${DATA}/fig${figure}_${case}.csv"
   done
 done
@@ -108,13 +112,14 @@ done
 # docs/uncertainty.md: tornado of elasticities, a_cr histogram, Sobol indices (GouPitan2).
 SPEC=data/uncertainty_example.csv
 N_REQUIRED=1.9
+SEED=1
 "${LIFTDYN}" sensitivity --lift GouPitan2 --format csv >"${DATA}/sensitivity_goupitan2.csv"
-"${LIFTDYN}" uncertainty --lift GouPitan2 --spec "${SPEC}" --samples 1000000 --seed 1 --n-required "${N_REQUIRED}" \
+"${LIFTDYN}" uncertainty --lift GouPitan2 --spec "${SPEC}" --samples 1000000 --seed "${SEED}" --n-required "${N_REQUIRED}" \
   --format csv >"${DATA}/uncertainty_goupitan2.csv"
-"${LIFTDYN}" sobol --lift GouPitan2 --spec "${SPEC}" --samples 100000 --seed 1 --format csv >"${DATA}/sobol_goupitan2.csv"
+"${LIFTDYN}" sobol --lift GouPitan2 --spec "${SPEC}" --samples 100000 --seed "${SEED}" --format csv >"${DATA}/sobol_goupitan2.csv"
 
 [[ ${DATA_ONLY} == 1 ]] && exit 0
 "${PYTHON}" scripts/plot_figures.py "${DATA}" "${OUT}"
 "${PYTHON}" scripts/plot_crane.py "${DATA}" "${OUT}"
-"${PYTHON}" scripts/plot_uncertainty.py "${DATA}" "${OUT}" 36.2 "${N_REQUIRED}"
+"${PYTHON}" scripts/plot_uncertainty.py "${DATA}" "${OUT}" 36.2 "${N_REQUIRED}" "${LIFTDYN}" "${SPEC}" "${SEED}"
 "${PYTHON}" scripts/plot_crane_extensions.py "${LIFTDYN}" "${OUT}"

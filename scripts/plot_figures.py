@@ -78,15 +78,17 @@ def fig3(data, out):
 
 
 def fig4(data, out):
+    """Three routes to a_cr(t2) / a_cr(t2 -> 0): eta = a / a' as printed (Eq. 24), eta by its definition
+    (Eq. 18 over Eq. 23, a' being Eq. 18 at t2 = 0) and the engine's exact criterion."""
     rows = read_csv(data / "fig4_eta_t2.csv")
     t2 = column(rows, "t2")
     eq18_over_eq23 = [x / y for x, y in zip(column(rows, "a_cr_eq18"), column(rows, "a_prime_eq23"))]
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    ax.plot(t2, column(rows, "eta_eq24"), "--", label="eta, Eq. (24) as printed")
-    ax.plot(t2, eq18_over_eq23, ":", label="Eq. (18) / Eq. (23)")
+    ax.plot(t2, column(rows, "eta_eq24"), "--", label="eta = a / a', Eq. (24) as printed")
+    ax.plot(t2, eq18_over_eq23, ":", label="Eq. (18) / Eq. (23): eta by its definition")
     ax.plot(t2, column(rows, "eta_static"), "-", lw=2, label="engine: a_cr_static(t2) / a_cr_static(t2 -> 0)")
     ax.set_xlabel("counterweight-rope stiffness ratio t2 [-]")
-    ax.set_ylabel("eta = a / a' [-]")
+    ax.set_ylabel("critical distance at t2 / at t2 -> 0 [-]")
     ax.set_title("Fig. 4 (GouPitan2): influence of t2 on the critical distance", fontsize=11)
     ax.legend(fontsize=9)
     ax.grid(alpha=0.3)
@@ -100,11 +102,11 @@ def fig5(data, out):
         C = scaled(column(rows, "C"), 1e9)
         ax.plot(C, column(rows, "xi_eq30"), "--", color=f"C{k}")
         ax.plot(C, column(rows, "xi_static"), "-", color=f"C{k}", label=f"t1 = {t1}")
-    ax.plot([], [], "k--", label="Eq. (30) as printed")
+    ax.plot([], [], "k--", label="xi = a' / a'', Eq. (30) as printed")
     ax.plot([], [], "k-", label="engine: a_cr_static(t2 -> 0) / a''")
     ax.set_xlabel("synchronous-shaft stiffness C [GN m/rad]")
-    ax.set_ylabel("xi = a' / a'' [-]")
-    ax.set_title("Fig. 5 (GouPitan2): influence of C and t1", fontsize=11)
+    ax.set_ylabel("critical distance (t2 -> 0) / a'' [-]")
+    ax.set_title("Fig. 5 (GouPitan2): influence of C and t1; a'' = sqrt(2 Cs / K), Eq. (29)", fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     save(fig, out, "fig5_xi_C.png")
@@ -112,7 +114,7 @@ def fig5(data, out):
 
 def fig6(data, out):
     optimum = json.loads((data / "fig6_optimum.json").read_text())
-    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 4.8))
+    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 6.4))
     for k, d in enumerate(("0.032", "0.040", "0.048", "0.056", "0.064", "0.072", "0.080")):
         rows = read_csv(data / f"fig6_a_H_d_{d}.csv")
         H = column(rows, "H")
@@ -123,23 +125,22 @@ def fig6(data, out):
         d = [x * 1e3 for x in column(rows, "d")]
         right.plot(d, column(rows, "a_cr_eq18"), "--", color=f"C{k}")
         right.plot(d, column(rows, "a_cr_static"), "-", color=f"C{k}", label=f"H = {H} m")
+    e, x = optimum, optimum["exact"]
+    paper = (published("p1.sec34.d") * 1e3, published("p1.sec34.a_min"))
+    # The optima go into the legend: a label beside each marker would cover the curves around it.
+    right.plot([e["d"] * 1e3], [e["a_min"]], "kv", ms=8,
+               label=f"Eq. (18) min {e['a_min']:.2f} m (H = {e['H']:g} m, d = {e['d'] * 1e3:.1f} mm)")
+    right.plot([x["d"] * 1e3], [x["a_min"]], "k^", ms=8,
+               label=f"static min {x['a_min']:.2f} m (H = {x['H']:g} m, d = {x['d'] * 1e3:.1f} mm)")
+    right.plot([paper[0]], [paper[1]], "rX", ms=9,
+               label=f"paper 1 (Sec. 3.4): {paper[1]:g} m (H = {published('p1.sec34.H'):g} m, d = {paper[0]:.0f} mm)")
     for ax in (left, right):
         ax.plot([], [], "k--", label="Eq. (18) as printed")
         ax.plot([], [], "k-", label="engine: a_cr_static")
         ax.set_ylabel("critical distance a [m]")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, ncol=2)
-    e, x = optimum, optimum["exact"]
-    right.plot([e["d"] * 1e3], [e["a_min"]], "kv", ms=8)
-    right.plot([x["d"] * 1e3], [x["a_min"]], "k^", ms=8)
-    right.annotate(f"Eq. (18) min {e['a_min']:.2f} m", (e["d"] * 1e3, e["a_min"]), textcoords="offset points",
-                   xytext=(-95, -4), fontsize=8)
-    right.annotate(f"static min {x['a_min']:.2f} m", (x["d"] * 1e3, x["a_min"]), textcoords="offset points",
-                   xytext=(-85, -3), fontsize=8)
-    paper = (published("p1.sec34.d") * 1e3, published("p1.sec34.a_min"))
-    right.plot([paper[0]], [paper[1]], "rX", ms=9)
-    right.annotate(f"paper 1 (Sec. 3.4): {paper[1]:g} m", paper, textcoords="offset points", xytext=(-95, 16),
-                   fontsize=8, color="r", bbox=dict(fc="white", ec="none", alpha=0.85))
+        # Below the axes: inside, the legend would cover the d = 32 mm (left) or H = 200 m (right) curve.
+        ax.legend(fontsize=8, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13))
     left.set_xlabel("lifting height H [m]")
     right.set_xlabel("rope diameter d [mm]")
     fig.suptitle("Fig. 6 (ShuiKou): K = E pi (d/2)^2 N / H (Eq. 32, N = 48, E = 4.91e10 Pa), R = 33 d", fontsize=11)
@@ -231,39 +232,82 @@ def root_locus(data, out):
     save(fig, out, "root_locus.png")
 
 
+# Eqs. (12) are linear in the angles: they take sin x = x and cos x = 1. Past the angle where the larger
+# of the two errors, 1 - cos x, reaches 1 % (8.1 deg) the responses of Figs. 8-9 no longer describe the
+# lift; they stay the linear model's solution (its growth rate, not a motion).
+LINEAR_LIMIT_DEG = math.degrees(math.acos(0.99))
+
+
+def mark_validity_limit(ax, t, y, a):
+    """Shades |angle| > LINEAR_LIMIT_DEG on a log axis and marks when the trace y(t) [deg] at distance a
+    [m] leaves the range of the linear model."""
+    ax.axhspan(LINEAR_LIMIT_DEG, 1e30, color="0.88", zorder=0)
+    ax.axhline(LINEAR_LIMIT_DEG, color="0.35", lw=0.8, ls="-.")
+    ax.text(0.02, 0.93, f"linear model invalid: |angle| > {LINEAR_LIMIT_DEG:.1f} deg (1 - cos = 1 %)",
+            transform=ax.transAxes, fontsize=8, va="top", color="0.2")
+    leaves = next((tk for tk, v in zip(t, y) if v > LINEAR_LIMIT_DEG), None)
+    if leaves is not None:
+        ax.axvline(leaves, color="0.35", lw=0.8, ls=":")
+        ax.annotate(f"leaves it at t = {leaves:g} s (a = {a:.4f} m)", (leaves, LINEAR_LIMIT_DEG), textcoords="offset points",
+                    xytext=(4, -12), fontsize=8, color="0.2")
+
+
 def time_response(data, out, figure, damping):
-    """Figs. 8-9: pitch alpha and sloshing theta from the paper's disturbance, 500 s."""
+    """Figs. 8-9: pitch alpha and sloshing theta from the paper's disturbance, 500 s. Left: the paper's
+    two distances on a log axis, with the limit of the linear model shaded. Right: 1 cm below / above the
+    engine's critical distance, one distance per axes (overlaid, the undamped oscillations hide each
+    other), on shared y limits, sampled every 0.25 s (scripts/figures.sh)."""
     distances = {r["case"]: float(r["a"]) for r in read_csv(data / "fig8_9_distances.csv")
                  if r["figure"] == str(figure)}
-    fig, axes = plt.subplots(2, 2, figsize=(13, 7.5), sharex=True)
-    cases = (("paper", "paper's a (Sec. 4), engine's model", True),
-             ("engine", f"engine's time-domain a_cr = {distances['engine_critical']:.4f} m -/+ 1 cm", False))
-    for col, (who, title, log) in enumerate(cases):
-        for row, (name, label) in enumerate((("alpha", "pitch alpha"), ("theta", "sloshing theta"))):
-            ax = axes[row, col]
-            for case, style in ((f"{who}_below", dict(color="C3", lw=1.0)),
-                                (f"{who}_above", dict(color="C0", lw=1.0, ls="--"))):
-                r = read_csv(data / f"fig{figure}_{case}.csv")
-                y = [math.degrees(v) for v in column(r, name)]
-                if log:
-                    y = [abs(v) for v in y]
-                ax.plot(column(r, "t"), y, label=f"a = {distances[case]:.4f} m", **style)
-            if log:
-                ax.set_yscale("log")
-                ax.set_ylabel(f"|{label}| [deg]")
-            else:
-                ax.set_ylabel(f"{label} [deg]")
-                ax.axhline(0.0, color="0.7", lw=0.6)
+    fig = plt.figure(figsize=(13, 9))
+    outer = fig.add_gridspec(2, 2, hspace=0.25, wspace=0.22)
+    angles = (("alpha", "pitch alpha"), ("theta", "sloshing theta"))
+    styles = {"below": dict(color="C3", lw=1.0), "above": dict(color="C0", lw=1.0, ls="--")}
+
+    def trace(case, name):
+        r = read_csv(data / f"fig{figure}_{case}.csv")
+        return column(r, "t"), [math.degrees(v) for v in column(r, name)]
+
+    left_axes, right_axes = [], []
+    for row, (name, label) in enumerate(angles):
+        ax = fig.add_subplot(outer[row, 0], sharex=left_axes[0] if left_axes else None)
+        left_axes.append(ax)
+        for side in ("below", "above"):
+            t, y = trace(f"paper_{side}", name)
+            ax.plot(t, [abs(v) for v in y], label=f"a = {distances[f'paper_{side}']:.4f} m", **styles[side])
+        mark_validity_limit(ax, t, [abs(v) for v in trace("paper_below", name)[1]], distances["paper_below"])
+        ax.set_yscale("log")
+        ax.set_ylim(top=max(abs(v) for v in trace("paper_below", name)[1]) * 1e3)
+        ax.set_ylabel(f"|{label}| [deg]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="lower right")
+        inner = outer[row, 1].subgridspec(2, 1, hspace=0.08)
+        pair = []
+        for k, side in enumerate(("below", "above")):
+            ax = fig.add_subplot(inner[k], sharex=left_axes[0], sharey=pair[0] if pair else None)
+            t, y = trace(f"engine_{side}", name)
+            ax.plot(t, y, color=styles[side]["color"], lw=0.6)
+            ax.axhline(0.0, color="0.5", lw=0.6)
+            # The distance names the axes in its y-label: a legend inside would cover the oscillation.
+            ax.set_ylabel(f"{name} [deg]\na = {distances[f'engine_{side}']:.4f} m", color=styles[side]["color"])
             ax.grid(alpha=0.3)
-            ax.legend(fontsize=8, loc="upper left")
-            if row == 0:
-                ax.set_title(title, fontsize=10)
-    for ax in axes[1]:
-        ax.set_xlabel("t [s]")
+            pair.append(ax)
+        largest = max(abs(v) for case in ("engine_below", "engine_above") for v in trace(case, name)[1])
+        head = f"engine's time-domain a_cr = {distances['engine_critical']:.4f} m -/+ 1 cm\n" if row == 0 else ""
+        pair[0].set_title(f"{head}{label}: |{name}| <= {largest:.2g} deg, inside the linear model's "
+                          f"{LINEAR_LIMIT_DEG:.1f} deg", fontsize=10 if row == 0 else 9)
+        right_axes.extend(pair)
+    for ax in left_axes[:-1] + right_axes[:-1]:
+        ax.tick_params(labelbottom=False)
+    left_axes[-1].set_xlabel("t [s]")
+    right_axes[-1].set_xlabel("t [s]")
+    left_axes[0].set_title("paper's a (Sec. 4), engine's model\nthe two curves nearly coincide", fontsize=10)
     paper = published("p1.sec4.a_cr_damped" if figure == 8 else "p1.sec4.a_cr_undamped")
     fig.suptitle(f"Fig. {figure} (GouPitan2, {damping}): paper's critical distance {paper:.2f} m, engine's "
                  f"{distances['engine_critical']:.4f} m; alpha0 = 0.24 deg, theta0 = 0.2 deg", fontsize=11)
-    save(fig, out, f"fig{figure}_time_response_{damping}.png")
+    fig.savefig(out / f"fig{figure}_time_response_{damping}.png", dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    print(f"wrote {out / f'fig{figure}_time_response_{damping}.png'}")
 
 
 def fig8(data, out):
