@@ -72,10 +72,16 @@ def minimum_time(liftdyn, path):
         rows.append(json.loads(out))
     fig, ax = plt.subplots(figsize=(8, 5))
     ax.plot(bounds, [r["T_min"] for r in rows], "k-", linewidth=2, label="time-optimal $T_{min}$ (bang-bang)")
-    ax.plot(bounds, [r["T_min_dual"] for r in rows], "w:", linewidth=1, label="same, from the dual bound")
-    for method in ["adaptive", "digital", "zv", "zvd"]:
+    # The dual bound lies on T_min: open markers on every third point keep both visible, in the legend too.
+    ax.plot(bounds, [r["T_min_dual"] for r in rows], "o", mfc="white", mec="k", ms=4, markevery=3,
+            label="same, from the dual bound")
+    # Digital damping and ZV need the same time over part of the range: distinct line styles and markers.
+    styles = {"adaptive": dict(ls="--"), "digital": dict(ls="-", lw=3, alpha=0.6),
+              "zv": dict(ls="--", marker="s", ms=4, markevery=4), "zvd": dict(ls="-.")}
+    for method, style in styles.items():
         T = [r["T_fixed_methods"][method] for r in rows]
-        ax.plot([b for b, t in zip(bounds, T) if t is not None], [t for t in T if t is not None], "--", label=method)
+        ax.plot([b for b, t in zip(bounds, T) if t is not None], [t for t in T if t is not None], label=method,
+                **style)
     ax.plot(bounds, [1.05 / b for b in bounds], ":", color="gray", label="V / u_max")
     ax.set_xscale("log")
     ax.set_yscale("log")
@@ -91,30 +97,37 @@ def minimum_time(liftdyn, path):
 
 def nonlinear_hoist(liftdyn, path):
     """Sway of digital damping and the optimal control on the nonlinear pendulum (V = 10.5 m/s) and
-    with the rope hoisted at 0.5 m/s (V = 1.05 m/s), beside the linear constant-length design."""
+    with the rope hoisted at 0.5 m/s (V = 1.05 m/s), beside the linear constant-length design. Both
+    panels in degrees (the engine's psi is in rad)."""
     Tn = 2.0 * math.pi * math.sqrt(L / G)
     T = repr(0.75 * Tn)
-    fig, (ax_n, ax_h) = plt.subplots(1, 2, figsize=(12, 4.5))
+    fig, (ax_n, ax_h) = plt.subplots(1, 2, figsize=(12, 5.2))
+
+    def degrees(values):
+        return [math.degrees(p) for p in values]
+
     for method, args in [("digital", []), ("optimal", ["--T", T])]:
         base = ["pendulum", "brake", "--method", method, "--L", str(L), *args, "--dt", "0.01", "--format", "csv"]
         lin = run(liftdyn, *base, "--V", "10.5")
         nl = run(liftdyn, *base, "--V", "10.5", "--nonlinear")
-        ax_n.plot(lin["t"], [math.degrees(p) for p in lin["psi"]], "-", label=f"{method}, linear model")
-        ax_n.plot(nl["t"], [math.degrees(p) for p in nl["psi"]], "--",
+        ax_n.plot(lin["t"], degrees(lin["psi"]), "-", label=f"{method}, linear model")
+        ax_n.plot(nl["t"], degrees(nl["psi"]), "--",
                   label=f"{method}, nonlinear" + (" (re-optimised)" if method == "optimal" else " (linear design)"))
         lin = run(liftdyn, *base, "--V", "1.05")
         hoist = run(liftdyn, *base, "--V", "1.05", "--hoist-speed", "-0.5")
-        ax_h.plot(lin["t"], lin["psi"], "-", label=f"{method}, constant L")
-        ax_h.plot(hoist["t"], hoist["psi"], "--",
+        ax_h.plot(lin["t"], degrees(lin["psi"]), "-", label=f"{method}, constant L")
+        ax_h.plot(hoist["t"], degrees(hoist["psi"]), "--",
                   label=f"{method}, hoisting" + (" (re-optimised)" if method == "optimal" else " (designed for 7 m)"))
     ax_n.set_title("V = 10.5 m/s: linear vs nonlinear pendulum")
-    ax_n.set_ylabel(r"$\psi$ [deg]")
     ax_h.set_title("V = 1.05 m/s: rope hoisted at 0.5 m/s from 7 m")
-    ax_h.set_ylabel(r"$\psi$ [rad]")
     for ax in (ax_n, ax_h):
         ax.set_xlabel("t [s]")
+        ax.set_ylabel(r"sway $\psi$ [deg]")
+        ax.axhline(0.0, color="0.6", lw=0.6)
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
+        # Below the axes, where no curve runs.
+        ax.legend(fontsize=8, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.14))
+    fig.suptitle("Digital damping and the optimal control (T = 0.75 T_n), L = 7 m", fontsize=11)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
