@@ -63,7 +63,7 @@ def robustness(data, path):
     for method, style in styles.items():
         ax.plot(error, d[method], label=method, **style)
     ax.set_xlabel("rope-length error (L_true / L - 1) [%]")
-    ax.set_ylabel(r"residual sway $\sqrt{\psi^2 + (\dot\psi/k)^2}$ at T [rad]")
+    ax.set_ylabel(r"residual sway $\sqrt{\psi^2 + (\dot\psi/k)^2}$ at T, $k = \sqrt{g/L_{true}}$ [rad]")
     ax.set_title("Braking from V = 1.05 m/s, planned for L = 7 m (optimal: T = 2 pi sqrt(L/g))\n"
                  "adaptive (circles) lies on optimal, digital damping is the ZV shaper (squares)", fontsize=10)
     ax.grid(True, alpha=0.3)

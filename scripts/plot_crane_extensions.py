@@ -48,9 +48,14 @@ def bounded_methods(liftdyn, path):
             data = run(liftdyn, "pendulum", "brake", *args, "--L", str(L), "--V", "1.05", "--u-max", str(u_max),
                        "--dt", "0.01", "--format", "csv")
         style = "--" if label.startswith(("optimal", "time")) else "-"
-        ax_f.plot(data["t"], [f / 1000.0 for f in data["F_d"]], style, label=label)
+        # F_d up to the stop, not at t = T: there v reaches 0 only to the planner's accuracy (~1e-9 m/s)
+        # and the motion resistance F_w sign(v) (3.41 kN), discontinuous at v = 0, is 0, +F_w or -F_w
+        # depending on the last bits of v.
+        ax_f.plot(data["t"][:-1], [f / 1000.0 for f in data["F_d"][:-1]], style, label=label)
         ax_p.plot(data["t"], data["psi"], style, label=label)
     ax_f.set_ylabel("drive force $F_d$ [kN]")
+    ax_f.set_title("drawn up to the stop: at t = T the motion resistance F_w = 3.41 kN, discontinuous at v = 0, "
+                   "is left out", fontsize=9)
     ax_p.set_ylabel(r"sway $\psi$ [rad]")
     ax_p.set_xlabel("t [s]")
     for ax in (ax_f, ax_p):
