@@ -248,8 +248,8 @@ def mark_validity_limit(ax, t, y, a):
     leaves = next((tk for tk, v in zip(t, y) if v > LINEAR_LIMIT_DEG), None)
     if leaves is not None:
         ax.axvline(leaves, color="0.35", lw=0.8, ls=":")
-        ax.annotate(f"leaves it at t = {leaves:g} s (a = {a:.4f} m)", (leaves, LINEAR_LIMIT_DEG), textcoords="offset points",
-                    xytext=(4, -12), fontsize=8, color="0.2")
+        ax.annotate(f"leaves it at t = {leaves:g} s (a = {a:.4f} m)", (leaves, LINEAR_LIMIT_DEG),
+                    textcoords="offset points", xytext=(4, -12), fontsize=8, color="0.2")
 
 
 def time_response(data, out, figure, damping):

@@ -96,7 +96,8 @@ def histogram(data, out, a0, n_required, liftdyn, spec, seed):
         ax.annotate(f"{text}:\n{count:,} ({100 * count / samples:.2f} %)", (x + width / 2, count),
                     textcoords="offset points", xytext=(0, 4), ha="center", fontsize=7)
     overflow = Patch(facecolor="0.85", edgecolor="0.3", hatch="///",
-                     label=f"overflow: every sample beyond [{lo:.2f}, {hi:.2f}] m (about the 0.5 % and 99.5 % quantiles)")
+                     label=f"overflow: every sample beyond [{lo:.2f}, {hi:.2f}] m "
+                           "(about the 0.5 % and 99.5 % quantiles)")
     ax.axvline(a0 / n_required, color="tab:red", ls="--",
                label=f"a0 / n_required = {a0 / n_required:.2f} m: a_cr above it misses n = {n_required}")
     ax.axvline(median, color="k", lw=0.8, label=f"median a_cr = {median:.3f} m")
