@@ -2,8 +2,8 @@
 # Paper 1's Figs. 3-9, the root locus in a and paper 2's Figs. 3-4 with the robustness curve and the
 # uncertainty figures (docs/uncertainty.md): runs the
 # liftdyn CLI into OUT/data/*.csv, then draws OUT/*.png (the crane extensions' figures by
-# scripts/plot_crane_extensions.py, which runs the CLI itself) with Debian's matplotlib (/usr/bin/python3, not a
-# pyenv python).
+# scripts/plot_crane_extensions.py, which runs the CLI itself, as scripts/plot_uncertainty.py does to count
+# the histogram's tails) with Debian's matplotlib (/usr/bin/python3, not a pyenv python).
 # Usage: scripts/figures.sh [--data-only] [--out DIR] [path/to/liftdyn]
 #   --data-only  write the data files only (what the test docs.figure_data_is_current compares)
 #   --out DIR    output directory (default docs/figures); data go to DIR/data
