@@ -140,7 +140,7 @@ def fig6(data, out):
         ax.set_ylabel("critical distance a [m]")
         ax.grid(alpha=0.3)
         # Below the axes: inside, the legend would cover the d = 32 mm (left) or H = 200 m (right) curve.
-        ax.legend(fontsize=8, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13))
+        ax.legend(fontsize=8, ncol=3 if ax is left else 2, loc="upper center", bbox_to_anchor=(0.5, -0.13))
     left.set_xlabel("lifting height H [m]")
     right.set_xlabel("rope diameter d [mm]")
     fig.suptitle("Fig. 6 (ShuiKou): K = E pi (d/2)^2 N / H (Eq. 32, N = 48, E = 4.91e10 Pa), R = 33 d", fontsize=11)
