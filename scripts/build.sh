@@ -3,8 +3,7 @@
 #   build.sh              the library, the program, the tests and the Python module for Debian's
 #                         /usr/bin/python3 (pybind11-dev, python3-numpy and python3-pytest serve it), so
 #                         ctest also runs the pytest suite
-#   build.sh --program    the library and the program only (the main job, scripts/batch.sh), as one
-#                         unity build per directory
+#   build.sh --program    the library and the program only (the main job, scripts/batch.sh)
 # Further arguments go to the configure step (e.g. -DLIFTDYN_PYTHON=OFF). Uses ccache when it is installed.
 # With LIFTDYN_BUILD_LOG=FILE the configure and build output goes to FILE, and its end is shown on failure.
 set -euo pipefail
@@ -12,14 +11,12 @@ cd "$(dirname "$0")/.."
 dir="${LIFTDYN_BUILD_DIR:-build}"
 # ccache hashes paths relative to the checkout, so another clone of the same tree reuses its objects.
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
-configure=(-DCMAKE_BUILD_TYPE=Release -DLIFTDYN_PYTHON=ON -DPython_EXECUTABLE=/usr/bin/python3)
+configure=(-DCMAKE_BUILD_TYPE=Release -DLIFTDYN_BUILD_TESTS=ON -DLIFTDYN_PYTHON=ON -DPython_EXECUTABLE=/usr/bin/python3)
 targets=()
 if [ "${1:-}" = --program ]; then
   shift
-  configure=(-DCMAKE_BUILD_TYPE=Release -DLIFTDYN_BUILD_TESTS=OFF -DLIFTDYN_PYTHON=OFF -DCMAKE_UNITY_BUILD=ON)
+  configure=(-DCMAKE_BUILD_TYPE=Release -DLIFTDYN_BUILD_TESTS=OFF -DLIFTDYN_PYTHON=OFF)
   targets=(--target liftdyn_cli)
-else
-  configure+=(-DCMAKE_UNITY_BUILD=OFF)
 fi
 if command -v ccache > /dev/null; then configure+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 run() {

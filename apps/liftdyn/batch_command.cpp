@@ -13,6 +13,7 @@ struct BatchCommand {
   LiftsFileOptions lifts;
   std::string format;
   bool no_time = false;
+  bool wide = false;
   IntegratorFlags integrator;
 };
 
@@ -30,6 +31,15 @@ std::string formula_status(const std::optional<double>& v) {
 std::string time_status(bool computed, const std::optional<double>& v) {
   return !computed ? "not-computed" : (v ? "found" : "not-found");
 }
+
+/// A deviation from a published value below this is rounding (both numbers carry 17 digits; the paper's
+/// own carry 3-4), shown as 0 in the table format [%].
+constexpr double kDeviationResolution = 1e-9;
+
+/// The table format's narrow summary (--wide for every column): the verdict, then every method's a_cr.
+const std::vector<std::string> kSummary = {
+    "name",       "stable_at_a0",     "a0",      "a_cr_eq18", "a_cr_static",
+    "a_cr_eigen", "a_cr_time_damped", "n_eigen", "status"};
 
 const std::vector<Column> kColumns = {
     {"name", ""},
@@ -55,9 +65,9 @@ const std::vector<Column> kColumns = {
     {"pub_a_prime", "m"},
     {"pub_a_dprime", "m"},
     {"pub_n", "-"},
-    {"dev_a_cr_eq18_pct", "%"},
-    {"dev_a_prime_pct", "%"},
-    {"dev_a_dprime_pct", "%"},
+    {"dev_a_cr_eq18_pct", "%", kDeviationResolution},
+    {"dev_a_prime_pct", "%", kDeviationResolution},
+    {"dev_a_dprime_pct", "%", kDeviationResolution},
     {"status", ""},
     {"message", ""},
 };
@@ -73,6 +83,8 @@ void run(const BatchCommand& command) {
   d.title = "every critical distance of every lift";
   Table& table = d.add_table("lifts");
   table.columns = kColumns;
+  table.summary = kSummary;
+  d.wide = command.wide;
   Progress progress;
   progress.count("batch", 0, lifts.lifts.size());
   std::size_t refused = 0;
@@ -124,7 +136,7 @@ void run(const BatchCommand& command) {
     d.refused_rows =
         fmt::format("batch: the input of {} of {} lifts was refused (see their status and message)", refused,
                     lifts.lifts.size());
-  d.notes = {"dev_* = 100 (engine / published - 1) [%]; pub_*: paper 1, Table 1"};
+  if (command.wide) d.notes = {"dev_* = 100 (engine / published - 1) [%]; pub_*: paper 1, Table 1"};
   emit(d, parse_format(command.format));
 }
 
@@ -136,6 +148,7 @@ void register_batch_command(CLI::App& app) {
   add_lifts_file_options(sub, command->lifts);
   add_format_option(sub, command->format, {"table", "csv", "json"});
   sub->add_flag("--no-time", command->no_time, "leave the time-domain columns empty");
+  sub->add_flag("--wide", command->wide, "table format: every column (default: the verdict and each a_cr)");
   // exact by default: 14 bisections of ~17 runs of 500 s each fit the 2 s budget with room to spare.
   add_integrator_flags(sub, command->integrator, IntegratorKind::kExact);
 }

@@ -223,6 +223,38 @@ TextGrid table_grid(const Table& table, bool full, bool units_in_header) {
   return grid;
 }
 
+/// The table format's view of a table: the summary columns unless `wide`, and numbers below their
+/// column's resolution as 0.
+Table readable(const Table& table, bool wide) {
+  std::vector<std::size_t> shown;
+  if (wide || table.summary.empty()) {
+    for (std::size_t i = 0; i < table.columns.size(); ++i) shown.push_back(i);
+  } else {
+    for (const std::string& name : table.summary) {
+      const auto it = std::find_if(table.columns.begin(), table.columns.end(),
+                                   [&](const Column& c) { return c.name == name; });
+      if (it == table.columns.end())
+        throw std::logic_error("output: summary column '" + name + "' is not a column");
+      shown.push_back(static_cast<std::size_t>(it - table.columns.begin()));
+    }
+  }
+  Table out;
+  for (const std::size_t i : shown) out.columns.push_back(table.columns[i]);
+  for (const auto& row : table.rows) {
+    std::vector<Value> cells;
+    for (std::size_t k = 0; k < shown.size(); ++k) cells.push_back(row[shown[k]]);
+    out.rows.push_back(std::move(cells));
+  }
+  for (std::size_t k = 0; k < shown.size(); ++k) {
+    const double resolution = out.columns[k].resolution;
+    for (auto& row : out.rows) {
+      if (row[k].kind() == Value::Kind::kNumber && std::abs(row[k].number()) < resolution)
+        row[k] = Value(0.0);
+    }
+  }
+  return out;
+}
+
 /// Flattened scalar entries (groups as "group.name") for the one-row CSV and the table format.
 void flatten(const std::vector<Entry>& entries, const std::string& prefix, std::vector<Entry>& out) {
   for (const Entry& e : entries) {
@@ -300,7 +332,10 @@ std::string render_table(const Document& document) {
       const Table& table = e.value.table();
       if (!table.show_in_table) continue;
       out += (out.empty() ? "" : "\n") + (flat.empty() ? "" : e.name + ":\n");
-      out += render_aligned(table_grid(table, false, true));
+      out += render_aligned(table_grid(readable(table, document.wide), false, true));
+      if (!document.wide && !table.summary.empty() && table.summary.size() < table.columns.size())
+        out += fmt::format("({} of {} columns; --wide for all, --format csv|json for full precision)\n",
+                           table.summary.size(), table.columns.size());
     }
   }
   if (!document.notes.empty()) {

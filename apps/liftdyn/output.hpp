@@ -88,6 +88,10 @@ struct Entry {
 struct Column {
   std::string name;
   std::string unit;
+  /// Table format only: a number of smaller magnitude is rounding noise, printed as 0 (e.g. 1e-9 for a
+  /// deviation in % computed from two round-trip numbers, whose rounding is about 1e-13 %). A column
+  /// whose values span many decades (Hurwitz determinants, eigenvalues) keeps 0: every value is shown.
+  double resolution = 0.0;
 };
 
 /// Named entries nested under one key (JSON object; dotted names in tables and one-row CSV).
@@ -100,6 +104,8 @@ struct Table {
   std::vector<Column> columns;
   std::vector<std::vector<Value>> rows;
   bool show_in_table = true;  ///< False: JSON and CSV only (long trajectories and grids).
+  /// Table format without Document::wide: only these columns, in this order (empty: every column).
+  std::vector<std::string> summary;
   /// Appends a row; throws std::logic_error unless it has one value per column.
   void add_row(std::vector<Value> row);
 };
@@ -110,6 +116,7 @@ struct Document {
   std::string title;  ///< First line of the table format (may be empty).
   std::vector<Entry> entries;
   std::vector<std::string> notes;  ///< Table format only: lines printed after everything else.
+  bool wide = false;               ///< Table format: every column, not only a table's summary (--wide).
   /// Exit code 3 after the output: a root finder or integrator gave up (the output says which value).
   std::optional<std::string> numerical_failure;
   /// Exit code 2 after the output (before numerical_failure): some rows' input was refused, each row
@@ -125,7 +132,8 @@ struct Document {
 const char* program_version();
 
 /// Renders the document; throws std::logic_error when a name repeats at one level or one name has two
-/// units (a programming error, checked on every output).
+/// units (a programming error, checked on every output). In the table format only, a number below
+/// its column's resolution is printed as 0; CSV and JSON keep every number at full precision.
 std::string render(const Document& document, Format format);
 
 /// Exit codes of the program (docs/cli.md).
