@@ -2,7 +2,7 @@
 
 #include "commands.hpp"
 #include "integrator_flags.hpp"
-#include "liftdyn/shiplift/batch.hpp"
+#include "liftdyn/report/batch.hpp"
 #include "options.hpp"
 #include "progress.hpp"
 

@@ -1,9 +1,8 @@
 #pragma once
 /// \file shiplift.hpp
 /// Umbrella header of the ship-lift layer (paper 1): parameters, model, stability, critical distances,
-/// time domain, optimisation, parameter studies and the batch.
+/// time domain, optimisation and parameter studies.
 
-#include "liftdyn/shiplift/batch.hpp"
 #include "liftdyn/shiplift/coefficient_search.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/cvode_integrator.hpp"

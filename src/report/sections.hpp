@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "liftdyn/io/lift_data.hpp"
+#include "liftdyn/report/batch.hpp"
 #include "liftdyn/report/published_values.hpp"
 #include "liftdyn/report/text_template.hpp"
-#include "liftdyn/shiplift/batch.hpp"
 
 namespace liftdyn::report::detail {
 

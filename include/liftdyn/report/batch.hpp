@@ -1,7 +1,8 @@
 #pragma once
 /// \file batch.hpp
 /// One row of the `batch` check: every critical distance of one lift, from the printed formulas and
-/// from the model matrices, beside the published values of paper 1, Table 1.
+/// from the model matrices, beside the published values of paper 1, Table 1. It reads rows of a lifts
+/// file (io/lift_data.hpp), so it sits in the report layer, above io (docs/design.md).
 
 #include <optional>
 

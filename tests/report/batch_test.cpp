@@ -1,4 +1,4 @@
-#include "liftdyn/shiplift/batch.hpp"
+#include "liftdyn/report/batch.hpp"
 
 #include <gtest/gtest.h>
 
