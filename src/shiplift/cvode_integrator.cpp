@@ -12,8 +12,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "internal/lti_run_start.hpp"
 #include "internal/sundials_serial_ops.hpp"
+#include "shiplift/lti_run_start.hpp"
 
 namespace liftdyn {
 

@@ -6,7 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "internal/argument_checks.hpp"
-#include "internal/lti_run_start.hpp"
+#include "shiplift/lti_run_start.hpp"
 
 namespace liftdyn {
 

@@ -4,8 +4,8 @@
 
 #include <stdexcept>
 
-#include "internal/lti_run_start.hpp"
 #include "liftdyn/numerics/rk45.hpp"
+#include "shiplift/lti_run_start.hpp"
 
 namespace liftdyn {
 

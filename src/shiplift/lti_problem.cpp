@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "internal/argument_checks.hpp"
-#include "internal/lti_run_start.hpp"
+#include "shiplift/lti_run_start.hpp"
 
 namespace liftdyn {
 

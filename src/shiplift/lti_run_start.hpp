@@ -1,6 +1,6 @@
 #pragma once
-// Internal: the start of every integration of an LtiProblem, shared by the three integrators (RK45,
-// CVODE, the exact propagator), so that each of them only steps.
+// Private to src/shiplift/: the start of every integration of an LtiProblem, shared by the three integrators
+// (RK45, CVODE, the exact propagator), so that each of them only steps.
 
 #include <optional>
 
