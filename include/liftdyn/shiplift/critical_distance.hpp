@@ -11,18 +11,12 @@
 
 #include "liftdyn/enum_names.hpp"
 #include "liftdyn/numerics/root_finding.hpp"
+#include "liftdyn/shiplift/critical_status.hpp"
 #include "liftdyn/shiplift/divergence.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
 
 namespace liftdyn {
-
-enum class CriticalStatus {
-  kFound,              ///< a_cr located; the model is stable (or marginal, undamped) on (a_cr, a_max].
-  kNoCrossing,         ///< Stable on the whole probed range [a_min, a_max]: no critical distance.
-  kUnstableAtMaximum,  ///< Not stable even at a = a_max: no critical distance in (0, a_max].
-  kFailed,             ///< The root finder did not converge or met a non-finite value.
-};
 
 struct CriticalDistance {
   CriticalStatus status = CriticalStatus::kFailed;
@@ -122,16 +116,6 @@ CriticalDistance critical_distance(const LiftParameters& p, CriticalMethod metho
 }  // namespace liftdyn
 
 namespace liftdyn {
-
-/// Names of CriticalStatus (enum_names.hpp).
-template <>
-struct EnumNames<CriticalStatus> {
-  static constexpr const char* kWhat = "critical-distance status";
-  static constexpr std::array kEntries{std::pair{CriticalStatus::kFound, "found"},
-                                       std::pair{CriticalStatus::kNoCrossing, "no-crossing"},
-                                       std::pair{CriticalStatus::kUnstableAtMaximum, "unstable-at-maximum"},
-                                       std::pair{CriticalStatus::kFailed, "failed"}};
-};
 
 /// Names of CriticalMethod (enum_names.hpp): the values of `critical --method`.
 template <>

@@ -16,7 +16,7 @@
 
 #include <cmath>
 
-#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/critical_status.hpp"
 #include "liftdyn/shiplift/model_inputs.hpp"
 #include "liftdyn/shiplift/types.hpp"
 
