@@ -67,9 +67,15 @@ foreach(line ${golden_lines})
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/run_golden.cmake)
 endforeach()
 
-# The layering rule (numerics knows no physics, crane knows no ship lift) and the 400-line limit.
+# The layer order (internal < numerics < shiplift, crane < io < report < apps), the 400-line limit and a
+# test file per public header (docs/design.md).
 add_test(NAME layout.include_rule_and_file_size
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.cmake)
+# The checker itself refuses a tree that breaks each rule (every forbidden pair of layers) and accepts one
+# that keeps them.
+add_test(NAME layout.checker_refuses_each_violation
+  COMMAND ${CMAKE_COMMAND} -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.cmake
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layout_scratch -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout_test.cmake)
 
 # The generated documents are current: docs/reproduction.md is exactly what `liftdyn report` writes, and
 # the data behind every figure (docs/figures/data) is what scripts/figures.sh writes with this build,
