@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "crane/count_slack.hpp"
 #include "internal/argument_checks.hpp"
 
 namespace liftdyn::crane {
@@ -92,7 +93,7 @@ PiecewiseControl adaptive_damping(const Pendulum& pendulum, double dv, std::opti
   check_limit(u_max);
   const double Tn = pendulum.period();
   double periods = 1.0;
-  if (u_max) periods = std::max(1.0, std::ceil(std::abs(dv) / (Tn * *u_max) * (1.0 - 1e-12)));
+  if (u_max) periods = std::max(1.0, std::ceil(std::abs(dv) / (Tn * *u_max) * (1.0 - detail::kCountSlack)));
   return shape_ramp({{1.0, 0.0}}, dv, periods * Tn);
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "crane/count_slack.hpp"
 #include "internal/argument_checks.hpp"
 #include "liftdyn/crane/time_optimal.hpp"
 #include "liftdyn/numerics/grid.hpp"
@@ -24,7 +25,7 @@ namespace {
 // natural period (so a span of whole periods is sampled at every 1/512 of a period), both ends.
 // The count is capped at kMaxSamples (a double above INT_MAX must not be converted to int).
 int span_points(double duration, double period) {
-  const double n = std::ceil(kSummaryPointsPerPeriod * duration / period * (1.0 - 1e-12));
+  const double n = std::ceil(kSummaryPointsPerPeriod * duration / period * (1.0 - detail::kCountSlack));
   return 1 + static_cast<int>(std::clamp(n, 1.0, static_cast<double>(kMaxSamples)));
 }
 
@@ -186,7 +187,8 @@ std::vector<MotionPoint> sample_manoeuvre(const Manoeuvre& m, const TrolleyData&
         fmt::format("dt = {} s gives {} points over T = {} s (at most {})", dt, count, m.T, kMaxSamples));
   std::vector<MotionPoint> points;
   // Relative margin so that a T that is a multiple of dt up to rounding is not sampled twice.
-  for (long i = 0; i * dt < m.T * (1.0 - 1e-12); ++i) points.push_back(motion_at(m, trolley, i * dt));
+  for (long i = 0; i * dt < m.T * (1.0 - detail::kCountSlack); ++i)
+    points.push_back(motion_at(m, trolley, i * dt));
   points.push_back(motion_at(m, trolley, m.T));
   return points;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "crane/count_slack.hpp"
 #include "internal/argument_checks.hpp"
 
 namespace liftdyn::crane {
@@ -11,10 +12,21 @@ using numerics::IntegrationSummary;
 using numerics::rk45_integrate;
 using numerics::Rk45Step;
 
+namespace {
+
+/// RK45 tolerances of the responses (docs/crane.md): on paper 2's own model a response must reproduce
+/// the exact terminal state to 1e-9 (tests/crane/model_response_test.cpp), so the integration error
+/// stays two decades under that; the states are O(1) m, m/s and rad or smaller, so atol sits two
+/// decades under rtol for the sway that a good plan leaves near 0.
+constexpr double kResponseRtol = 1e-11;
+constexpr double kResponseAtol = 1e-13;
+
+}  // namespace
+
 numerics::Rk45Options response_rk45_options() {
   numerics::Rk45Options o;
-  o.rtol = 1e-11;
-  o.atol = 1e-13;
+  o.rtol = kResponseRtol;
+  o.atol = kResponseAtol;
   return o;
 }
 
@@ -113,7 +125,7 @@ std::vector<MotionPoint> sample_response(const Manoeuvre& manoeuvre, const SwayM
     throw std::invalid_argument(
         fmt::format("dt = {} s gives more than {} points over T = {} s", dt, kMaxSamples, T));
   std::vector<double> times;
-  for (long i = 0; i * dt < T * (1.0 - 1e-12); ++i) times.push_back(i * dt);
+  for (long i = 0; i * dt < T * (1.0 - detail::kCountSlack); ++i) times.push_back(i * dt);
   times.push_back(T);
   std::vector<MotionPoint> points;
   drive(manoeuvre, model, times, {}, [&](double t, const SwayState& x, double u) {

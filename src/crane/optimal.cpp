@@ -159,10 +159,19 @@ IntegrationConstants integration_constants(const Pendulum& pendulum, Task task, 
   return M.fullPivLu().solve(rhs);
 }
 
+namespace {
+
+/// RK45 tolerances for shooting the BVP (13) (optimal.hpp): states and costates are O(1) or smaller,
+/// so rtol 1e-11 and atol 1e-12 leave a terminal residual of about 1e-10.
+constexpr double kShootingRtol = 1e-11;
+constexpr double kShootingAtol = 1e-12;
+
+}  // namespace
+
 numerics::Rk45Options optimal_shooting_rk45_options() {
   numerics::Rk45Options options;
-  options.rtol = 1e-11;
-  options.atol = 1e-12;
+  options.rtol = kShootingRtol;
+  options.atol = kShootingAtol;
   return options;
 }
 

@@ -10,6 +10,14 @@
 #include "liftdyn/crane/time_optimal.hpp"
 
 namespace liftdyn::crane {
+namespace {
+
+/// Relative margin by which the dual lower bound on the peak acceleration must exceed u_max before the
+/// problem is refused as infeasible: the bound is computed to ~1e-12 relative (time_optimal.cpp), so a
+/// u_max equal to it (T the shortest feasible time) is not refused for rounding.
+constexpr double kInfeasibleSlack = 1e-9;
+
+}  // namespace
 
 using numerics::IntegrationStatus;
 using numerics::IntegrationSummary;
@@ -159,7 +167,7 @@ OptimalControl solve_optimal_control(const OptimalControlProblem& problem,
   out.problem = problem;
   const Pendulum p0 = problem.model.pendulum_at(0.0);
   if (problem.u_max && problem.model.is_paper_model() &&
-      minimum_peak_acceleration(p0, problem.V, problem.T).u_min > *problem.u_max * (1.0 + 1e-9)) {
+      minimum_peak_acceleration(p0, problem.V, problem.T).u_min > *problem.u_max * (1.0 + kInfeasibleSlack)) {
     out.status = OptimalControlStatus::kInfeasible;
     out.shortest_feasible_T = shortest_feasible_time(p0, problem.V, *problem.u_max);
     return out;

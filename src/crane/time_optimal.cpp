@@ -14,6 +14,41 @@ using numerics::brent;
 
 namespace {
 
+/// Smallest |f'(tau_z)| a zero of the integrand of Dk enters the Hessian with: a zero where f touches
+/// 0 tangentially (slope 0) would divide by 0; a huge but finite term lets the regularised Newton step
+/// below fall back instead of producing inf or NaN.
+constexpr double kMinZeroSlope = 1e-300;
+/// |m| = 2 |sin(theta / 2)| at or below which the steepest-descent direction m of the dual start is
+/// taken as absent (theta a whole number of periods up to the rounding of sin and cos): start at q = 0.
+constexpr double kNoDirectionNorm = 1e-14;
+/// Newton on the dual stops when |grad Dk| <= kDualGradientTolerance (1 + theta): Dk and its gradient
+/// are sums of O(1 + theta) terms each rounded to ~1e-16, so this is ~1e4 roundings of the value.
+constexpr double kDualGradientTolerance = 1e-12;
+/// Regularisation mu = kHessianRegularisation (1 + |H|) added to the Hessian's diagonal, relative to
+/// its norm: invisible for a well-conditioned H, a gradient-descent fallback for a singular one.
+constexpr double kHessianRegularisation = 1e-12;
+/// When no step halving descends any more, a gradient within this factor of the tolerance counts as
+/// converged (the rounding of Dk ends the descent there); a larger one is reported as kMaxIterations.
+constexpr double kStalledGradientFactor = 1e3;
+/// Most step halvings of the line search (0.5^60 ~ 1e-18: below the rounding of q).
+constexpr int kMaxHalvings = 60;
+/// Relative slack of the whole number of periods n >= V / (u_max T_n) that brackets the shortest
+/// feasible time: a quotient equal to a whole number n, or below it by less than this, gives n + 1, so
+/// that D(n T_n) = n T_n stays >= the target despite the rounding of D.
+constexpr double kPeriodCountSlack = 1e-12;
+/// The lower end of that bracket is halved down to this fraction of the upper end (about 30 halvings).
+constexpr double kSmallestLowerFraction = 1e-9;
+/// Relative tolerance of Brent's method on the shortest feasible time T [s] and its iteration limit.
+constexpr double kFeasibleTimeTolerance = 1e-12;
+constexpr int kMaxBrentIterations = 200;
+/// |sin(c)| at or below which c = k V / (2 u_max) is a multiple of pi up to rounding: constant u over
+/// whole periods (N = 0 pulses) is then time-optimal.
+constexpr double kWholePeriodsSine = 1e-14;
+/// Relative tolerance of Brent's method on the pulse half-width y in (0, pi) [rad] (a few ulps of pi).
+constexpr double kPulseRootTolerance = 1e-15;
+/// Relative slack of the condition that N - 1 periods and one pulse of width w fit in T.
+constexpr double kPulseFitSlack = 1e-12;
+
 // Value, gradient and Hessian of Dk(q) = int_0^theta |1 - q1 cos(tau) - q2 sin(tau)| dtau (tau = k t),
 // exact: the integrand changes sign at the zeros of R cos(tau - phi) = 1, and between them the
 // antiderivative is tau - q1 sin(tau) + q2 cos(tau). The Hessian is the sum over the interior zeros of
@@ -53,7 +88,7 @@ DualEvaluation evaluate_dual(const Eigen::Vector2d& q, double theta) {
   for (int i = 0; i < count; ++i) {
     const Eigen::Vector2d h(std::cos(zeros[i]), std::sin(zeros[i]));
     const double slope = std::abs(q[0] * std::sin(zeros[i]) - q[1] * std::cos(zeros[i]));
-    e.hessian += 2.0 * h * h.transpose() / std::max(slope, 1e-300);
+    e.hessian += 2.0 * h * h.transpose() / std::max(slope, kMinZeroSlope);
   }
   return e;
 }
@@ -72,10 +107,11 @@ PeakBound minimum_peak_acceleration(const Pendulum& pendulum, double V, double T
   // Inside the unit disc the integrand is positive and Dk = theta - q . m: start on the circle R = 1.5
   // in the direction m of steepest descent there.
   const Eigen::Vector2d m(std::sin(theta), 1.0 - std::cos(theta));
-  Eigen::Vector2d q = m.norm() > 1e-14 ? Eigen::Vector2d(1.5 * m / m.norm()) : Eigen::Vector2d::Zero();
+  Eigen::Vector2d q =
+      m.norm() > kNoDirectionNorm ? Eigen::Vector2d(1.5 * m / m.norm()) : Eigen::Vector2d::Zero();
   PeakBound bound;
   DualEvaluation e = evaluate_dual(q, theta);
-  const double tolerance = 1e-12 * (1.0 + theta);
+  const double tolerance = kDualGradientTolerance * (1.0 + theta);
   constexpr int kMaxIterations = 100;
   bound.status = DualStatus::kMaxIterations;
   for (; bound.iterations < kMaxIterations; ++bound.iterations) {
@@ -84,11 +120,11 @@ PeakBound minimum_peak_acceleration(const Pendulum& pendulum, double V, double T
       break;
     }
     // Newton step, regularised so that a (nearly) singular Hessian falls back towards gradient descent.
-    const double mu = 1e-12 * (1.0 + e.hessian.norm());
+    const double mu = kHessianRegularisation * (1.0 + e.hessian.norm());
     Eigen::Vector2d step = -(e.hessian + mu * Eigen::Matrix2d::Identity()).partialPivLu().solve(e.gradient);
     if (!step.allFinite() || step.dot(e.gradient) >= 0.0) step = -e.gradient;
     bool descended = false;
-    for (int halving = 0; halving < 60 && !descended; ++halving, step *= 0.5) {
+    for (int halving = 0; halving < kMaxHalvings && !descended; ++halving, step *= 0.5) {
       const DualEvaluation trial = evaluate_dual(q + step, theta);
       if (trial.value <= e.value) {
         q += step;
@@ -97,8 +133,8 @@ PeakBound minimum_peak_acceleration(const Pendulum& pendulum, double V, double T
       }
     }
     if (!descended) {
-      bound.status =
-          e.gradient.norm() <= 1e3 * tolerance ? DualStatus::kConverged : DualStatus::kMaxIterations;
+      bound.status = e.gradient.norm() <= kStalledGradientFactor * tolerance ? DualStatus::kConverged
+                                                                             : DualStatus::kMaxIterations;
       break;
     }
   }
@@ -115,7 +151,7 @@ double shortest_feasible_time(const Pendulum& pendulum, double V, double u_max) 
   const double target = V / u_max;  // D(T) needed [s]
   // D(n T_n) = n T_n, so a whole number of periods at least V / u_max long is feasible.
   const double Tn = pendulum.period();
-  const double upper = std::ceil(target / Tn * (1.0 + 1e-12)) * Tn;
+  const double upper = std::ceil(target / Tn * (1.0 + kPeriodCountSlack)) * Tn;
   if (!(upper * pendulum.omega() < kMaxDualPhase)) return std::numeric_limits<double>::quiet_NaN();
   const auto g = [&](double T) { return minimum_peak_acceleration(pendulum, V, T).D - target; };
   double lower = upper;
@@ -123,8 +159,8 @@ double shortest_feasible_time(const Pendulum& pendulum, double V, double u_max) 
   do {
     lower *= 0.5;
     g_lower = g(lower);
-  } while (g_lower >= 0.0 && lower > 1e-9 * upper);
-  return brent(g, lower, upper, g_lower, g(upper), 1e-12, 200).root;
+  } while (g_lower >= 0.0 && lower > kSmallestLowerFraction * upper);
+  return brent(g, lower, upper, g_lower, g(upper), kFeasibleTimeTolerance, kMaxBrentIterations).root;
 }
 
 TimeOptimal time_optimal(const Pendulum& pendulum, Task task, double V, double u_max) {
@@ -138,7 +174,8 @@ TimeOptimal time_optimal(const Pendulum& pendulum, Task task, double V, double u
   const double Tn = pendulum.period();
   const double c = k * V / (2.0 * u_max);
   best.T_min = std::numeric_limits<double>::infinity();
-  if (std::abs(std::sin(c)) <= 1e-14) best.T_min = V / u_max;  // N = 0: whole periods of constant u
+  if (std::abs(std::sin(c)) <= kWholePeriodsSine)
+    best.T_min = V / u_max;  // N = 0: whole periods of constant u
   const double periods = V / (u_max * Tn);
   if (!(periods <= 100000.0) || !std::isfinite(c))
     throw std::invalid_argument(
@@ -154,10 +191,11 @@ TimeOptimal time_optimal(const Pendulum& pendulum, Task task, double V, double u
       const double y1 = kPi * i / kScan;
       const double h1 = h(y1);
       if (h0 != 0.0 && (h0 > 0.0) != (h1 > 0.0)) {
-        const double y = h1 == 0.0 ? y1 : brent(h, y0, y1, h0, h1, 1e-15, 200).root;
+        const double y =
+            h1 == 0.0 ? y1 : brent(h, y0, y1, h0, h1, kPulseRootTolerance, kMaxBrentIterations).root;
         const double T = (2.0 * c + 4.0 * N * y) / k;
         const double w = 2.0 * y / k;
-        if ((N - 1) * Tn + w <= T * (1.0 + 1e-12) && T < best.T_min) {
+        if ((N - 1) * Tn + w <= T * (1.0 + kPulseFitSlack) && T < best.T_min) {
           best.T_min = T;
           best.pulses = N;
           best.pulse_width = w;

@@ -11,6 +11,19 @@
 namespace liftdyn::crane {
 namespace {
 
+/// SLSQP's tolerance on each of the three terminal conditions C u = d [rad, rad/s, m/s], which are
+/// O(1): four decades below the violation a solved run may keep (kSolvedViolation).
+constexpr double kConditionTolerance = 1e-12;
+/// SLSQP's relative stopping tolerances on the cost and on the controls: tight, so that the costs of
+/// N and 2 N intervals, which the Richardson extrapolation combines, differ by their discretisation
+/// error, not by the solver's.
+constexpr double kCostTolerance = 1e-15;
+constexpr double kControlTolerance = 1e-12;
+/// SLSQP's evaluation limit per solve.
+constexpr int kMaxEvaluations = 2000;
+/// Largest terminal-condition violation [rad, rad/s, m/s] of a run reported as solved.
+constexpr double kSolvedViolation = 1e-8;
+
 // The quadratic programme of one N.
 struct Programme {
   Eigen::MatrixXd H;  // cost = u^T H u
@@ -89,11 +102,11 @@ Run solve(const Programme& q, double dv, double T, double u_max, int N) {
     nlopt_set_upper_bounds(opt, upper.data());
   }
   nlopt_set_min_objective(opt, objective, const_cast<Programme*>(&q));
-  const double tolerances[3] = {1e-12, 1e-12, 1e-12};
+  const double tolerances[3] = {kConditionTolerance, kConditionTolerance, kConditionTolerance};
   nlopt_add_equality_mconstraint(opt, 3, constraints, const_cast<Programme*>(&q), tolerances);
-  nlopt_set_ftol_rel(opt, 1e-15);
-  nlopt_set_xtol_rel(opt, 1e-12);
-  nlopt_set_maxeval(opt, 2000);
+  nlopt_set_ftol_rel(opt, kCostTolerance);
+  nlopt_set_xtol_rel(opt, kControlTolerance);
+  nlopt_set_maxeval(opt, kMaxEvaluations);
   double value = 0.0;
   run.result = static_cast<int>(nlopt_optimize(opt, run.u.data(), &value));
   nlopt_destroy(opt);
@@ -124,7 +137,8 @@ Transcription transcribe_optimal(const Pendulum& pendulum, Task task, double V, 
   out.cost = (4.0 * fine.cost - coarse.cost) / 3.0;
   out.max_violation = fine.violation;
   out.u = fine.u;
-  out.solved = coarse.result > 0 && fine.result > 0 && std::max(coarse.violation, fine.violation) <= 1e-8;
+  out.solved =
+      coarse.result > 0 && fine.result > 0 && std::max(coarse.violation, fine.violation) <= kSolvedViolation;
   return out;
 }
 
