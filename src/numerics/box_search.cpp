@@ -14,6 +14,10 @@
 namespace liftdyn::numerics {
 namespace {
 
+/// First trust-region radius of the local search in the unit cube the box is mapped to: a few DIRECT-L
+/// cells, never reaching past the cube.
+constexpr double kLocalInitialStep = 1e-2;
+
 /// The objective on the unit cube, counting calls and remembering the best finite point.
 struct ScaledProblem {
   const std::function<double(const std::vector<double>&)>* objective = nullptr;
@@ -127,8 +131,7 @@ BoxMinimum minimize_on_box(const std::function<double(const std::vector<double>&
   OptPtr local =
       make_opt(n >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, dim, problem, options.local_max_evaluations);
   nlopt_set_xtol_abs1(local.get(), options.x_tolerance);
-  // First trust-region radius: a few DIRECT-L cells, never reaching past the cube.
-  nlopt_set_initial_step1(local.get(), 1e-2);
+  nlopt_set_initial_step1(local.get(), kLocalInitialStep);
   u = problem.best_u;
   const nlopt_result local_code = run(local.get(), problem, u);
   result.summary.local_result = nlopt_result_to_string(local_code);

@@ -11,6 +11,10 @@ namespace liftdyn::numerics {
 namespace {
 
 constexpr double kSqrt2 = 1.41421356237309504880;
+/// Probability mass below which a truncation is not shown by describe(), so that the description stays
+/// the distribution the user gave (e.g. a normal K many standard deviations above its truncation at
+/// K > 0).
+constexpr double kNegligibleTruncation = 1e-12;
 
 /// c[0] + c[1] x + ... + c[7] x^7 by Estrin's scheme: three levels of independent multiply-adds instead
 /// of Horner's chain of seven, so numerator and denominator of a quantile overlap in the pipeline.
@@ -219,8 +223,8 @@ std::string Distribution::describe() const {
   std::string text = kind_ == DistributionKind::kTriangular
                          ? fmt::format("triangular({:g}, {:g}, {:g})", p1_, p2_, p3_)
                          : fmt::format("{}({:g}, {:g})", distribution_kind_name(kind_), p1_, p2_);
-  // Truncation that removes less than 1e-12 of the probability (e.g. a normal K at K > 0) is not shown.
-  const bool lower_cut = cdf_lower_ > 1e-12, upper_cut = cdf_upper_ < 1.0 - 1e-12;
+  const bool lower_cut = cdf_lower_ > kNegligibleTruncation,
+             upper_cut = cdf_upper_ < 1.0 - kNegligibleTruncation;
   if (lower_cut && upper_cut) text += fmt::format(" truncated to [{:g}, {:g}]", lower_, upper_);
   if (lower_cut && !upper_cut) text += fmt::format(" truncated to >= {:g}", lower_);
   if (!lower_cut && upper_cut) text += fmt::format(" truncated to <= {:g}", upper_);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "liftdyn/numerics/grid.hpp"
+
 namespace liftdyn::numerics {
 
 void require_grid_points(const char* name, long steps) {
@@ -15,8 +17,9 @@ void require_grid_points(const char* name, long steps) {
 }
 
 void require_simulation_samples(double t_end, double dt) {
-  // In double, so that t_end / dt = 1e302 is measured, not converted to an overflowing integer.
-  const double samples = std::floor(t_end / dt + 1e-9) + 1.0;
+  // time_grid_size() in double, so that t_end / dt = 1e302 is measured, not converted to an
+  // overflowing integer.
+  const double samples = std::floor(t_end / dt + kTimeGridSlack) + 1.0;
   if (!(samples <= static_cast<double>(kMaxSimulationSamples))) {
     throw std::invalid_argument(fmt::format(
         "t_end = {:g} s with dt = {:g} s would give {:.3g} output samples, more than the limit of {}; "

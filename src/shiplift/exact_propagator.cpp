@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "internal/argument_checks.hpp"
+#include "liftdyn/numerics/grid.hpp"
 #include "shiplift/lti_run_start.hpp"
 
 namespace liftdyn {
@@ -34,7 +35,7 @@ LtiResult propagate_exact(const LtiProblem& problem, const ExactPropagatorOption
     const double t_prev = t;
     if (remainder) {
       const double rest = problem.t_end - t;
-      if (rest <= 1e-9 * h) break;
+      if (rest <= numerics::kTimeGridSlack * h) break;  // t_end is the last grid point
       next.noalias() = (problem.A * rest).exp() * x;
       t = problem.t_end;
     } else {
