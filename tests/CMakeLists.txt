@@ -55,7 +55,8 @@ if(LIFTDYN_PYTHON3)
   endforeach()
 endif()
 
-# Golden CLI outputs: every case of tests/cli/golden/commands.txt prints exactly its committed file.
+# Golden CLI outputs: every case of tests/cli/golden/commands.txt prints its committed file, the text
+# exactly and each number within the tolerance of its column (tests/cli/golden/tolerances.txt).
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/commands.txt golden_lines REGEX "^[^#].*\\|")
 foreach(line ${golden_lines})
   string(REGEX REPLACE "^ *([^ |]+) *\\|.*$" "\\1" golden_name "${line}")
@@ -64,8 +65,13 @@ foreach(line ${golden_lines})
   add_test(NAME golden.${golden_name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:liftdyn_cli> "-DARGS=${golden_args}"
             -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/expected/${golden_name}.out
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/run_golden.cmake)
+            -DPYTHON=${LIFTDYN_PYTHON3} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/run_golden.cmake)
 endforeach()
+# The comparison itself: rounding passes, a change of 1e-6 in any committed golden file fails.
+if(LIFTDYN_PYTHON3)
+  add_test(NAME golden.comparison_accepts_rounding_only
+    COMMAND ${LIFTDYN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/compare_golden_test.py)
+endif()
 
 # The layer order (internal < numerics < shiplift, crane < io < report < apps), the 400-line limit and a
 # test file per public header (docs/design.md).
