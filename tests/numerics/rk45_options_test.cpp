@@ -14,7 +14,34 @@ namespace {
 
 TEST(Rk45Options, DefaultsAreValid) { EXPECT_NO_THROW(Rk45Options{}.validate()); }
 
-TEST(Rk45Options, EveryBadFieldIsNamedWithItsValue) {
+// The fields of StepControl are checked by StepControl::validate() (step_control_test.cpp covers each);
+// Rk45Options::validate() delegates to it: the same spoiled field gives the base's message exactly.
+TEST(Rk45Options, ValidateDelegatesTheSharedFieldsToStepControl) {
+  const std::vector<std::function<void(StepControl&)>> spoils = {
+      [](StepControl& o) { o.rtol = -1.0; }, [](StepControl& o) { o.atol = 0.0; },
+      [](StepControl& o) { o.max_steps = 0; }, [](StepControl& o) { o.max_step = 0.0; }};
+  for (const auto& spoil : spoils) {
+    StepControl base;
+    spoil(base);
+    Rk45Options options;
+    spoil(options);
+    std::string expected, got;
+    try {
+      base.validate();
+    } catch (const std::invalid_argument& e) {
+      expected = e.what();
+    }
+    try {
+      options.validate();
+    } catch (const std::invalid_argument& e) {
+      got = e.what();
+    }
+    EXPECT_FALSE(expected.empty());
+    EXPECT_EQ(got, expected);
+  }
+}
+
+TEST(Rk45Options, EveryBadControllerFieldIsNamedWithItsValue) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   struct Case {
@@ -22,17 +49,11 @@ TEST(Rk45Options, EveryBadFieldIsNamedWithItsValue) {
     std::string expected;
   };
   const std::vector<Case> cases = {
-      {[](Rk45Options& o) { o.rtol = -1.0; }, "rtol must be finite and >= 0, got -1"},
-      {[&](Rk45Options& o) { o.rtol = nan; }, "rtol must be finite and >= 0"},
-      {[](Rk45Options& o) { o.atol = 0.0; }, "atol must be finite and > 0, got 0"},
-      {[&](Rk45Options& o) { o.atol = inf; }, "atol must be finite and > 0"},
-      {[](Rk45Options& o) { o.max_steps = 0; }, "max_steps must be > 0, got 0"},
-      {[](Rk45Options& o) { o.initial_step = -1.0; }, "initial_step must be finite and >= 0"},
-      {[](Rk45Options& o) { o.min_step = -1.0; }, "min_step must be finite and >= 0"},
-      {[](Rk45Options& o) { o.max_step = 0.0; }, "max_step must be > 0"},
-      {[](Rk45Options& o) { o.safety = 1.0; }, "safety must be in (0, 1)"},
+      {[](Rk45Options& o) { o.safety = 1.0; }, "safety must be in (0, 1), got 1"},
+      {[&](Rk45Options& o) { o.safety = nan; }, "safety must be in (0, 1), got nan"},
       {[](Rk45Options& o) { o.min_factor = 0.0; }, "min_factor must be in (0, 1)"},
       {[](Rk45Options& o) { o.max_factor = 1.0; }, "max_factor must be finite and > 1"},
+      {[&](Rk45Options& o) { o.max_factor = inf; }, "max_factor must be finite and > 1, got inf"},
       {[](Rk45Options& o) { o.beta = 0.2; }, "beta must be in [0, 0.2)"},
   };
   for (const Case& c : cases) {
