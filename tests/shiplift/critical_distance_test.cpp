@@ -15,16 +15,27 @@ namespace {
 /// The agreement target between the two matrix criteria.
 constexpr double kMethodAgreement = 1e-6;
 
+// a_cr_eigen() returns the static root itself when its probes certify it, so it is compared here with
+// the bracketing search on the spectral abscissa (a_cr_eigen_search), which computes no static root:
+// the closed-form static root, the search on det S of the assembled matrix and the search on the
+// eigenvalues are three independent computations of the same a_cr.
 TEST(CriticalDistance, StaticAndEigenAgreeOnEveryBundledLift) {
   for (const auto& record : test::bundled_lifts().lifts) {
     for (ModelVariant variant : {ModelVariant::kEq12, ModelVariant::kAppendixA}) {
       CriticalDistanceOptions options;
       options.variant = variant;
       const CriticalDistance s = a_cr_static(record.parameters, options);
-      const CriticalDistance e = a_cr_eigen(record.parameters, options);
+      const CriticalDistance s_search = a_cr_static_search(record.parameters, options);
+      const CriticalDistance e_search = a_cr_eigen_search(record.parameters, options);
       ASSERT_EQ(s.status, CriticalStatus::kFound) << record.parameters.name << ": " << s.message;
-      ASSERT_EQ(e.status, CriticalStatus::kFound) << record.parameters.name << ": " << e.message;
-      EXPECT_TRUE(test::RelNear(e.a_cr, s.a_cr, kMethodAgreement)) << record.parameters.name;
+      ASSERT_EQ(s_search.status, CriticalStatus::kFound)
+          << record.parameters.name << ": " << s_search.message;
+      ASSERT_EQ(e_search.status, CriticalStatus::kFound)
+          << record.parameters.name << ": " << e_search.message;
+      EXPECT_TRUE(test::RelNear(e_search.a_cr, s.a_cr, kMethodAgreement)) << record.parameters.name;
+      EXPECT_TRUE(test::RelNear(e_search.a_cr, s_search.a_cr, kMethodAgreement)) << record.parameters.name;
+      EXPECT_TRUE(test::RelNear(a_cr_eigen(record.parameters, options).a_cr, e_search.a_cr, kMethodAgreement))
+          << record.parameters.name;
     }
   }
 }
