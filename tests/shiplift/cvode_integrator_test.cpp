@@ -1,10 +1,14 @@
-// Tests of the CVODE wrapper (include/liftdyn/cvode_integrator.hpp).
+// Tests of the CVODE wrapper (include/liftdyn/cvode_integrator.hpp) that only CVODE has: its linear
+// solver, its flags, max_steps over the whole run. The contract shared with the other integrators
+// (observer, non-finite start, step limit, threshold, accuracy, tolerance, order) is the typed suite
+// of integrator_test.cpp, run for Adams and BDF.
 #include "liftdyn/shiplift/cvode_integrator.hpp"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "liftdyn/numerics/rk45.hpp"
 #include "liftdyn/shiplift/exact_propagator.hpp"
@@ -15,34 +19,6 @@
 
 namespace liftdyn {
 namespace {
-
-class CvodeMethods : public ::testing::TestWithParam<CvodeMethod> {};
-
-TEST_P(CvodeMethods, MatchesClosedFormToTolerance) {
-  CvodeOptions options;
-  options.method = GetParam();
-  options.rtol = 1e-9;
-  options.atol = 1e-11;
-  double worst = 0.0;
-  long samples = 0;
-  const LtiResult result =
-      cvode_integrate(test::oscillator_problem(30.0, 0.5), options, [&](double t, const StateVector& x) {
-        worst =
-            std::max(worst, (x - test::oscillator_solution(t, test::oscillator_q0())).cwiseAbs().maxCoeff());
-        ++samples;
-        return true;
-      });
-  ASSERT_EQ(result.summary.status, numerics::IntegrationStatus::kSuccess) << result.summary.message;
-  EXPECT_EQ(samples, 61);
-  EXPECT_GT(result.summary.steps, 0);
-  EXPECT_GT(result.summary.rhs_evaluations, 0);
-  // Global error of a multistep method over ~60 periods of the fastest mode: a few thousand rtol.
-  constexpr double kGlobalTolerance = 1e-5;
-  EXPECT_LT(worst, kGlobalTolerance);
-}
-
-INSTANTIATE_TEST_SUITE_P(BdfAndAdams, CvodeMethods,
-                         ::testing::Values(CvodeMethod::kBdf, CvodeMethod::kAdams));
 
 // The Adams configuration (cvode_integrator.hpp): fixed-point iteration, no linear solver, about two
 // evaluations of A x per step. One 500 s run of GouPitan2 at a0 from the paper's disturbance (the run
@@ -89,29 +65,14 @@ TEST(Cvode, BdfSolvesNewtonSystemsWithTheDenseSolver) {
   EXPECT_LT(result.summary.linear_solver_setups, result.summary.steps);  // I - gamma A is reused
 }
 
-TEST(Cvode, RootStopsRunAtThreshold) {
-  const LtiProblem problem = test::cosh_threshold_problem();
-  CvodeOptions options;
-  options.rtol = 1e-10;
-  options.atol = 1e-12;
-  const LtiResult result = cvode_integrate(problem, options);
-  EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kStopped) << result.summary.message;
-  constexpr double kRootTolerance = 1e-6;  // CVODE's root location, far tighter than the rtol-driven steps
-  EXPECT_NEAR(result.summary.t_final, std::acosh(10.0), kRootTolerance);
-  EXPECT_NEAR(result.x_final(position_index(Dof::kAlpha)), 10.0, 1e-5);
-}
-
-TEST(Cvode, TooFewStepsIsReportedNotPrinted) {
+// The step limit's status, silence and counts are in the conformance suite (integrator_test.cpp); the
+// message names CVODE's own flag.
+TEST(Cvode, TooFewStepsNamesCvodesFlag) {
   CvodeOptions options;
   options.max_steps = 5;
-  testing::internal::CaptureStderr();
   const LtiResult result = cvode_integrate(test::oscillator_problem(100.0, 0.0), options);
-  const std::string printed = testing::internal::GetCapturedStderr();
   EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kMaxSteps);
-  EXPECT_TRUE(result.summary.failed());
   EXPECT_NE(result.summary.message.find("CV_TOO_MUCH_WORK"), std::string::npos) << result.summary.message;
-  EXPECT_LT(result.summary.t_final, 100.0);
-  EXPECT_TRUE(printed.empty()) << printed;
 }
 
 TEST(Cvode, TooMuchAccuracyIsASolverFailure) {
@@ -123,21 +84,6 @@ TEST(Cvode, TooMuchAccuracyIsASolverFailure) {
   testing::internal::GetCapturedStderr();
   EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kSolverFailure) << result.summary.message;
   EXPECT_NE(result.summary.message.find("CVODE"), std::string::npos);
-}
-
-TEST(Cvode, NonFiniteInitialStateIsReported) {
-  LtiProblem problem = test::oscillator_problem(1.0, 0.0);
-  problem.x0(0) = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(cvode_integrate(problem, {}).summary.status, numerics::IntegrationStatus::kNonFiniteState);
-}
-
-TEST(Cvode, ObserverStopsRun) {
-  long calls = 0;
-  const LtiResult result = cvode_integrate(test::oscillator_problem(10.0, 1.0), {},
-                                           [&](double, const StateVector&) { return ++calls < 3; });
-  EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kStopped);
-  EXPECT_EQ(calls, 3);
-  EXPECT_DOUBLE_EQ(result.summary.t_final, 2.0);
 }
 
 // max_steps bounds the whole run, as for RK45 (StepControl), not each output interval: the 1 s grid of

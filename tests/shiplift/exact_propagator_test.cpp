@@ -1,4 +1,6 @@
-// Tests of the exact propagator x(t + h) = exp(A h) x(t) (include/liftdyn/exact_propagator.hpp).
+// Tests of the exact propagator x(t + h) = exp(A h) x(t) (include/liftdyn/exact_propagator.hpp) that only
+// it has: the last shorter step, the overflow of exp(A h), its options. The contract shared with the
+// other integrators is the typed suite of integrator_test.cpp.
 #include "liftdyn/shiplift/exact_propagator.hpp"
 
 #include <gtest/gtest.h>
@@ -14,22 +16,6 @@ namespace {
 // exp(A h) is exact up to rounding: a few hundred ulps over thousands of steps.
 constexpr double kRoundingTolerance = 1e-10;
 
-TEST(ExactPropagator, MatchesClosedFormOnEveryGridPoint) {
-  const LtiProblem problem = test::oscillator_problem(100.0, 0.05);
-  long samples = 0;
-  double worst = 0.0;
-  const LtiResult result = propagate_exact(problem, {}, [&](double t, const StateVector& x) {
-    worst = std::max(worst, (x - test::oscillator_solution(t, test::oscillator_q0())).cwiseAbs().maxCoeff());
-    ++samples;
-    return true;
-  });
-  ASSERT_EQ(result.summary.status, numerics::IntegrationStatus::kSuccess) << result.summary.message;
-  EXPECT_EQ(samples, 2001);  // t = 0, 0.05, ..., 100
-  EXPECT_DOUBLE_EQ(result.summary.t_final, 100.0);
-  EXPECT_EQ(result.summary.rhs_evaluations, 0);
-  EXPECT_LT(worst, kRoundingTolerance);
-}
-
 TEST(ExactPropagator, LastShorterStepReachesEndTime) {
   LtiProblem problem = test::oscillator_problem(1.05, 0.0);
   ExactPropagatorOptions options;
@@ -37,25 +23,12 @@ TEST(ExactPropagator, LastShorterStepReachesEndTime) {
   const LtiResult result = propagate_exact(problem, options);
   ASSERT_EQ(result.summary.status, numerics::IntegrationStatus::kSuccess);
   EXPECT_EQ(result.summary.steps, 11);
+  EXPECT_EQ(result.summary.rhs_evaluations, 0);  // no A x: only the products exp(A h) x
   EXPECT_LT((result.x_final - test::oscillator_solution(1.05, test::oscillator_q0())).cwiseAbs().maxCoeff(),
             kRoundingTolerance);
 }
 
-TEST(ExactPropagator, StopsAtThreshold) {
-  const LtiProblem problem = test::cosh_threshold_problem();
-  ExactPropagatorOptions options;
-  options.step = 0.01;
-  const LtiResult result = propagate_exact(problem, options);
-  EXPECT_EQ(result.summary.status, numerics::IntegrationStatus::kStopped) << result.summary.message;
-  // The first step end past the crossing: within one step after acosh(10).
-  EXPECT_GE(result.summary.t_final, std::acosh(10.0));
-  EXPECT_LE(result.summary.t_final, std::acosh(10.0) + options.step);
-}
-
-TEST(ExactPropagator, NonFiniteStateIsReported) {
-  LtiProblem problem = test::oscillator_problem(1.0, 0.0);
-  problem.x0(3) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(propagate_exact(problem, {}).summary.status, numerics::IntegrationStatus::kNonFiniteState);
+TEST(ExactPropagator, OverflowOfThePropagatorIsReported) {
   // exp(A h) overflows for a huge unstable rate.
   LtiProblem overflow = test::oscillator_problem(10.0, 0.0);
   overflow.A(0, 0) = 1e4;
