@@ -56,7 +56,8 @@ if(LIFTDYN_PYTHON3)
   endforeach()
 endif()
 
-# Golden CLI outputs: every case of tests/cli/golden/commands.txt prints exactly its committed file.
+# Golden CLI outputs: every case of tests/cli/golden/commands.txt prints its committed file, the text
+# exactly and each number within the tolerance of its column (tests/cli/golden/tolerances.txt).
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/commands.txt golden_lines REGEX "^[^#].*\\|")
 foreach(line ${golden_lines})
   string(REGEX REPLACE "^ *([^ |]+) *\\|.*$" "\\1" golden_name "${line}")
@@ -65,12 +66,23 @@ foreach(line ${golden_lines})
   add_test(NAME golden.${golden_name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:liftdyn_cli> "-DARGS=${golden_args}"
             -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/expected/${golden_name}.out
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/run_golden.cmake)
+            -DPYTHON=${LIFTDYN_PYTHON3} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/run_golden.cmake)
 endforeach()
+# The comparison itself: rounding passes, a change of 1e-6 in any committed golden file fails.
+if(LIFTDYN_PYTHON3)
+  add_test(NAME golden.comparison_accepts_rounding_only
+    COMMAND ${LIFTDYN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/compare_golden_test.py)
+endif()
 
-# The layering rule (numerics knows no physics, crane knows no ship lift) and the 400-line limit.
+# The layer order (internal < numerics < shiplift, crane < io < report < apps), the 400-line limit and a
+# test file per public header (docs/design.md).
 add_test(NAME layout.include_rule_and_file_size
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.cmake)
+# The checker itself refuses a tree that breaks each rule (every forbidden pair of layers) and accepts one
+# that keeps them.
+add_test(NAME layout.checker_refuses_each_violation
+  COMMAND ${CMAKE_COMMAND} -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.cmake
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layout_scratch -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout_test.cmake)
 
 # The generated documents are current: docs/reproduction.md is exactly what `liftdyn report` writes, and
 # the data behind every figure (docs/figures/data) is what scripts/figures.sh writes with this build,
