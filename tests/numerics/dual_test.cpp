@@ -22,5 +22,16 @@ TEST(Dual, ValueOfPivotsOnTheRealPart) {
   EXPECT_EQ(Dual<3>::variable(4.0, 2).d[2], 1.0);
 }
 
+TEST(Dual, IsZeroLooksAtEveryPart) {
+  EXPECT_TRUE(is_zero(Dual<3>(0.0)));
+  EXPECT_FALSE(is_zero(Dual<3>::variable(0.0, 1)));  // value 0, derivative 1
+  EXPECT_FALSE(is_zero(Dual<3>(1e-300)));
+  EXPECT_TRUE(is_zero(0.0));
+  EXPECT_FALSE(is_zero(-1e-320));
+  EXPECT_TRUE(is_zero(0.0L));
+  EXPECT_FALSE(is_zero(std::complex<double>(0.0, 1e-30)));
+  EXPECT_TRUE(is_zero(std::complex<double>(0.0, 0.0)));
+}
+
 }  // namespace
 }  // namespace liftdyn::numerics

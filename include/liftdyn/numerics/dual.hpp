@@ -127,4 +127,18 @@ inline long double value_of(long double x) { return x; }
 /// The real part: a complex-step evaluation pivots on it, so the imaginary part stays analytic.
 inline double value_of(const std::complex<double>& x) { return x.real(); }
 
+/// True when every part is exactly 0: the value and, of a Dual, every derivative (of a complex number
+/// both parts). A value of 0 with a non-zero derivative is not zero.
+template <int N>
+bool is_zero(const Dual<N>& x) {
+  if (x.v != 0.0) return false;
+  for (double y : x.d) {
+    if (y != 0.0) return false;
+  }
+  return true;
+}
+inline bool is_zero(double x) { return x == 0.0; }
+inline bool is_zero(long double x) { return x == 0.0L; }
+inline bool is_zero(const std::complex<double>& x) { return x == 0.0; }
+
 }  // namespace liftdyn::numerics
