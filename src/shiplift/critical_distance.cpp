@@ -138,15 +138,28 @@ CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptio
 CriticalDistance a_cr_eigen_search(const LiftParameters& p, const CriticalDistanceOptions& options) {
   p.validate();
   options.validate();
-  const Verdict at_max = spectral_verdict(state_matrix(p, options.search.a_max, options.variant));
-  const bool marginal = at_max == Verdict::kMarginal;
+  numerics::RootSearchOptions search = options.search;
+  bool marginal = spectral_verdict(state_matrix(p, search.a_max, options.variant)) == Verdict::kMarginal;
+  // Certified stable at a0 but not at a_max (a mode whose damping fades as a grows): the stable
+  // criterion on (a_min, a0], so that a_cr agrees with the verdict at a0 and with stable_at_a0.
+  int extra = 0;
+  if (marginal && p.a0 > search.a_min && p.a0 < search.a_max) {
+    ++extra;
+    if (spectral_verdict(state_matrix(p, p.a0, options.variant)) == Verdict::kStable) {
+      search.a_max = p.a0;
+      marginal = false;
+    }
+  }
   const double side = marginal ? -1.0 : 1.0;
-  CriticalDistance c = from_search(
-      numerics::find_largest_root([&](double a) { return certified_abscissa(p, a, options.variant, side); },
-                                  options.search),
-      options.search, marginal ? kMarginalCriterion : kStableCriterion);
+  CriticalDistance c =
+      from_search(numerics::find_largest_root(
+                      [&](double a) { return certified_abscissa(p, a, options.variant, side); }, search),
+                  search, marginal ? kMarginalCriterion : kStableCriterion);
   c.marginal = marginal;
-  ++c.evaluations;
+  c.evaluations += 1 + extra;
+  if (search.a_max != options.search.a_max && c.status == CriticalStatus::kFound)
+    c.message += fmt::format(" (certified stable on (a_cr, a0 = {:g}] m; marginal at a = {:g} m)", p.a0,
+                             options.search.a_max);
   return c;
 }
 

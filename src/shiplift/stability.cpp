@@ -8,8 +8,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "internal/eigenvalue_order.hpp"
 #include "liftdyn/numerics/hessenberg_qr-inl.hpp"
-#include "liftdyn/numerics/schur_conditions.hpp"
 
 namespace liftdyn {
 namespace {
@@ -49,14 +49,8 @@ StateVector balance_in_place(StateMatrix& A) {
   return d;
 }
 
-/// The order of eigenvalues(): decreasing real part, then decreasing imaginary part.
-bool descending(const std::complex<double>& x, const std::complex<double>& y) {
-  if (x.real() != y.real()) return x.real() > y.real();
-  return x.imag() > y.imag();
-}
-
 void sort_eigenvalues(ComplexStateVector& lambda) {
-  std::sort(lambda.data(), lambda.data() + kNumStates, descending);
+  std::sort(lambda.data(), lambda.data() + kNumStates, detail::descending);
 }
 
 }  // namespace
@@ -192,6 +186,7 @@ HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b,
 
   HurwitzDeterminants h;
   h.all_positive = true;
+  bool certified_positive = true, certified_negative = false;
   for (int k = 1; k <= n - 1; ++k) {
     Eigen::MatrixXd H(k, k), dH(k, k);
     for (int i = 0; i < k; ++i) {
@@ -220,66 +215,14 @@ HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b,
     h.relative_uncertainty[k - 1] = sign == 0 ? std::numeric_limits<double>::infinity()
                                               : (lu.inverse().transpose().cwiseAbs().cwiseProduct(dH)).sum();
     if (sign <= 0) h.all_positive = false;
+    const bool certified = sign != 0 && h.relative_uncertainty[k - 1] < 1.0;
+    certified_positive = certified_positive && certified && sign > 0;
+    certified_negative = certified_negative || (certified && sign < 0);
   }
+  h.positive = certified_negative   ? TriState::kFalse
+               : certified_positive ? TriState::kTrue
+                                    : TriState::kUnresolved;
   return h;
-}
-
-BoundedSpectrum bounded_spectrum(const StateMatrix& A) {
-  if (!A.allFinite())
-    throw std::invalid_argument("eigenvalue error bounds: the state matrix has non-finite entries");
-  StateMatrix B = A;
-  balance_in_place(B);  // a diagonal similarity: eigenvalues unchanged, better conditioned vectors
-  bool converged = false;
-  const numerics::SchurConditions<kNumStates> schur = numerics::eigenvalue_conditions(B, converged);
-  BoundedSpectrum out;
-  if (!converged) {  // no Schur form to bound: the eigenvalues of the other QR, unresolved
-    out.eigenvalues = eigenvalues(A);
-    out.error_bounds.setConstant(std::numeric_limits<double>::infinity());
-    return out;
-  }
-  constexpr double u = 0.5 * std::numeric_limits<double>::epsilon();
-  const double backward_error = kNumStates * u * B.norm();
-  std::array<int, kNumStates> order;
-  for (int i = 0; i < kNumStates; ++i) order[i] = i;
-  std::sort(order.begin(), order.end(),
-            [&](int i, int j) { return descending(schur.eigenvalues(i), schur.eigenvalues(j)); });
-  StateVector first_order;
-  for (int i = 0; i < kNumStates; ++i) {
-    out.eigenvalues(i) = schur.eigenvalues(order[i]);
-    first_order(i) = backward_error * schur.conditions(order[i]);  // infinite for an infinite condition
-  }
-  // Second order: |dlambda_i| <= b_i (1 + sum_j b_j / |lambda_i - lambda_j|) while that sum is below 1/2;
-  // beyond it the discs of a cluster touch and the expansion says nothing. A defective neighbour (b_j
-  // infinite) has no such term: its own bound already says it is unresolved.
-  for (int i = 0; i < kNumStates; ++i) {
-    double coupling = 0.0;
-    for (int j = 0; j < kNumStates; ++j) {
-      if (j == i || !std::isfinite(first_order(j))) continue;
-      // sqrt(norm()) rather than abs(), whose hypot is slow; abs() where the square overflows.
-      const std::complex<double> gap = out.eigenvalues(i) - out.eigenvalues(j);
-      double distance = std::sqrt(std::norm(gap));
-      if (!std::isfinite(distance)) distance = std::abs(gap);
-      coupling += first_order(j) / distance;
-    }
-    out.error_bounds(i) = std::isfinite(first_order(i)) && coupling < 0.5
-                              ? first_order(i) * (1.0 + coupling)
-                              : std::numeric_limits<double>::infinity();
-  }
-  return out;
-}
-
-Verdict spectral_verdict(const ComplexStateVector& lambda, const StateVector& bounds) {
-  bool marginal = false;
-  for (int i = 0; i < kNumStates; ++i) {
-    if (lambda(i).real() > bounds(i)) return Verdict::kUnstable;
-    if (!(lambda(i).real() < -bounds(i))) marginal = true;
-  }
-  return marginal ? Verdict::kMarginal : Verdict::kStable;
-}
-
-Verdict spectral_verdict(const StateMatrix& A) {
-  const BoundedSpectrum spectrum = bounded_spectrum(A);
-  return spectral_verdict(spectrum.eigenvalues, spectrum.error_bounds);
 }
 
 Verdict hurwitz_verdict(const PolynomialCoefficients& b, const PolynomialCoefficients& scales,

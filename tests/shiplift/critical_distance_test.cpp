@@ -190,8 +190,9 @@ TEST(CriticalMethod, Eq18WithoutARealValueIsAFailedStatusNotAnException) {
 
 // Issue 9 item 7: K x 1e6 gave a_cr_eigen = 2.61 m < a0 = 36.2 m but verdict marginal (spectral
 // abscissa -3.4e-7 inside the fixed band 1e-10 max|lambda|), so stable_at_a0 = false. Now a_cr_eigen and
-// the verdict use the same per-eigenvalue bounds: the bundled design is stable; for K x 1e6 the bound of
-// the slow pitch mode (||B|| grows with K) exceeds |Re| = 3.4e-7, so both say marginal.
+// the verdict use the same per-eigenvalue bounds: the bundled design is stable; for K x 1e6 the first-order
+// bound of the slow pitch mode (||B|| grows with K) exceeds |Re| = 3.4e-7, and its verified enclosure
+// (eigenvalue_enclosure.hpp) decides it: both say stable.
 TEST(CriticalDistance, VerdictAndEigenCriticalDistanceAgreeOnWeaklyDampedDesigns) {
   for (double k_scale : {1.0, 1e6}) {
     LiftParameters p = test::goupitan();
@@ -201,10 +202,7 @@ TEST(CriticalDistance, VerdictAndEigenCriticalDistanceAgreeOnWeaklyDampedDesigns
     ASSERT_LT(c.a_cr, p.a0);
     const StabilityReport r = analyze_stability(state_matrix(p, p.a0));
     EXPECT_EQ(c.marginal, r.verdict == Verdict::kMarginal) << "K x " << k_scale;
-    EXPECT_NE(r.verdict, Verdict::kUnstable);
-    if (k_scale == 1.0) {
-      EXPECT_EQ(r.verdict, Verdict::kStable);
-    }
+    EXPECT_EQ(r.verdict, Verdict::kStable) << "K x " << k_scale;
     EXPECT_TRUE(r.verdicts_agree) << "K x " << k_scale;
     EXPECT_EQ(spectral_verdict(state_matrix(p, c.a_cr * (1 + 1e-9))), r.verdict);
     EXPECT_EQ(spectral_verdict(state_matrix(p, c.a_cr * (1 - 1e-6))), Verdict::kUnstable);
@@ -258,6 +256,26 @@ TEST(CriticalDistance, RigidModeOfT2ZeroIsMarginalForTheEigenCriterion) {
   EXPECT_TRUE(e.marginal);
   EXPECT_EQ(spectral_verdict(state_matrix(p, 1.01 * e.a_cr)), Verdict::kMarginal);
   EXPECT_EQ(spectral_verdict(state_matrix(p, 0.99 * e.a_cr)), Verdict::kUnstable);
+}
+
+// Item 5 of the certified-answers review: X08 (gamma2 = 0) and X16 (gamma1 = gamma2 = 0) are stable at a0
+// (abscissae -9.5e-10, -3.5e-10) but `critical --method eigen` said "never asymptotically stable": the
+// slow pair's first-order bound exceeded its Re at a_max. The critical distance, the verdict at a0 and
+// the batch now give one answer.
+TEST(CriticalDistance, PartlyDampedStableDesignsAgreeWithTheVerdictAtA0) {
+  for (const char* name : {"X08", "X16"}) {
+    const LiftParameters p = test::partly_damped_designs().find(name).parameters;
+    const CriticalDistance c = a_cr_eigen(p);
+    ASSERT_EQ(c.status, CriticalStatus::kFound) << c.message;
+    EXPECT_FALSE(c.marginal) << c.message;
+    EXPECT_EQ(c.message.find("never asymptotically stable"), std::string::npos) << c.message;
+    EXPECT_LT(c.a_cr, p.a0) << name;
+    EXPECT_EQ(spectral_verdict(state_matrix(p, p.a0)), Verdict::kStable) << name;
+    const CriticalDistance search = a_cr_eigen_search(p);
+    ASSERT_EQ(search.status, CriticalStatus::kFound) << search.message;
+    EXPECT_FALSE(search.marginal) << search.message;
+    EXPECT_TRUE(test::RelNear(search.a_cr, c.a_cr, 1e-6)) << name;
+  }
 }
 
 }  // namespace

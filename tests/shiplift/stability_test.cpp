@@ -4,9 +4,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
+#include <iostream>
 #include <limits>
 #include <random>
 
+#include "liftdyn/numerics/schur_conditions.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/model.hpp"
 #include "support/test_utils.hpp"
@@ -175,6 +178,155 @@ TEST(ModalTable, SevenOscillatingModesWithPhysicalDampingRatios) {
   }
   // The slowest mode is the sloshing of the water (theta), near sqrt(10 g h / L^2) scaled by inertia.
   EXPECT_EQ(modes.front().dominant_dof, Dof::kTheta);
+}
+
+// Item 6 of the certified-answers review: X28 at a = 14.007930970709484 m has every computed Delta_k > 0
+// but Delta_10..13 with relative uncertainties 5e7..5e8: hurwitz_positive was true, now unresolved.
+TEST(Hurwitz, PositiveIsUnresolvedWhereTheSignsAreNotCertified) {
+  const LiftParameters p = test::partly_damped_designs().find("X28").parameters;
+  const StabilityReport r = analyze_stability(state_matrix(p, 14.007930970709484));
+  EXPECT_TRUE(r.hurwitz.all_positive);
+  EXPECT_FALSE(r.hurwitz_resolved);
+  EXPECT_GE(*std::max_element(r.hurwitz.relative_uncertainty.begin(), r.hurwitz.relative_uncertainty.end()),
+            1.0);
+  EXPECT_EQ(r.hurwitz.positive, TriState::kUnresolved);
+  EXPECT_EQ(analyze_stability(state_matrix(test::goupitan(), 36.2)).hurwitz.positive, TriState::kTrue);
+  EXPECT_STREQ(enum_name(TriState::kUnresolved), "unresolved");
+}
+
+// Item 7: GouPitan2 with K x 1e6 (a0 = 36.2 m, a_cr = 2.61 m) was marginal: the slow pair's Re = -3.4e-7
+// lies inside its first-order bound 6.2e-7 (||B|| grows with K). The verified disc decides it.
+TEST(BoundedSpectrum, TheStiffVariantOfGouPitan2IsCertifiedStable) {
+  LiftParameters p = test::goupitan();
+  p.K *= 1e6;
+  const BoundedSpectrum s = bounded_spectrum(state_matrix(p, p.a0));
+  EXPECT_EQ(spectral_verdict(s.eigenvalues, s.error_bounds), Verdict::kStable);
+  EXPECT_EQ(is_stable(spectral_verdict(state_matrix(p, p.a0))), TriState::kTrue);
+  int slow = 0;
+  for (int i = 1; i < kNumStates; ++i)
+    if (std::abs(s.eigenvalues(i).real()) < std::abs(s.eigenvalues(slow).real())) slow = i;
+  EXPECT_LT(s.error_bounds(slow), 1e-6 * std::abs(s.eigenvalues(slow).real()));
+}
+
+// An undamped lift has its eigenvalues on the imaginary axis (M q'' + S q = 0): every verified disc must
+// keep points of both half-planes, and the verdict stays marginal (stable_at_a0 unresolved, not false).
+TEST(BoundedSpectrum, UndampedEigenvaluesKeepTheAxisInsideTheirDiscs) {
+  for (const LiftRecord& r : test::bundled_lifts().lifts) {
+    const LiftParameters p = r.parameters.undamped();
+    const BoundedSpectrum s = bounded_spectrum(state_matrix(p, p.a0));
+    for (int i = 0; i < kNumStates; ++i)
+      EXPECT_LE(std::abs(s.eigenvalues(i).real()), s.error_bounds(i)) << p.name << " " << s.eigenvalues(i);
+    EXPECT_EQ(is_stable(spectral_verdict(s.eigenvalues, s.error_bounds)), TriState::kUnresolved) << p.name;
+  }
+}
+
+/// The verdict of Eigen's QR in long double (64-bit significand, 2^11 times finer than double) on the
+/// balanced matrix, each eigenvalue with its own first-order bound 14 u_ld ||B||_F kappa_i (kappa from
+/// the double Schur form, doubled for the second-order term): an independent higher-precision reference.
+/// Also checks that every disc of bounded_spectrum() holds the reference eigenvalue nearest its centre.
+Verdict long_double_reference(const StateMatrix& A, const BoundedSpectrum& s, const std::string& label) {
+  const StateMatrix B = balance(A);
+  bool converged = false;
+  const auto c = numerics::eigenvalue_conditions<kNumStates>(B, converged);
+  EXPECT_TRUE(converged) << label;
+  using LongMatrix = Eigen::Matrix<long double, kNumStates, kNumStates>;
+  const Eigen::EigenSolver<LongMatrix> qr(B.cast<long double>(), false);
+  constexpr double u_ld = 0.5 * std::numeric_limits<long double>::epsilon();
+  bool marginal = false, unstable = false;
+  for (int i = 0; i < kNumStates; ++i) {
+    const std::complex<double> l(static_cast<double>(qr.eigenvalues()(i).real()),
+                                 static_cast<double>(qr.eigenvalues()(i).imag()));
+    int k = 0;  // the condition of the double eigenvalue nearest l
+    for (int j = 1; j < kNumStates; ++j)
+      if (std::abs(c.eigenvalues(j) - l) < std::abs(c.eigenvalues(k) - l)) k = j;
+    const double bound = 2.0 * kNumStates * u_ld * B.norm() * c.conditions(k);
+    unstable = unstable || l.real() > bound;
+    marginal = marginal || !(l.real() < -bound);
+    double distance = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < kNumStates; ++j)
+      distance = std::min(distance, std::abs(s.eigenvalues(j) - l) - s.error_bounds(j));
+    EXPECT_LE(distance, bound) << label << ": the reference eigenvalue " << l << " is in no disc";
+  }
+  return unstable ? Verdict::kUnstable : marginal ? Verdict::kMarginal : Verdict::kStable;
+}
+
+/// Counts the unresolved verdicts at a0 of `designs`, checking each against the long double reference:
+/// a certified verdict never contradicts it, and where the reference decides, the verdict decides too.
+int unresolved_verdicts(const std::vector<LiftParameters>& designs) {
+  int unresolved = 0;
+  for (const LiftParameters& p : designs) {
+    const StateMatrix A = state_matrix(p, p.a0);
+    const BoundedSpectrum s = bounded_spectrum(A);
+    const Verdict v = spectral_verdict(s.eigenvalues, s.error_bounds);
+    const Verdict reference = long_double_reference(A, s, p.name);
+    if (v == Verdict::kMarginal) ++unresolved;
+    if (v != Verdict::kMarginal) {
+      EXPECT_NE(reference, v == Verdict::kStable ? Verdict::kUnstable : Verdict::kStable) << p.name;
+    }
+    if (reference != Verdict::kMarginal) {
+      EXPECT_EQ(v, reference) << p.name;
+    }
+  }
+  return unresolved;
+}
+
+const std::vector<std::string> kScaledFields{"L", "h", "m1", "m2", "J1", "J2",     "J3",     "Js",    "Cs",
+                                             "K", "C", "R",  "t1", "t2", "gamma1", "gamma2", "gamma3"};
+
+// Item 7's target: on the bundled lifts, 300 random variants of GouPitan2 (every field times a factor
+// log-uniform in [0.3, 3], seeded) and every bundled lift with K, C or Cs times 10^-6..10^6, every damped
+// design gets a certified verdict at a0, and each agrees with the long double reference.
+TEST(Verdict, EveryDampedVariantIsCertifiedAndAgreesWithAHigherPrecisionReference) {
+  std::vector<LiftParameters> designs;
+  for (const LiftRecord& r : test::bundled_lifts().lifts) {
+    designs.push_back(r.parameters);
+    for (const char* field : {"K", "C", "Cs"}) {
+      for (int e = -6; e <= 6; ++e) {
+        LiftParameters p = r.parameters;
+        set_parameter_value(p, field, parameter_value(p, field) * std::pow(10.0, e));
+        p.name = r.parameters.name + " " + field + " x 1e" + std::to_string(e);
+        designs.push_back(p);
+      }
+    }
+  }
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> log_factor(std::log(0.3), std::log(3.0));
+  for (int k = 0; k < 300; ++k) {
+    LiftParameters p = test::goupitan();
+    for (const std::string& field : kScaledFields)
+      set_parameter_value(p, field, parameter_value(p, field) * std::exp(log_factor(rng)));
+    p.name = "random " + std::to_string(k);
+    designs.push_back(p);
+  }
+  EXPECT_EQ(unresolved_verdicts(designs), 0);
+}
+
+// Designs with some gammas 0: X08 and X16 are stable at a0 (their verdict was marginal with the
+// first-order bounds); on random partly damped variants the verdict never contradicts the reference and
+// is unresolved only where the reference cannot decide either.
+TEST(Verdict, PartlyDampedDesignsAreCertifiedWhereTheyAreStable) {
+  const LiftTable table = test::partly_damped_designs();
+  for (const char* name : {"X08", "X16"}) {
+    const LiftParameters p = table.find(name).parameters;
+    EXPECT_EQ(is_stable(spectral_verdict(state_matrix(p, p.a0))), TriState::kTrue) << name;
+  }
+  std::vector<LiftParameters> designs;
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> log_factor(std::log(0.3), std::log(3.0));
+  for (int k = 0; k < 100; ++k) {
+    LiftParameters p = test::goupitan();
+    for (const std::string& field : kScaledFields)
+      set_parameter_value(p, field, parameter_value(p, field) * std::exp(log_factor(rng)));
+    const int zeros = 1 + k % 6;  // a non-empty proper subset of the gammas set to 0
+    if (zeros & 1) p.gamma1 = 0.0;
+    if (zeros & 2) p.gamma2 = 0.0;
+    if (zeros & 4) p.gamma3 = 0.0;
+    p.name = "partly damped " + std::to_string(k);
+    designs.push_back(p);
+  }
+  const int unresolved = unresolved_verdicts(designs);
+  EXPECT_LT(unresolved, static_cast<int>(designs.size()));  // the gammas left reach most modes
+  std::cout << unresolved << " of " << designs.size() << " partly damped variants unresolved\n";
 }
 
 }  // namespace

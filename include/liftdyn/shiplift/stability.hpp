@@ -68,6 +68,12 @@ struct ScaledValue {
   double value() const;
 };
 
+/// A yes/no answer the computation may leave open: kTrue and kFalse are certified (by the eigenvalues'
+/// enclosures, or by determinants whose sign their uncertainty cannot flip); kUnresolved is neither:
+/// the computation in double (with the refinement of bounded_spectrum()) cannot decide, which for the
+/// stability of a lift means a marginal design, a mode that no damper reaches.
+enum class TriState { kFalse, kTrue, kUnresolved };
+
 /// Hurwitz determinants Delta_k, k = 1..13, of the polynomial b (Eq. 21), computed without overflow:
 /// the polynomial is scaled r -> s r with s = |b14|^(1/14) (roots of order one), each k x k Hurwitz
 /// matrix is LU-factorised with partial pivoting in log form, and Delta_k(b) = Delta_k(scaled) *
@@ -78,7 +84,11 @@ struct HurwitzDeterminants {
   /// kCoefficientZeroRatio * scales(i): sum_ij |(H^-1)_ji| |dH_ij| (Jacobi's formula). At 1 or more
   /// the computed sign of Delta_k cannot be trusted and the determinant counts as zero.
   std::array<double, kPolynomialDegree - 1> relative_uncertainty{};
-  bool all_positive = false;  ///< Every computed Delta_k > 0 (the contract's `hurwitz_positive`).
+  bool all_positive = false;  ///< Every computed Delta_k > 0 (uncertain signs included).
+  /// The contract's `hurwitz_positive`: kTrue when every Delta_k > 0 with relative_uncertainty < 1,
+  /// kFalse when some Delta_k < 0 with relative_uncertainty < 1 (certainly not all positive), else
+  /// kUnresolved (some sign is zero or not certified).
+  TriState positive = TriState::kUnresolved;
 };
 HurwitzDeterminants hurwitz_determinants(
     const PolynomialCoefficients& b, const PolynomialCoefficients& scales = PolynomialCoefficients::Zero());
@@ -113,6 +123,10 @@ Verdict spectral_verdict(const ComplexStateVector& lambda, const StateVector& bo
 /// The verdict of bounded_spectrum(A): its eigenvalues with their bounds.
 Verdict spectral_verdict(const StateMatrix& A);
 
+/// "Asymptotically stable" as a certified answer: kTrue for stable, kFalse for unstable (an eigenvalue
+/// certainly in the right half-plane), kUnresolved for marginal (the contract's `stable_at_a0`).
+TriState is_stable(Verdict v);
+
 /// Verdict from the Routh-Hurwitz criterion: stable when b1..b14 > 0 and every Delta_k > 0; marginal
 /// when none is negative but some is zero (b_i relative to `scales`, Delta_k when its sign is
 /// indeterminate: relative_uncertainty >= 1); unstable otherwise.
@@ -146,6 +160,15 @@ StabilityReport analyze_stability(const StateMatrix& A);
 }  // namespace liftdyn
 
 namespace liftdyn {
+
+/// Names of TriState (enum_names.hpp): the values of `stable_at_a0` and `hurwitz_positive`.
+template <>
+struct EnumNames<TriState> {
+  static constexpr const char* kWhat = "tri-state answer";
+  static constexpr std::array kEntries{std::pair{TriState::kTrue, "true"},
+                                       std::pair{TriState::kFalse, "false"},
+                                       std::pair{TriState::kUnresolved, "unresolved"}};
+};
 
 /// Names of Verdict (enum_names.hpp).
 template <>
