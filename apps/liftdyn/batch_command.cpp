@@ -93,7 +93,7 @@ void run(const BatchCommand& command) {
                    number(row.a_cr_time_undamped),
                    number(row.n_eq18),
                    number(row.n_eigen),
-                   row.stable_at_a0,
+                   tri_state(row.stable_at_a0),
                    formula_status(row.a_cr_eq18),
                    formula_status(row.a_prime_eq23),
                    formula_status(a_dprime),

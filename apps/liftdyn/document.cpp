@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "distributed.hpp"
+#include "liftdyn/shiplift/stability.hpp"
 #include "output.hpp"
 
 namespace liftdyn::cli {
@@ -46,6 +47,9 @@ Value::Value(Table v) : kind_(Kind::kTable), table_(std::make_shared<Table>(std:
 
 Value number(double value) { return Value(value); }
 Value number(const std::optional<double>& value) { return value ? number(*value) : Value(nullptr); }
+Value tri_state(TriState value) {
+  return value == TriState::kUnresolved ? Value(enum_name(value)) : Value(value == TriState::kTrue);
+}
 
 void Table::add_row(std::vector<Value> row) {
   if (row.size() != columns.size())

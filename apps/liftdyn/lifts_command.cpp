@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <set>
 
 #include "commands.hpp"
@@ -49,10 +50,23 @@ void run_check(const LiftsCheckCommand& command) {
     row.push_back(r.source);
     table.add_row(std::move(row));
   }
+  // A valid file can still describe a model no verdict can certify: all gammas 0 leave every mode
+  // undamped (eigenvalues on the imaginary axis, stable_at_a0 unresolved).
+  Texts warnings;
+  for (const LiftRecord& r : lifts.lifts) {
+    if (!r.parameters.damped())
+      warnings.push_back(fmt::format(
+          "{} (line {}): gamma1 = gamma2 = gamma3 = 0: every mode undamped, stable_at_a0 will be unresolved: "
+          "give gamma1..gamma3 or --damping-ratio",
+          r.parameters.name, r.line));
+  }
+  d.add("warnings", "", warnings);
   d.notes = {
       "the file is valid: every command reads these values (an empty cell: an optional column left "
       "empty)"};
+  for (const std::string& w : warnings) d.notes.push_back("warning: " + w);
   emit(d, parse_format(command.format));
+  for (const std::string& w : warnings) std::fprintf(stderr, "liftdyn: warning: %s\n", w.c_str());
 }
 
 }  // namespace

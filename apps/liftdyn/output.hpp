@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+namespace liftdyn {
+enum class TriState;  // shiplift/stability.hpp
+}
+
 namespace liftdyn::cli {
 
 /// --format.
@@ -75,6 +79,9 @@ class Value {
 /// A number, or null when it is empty or not finite.
 Value number(double value);
 Value number(const std::optional<double>& value);
+/// A certified yes/no (the flag true or false) or the text "unresolved": `stable_at_a0`,
+/// `hurwitz_positive`.
+Value tri_state(TriState value);
 
 /// A named value with its unit: SI symbol ("m", "1/s", "N m/rad"), "-" for dimensionless numbers,
 /// "" for text, flags, counts and groups.

@@ -41,7 +41,7 @@ void run(const StabilityCommand& command) {
         Numbers(report.coefficients.data(), report.coefficients.data() + kPolynomialDegree + 1));
   d.add("b14_determinant_mismatch", "-", report.b14_determinant_mismatch);
   d.add("sign_changes", "", std::int64_t{report.sign_changes});
-  d.add("hurwitz_positive", "", report.hurwitz.all_positive);
+  d.add("hurwitz_positive", "", tri_state(report.hurwitz.positive));
   d.add("verdict", "", enum_name(report.verdict));
   d.add("hurwitz_verdict", "", enum_name(report.hurwitz_verdict));
   d.add("hurwitz_resolved", "", report.hurwitz_resolved);

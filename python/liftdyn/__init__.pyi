@@ -100,7 +100,7 @@ class Stability:
     coefficients: FloatArray  # b0..b14, Eq. (16)
     b14_determinant_mismatch: float
     sign_changes: int  # Eq. (17)
-    hurwitz_positive: bool  # Eq. (21)
+    hurwitz_positive: Optional[bool]  # Eq. (21); None: unresolved
     hurwitz_sign: FloatArray
     hurwitz_log10_abs: FloatArray
     hurwitz_values: FloatArray
@@ -152,9 +152,9 @@ def spectral_abscissa(p: LiftParameters, a: float, *, model: Model = ..., undamp
 @overload
 def spectral_abscissa(p: Designs, a: npt.ArrayLike, *, model: Model = ..., undamped: bool = ..., threads: int = ...) -> FloatArray: ...
 @overload
-def stable(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ..., threads: int = ...) -> bool: ...
+def stable(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ..., threads: int = ...) -> Optional[bool]: ...
 @overload
-def stable(p: Designs, a: npt.ArrayLike, *, model: Model = ..., undamped: bool = ..., threads: int = ...) -> npt.NDArray[np.bool_]: ...
+def stable(p: Designs, a: npt.ArrayLike, *, model: Model = ..., undamped: bool = ..., threads: int = ...) -> npt.NDArray[np.object_]: ...
 def a_cr_time(p: LiftParameters, *, integrator: Integrator = ..., undamped: bool = ..., model: Model = ..., tolerance: float = ..., t_end: float = ..., growth_factor: float = ..., rtol: float = ..., atol: float = ..., cvode_method: Literal["bdf", "adams"] = ..., step: float = ...) -> CriticalDistance:
     """Time-domain a_cr [m] of paper 1, Sec. 4 (500 s runs from alpha0, theta0), bisected to tolerance [m]."""
 def a_cr_static_closed_form(p: LiftParameters, *, model: Model = ...) -> Optional[float]: ...
@@ -288,6 +288,7 @@ class BatchRow:
     a_cr_time_undamped: Optional[float]
     n_eq18: Optional[float]
     n_eigen: Optional[float]
-    stable_at_a0: bool
+    stable_at_a0: Optional[bool]  # None: unresolved (see message)
+    message: str
 
 def batch_row(record: LiftRecord, *, time_domain: bool = ..., model: Model = ...) -> BatchRow: ...

@@ -108,7 +108,17 @@ def spectral_abscissa(p, a, *, model="eq12", undamped=False, threads=0):
     return _at_distance(_liftdyn._spectral_abscissa, _liftdyn._spectral_abscissa_many, p, a, model, undamped, threads)
 
 
+_TRI_STATE = {1: True, 0: False, -1: None}
+
+
 def stable(p, a, *, model="eq12", undamped=False, threads=0):
-    """True where the spectral verdict of A(a) is 'stable' (every Re(lambda) < 0 beyond the marginal
-    band). One design: a bool; many designs: a bool array."""
-    return _at_distance(_liftdyn._stable, _liftdyn._stable_many, p, a, model, undamped, threads)
+    """The spectral verdict of A(a) as True (stable: every eigenvalue certainly in Re < 0), False
+    (unstable: one certainly in Re > 0) or None (unresolved: marginal, e.g. a mode no damper reaches).
+    One design: True, False or None; many designs: an object array of them."""
+    codes = _at_distance(_liftdyn._stable, _liftdyn._stable_many, p, a, model, undamped, threads)
+    if np.ndim(codes) == 0:
+        return _TRI_STATE[int(codes)]
+    out = np.full(codes.shape, None, dtype=object)
+    out[codes == 1] = True
+    out[codes == 0] = False
+    return out

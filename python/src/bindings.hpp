@@ -8,6 +8,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "liftdyn/liftdyn.hpp"
@@ -37,9 +39,13 @@ decltype(auto) with_damping(const LiftParameters& p, bool undamped, F&& f) {
   return undamped ? f(p.undamped()) : f(p);
 }
 
-/// max Re(lambda) of A(a) [1/s] for one design, and whether A(a) is stable (spectral verdict).
+/// max Re(lambda) of A(a) [1/s] for one design, and whether A(a) is stable (spectral verdict) as a code
+/// NumPy can hold: 1 true, 0 false (shown unstable), -1 unresolved (marginal); python/liftdyn turns the
+/// codes into True, False and None.
 double design_spectral_abscissa(const LiftParameters& p, double a, ModelVariant variant);
-bool design_stable(const LiftParameters& p, double a, ModelVariant variant);
+std::int8_t design_stable(const LiftParameters& p, double a, ModelVariant variant);
+/// The same code of a TriState.
+std::int8_t tri_state_code(TriState v);
 
 /// Options of the matrix methods a_cr_static / a_cr_eigen from the keyword arguments.
 CriticalDistanceOptions critical_options(const std::string& model, double a_min, double a_max,

@@ -37,8 +37,10 @@ double design_spectral_abscissa(const LiftParameters& p, double a, ModelVariant 
   return spectral_abscissa(state_matrix(p, a, variant));
 }
 
-bool design_stable(const LiftParameters& p, double a, ModelVariant variant) {
-  return spectral_verdict(state_matrix(p, a, variant)) == Verdict::kStable;
+std::int8_t tri_state_code(TriState v) { return v == TriState::kTrue ? 1 : v == TriState::kFalse ? 0 : -1; }
+
+std::int8_t design_stable(const LiftParameters& p, double a, ModelVariant variant) {
+  return tri_state_code(is_stable(spectral_verdict(state_matrix(p, a, variant))));
 }
 
 void bind_stability(py::module_& m) {
@@ -107,8 +109,14 @@ void bind_stability(py::module_& m) {
           "sign_changes", [](const Stability& s) { return s.report.sign_changes; },
           "Descartes' count on b0..b14, Eq. (17).")
       .def_property_readonly(
-          "hurwitz_positive", [](const Stability& s) { return s.report.hurwitz.all_positive; },
-          "Every Hurwitz determinant Delta_1..Delta_13 > 0, Eq. (21).")
+          "hurwitz_positive",
+          [](const Stability& s) -> std::optional<bool> {
+            const TriState v = s.report.hurwitz.positive;
+            if (v == TriState::kUnresolved) return std::nullopt;
+            return v == TriState::kTrue;
+          },
+          "Every Hurwitz determinant Delta_1..Delta_13 > 0, Eq. (21): True, False (some Delta_k certainly "
+          "< 0) or None (some sign not certified by its relative uncertainty).")
       .def_property_readonly(
           "hurwitz_sign",
           [](const Stability& s) {

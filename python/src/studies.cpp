@@ -225,7 +225,14 @@ void bind_studies(py::module_& m) {
       .def_readonly("a_cr_time_undamped", &BatchRow::a_cr_time_undamped)
       .def_readonly("n_eq18", &BatchRow::n_eq18)
       .def_readonly("n_eigen", &BatchRow::n_eigen)
-      .def_readonly("stable_at_a0", &BatchRow::stable_at_a0);
+      .def_property_readonly(
+          "stable_at_a0",
+          [](const BatchRow& r) -> std::optional<bool> {
+            if (r.stable_at_a0 == TriState::kUnresolved) return std::nullopt;
+            return r.stable_at_a0 == TriState::kTrue;
+          },
+          "The spectral verdict at a0: True, False (shown unstable) or None (unresolved: marginal).")
+      .def_readonly("message", &BatchRow::message);
   m.def(
       "batch_row",
       [](const LiftRecord& record, bool time_domain, const std::string& model) {

@@ -244,8 +244,8 @@ void bind_vectorised(py::module_& m) {
       "_stable_many",
       [](const std::vector<Column>& required, const std::vector<std::optional<Column>>& optional,
          const Column& a, const std::string& model, bool undamped, int threads) {
-        return at_distance_many<bool>(&design_stable, "stable", required, optional, a, model, undamped,
-                                      threads);
+        return at_distance_many<std::int8_t>(&design_stable, "stable", required, optional, a, model, undamped,
+                                             threads);
       },
       py::arg("required"), py::arg("optional"), py::arg("a"), py::arg("model"), py::arg("undamped"),
       py::arg("threads"));

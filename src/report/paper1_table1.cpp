@@ -58,7 +58,7 @@ TemplateValues paper1_table1_values(const ReportContext& context) {
       n_mismatches.push_back(fmt::format("for {} the printed {} is not {} / {:.2f} = {:.2f}", row.name, pub_n,
                                          published_column(record, "a0"), pub_a_cr, n_from_table));
     }
-    if (row.stable_at_a0) ++stable;
+    if (row.stable_at_a0 == TriState::kTrue) ++stable;
   }
   v["table1_rows"] = rows;
 

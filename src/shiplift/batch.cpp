@@ -30,6 +30,17 @@ void note_failed_run(BatchRow& row, const CriticalDistance& c, const char* stage
 
 }  // namespace
 
+std::string unresolved_verdict_cause(const LiftParameters& p) {
+  if (!p.damped())
+    return "unresolved: undamped modes (gamma1 = gamma2 = gamma3 = 0), eigenvalues on the imaginary axis: "
+           "give "
+           "gamma1..gamma3 or --damping-ratio";
+  if (p.gamma1 == 0.0 || p.gamma2 == 0.0 || p.gamma3 == 0.0)
+    return "unresolved: a mode within its verified error bound of Re = 0 (some gamma is 0: a mode no damper "
+           "reaches): give gamma1..gamma3 or --damping-ratio";
+  return "unresolved: an eigenvalue's verified enclosure contains a point of Re = 0 (marginal)";
+}
+
 BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& options) {
   const LiftParameters& p = record.parameters;
   BatchRow row;
@@ -49,7 +60,9 @@ BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& option
     if (const auto a = row.a_cr_eigen.value()) row.n_eigen = safety_factor(p.a0, *a);
   });
   attempt(row, "verdict at a0", [&] {
-    row.stable_at_a0 = spectral_verdict(state_matrix(p, p.a0, options.variant)) == Verdict::kStable;
+    row.stable_at_a0 = is_stable(spectral_verdict(state_matrix(p, p.a0, options.variant)));
+    if (row.stable_at_a0 == TriState::kUnresolved && row.status == BatchRowStatus::kOk)
+      row.message = "verdict at a0: " + unresolved_verdict_cause(p);
   });
   if (options.time_domain) {
     TimeCriticalDistanceOptions time;

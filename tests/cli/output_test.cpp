@@ -272,6 +272,25 @@ TEST(Output, LiftsCheckPrintsWhatTheEngineReadsFromTheTemplate) {
   EXPECT_EQ(j["lifts"][0]["gamma1"], 0.0);
   EXPECT_TRUE(j["lifts"][0]["d"].is_null());
   EXPECT_EQ(j["units"]["K"], "N/m");
+  // Its gammas are 0: a warning (stderr and the JSON's warnings), not an error; none for the bundled lifts.
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("give gamma1..gamma3 or --damping-ratio"),
+            std::string::npos);
+  EXPECT_NE(r.err.find("warning: MyLift"), std::string::npos) << r.err;
+  const auto bundled =
+      run_cli("lifts check " + std::string(LIFTDYN_DATA_DIR) + "/ship_lifts.csv --format json");
+  EXPECT_TRUE(Json::parse(bundled.out)["warnings"].empty());
+  EXPECT_EQ(bundled.err, "");
+  EXPECT_TRUE(
+      Json::parse(run_cli("lifts check " + templ + " --damping-ratio 0.02 --format json").out)["warnings"]
+          .empty());
+  // batch on it: stable_at_a0 unresolved with the cause, in CSV and JSON (the string "unresolved").
+  const Json batch = Json::parse(run_cli("batch --no-time --lifts " + templ + " --format json").out);
+  EXPECT_EQ(batch["lifts"][0]["stable_at_a0"], "unresolved");
+  EXPECT_NE(batch["lifts"][0]["message"].get<std::string>().find("undamped modes"), std::string::npos);
+  const Json damped =
+      Json::parse(run_cli("batch --no-time --damping-ratio 0.02 --lifts " + templ + " --format json").out);
+  EXPECT_TRUE(damped["lifts"][0]["stable_at_a0"].is_boolean());
   // The template works with every lift command as its comments say.
   const auto c = run_cli("critical --lift MyLift --method static --lifts " + templ + " --damping-ratio 0.02");
   EXPECT_EQ(c.exit_code, 0) << c.err;

@@ -1,6 +1,8 @@
 """The Python results are the C++ results: bit for bit against the program's json (round-trip
 doubles) and csv output (see conftest.same_as_printed) on the bundled lifts and on crane cases."""
 
+import os
+
 import numpy as np
 import pytest
 
@@ -8,6 +10,31 @@ import liftdyn
 from conftest import same_as_printed
 
 LIFTS = [r.parameters.name for r in liftdyn.bundled_lift_records()]
+
+
+def tri_state(value):
+    """The JSON tri-state (true, false, "unresolved") as Python's (True, False, None)."""
+    return None if value == "unresolved" else value
+
+
+def test_tri_state_verdicts(cli, cli_json, data_dir):
+    # The template's gammas are 0: unresolved everywhere (None in Python), never False.
+    template = os.path.join(str(data_dir), "lift_template.csv")
+    row = cli_json("batch", "--no-time", "--lifts", template)["lifts"][0]
+    assert row["stable_at_a0"] == "unresolved" and "undamped modes" in row["message"]
+    record = liftdyn.read_lift_records(template)[0]
+    assert liftdyn.stable(record.parameters, record.parameters.a0) is None
+    batch = liftdyn.batch_row(record)
+    assert batch.stable_at_a0 is None and batch.message == row["message"]
+    csv_row = cli("batch", "--no-time", "--lifts", template, "--format", "csv").stdout.splitlines()
+    assert ",unresolved," in csv_row[1]
+    # Many designs: an object array of True, False and None, equal to the one-design calls.
+    p = record.parameters
+    designs = {name: np.array([getattr(p, name)] * 3, dtype=float) for name in liftdyn.FIELDS if name != "name"}
+    designs["gamma1"] = np.array([0.0, 1e7, 1e7])
+    designs["a0"] = np.array([p.a0, p.a0, 0.01])
+    out = liftdyn.stable(designs, designs["a0"])
+    assert out.dtype == object and out[0] is None and out[1] is True and out[2] is False
 
 
 def test_batch_columns(cli_json):
@@ -21,7 +48,7 @@ def test_batch_columns(cli_json):
         assert (static.a_cr, static.status) == (row["a_cr_static"], row["a_cr_static_status"])
         assert (eigen.a_cr, eigen.status) == (row["a_cr_eigen"], row["a_cr_eigen_status"])
         assert liftdyn.safety_factor(p.a0, eigen.a_cr) == row["n_eigen"]
-        assert liftdyn.stable(p, p.a0) == row["stable_at_a0"]
+        assert liftdyn.stable(p, p.a0) == tri_state(row["stable_at_a0"])
         batch = liftdyn.batch_row(record)
         assert (batch.n_eq18, batch.a_cr_eigen.a_cr) == (row["n_eq18"], row["a_cr_eigen"])
 
@@ -59,7 +86,8 @@ def test_stability(cli_json, lifts, lift, a, undamped):
     fast = liftdyn.spectral_abscissa(lifts[lift], a, undamped=undamped)
     assert abs(s.spectral_abscissa - fast) <= 2 * out["eigenvalue_error_bounds"][0]
     assert (s.sign_changes, s.hurwitz_positive, s.verdict, s.hurwitz_verdict, s.verdicts_agree) == (
-        out["sign_changes"], out["hurwitz_positive"], out["verdict"], out["hurwitz_verdict"], out["verdicts_agree"])
+        out["sign_changes"], tri_state(out["hurwitz_positive"]), out["verdict"], out["hurwitz_verdict"],
+        out["verdicts_agree"])
     assert s.b14_determinant_mismatch == out["b14_determinant_mismatch"]
     assert [h["sign"] for h in out["hurwitz_determinants"]] == list(s.hurwitz_sign)
     assert [h["log10_abs"] for h in out["hurwitz_determinants"] if h["sign"]] == [

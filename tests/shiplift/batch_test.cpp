@@ -22,8 +22,43 @@ TEST(Batch, EveryMatrixAndFormulaColumnIsFilledForTheBundledLifts) {
     EXPECT_DOUBLE_EQ(*row.n_eq18, row.a0 / *row.a_cr_eq18);
     EXPECT_DOUBLE_EQ(*row.n_eigen, row.a0 / row.a_cr_eigen.a_cr);
     // Every bundled lift is built with a0 above its critical distance.
-    EXPECT_EQ(row.stable_at_a0, row.a0 > row.a_cr_eigen.a_cr) << row.name;
+    EXPECT_EQ(row.stable_at_a0, row.a0 > row.a_cr_eigen.a_cr ? TriState::kTrue : TriState::kFalse)
+        << row.name;
+    EXPECT_EQ(row.message, "") << row.name;
     EXPECT_FALSE(row.a_cr_time_damped);
+  }
+}
+
+// Item 4 of the certified-answers review: the template with its gammas at 0 printed stable_at_a0 false
+// (status ok, no message) beside n_eigen 2.0: an undamped lift is marginal at best, not shown unstable.
+TEST(Batch, AnUndampedLiftIsUnresolvedWithItsCauseNotFalse) {
+  const LiftTable table = read_lift_table(std::string(LIFTDYN_DATA_DIR) + "/lift_template.csv");
+  ASSERT_FALSE(table.lifts.empty());
+  for (const LiftRecord& record : table.lifts) {
+    ASSERT_FALSE(record.parameters.damped()) << "the template's gammas are 0";
+    const BatchRow row = evaluate_batch_row(record);
+    EXPECT_EQ(row.status, BatchRowStatus::kOk) << row.message;
+    EXPECT_EQ(row.stable_at_a0, TriState::kUnresolved) << row.name;
+    EXPECT_NE(row.message.find("undamped modes"), std::string::npos) << row.message;
+    EXPECT_NE(row.message.find("give gamma1..gamma3 or --damping-ratio"), std::string::npos) << row.message;
+  }
+  // Below the critical distance a real eigenvalue is certainly positive: false, shown unstable.
+  LiftRecord below = test::bundled_lifts().find("GouPitan2");
+  below.parameters = below.parameters.undamped();
+  below.parameters.a0 = 0.5 * a_cr_static(below.parameters).a_cr;
+  EXPECT_EQ(evaluate_batch_row(below).stable_at_a0, TriState::kFalse);
+}
+
+// X08 (gamma2 = 0) and X16 (gamma1 = gamma2 = 0) are stable at a0 (abscissae -9.5e-10 and -3.5e-10): the
+// batch says true, as the verdict does.
+TEST(Batch, PartlyDampedStableDesignsAreStableAtA0) {
+  for (const LiftRecord& record : test::partly_damped_designs().lifts) {
+    if (record.parameters.name == "X28") continue;
+    const BatchRow row = evaluate_batch_row(record);
+    EXPECT_EQ(row.stable_at_a0, TriState::kTrue) << row.name << ": " << row.message;
+    ASSERT_TRUE(row.a_cr_eigen.value()) << row.a_cr_eigen.message;
+    EXPECT_LT(*row.a_cr_eigen.value(), row.a0) << row.name;
+    EXPECT_FALSE(row.a_cr_eigen.marginal) << row.a_cr_eigen.message;
   }
 }
 

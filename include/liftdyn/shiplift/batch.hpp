@@ -8,6 +8,7 @@
 #include "liftdyn/enum_names.hpp"
 #include "liftdyn/io/lift_data.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/stability.hpp"
 
 namespace liftdyn {
 
@@ -46,13 +47,21 @@ struct BatchRow {
   std::optional<double> a_cr_time_undamped;  ///< time-domain bisection, gamma = 0 [m]
   std::optional<double> n_eq18;              ///< a0 / a_cr_eq18
   std::optional<double> n_eigen;             ///< a0 / a_cr_eigen
-  bool stable_at_a0 = false;                 ///< spectral verdict at a = a0 is stable
+  /// is_stable() of the spectral verdict at a = a0: true, false (an eigenvalue certainly in the right
+  /// half-plane) or unresolved (marginal; also when the verdict stage refused the row's data).
+  TriState stable_at_a0 = TriState::kUnresolved;
   BatchRowStatus status = BatchRowStatus::kOk;
-  /// Empty when ok; else "<stage>: <what went wrong>" of the first stage that failed, e.g.
-  /// "eigen: a = 36.2 m makes the model matrices overflow (non-finite entries)". The columns of a
-  /// failed stage and of the stages after it that need it stay empty.
+  /// "<stage>: <what went wrong>" of the first stage that failed, e.g. "eigen: a = 36.2 m makes the
+  /// model matrices overflow (non-finite entries)"; the columns of a failed stage and of the stages
+  /// after it that need it stay empty. With status ok: empty, or why stable_at_a0 is unresolved
+  /// ("verdict at a0: " and unresolved_verdict_cause()).
   std::string message;
 };
+
+/// Why the spectral verdict of p is marginal (stable_at_a0 unresolved), for people: a mode that no damper
+/// reaches when some gamma is 0 (all of them: the undamped model, whose eigenvalues are on the imaginary
+/// axis), else an eigenvalue whose verified enclosure touches Re = 0.
+std::string unresolved_verdict_cause(const LiftParameters& p);
 
 /// Evaluates the formula and matrix columns for one lift, and the time-domain columns when
 /// options.time_domain (they stay empty when a bisection finds no critical distance). Never throws
