@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "commands.hpp"
+#include "liftdyn/shiplift/batch.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "options.hpp"
 
@@ -74,6 +75,8 @@ void run(const StabilityCommand& command) {
       "coefficients: b0..b14 of the monic characteristic polynomial, b_i in 1/s^i; the verdict is the "
       "eigenvalues'" +
       std::string(report.verdicts_agree ? "" : " (the Routh-Hurwitz verdict DISAGREES)")};
+  if (report.verdict == Verdict::kMarginal)
+    d.notes.push_back("verdict marginal: " + unresolved_verdict_cause(p));
   emit(d, parse_format(command.format));
 }
 

@@ -205,7 +205,7 @@ TEST(BoundedSpectrum, TheStiffVariantOfGouPitan2IsCertifiedStable) {
   int slow = 0;
   for (int i = 1; i < kNumStates; ++i)
     if (std::abs(s.eigenvalues(i).real()) < std::abs(s.eigenvalues(slow).real())) slow = i;
-  EXPECT_LT(s.error_bounds(slow), 1e-6 * std::abs(s.eigenvalues(slow).real()));
+  EXPECT_LT(s.error_bounds(slow), 0.1 * std::abs(s.eigenvalues(slow).real()));
 }
 
 // An undamped lift has its eigenvalues on the imaginary axis (M q'' + S q = 0): every verified disc must

@@ -115,6 +115,9 @@ EigenvalueEnclosure enclose_eigenvalue(const Eigen::Matrix<double, N, N>& A, std
   };
   ComplexMatrix M = newton_matrix();
   Eigen::PartialPivLU<ComplexMatrix> lu(M);
+  // Stops at the extended rounding floor: a step of a few extended ulps, or one that no longer shrinks
+  // (the linear rate u cond(M) makes each useful step far smaller than the one before).
+  double previous_step = std::numeric_limits<double>::infinity();
   for (int k = 0; k < iterations; ++k) {
     residual();
     ComplexVector rd;
@@ -130,7 +133,9 @@ EigenvalueEnclosure enclose_eigenvalue(const Eigen::Matrix<double, N, N>& A, std
       M = newton_matrix();
       lu.compute(M);
     }
-    if (z.cwiseAbs().maxCoeff() <= 1e-3 * uq * std::max(1.0, modulus(to_double(lq)))) break;
+    const double step = z.cwiseAbs().maxCoeff();
+    if (step <= 16.0 * uq * std::max(1.0, modulus(to_double(lq))) || step > 0.25 * previous_step) break;
+    previous_step = step;
   }
 
   // The bounds. |r_i| from the extended residual plus its rounding error (a dot product of N + 1
