@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "commands.hpp"
+#include "liftdyn/shiplift/batch.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "options.hpp"
 
@@ -41,7 +42,7 @@ void run(const StabilityCommand& command) {
         Numbers(report.coefficients.data(), report.coefficients.data() + kPolynomialDegree + 1));
   d.add("b14_determinant_mismatch", "-", report.b14_determinant_mismatch);
   d.add("sign_changes", "", std::int64_t{report.sign_changes});
-  d.add("hurwitz_positive", "", report.hurwitz.all_positive);
+  d.add("hurwitz_positive", "", tri_state(report.hurwitz.positive));
   d.add("verdict", "", enum_name(report.verdict));
   d.add("hurwitz_verdict", "", enum_name(report.hurwitz_verdict));
   d.add("hurwitz_resolved", "", report.hurwitz_resolved);
@@ -74,6 +75,8 @@ void run(const StabilityCommand& command) {
       "coefficients: b0..b14 of the monic characteristic polynomial, b_i in 1/s^i; the verdict is the "
       "eigenvalues'" +
       std::string(report.verdicts_agree ? "" : " (the Routh-Hurwitz verdict DISAGREES)")};
+  if (report.verdict == Verdict::kMarginal)
+    d.notes.push_back("verdict marginal: " + unresolved_verdict_cause(p));
   emit(d, parse_format(command.format));
 }
 
