@@ -243,7 +243,14 @@ const Table* first_table(const Document& document) {
 }
 
 std::string render_csv(const Document& document) {
-  if (const Table* table = first_table(document)) return render_csv_grid(table_grid(*table, true, false));
+  if (const Table* table = first_table(document)) {
+    std::string out = render_csv_grid(table_grid(*table, true, false));
+    for (const Entry& e : document.entries) {
+      if (e.value.kind() == Value::Kind::kTable && &e.value.table() != table && e.value.table().csv_block)
+        out += "\n" + render_csv_grid(table_grid(e.value.table(), true, false));
+    }
+    return out;
+  }
   std::vector<Entry> flat;
   flatten(document.entries, "", flat);
   TextGrid grid;

@@ -100,6 +100,8 @@ struct Table {
   std::vector<Column> columns;
   std::vector<std::vector<Value>> rows;
   bool show_in_table = true;  ///< False: JSON and CSV only (long trajectories and grids).
+  /// True: a table after the first one that CSV prints too, after a blank line, with its own header.
+  bool csv_block = false;
   /// Appends a row; throws std::logic_error unless it has one value per column.
   void add_row(std::vector<Value> row);
 };
@@ -117,7 +119,8 @@ struct Document {
   std::optional<std::string> refused_rows;
 
   void add(std::string name, std::string unit, Value value);
-  /// Adds a table under `name` (JSON array of row objects); the first table is the CSV of the document.
+  /// Adds a table under `name` (JSON array of row objects); the first table is the CSV of the document,
+  /// followed by the tables marked csv_block.
   Table& add_table(std::string name);
 };
 

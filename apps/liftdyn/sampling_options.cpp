@@ -8,6 +8,7 @@
 namespace liftdyn::cli {
 
 UncertaintyProblem SamplingOptions::problem(const LiftTable& lifts, double n_required) const {
+  numerics::require_samples(samples, max_samples);
   const LiftParameters nominal = lifts.find(lift.lift).parameters;
   return make_uncertainty_problem(nominal, read_uncertainty_spec(spec),
                                   parse_uncertainty_criterion(criterion), lift.variant(), samples, seed,
@@ -22,6 +23,10 @@ void add_sampling_options(CLI::App* command, SamplingOptions& options) {
       ->required();
   command->add_option("--samples", options.samples, "number of samples N >= 1")
       ->required()
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
+  command
+      ->add_option("--max-samples", options.max_samples,
+                   "most samples allowed (default 1e10, the sample limit: docs/uncertainty.md)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   command->add_option("--seed", options.seed, "seed of the counter-based generator (0 .. 2^64 - 1)")
       ->required();

@@ -1,12 +1,13 @@
 #pragma once
 /// \file sampling_options.hpp
 /// Options shared by the sampling commands (uncertainty, sobol): the lift, --spec, --samples, --seed,
-/// --criterion, --threads, and the header every output of theirs carries.
+/// --criterion, --max-samples, --threads, and the header every output of theirs carries.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 
+#include "liftdyn/numerics/work_limits.hpp"
 #include "liftdyn/shiplift/uncertainty.hpp"
 #include "options.hpp"
 #include "output.hpp"
@@ -17,10 +18,12 @@ struct SamplingOptions {
   LiftOptions lift;
   std::string spec;
   std::uint64_t samples = 0;
+  std::uint64_t max_samples = numerics::kDefaultMaxSamples;  ///< --max-samples (work_limits.hpp).
   std::uint64_t seed = 0;
   std::string criterion = "static";
   int threads = 0;
-  /// Reads the spec and builds the problem (make_uncertainty_problem()) for the lift in `lifts`.
+  /// Refuses samples above max_samples, reads the spec and builds the problem
+  /// (make_uncertainty_problem()) for the lift in `lifts`.
   UncertaintyProblem problem(const LiftTable& lifts, double n_required) const;
 };
 

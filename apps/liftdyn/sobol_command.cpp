@@ -48,6 +48,11 @@ std::vector<numerics::SobolBlockSums> unflatten(const std::vector<double>& flat,
 
 void print(const SobolCommand& command, const LiftTable& lifts, const UncertaintyProblem& problem,
            const numerics::SobolResult& r) {
+  if (r.rows == 0) {
+    throw CommandFailure(fmt::format("sobol: all {} rows failed: no row has an a_cr at all of its {} points",
+                                     problem.samples, problem.inputs.size() + 2),
+                         kExitNumerical);
+  }
   Document d = sampling_document(command.sampling, lifts, problem);
   d.title = fmt::format("Sobol indices of a_cr of {} (Saltelli 2010, Jansen)", problem.nominal.name);
   d.add("bootstrap", "", std::int64_t{command.bootstrap});
@@ -57,7 +62,7 @@ void print(const SobolCommand& command, const LiftTable& lifts, const Uncertaint
   d.add("model_evaluations", "", std::int64_t(problem.samples * (problem.inputs.size() + 2)));
   d.add("mean", "m", r.ok ? number(r.mean) : Value());
   d.add("variance", "m^2", r.ok ? number(r.variance) : Value());
-  d.add("status", "", r.ok ? "ok" : "no variance: fewer than 2 rows with a value, or a_cr constant");
+  d.add("status", "", r.status);
   Table& table = d.add_table("indices");
   table.columns = {{"parameter", ""},      {"S1", "-"}, {"S1_ci95_lower", "-"},
                    {"S1_ci95_upper", "-"}, {"ST", "-"}, {"ST_ci95_lower", "-"},

@@ -30,8 +30,27 @@ UncertaintyPartial gather_partial(const UncertaintyProblem& problem, int threads
 
 std::string quantile_name(double p) { return fmt::format("q{:02.0f}", 100.0 * p); }
 
+/// "12 of 1000 samples failed (t1 = 0 or t2 = 0: 12; first sample 3: ...); they are excluded from
+/// every estimate", or "" when none failed.
+std::string failure_message(const UncertaintyProblem& problem, const UncertaintySummary& s) {
+  if (s.failed == 0) return "";
+  std::string counts;
+  for (int k = 0; k < kSampleFailureKinds; ++k) {
+    if (s.failures[k] == 0) continue;
+    counts += fmt::format("{}{}: {}", counts.empty() ? "" : "; ", sample_failure_name(SampleFailure(k)),
+                          s.failures[k]);
+  }
+  return fmt::format("{} of {} samples failed ({}; first {}); they are excluded from every estimate",
+                     s.failed, s.samples, counts, describe_sample_failure(problem, s.first_failed));
+}
+
 void print(const UncertaintyCommand& command, const LiftTable& lifts, const UncertaintyProblem& problem,
            const UncertaintySummary& s) {
+  if (s.failed == s.samples) {
+    throw CommandFailure(fmt::format("uncertainty: all {} samples failed: {}", s.samples,
+                                     describe_sample_failure(problem, s.first_failed)),
+                         kExitNumerical);
+  }
   Document d = sampling_document(command.sampling, lifts, problem);
   d.title = fmt::format("Monte Carlo distribution of a_cr of {}", problem.nominal.name);
   d.add("n_required", "-", problem.n_required);
@@ -40,14 +59,27 @@ void print(const UncertaintyCommand& command, const LiftTable& lifts, const Unce
                {"no_crossing", "", std::int64_t(s.no_crossing)},
                {"unstable_at_maximum", "", std::int64_t(s.unstable_at_maximum)},
                {"failed", "", std::int64_t(s.failed)}}});
+  const char* failure_keys[kSampleFailureKinds] = {"t1_or_t2_zero", "a_cr_overflow", "criterion",
+                                                   "model_error"};
+  Group failures;
+  for (int k = 0; k < kSampleFailureKinds; ++k)
+    failures.entries.push_back({failure_keys[k], "", std::int64_t(s.failures[k])});
+  d.add("failures", "", failures);
+  d.add("failure_message", "", failure_message(problem, s));
   d.add("outside_histogram", "", std::int64_t(s.outside_histogram));
-  // One table (the CSV): the statistics, then one `histogram` row per bin (value = bin centre,
-  // [ci95_lower, ci95_upper) = the bin's edges, count = its samples). a_cr values in m, probabilities -.
+  // The statistics (the CSV's first block): a_cr values in m, probabilities -; an interval end that
+  // cannot be given honestly is empty and `status` says why.
   Table& table = d.add_table("statistics");
-  table.columns = {{"statistic", ""},        {"value", "m or -"}, {"ci95_lower", "m or -"},
-                   {"ci95_upper", "m or -"}, {"samples", ""},     {"count", ""}};
+  table.columns = {{"statistic", ""},
+                   {"value", "m or -"},
+                   {"ci95_lower", "m or -"},
+                   {"ci95_upper", "m or -"},
+                   {"samples", ""},
+                   {"count", ""},
+                   {"status", ""}};
   auto row = [&](const std::string& name, const Estimate& e, std::uint64_t n, Value count) {
-    table.add_row({name, number(e.value), number(e.lower), number(e.upper), std::int64_t(n), count});
+    table.add_row(
+        {name, number(e.value), number(e.lower), number(e.upper), std::int64_t(n), count, e.status});
   };
   row("mean_a_cr", s.mean, s.found, nullptr);
   row("sd_a_cr", s.sd, s.found, nullptr);
@@ -55,11 +87,15 @@ void print(const UncertaintyCommand& command, const LiftTable& lifts, const Unce
     row(quantile_name(q.probability) + "_a_cr", q.a_cr, s.found, nullptr);
   row("p_unstable", s.p_unstable, s.decided, std::int64_t(s.unstable_at_a0));
   row("p_below_required", s.p_below_required, s.decided, std::int64_t(s.below_required));
-  for (const HistogramBin& b : s.histogram)
-    table.add_row({"histogram", 0.5 * (b.lower + b.upper), b.lower, b.upper, std::int64_t(s.found),
-                   std::int64_t(b.count)});
-  d.notes = {
-      "P(a0 <= a_cr): the as-built a0 is unstable; P(a0 / a_cr < n_required): the margin falls short."};
+  // The histogram of the found samples: its own table (CSV: a second block after a blank line).
+  Table& histogram = d.add_table("histogram");
+  histogram.csv_block = true;
+  histogram.columns = {{"bin_lower", "m"}, {"bin_upper", "m"}, {"count", ""}};
+  for (const HistogramBin& b : s.histogram) histogram.add_row({b.lower, b.upper, std::int64_t(b.count)});
+  d.notes = {"P(a0 <= a_cr): the as-built a0 is unstable; P(a0 / a_cr < n_required): the margin falls short.",
+             "Intervals 95 %: quantiles from exact order-statistic ranks, probabilities Clopper-Pearson, "
+             "mean and sd "
+             "by the studentized bootstrap (docs/uncertainty.md)."};
   emit(d, parse_format(command.format));
 }
 

@@ -1,5 +1,7 @@
 #include "liftdyn/numerics/sobol.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -18,14 +20,14 @@ struct Indices {
   bool ok = false;
 };
 
-Indices estimate(const SobolBlockSums& s, double reference) {
+Indices estimate(const SobolBlockSums& s, double reference, double resolution) {
   Indices r;
   const double n = s.rows;
   if (n < 2.0) return r;
   const double mean = (s.sum_a + s.sum_b) / (2.0 * n);
   r.variance = (s.sum_a2 + s.sum_b2) / (2.0 * n) - mean * mean;
   r.mean = reference + mean;
-  if (!(r.variance > 0.0)) return r;
+  if (!(r.variance > 0.0) || !(std::sqrt(r.variance) > 10.0 * resolution)) return r;
   r.ok = true;
   for (std::size_t i = 0; i < s.first.size(); ++i) {
     r.first.push_back(s.first[i] / n / r.variance);
@@ -117,11 +119,24 @@ SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSum
   SobolResult result;
   result.rows = static_cast<std::uint64_t>(all.rows);
   result.excluded = static_cast<std::uint64_t>(all.excluded);
-  const Indices point = estimate(all, plan.reference);
+  const Indices point = estimate(all, plan.reference, plan.resolution);
   result.mean = point.mean;
   result.variance = point.variance;
   result.ok = point.ok;
-  if (!point.ok) return result;
+  if (!point.ok) {
+    if (all.rows < 2.0) {
+      result.status = "no variance: fewer than 2 rows with a value";
+    } else if (!(point.variance > 0.0)) {
+      result.status = "no variance: the model value is the same on every row";
+    } else {
+      result.status = fmt::format(
+          "variance not resolved: the sd of f, {:.3g}, is within 10 x the model's "
+          "accuracy {:.3g}",
+          std::sqrt(point.variance), plan.resolution);
+    }
+    return result;
+  }
+  result.status = "ok";
   const auto k = static_cast<std::size_t>(plan.dimensions);
   const auto nb = static_cast<std::uint64_t>(blocks.size());
   // Replicate r draws block floor(u nb) for draw d with u = u(seed, r nb + d, 2k): a stream the
@@ -135,7 +150,7 @@ SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSum
       resample.add(
           blocks[std::min<std::uint64_t>(nb - 1, static_cast<std::uint64_t>(u * static_cast<double>(nb)))]);
     }
-    const Indices e = estimate(resample, plan.reference);
+    const Indices e = estimate(resample, plan.reference, plan.resolution);
     if (!e.ok) continue;
     for (std::size_t i = 0; i < k; ++i) {
       first[i].push_back(e.first[i]);

@@ -25,4 +25,11 @@ void require_simulation_samples(double t_end, double dt) {
   }
 }
 
+void require_samples(std::uint64_t samples, std::uint64_t limit) {
+  if (samples > limit) {
+    throw std::invalid_argument(fmt::format(
+        "samples must be <= {} (the sample limit; --max-samples raises it), got {}", limit, samples));
+  }
+}
+
 }  // namespace liftdyn::numerics

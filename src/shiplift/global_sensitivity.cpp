@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "liftdyn/numerics/parallel_for.hpp"
@@ -16,6 +17,9 @@ numerics::SobolPlan sobol_plan(const UncertaintyProblem& problem, int bootstrap)
   plan.seed = problem.seed;
   plan.bootstrap = bootstrap;
   plan.reference = problem.reference_a_cr;
+  // The criteria's accuracy: the root searches' relative tolerance (1e-13, root_finding.hpp), which
+  // also bounds the closed forms' rounding.
+  plan.resolution = 1e-13 * std::max(1.0, problem.reference_a_cr);
   return plan;
 }
 

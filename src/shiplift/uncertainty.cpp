@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "liftdyn/numerics/binomial.hpp"
 #include "liftdyn/numerics/counter_rng.hpp"
 #include "liftdyn/numerics/parallel_for.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
@@ -14,19 +15,31 @@
 #include "liftdyn/shiplift/static_criterion.hpp"
 
 namespace liftdyn {
+namespace {}  // namespace
+
+const char* sample_failure_name(SampleFailure failure) {
+  switch (failure) {
+    case SampleFailure::kDegenerate:
+      return "t1 = 0 or t2 = 0";
+    case SampleFailure::kNotFinite:
+      return "a_cr^2 overflows";
+    case SampleFailure::kCriterion:
+      return "no critical distance from the criterion";
+    case SampleFailure::kModel:
+      return "model error";
+  }
+  return "?";
+}
+
 namespace {
 
-constexpr double kZ95 = 1.959963984540054;  // Phi^-1(0.975)
-constexpr double kQuantileProbabilities[] = {0.01, 0.05, 0.5, 0.95, 0.99};
-constexpr int kDisplayBins = 40;
-
-}  // namespace
-
-CriterionValue evaluate_criterion(const UncertaintyProblem& problem, const ModelInputs<double>& x) {
+CriterionValue evaluate_or_throw(const UncertaintyProblem& problem, const ModelInputs<double>& x) {
   switch (problem.criterion) {
     case UncertaintyCriterion::kStatic: {
       const StaticCriticalDistance s = static_critical_distance(x);
-      return {s.status, s.a_cr};
+      if (s.status != CriticalStatus::kFailed) return {s.status, s.a_cr};
+      return {s.status, 0.0,
+              x.t1 > 0.0 && x.t2 > 0.0 ? SampleFailure::kNotFinite : SampleFailure::kDegenerate};
     }
     case UncertaintyCriterion::kEigen: {
       CriticalDistanceOptions options;
@@ -42,6 +55,42 @@ CriterionValue evaluate_criterion(const UncertaintyProblem& problem, const Model
   return {};
 }
 
+}  // namespace
+
+CriterionValue evaluate_criterion(const UncertaintyProblem& problem, const ModelInputs<double>& x) {
+  try {
+    return evaluate_or_throw(problem, x);
+  } catch (const std::exception&) {
+    // e.g. a sample so extreme that the matrices overflow: a failed sample, not an abort
+    return {CriticalStatus::kFailed, 0.0, SampleFailure::kModel};
+  }
+}
+
+std::string describe_sample_failure(const UncertaintyProblem& problem, std::uint64_t j) {
+  const ModelInputs<double> x = sample_inputs(problem, j);
+  std::string detail;
+  try {
+    CriticalDistanceOptions options;
+    options.variant = problem.variant;
+    const LiftParameters p = with_model_inputs(problem.nominal, x);
+    switch (problem.criterion) {
+      case UncertaintyCriterion::kStatic:
+        detail = a_cr_static(p, options).message;
+        break;
+      case UncertaintyCriterion::kEigen:
+        detail = a_cr_eigen(p, options).message;
+        break;
+      case UncertaintyCriterion::kEq18:
+        detail = a_cr_eq18_result(p).message;
+        break;
+    }
+  } catch (const std::exception& e) {
+    detail = e.what();
+  }
+  return fmt::format("sample {}: {} ({})", j, sample_failure_name(evaluate_criterion(problem, x).failure),
+                     detail);
+}
+
 namespace {
 
 /// Histogram bin of a_cr: 0 below the range, kHistogramBins + 1 above it.
@@ -53,27 +102,14 @@ std::size_t bin_of(double a_cr, double reference) {
                                    static_cast<std::size_t>((t + 1.0) * 0.5 * kHistogramBins));
 }
 
-/// Lower edge of fine bin b (1-based), b = kHistogramBins + 1 gives the upper end of the range.
-double bin_edge(std::size_t b, double reference) {
-  const double t = 2.0 * static_cast<double>(b - 1) / kHistogramBins - 1.0;
-  return reference * std::pow(kHistogramSpan, t);
-}
-
 void accumulate(const UncertaintyProblem& problem, std::uint64_t j, UncertaintyChunkSums& s,
                 std::vector<std::uint64_t>& histogram) {
   const ModelInputs<double> x = sample_inputs(problem, j);
-  CriterionValue o;
-  try {
-    o = evaluate_criterion(problem, x);
-  } catch (const std::exception&) {
-    o = {};  // e.g. a sample so extreme that the matrices overflow: a failed sample, not an abort
-  }
+  const CriterionValue o = evaluate_criterion(problem, x);
   switch (o.status) {
     case CriticalStatus::kFound: {
       ++s.found;
-      const double d = o.a_cr - problem.reference_a_cr;
-      s.sum += d;
-      s.sum_squares += d * d;
+      s.moments.add(o.a_cr - problem.reference_a_cr);
       ++histogram[bin_of(o.a_cr, problem.reference_a_cr)];
       if (x.a0 <= o.a_cr) ++s.unstable_at_a0;
       if (x.a0 < problem.n_required * o.a_cr) ++s.below_required;
@@ -89,46 +125,18 @@ void accumulate(const UncertaintyProblem& problem, std::uint64_t j, UncertaintyC
       break;
     case CriticalStatus::kFailed:
       ++s.failed;
+      ++s.failures[static_cast<int>(o.failure)];
+      s.first_failed = std::min(s.first_failed, j);
       break;
   }
 }
 
-Estimate wilson(std::uint64_t k, std::uint64_t n) {
-  if (n == 0) return {};
-  const double nn = static_cast<double>(n), p = static_cast<double>(k) / nn, z2 = kZ95 * kZ95;
-  const double centre = (p + z2 / (2.0 * nn)) / (1.0 + z2 / nn);
-  const double half = kZ95 * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn)) / (1.0 + z2 / nn);
-  // At k = 0 (k = n) the interval's lower (upper) end is 0 (1) exactly; rounding would leave 1e-22.
-  return {p, k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
-}
-
-/// a_cr at the (real) rank r in [0, n] of the found samples, log-interpolated inside its fine bin;
-/// empty where r falls into the under- or overflow bin.
-class HistogramQuantiles {
- public:
-  HistogramQuantiles(const std::vector<std::uint64_t>& h, double reference) : h_(h), reference_(reference) {}
-
-  std::optional<double> at_rank(double r) const {
-    double below = 0.0;
-    for (std::size_t b = 0; b < h_.size(); ++b) {
-      const double c = static_cast<double>(h_[b]);
-      if (c > 0.0 && below + c >= r) {
-        if (b == 0 || b == h_.size() - 1) return std::nullopt;
-        const double f = std::clamp((r - below) / c, 0.0, 1.0);
-        const double lo = bin_edge(b, reference_), hi = bin_edge(b + 1, reference_);
-        return lo * std::pow(hi / lo, f);
-      }
-      below += c;
-    }
-    return std::nullopt;
-  }
-
- private:
-  const std::vector<std::uint64_t>& h_;
-  double reference_;
-};
-
 }  // namespace
+
+double histogram_bin_edge(std::size_t b, double reference) {
+  const double t = 2.0 * static_cast<double>(b - 1) / kHistogramBins - 1.0;
+  return reference * std::pow(kHistogramSpan, t);
+}
 
 const char* uncertainty_criterion_name(UncertaintyCriterion criterion) {
   switch (criterion) {
@@ -196,7 +204,17 @@ ModelInputs<double> sample_inputs(const UncertaintyProblem& problem, std::uint64
 }
 
 std::uint64_t uncertainty_chunk_count(const UncertaintyProblem& problem) {
-  return (problem.samples + kUncertaintyChunkSize - 1) / kUncertaintyChunkSize;
+  return std::min(problem.samples, kMaxUncertaintyChunks);
+}
+
+std::pair<std::uint64_t, std::uint64_t> uncertainty_chunk_samples(const UncertaintyProblem& problem,
+                                                                  std::uint64_t c) {
+  const std::uint64_t chunks = uncertainty_chunk_count(problem);
+  // c N / C without overflow for N up to 2^64 / 4096.
+  auto start = [&](std::uint64_t i) {
+    return (problem.samples / chunks) * i + (problem.samples % chunks) * i / chunks;
+  };
+  return {start(c), start(c + 1)};
 }
 
 void UncertaintyPartial::merge(const UncertaintyPartial& next) {
@@ -225,8 +243,7 @@ UncertaintyPartial run_uncertainty_chunks(const UncertaintyProblem& problem, std
     const std::size_t begin = count * w / static_cast<std::size_t>(workers);
     const std::size_t stop = count * (w + 1) / static_cast<std::size_t>(workers);
     for (std::size_t c = begin; c < stop; ++c) {
-      const std::uint64_t j0 = (first + c) * kUncertaintyChunkSize;
-      const std::uint64_t j1 = std::min(problem.samples, j0 + kUncertaintyChunkSize);
+      const auto [j0, j1] = uncertainty_chunk_samples(problem, first + c);
       for (std::uint64_t j = j0; j < j1; ++j) accumulate(problem, j, partial.chunks[c], histograms[w]);
     }
   });
@@ -235,73 +252,6 @@ UncertaintyPartial run_uncertainty_chunks(const UncertaintyProblem& problem, std
     for (std::size_t b = 0; b < h.size(); ++b) partial.histogram[b] += h[b];
   }
   return partial;
-}
-
-UncertaintySummary summarize_uncertainty(const UncertaintyProblem& problem, const UncertaintyPartial& all) {
-  if (all.first_chunk != 0 || all.chunks.size() != uncertainty_chunk_count(problem)) {
-    throw std::invalid_argument("summarize_uncertainty: not every chunk is present");
-  }
-  UncertaintySummary s;
-  s.samples = problem.samples;
-  double sum = 0.0, sum_squares = 0.0;
-  for (const UncertaintyChunkSums& c : all.chunks) {
-    s.found += c.found;
-    s.no_crossing += c.no_crossing;
-    s.unstable_at_maximum += c.unstable_at_maximum;
-    s.failed += c.failed;
-    s.unstable_at_a0 += c.unstable_at_a0;
-    s.below_required += c.below_required;
-    sum += c.sum;
-    sum_squares += c.sum_squares;
-  }
-  s.decided = s.samples - s.failed;
-  s.p_unstable = wilson(s.unstable_at_a0, s.decided);
-  s.p_below_required = wilson(s.below_required, s.decided);
-  const double n = static_cast<double>(s.found);
-  if (s.found >= 1) {
-    const double mean = problem.reference_a_cr + sum / n;
-    s.mean.value = mean;
-  }
-  if (s.found >= 2) {
-    const double sd = std::sqrt(std::max(0.0, (sum_squares - sum * sum / n) / (n - 1.0)));
-    const double half = kZ95 * sd / std::sqrt(n);
-    s.mean.lower = *s.mean.value - half;
-    s.mean.upper = *s.mean.value + half;
-    const double relative = kZ95 / std::sqrt(2.0 * (n - 1.0));  // large-sample interval of sd
-    s.sd = {sd, sd * std::max(0.0, 1.0 - relative), sd * (1.0 + relative)};
-  }
-  const HistogramQuantiles q(all.histogram, problem.reference_a_cr);
-  for (const double p : kQuantileProbabilities) {
-    QuantileEstimate e;
-    e.probability = p;
-    if (s.found >= 1) {
-      const double spread = kZ95 * std::sqrt(n * p * (1.0 - p));
-      e.a_cr = {q.at_rank(p * n), q.at_rank(std::max(0.0, p * n - spread)),
-                q.at_rank(std::min(n, p * n + spread))};
-    }
-    s.quantiles.push_back(e);
-  }
-  const auto lo = s.found >= 1 ? q.at_rank(0.005 * n) : std::nullopt;
-  const auto hi = s.found >= 1 ? q.at_rank(0.995 * n) : std::nullopt;
-  if (lo && hi && *hi > *lo) {
-    for (int d = 0; d < kDisplayBins; ++d) {
-      s.histogram.push_back(
-          {*lo + (*hi - *lo) * d / kDisplayBins, *lo + (*hi - *lo) * (d + 1) / kDisplayBins, 0});
-    }
-    std::uint64_t inside = 0;
-    for (std::size_t b = 1; b <= static_cast<std::size_t>(kHistogramBins); ++b) {
-      if (all.histogram[b] == 0) continue;
-      const double centre =
-          std::sqrt(bin_edge(b, problem.reference_a_cr) * bin_edge(b + 1, problem.reference_a_cr));
-      const double t = (centre - *lo) / (*hi - *lo) * kDisplayBins;
-      if (t >= 0.0 && t < kDisplayBins) {
-        s.histogram[static_cast<std::size_t>(t)].count += all.histogram[b];
-        inside += all.histogram[b];
-      }
-    }
-    s.outside_histogram = s.found - inside;
-  }
-  return s;
 }
 
 }  // namespace liftdyn

@@ -42,5 +42,19 @@ TEST(WorkLimits, SimulationSamplesAreCountedInDouble) {
             std::string::npos);
 }
 
+TEST(WorkLimits, SamplesAboveTheLimitAreRefusedWithTheirCountAndTheWayToRaiseIt) {
+  EXPECT_NO_THROW(require_samples(kDefaultMaxSamples, kDefaultMaxSamples));
+  EXPECT_NO_THROW(require_samples(2 * kDefaultMaxSamples, 2 * kDefaultMaxSamples));
+  std::string e;
+  try {
+    require_samples(1'000'000'000'000, kDefaultMaxSamples);
+  } catch (const std::invalid_argument& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("samples must be <= 10000000000"), std::string::npos) << e;
+  EXPECT_NE(e.find("--max-samples"), std::string::npos) << e;
+  EXPECT_NE(e.find("got 1000000000000"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace liftdyn::numerics

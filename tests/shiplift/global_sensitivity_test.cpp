@@ -30,5 +30,21 @@ TEST(GlobalSensitivity, InputsTheCriticalDistanceIgnoresHaveZeroIndicesAndBlocks
   EXPECT_THROW(run_sobol_blocks(problem, plan, 0, 1000, 1), std::invalid_argument);
 }
 
+TEST(GlobalSensitivity, ARoundingLevelVarianceIsNotResolvedAndGivesNoIndices) {
+  // R over two parts in 1e14: a_cr moves by about 2e-16 of itself, below the criteria's accuracy
+  // (1e-13 relative): the indices would be rounding noise, so there are none and the status says why.
+  const double r = test::goupitan().R;
+  const UncertaintyProblem problem = make_uncertainty_problem(
+      test::goupitan(), {{model_input_index("R"), numerics::Distribution::uniform(r, r * (1.0 + 2e-14))}},
+      UncertaintyCriterion::kStatic, ModelVariant::kEq12, 500, 5, 1.0);
+  const numerics::SobolPlan plan = sobol_plan(problem, 100);
+  const numerics::SobolResult result = numerics::sobol_indices(
+      plan, run_sobol_blocks(problem, plan, 0, numerics::sobol_block_count(plan.samples), 1));
+  EXPECT_GT(result.variance, 0.0);  // rounding gives some spread
+  EXPECT_FALSE(result.ok);
+  EXPECT_TRUE(result.first.empty());
+  EXPECT_NE(result.status.find("variance not resolved"), std::string::npos) << result.status;
+}
+
 }  // namespace
 }  // namespace liftdyn

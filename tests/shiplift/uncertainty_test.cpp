@@ -68,20 +68,67 @@ TEST(Uncertainty, BitIdenticalForAnyThreadsAndChunkRanges) {
       {model_input_index("K"), numerics::Distribution::lognormal(3e7, 0.1)},
       {model_input_index("C"), numerics::Distribution::normal(1.5e9, 1.5e8)},
       {model_input_index("t1"), numerics::Distribution::triangular(1.0, 2.0, 3.0)}};
-  const UncertaintyProblem problem = problem_with(inputs, 5 * kUncertaintyChunkSize + 123);
+  const UncertaintyProblem problem = problem_with(inputs, 5 * kMaxUncertaintyChunks + 123);
+  ASSERT_EQ(uncertainty_chunk_count(problem), kMaxUncertaintyChunks);
   const UncertaintySummary one = run_all(problem, 1);
-  UncertaintyPartial split = run_uncertainty_chunks(problem, 0, 2, 2);
-  split.merge(run_uncertainty_chunks(problem, 2, 3, 1));
-  split.merge(run_uncertainty_chunks(problem, 3, 6, 3));
+  UncertaintyPartial split = run_uncertainty_chunks(problem, 0, 1000, 2);
+  split.merge(run_uncertainty_chunks(problem, 1000, 1001, 1));
+  split.merge(run_uncertainty_chunks(problem, 1001, kMaxUncertaintyChunks, 3));
   const UncertaintySummary other = summarize_uncertainty(problem, split);
   EXPECT_EQ(*one.mean.value, *other.mean.value);
   EXPECT_EQ(*one.sd.value, *other.sd.value);
+  EXPECT_EQ(*one.sd.upper, *other.sd.upper);  // the bootstrap too
+  EXPECT_EQ(*one.mean.lower, *other.mean.lower);
   EXPECT_EQ(*one.quantiles[1].a_cr.value, *other.quantiles[1].a_cr.value);
+  EXPECT_EQ(*one.quantiles[1].a_cr.upper, *other.quantiles[1].a_cr.upper);
+  // The chunks tile the samples: [c N / C, (c + 1) N / C).
+  EXPECT_EQ(uncertainty_chunk_samples(problem, 0).first, 0u);
+  EXPECT_EQ(uncertainty_chunk_samples(problem, kMaxUncertaintyChunks - 1).second, problem.samples);
+  EXPECT_EQ(uncertainty_chunk_samples(problem, 7).second, uncertainty_chunk_samples(problem, 8).first);
   EXPECT_EQ(one.below_required, other.below_required);
   // A sample's inputs depend on (seed, index) only.
   EXPECT_EQ(sample_inputs(problem, 77).K, sample_inputs(problem, 77).K);
   EXPECT_NE(sample_inputs(problem, 77).K, sample_inputs(problem, 78).K);
   EXPECT_THROW(split.merge(run_uncertainty_chunks(problem, 0, 1, 1)), std::invalid_argument);
+}
+
+TEST(Uncertainty, QuantileEndsWithoutARankAreEmptyAndSaySoNeverClamped) {
+  // 200 samples: X_(1) exceeds the 1 % quantile with probability 0.99^200 = 0.13 > 0.025, so no order
+  // statistic is a 97.5 % lower bound for it (and none an upper bound for the 99 % quantile).
+  const UncertaintySummary s = run_all(
+      problem_with({{model_input_index("Cs"), numerics::Distribution::uniform(4.0e9, 5.5e9)}}, 200), 1);
+  const Estimate& q01 = s.quantiles.front().a_cr;
+  const Estimate& q99 = s.quantiles.back().a_cr;
+  ASSERT_TRUE(q01.value && q01.upper && q99.value && q99.lower);
+  EXPECT_FALSE(q01.lower);
+  EXPECT_FALSE(q99.upper);
+  EXPECT_NE(q01.status.find("too few samples for the lower end (needs 368 found)"), std::string::npos)
+      << q01.status;
+  EXPECT_NE(q99.status.find("too few samples for the upper end (needs 368 found)"), std::string::npos)
+      << q99.status;
+  // The median's ends are X_(86) and X_(115) rounded out to their bins: they bracket the point value.
+  const Estimate& q50 = s.quantiles[2].a_cr;
+  EXPECT_EQ(q50.status, "ok");
+  EXPECT_LT(*q50.lower, *q50.value);
+  EXPECT_GT(*q50.upper, *q50.value);
+}
+
+TEST(Uncertainty, FailedSamplesAreCountedByReasonWithTheFirstOneDescribed) {
+  // A nominal lift with t2 = 0 and only K uncertain: every sample fails with the same reason.
+  LiftParameters nominal = test::goupitan();
+  nominal.t2 = 0.0;
+  const UncertaintyProblem problem = make_uncertainty_problem(
+      nominal, {{model_input_index("K"), numerics::Distribution::lognormal(3e7, 0.05)}},
+      UncertaintyCriterion::kStatic, ModelVariant::kEq12, 50, 3, 1.0);
+  const UncertaintySummary s = run_all(problem, 2);
+  EXPECT_EQ(s.failed, 50u);
+  EXPECT_EQ(s.failures[static_cast<int>(SampleFailure::kDegenerate)], 50u);
+  EXPECT_EQ(s.first_failed, 0u);
+  EXPECT_EQ(s.decided, 0u);
+  EXPECT_FALSE(s.mean.value);
+  EXPECT_EQ(s.mean.status, "no sample has an a_cr");
+  const std::string why = describe_sample_failure(problem, s.first_failed);
+  EXPECT_NE(why.find("sample 0: t1 = 0 or t2 = 0"), std::string::npos) << why;
 }
 
 TEST(Uncertainty, RejectsBadProblems) {

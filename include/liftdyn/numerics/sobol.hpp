@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace liftdyn::numerics {
@@ -29,6 +30,9 @@ struct SobolPlan {
   std::uint64_t seed = 0;
   int bootstrap = 1000;    ///< Bootstrap replicates, >= 10.
   double reference = 0.0;  ///< Subtracted from f before summing (e.g. f at the nominal point).
+  /// Absolute accuracy of f: a standard deviation of f below 10 x resolution is rounding or solver
+  /// noise, not variance of the model, and gives no indices.
+  double resolution = 0.0;
 };
 
 /// Blocks of a plan with N rows: min(N, 256); block b holds rows [b N / B, (b + 1) N / B).
@@ -55,7 +59,8 @@ struct SobolResult {
   std::vector<SobolIndex> first, total;  ///< One per dimension.
   double mean = 0.0, variance = 0.0;     ///< Of f over the rows of A and B.
   std::uint64_t rows = 0, excluded = 0;  ///< Rows used and rows without a value.
-  bool ok = false;                       ///< False when fewer than 2 rows remain or V = 0.
+  bool ok = false;                       ///< False when fewer than 2 rows remain or V is not resolved.
+  std::string status;                    ///< "ok", or why there are no indices.
 };
 
 /// The indices from every block's sums, in block order (blocks.size() == sobol_block_count(N)).

@@ -14,7 +14,7 @@
 namespace liftdyn {
 
 /// The Sobol plan of a problem: N = problem.samples, k = number of inputs, the problem's seed,
-/// reference = a_cr of the nominal lift.
+/// reference = a_cr of the nominal lift, resolution = 1e-13 of it (the criteria's relative accuracy).
 numerics::SobolPlan sobol_plan(const UncertaintyProblem& problem, int bootstrap);
 
 /// Blocks [first, end) of the plan on `threads` threads (0 = all cores), in block order.

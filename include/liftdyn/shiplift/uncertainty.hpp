@@ -5,18 +5,25 @@
 /// distribution_k.sample(u(seed, j, k)), u from the counter-based generator (counter_rng.hpp): a pure
 /// function of (seed, j), so results never depend on threads, ranks or batch sizes.
 ///
-/// Work is split into chunks of kUncertaintyChunkSize consecutive samples. Each chunk's sums are
-/// accumulated in sample order and the chunks are combined in chunk order; the quantiles come from a
-/// fixed log-spaced histogram of integer counts. So the summary is bit-identical however the chunks
-/// are spread over threads and processes (run_uncertainty_chunks() computes any range of chunks,
-/// merge() joins them).
+/// Work is split into min(N, kMaxUncertaintyChunks) chunks of consecutive samples, fixed by N alone.
+/// Each chunk's sums are accumulated in sample order and the chunks are combined in chunk order; the
+/// quantiles come from a fixed log-spaced histogram of integer counts. So the summary is bit-identical
+/// however the chunks are spread over threads and processes (run_uncertainty_chunks() computes any
+/// range of chunks, merge() joins them), and memory does not grow with N.
+///
+/// Intervals (95 %; docs/uncertainty.md): quantiles from exact binomial order-statistic ranks
+/// (binomial.hpp), each end rounded outward to its histogram bin; probabilities Clopper-Pearson; mean
+/// and sd by the studentized bootstrap over the chunks (moment_bootstrap.hpp). An interval that
+/// cannot be given is empty and its status says why.
 
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "liftdyn/numerics/distributions.hpp"
+#include "liftdyn/numerics/moment_bootstrap.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
@@ -59,35 +66,60 @@ UncertaintyProblem make_uncertainty_problem(const LiftParameters& nominal, std::
                                             UncertaintyCriterion criterion, ModelVariant variant,
                                             std::uint64_t samples, std::uint64_t seed, double n_required);
 
-/// The chosen criterion's a_cr for inputs x (static: the closed form, no message built).
+/// Why a sample has no outcome (kFailed).
+enum class SampleFailure {
+  kDegenerate,  ///< t1 = 0 or t2 = 0: det S = 0 for every a (static criterion).
+  kNotFinite,   ///< a_cr^2 beyond the range of double (static criterion).
+  kCriterion,   ///< The eigen search or Eq. (18) gave no critical distance.
+  kModel,       ///< The model could not be evaluated (e.g. its matrices overflow).
+};
+inline constexpr int kSampleFailureKinds = 4;
+/// "t1 = 0 or t2 = 0", "a_cr^2 overflows", "no critical distance from the criterion", "model error".
+const char* sample_failure_name(SampleFailure failure);
+
+/// The chosen criterion's a_cr for inputs x (static: the closed form, no message built); exceptions
+/// of the model become kFailed with failure kModel.
 struct CriterionValue {
   CriticalStatus status = CriticalStatus::kFailed;
-  double a_cr = 0.0;  ///< [m] when status == kFound.
+  double a_cr = 0.0;                                  ///< [m] when status == kFound.
+  SampleFailure failure = SampleFailure::kCriterion;  ///< When status == kFailed.
 };
 CriterionValue evaluate_criterion(const UncertaintyProblem& problem, const ModelInputs<double>& x);
+
+/// One line on why sample j failed (its failure name and the criterion's or the model's message).
+std::string describe_sample_failure(const UncertaintyProblem& problem, std::uint64_t j);
 
 /// The inputs of sample j.
 ModelInputs<double> sample_inputs(const UncertaintyProblem& problem, std::uint64_t j);
 
-/// Samples per chunk (fixed: the chunking must not depend on threads or ranks).
-inline constexpr std::uint64_t kUncertaintyChunkSize = 1u << 16;
-/// Number of chunks of a problem, ceil(N / kUncertaintyChunkSize).
+/// Most chunks of a problem (fixed: the chunking must not depend on threads or ranks). They are also
+/// the blocks of the bootstrap of mean and sd.
+inline constexpr std::uint64_t kMaxUncertaintyChunks = 4096;
+/// Number of chunks of a problem, min(N, kMaxUncertaintyChunks).
 std::uint64_t uncertainty_chunk_count(const UncertaintyProblem& problem);
+/// Samples [c N / C, (c + 1) N / C) of chunk c, C = uncertainty_chunk_count().
+std::pair<std::uint64_t, std::uint64_t> uncertainty_chunk_samples(const UncertaintyProblem& problem,
+                                                                  std::uint64_t c);
 
 /// Sums of one chunk. Sample outcomes: found (a_cr exists), no_crossing (stable on the whole range:
 /// counted as stable at a0, margin infinite), unstable_at_maximum (unstable on the whole range:
 /// unstable at a0), failed (excluded from every estimate).
 struct UncertaintyChunkSums {
   std::uint64_t found = 0, no_crossing = 0, unstable_at_maximum = 0, failed = 0;
-  std::uint64_t unstable_at_a0 = 0;     ///< a0 <= a_cr (or unstable everywhere).
-  std::uint64_t below_required = 0;     ///< a0 / a_cr < n_required (or unstable everywhere).
-  double sum = 0.0, sum_squares = 0.0;  ///< Of a_cr - reference_a_cr over found samples [m, m^2].
+  std::uint64_t unstable_at_a0 = 0;                  ///< a0 <= a_cr (or unstable everywhere).
+  std::uint64_t below_required = 0;                  ///< a0 / a_cr < n_required (or unstable everywhere).
+  std::uint64_t failures[kSampleFailureKinds] = {};  ///< Failed samples by SampleFailure.
+  std::uint64_t first_failed = UINT64_MAX;           ///< Index of the chunk's first failed sample.
+  numerics::MomentSums moments;                      ///< Of a_cr - reference_a_cr over found samples [m].
 };
 
 /// Log-spaced bins of a_cr over [reference / kHistogramSpan, reference * kHistogramSpan], plus an
 /// underflow bin (index 0) and an overflow bin (last): relative bin width ln(span^2) / bins = 4.2e-5.
 inline constexpr int kHistogramBins = 1 << 16;
 inline constexpr double kHistogramSpan = 4.0;
+/// Lower edge of fine bin b in 1..kHistogramBins + 1 (b = kHistogramBins + 1: the range's upper end)
+/// [m]: reference * span^(2 (b - 1) / bins - 1).
+double histogram_bin_edge(std::size_t b, double reference);
 
 /// The results of a range of chunks.
 struct UncertaintyPartial {
@@ -102,14 +134,16 @@ struct UncertaintyPartial {
 UncertaintyPartial run_uncertainty_chunks(const UncertaintyProblem& problem, std::uint64_t first,
                                           std::uint64_t end, int threads);
 
-/// An estimate with its 95 % confidence interval; empty where it cannot be computed.
+/// An estimate with its 95 % confidence interval; an end that cannot be given honestly is empty and
+/// `status` says why ("ok" otherwise).
 struct Estimate {
   std::optional<double> value, lower, upper;
+  std::string status = "ok";
 };
 
 struct QuantileEstimate {
   double probability = 0.0;  ///< e.g. 0.05
-  Estimate a_cr;             ///< [m]; interval from the order statistics (binomial), 95 %
+  Estimate a_cr;             ///< [m]; ends from the exact order-statistic ranks, each a 97.5 % bound
 };
 
 struct HistogramBin {
@@ -119,12 +153,14 @@ struct HistogramBin {
 
 struct UncertaintySummary {
   std::uint64_t samples = 0, found = 0, no_crossing = 0, unstable_at_maximum = 0, failed = 0;
-  Estimate mean, sd;                        ///< Of a_cr over found samples [m]; normal-theory intervals.
+  std::uint64_t failures[kSampleFailureKinds] = {};  ///< failed by SampleFailure.
+  std::uint64_t first_failed = UINT64_MAX;           ///< Lowest index of a failed sample.
+  Estimate mean, sd;                        ///< Of a_cr over found samples [m]; studentized bootstrap.
   std::vector<QuantileEstimate> quantiles;  ///< 1, 5, 50, 95, 99 %.
   std::uint64_t unstable_at_a0 = 0, below_required = 0;
   std::uint64_t decided = 0;            ///< samples - failed: the count behind both probabilities.
-  Estimate p_unstable;                  ///< P(a0 <= a_cr), Wilson score interval.
-  Estimate p_below_required;            ///< P(a0 / a_cr < n_required), Wilson score interval.
+  Estimate p_unstable;                  ///< P(a0 <= a_cr), Clopper-Pearson interval.
+  Estimate p_below_required;            ///< P(a0 / a_cr < n_required), Clopper-Pearson interval.
   std::vector<HistogramBin> histogram;  ///< 40 bins from the 0.5 % to the 99.5 % quantile.
   std::uint64_t outside_histogram = 0;  ///< Found samples outside those 40 bins.
 };
