@@ -37,7 +37,8 @@ COLUMNS = {
     "crane_fig[34]_*.csv": ["t", "psi", "psi_dot", "v", "u"],
     "crane_robustness.csv": ["length_error", "adaptive", "digital", "optimal", "zv", "zvd", "ei"],
     "sensitivity_goupitan2.csv": ["parameter", "elasticity_static", "elasticity_eq18", "d_sigma"],
-    "uncertainty_goupitan2.csv": ["statistic", "value", "ci95_lower", "ci95_upper", "count"],
+    "uncertainty_goupitan2.csv": ["statistic", "value", "ci95_lower", "ci95_upper", "count", "status"],
+    "uncertainty_histogram_goupitan2.csv": ["bin_lower", "bin_upper", "count"],
     "sobol_goupitan2.csv": ["parameter", "S1", "S1_ci95_lower", "ST", "ST_ci95_upper"],
 }
 # Key paths and, where the values themselves do not give it, the scale of the absolute term: the

@@ -109,8 +109,12 @@ done
 SPEC=data/uncertainty_example.csv
 N_REQUIRED=1.9
 "${LIFTDYN}" sensitivity --lift GouPitan2 --format csv >"${DATA}/sensitivity_goupitan2.csv"
+# The CSV has two blocks (statistics, then the histogram after a blank line): one file each.
 "${LIFTDYN}" uncertainty --lift GouPitan2 --spec "${SPEC}" --samples 1000000 --seed 1 --n-required "${N_REQUIRED}" \
-  --format csv >"${DATA}/uncertainty_goupitan2.csv"
+  --format csv >"${DATA}/uncertainty_goupitan2.both"
+awk -v stats="${DATA}/uncertainty_goupitan2.csv" -v bins="${DATA}/uncertainty_histogram_goupitan2.csv" \
+  '/^$/ { second = 1; next } { print > (second ? bins : stats) }' "${DATA}/uncertainty_goupitan2.both"
+rm "${DATA}/uncertainty_goupitan2.both"
 "${LIFTDYN}" sobol --lift GouPitan2 --spec "${SPEC}" --samples 100000 --seed 1 --format csv >"${DATA}/sobol_goupitan2.csv"
 
 [[ ${DATA_ONLY} == 1 ]] && exit 0

@@ -43,12 +43,11 @@ def tornado(data, out):
 
 
 def histogram(data, out, a0, n_required):
-    r = rows(f"{data}/uncertainty_goupitan2.csv")
-    bins = [x for x in r if x["statistic"] == "histogram"]
-    stats = {x["statistic"]: x for x in r}
+    stats = {x["statistic"]: x for x in rows(f"{data}/uncertainty_goupitan2.csv")}
+    bins = rows(f"{data}/uncertainty_histogram_goupitan2.csv")
     fig, ax = plt.subplots(figsize=(6.4, 3.8))
     for b in bins:
-        lo, hi, c = number(b["ci95_lower"]), number(b["ci95_upper"]), int(b["count"])
+        lo, hi, c = number(b["bin_lower"]), number(b["bin_upper"]), int(b["count"])
         ax.bar(lo, c, width=hi - lo, align="edge", color="tab:blue", edgecolor="white", lw=0.3)
     ax.axvline(a0 / n_required, color="tab:red", ls="--",
                label=f"a0 / n_required = {a0 / n_required:.2f} m: a_cr above it misses n = {n_required}")
