@@ -72,11 +72,10 @@ def samples_above(liftdyn, spec, seed, samples, a0, x):
 def histogram(data, out, a0, n_required, liftdyn, spec, seed):
     """The 40 bins `uncertainty` prints span its 0.5 % and 99.5 % quantiles; the samples beyond them are
     drawn as two hatched overflow bins with their exact counts."""
-    r = rows(f"{data}/uncertainty_goupitan2.csv")
-    bins = [x for x in r if x["statistic"] == "histogram"]
-    stats = {x["statistic"]: x for x in r}
+    stats = {x["statistic"]: x for x in rows(f"{data}/uncertainty_goupitan2.csv")}
+    bins = rows(f"{data}/uncertainty_histogram_goupitan2.csv")
     samples = int(stats["mean_a_cr"]["samples"])
-    lo, hi = number(bins[0]["ci95_lower"]), number(bins[-1]["ci95_upper"])
+    lo, hi = number(bins[0]["bin_lower"]), number(bins[-1]["bin_upper"])
     width = (hi - lo) / len(bins)
     above_lo, median_lo = samples_above(liftdyn, spec, seed, samples, a0, lo)
     above_hi, median_hi = samples_above(liftdyn, spec, seed, samples, a0, hi)
@@ -87,7 +86,7 @@ def histogram(data, out, a0, n_required, liftdyn, spec, seed):
     below, above = samples - above_lo, above_hi
     fig, ax = plt.subplots(figsize=(7.2, 4.8))
     for b in bins:
-        ax.bar(number(b["ci95_lower"]), int(b["count"]), width=width, align="edge", color="tab:blue",
+        ax.bar(number(b["bin_lower"]), int(b["count"]), width=width, align="edge", color="tab:blue",
                edgecolor="white", lw=0.3)
     # The overflow bins stand one bin apart from the histogram: they hold every sample beyond its range,
     # wherever it lies, so their place on the a_cr axis means nothing.
