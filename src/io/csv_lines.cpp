@@ -3,8 +3,48 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 namespace liftdyn::detail {
+
+namespace {
+
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
+/// [+-]digits[.digits][(e|E)[+-]digits], at least one mantissa digit.
+bool is_decimal_number(std::string_view s) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t start = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    return i - start;
+  };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == s.size();
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+}  // namespace
+
+void throw_lift_data_error(const std::string& message) { throw LiftDataError(message); }
 
 std::string_view trim(std::string_view s) {
   const auto begin = s.find_first_not_of(" \t");
@@ -13,14 +53,23 @@ std::string_view trim(std::string_view s) {
   return s.substr(begin, end - begin + 1);
 }
 
-LineReader::LineReader(std::istream& in, const std::string& label, const LiftReadLimits& limits)
-    : in_(in), label_(label), limits_(limits), block_(1 << 16) {}
+bool is_blank_or_comment(std::string_view line) {
+  const std::string_view content = trim(line);
+  return content.empty() || content[0] == '#';
+}
+
+LineReader::LineReader(std::istream& in, const std::string& label, const LiftReadLimits& limits,
+                       ReadFailure fail)
+    : in_(in), label_(label), limits_(limits), fail_(fail), block_(1 << 16) {}
 
 bool LineReader::next(std::string& line) {
   line.clear();
   bool any = false;
   for (;;) {
-    if (pos_ == end_ && !refill()) return any;
+    if (pos_ == end_ && !refill()) {
+      if (!any) return false;
+      break;
+    }
     if (skip_lf_) {
       skip_lf_ = false;
       if (block_[pos_] == '\n' && ++pos_ == end_) continue;
@@ -34,39 +83,39 @@ bool LineReader::next(std::string& line) {
     if (eol != stop) {
       skip_lf_ = *eol == '\r';
       ++pos_;
-      ++line_number_;
-      return true;
+      break;
     }
   }
+  if (++line_number_ == 1 &&
+      std::string_view(line).substr(0, kUtf8ByteOrderMark.size()) == kUtf8ByteOrderMark)
+    line.erase(0, kUtf8ByteOrderMark.size());
+  return true;
 }
 
 bool LineReader::refill() {
   if (!in_) return false;
   in_.read(block_.data(), static_cast<std::streamsize>(block_.size()));
-  if (in_.bad()) throw LiftDataError(fmt::format("{}: read error", label_));
+  if (in_.bad()) fail_(fmt::format("{}: read error", label_));
   pos_ = 0;
   end_ = static_cast<std::size_t>(in_.gcount());
   total_ += end_;
   if (total_ > limits_.file_bytes) {
-    throw LiftDataError(
-        fmt::format("{}: the file is larger than the limit of {} bytes", label_, limits_.file_bytes));
+    fail_(fmt::format("{}: the file is larger than the limit of {} bytes", label_, limits_.file_bytes));
   }
   return end_ > 0;
 }
 
 void LineReader::append(std::string& line, const char* begin, const char* end) const {
   if (line.size() + static_cast<std::size_t>(end - begin) > limits_.line_bytes) {
-    throw LiftDataError(fmt::format("{}:{}: the line is longer than the limit of {} bytes", label_,
-                                    line_number_ + 1, limits_.line_bytes));
+    fail_(fmt::format("{}:{}: the line is longer than the limit of {} bytes", label_, line_number_ + 1,
+                      limits_.line_bytes));
   }
   line.append(begin, end);
 }
 
 void split_csv(std::string_view line, const std::string& label, int line_number,
-               std::vector<std::string>& fields) {
-  auto fail = [&](const char* problem) {
-    throw LiftDataError(fmt::format("{}:{}: {}", label, line_number, problem));
-  };
+               std::vector<std::string>& fields, ReadFailure fail_with) {
+  auto fail = [&](const char* problem) { fail_with(fmt::format("{}:{}: {}", label, line_number, problem)); };
   std::size_t count = 0;
   auto next_field = [&]() -> std::string& {
     if (count == fields.size()) fields.emplace_back();
@@ -107,6 +156,31 @@ void split_csv(std::string_view line, const std::string& label, int line_number,
     ++i;  // the comma
   }
   fields.resize(count);
+}
+
+std::optional<std::string> decimal_number_problem(const std::string& text, double& value) {
+  if (text.empty()) return std::string("empty cell, a number is required");
+  const std::string shown = escape_for_message(text);
+  if (!is_decimal_number(text)) {
+    const std::string l = lower(text);
+    const std::string_view unsigned_part = std::string_view(l).substr(l[0] == '-' || l[0] == '+');
+    if (unsigned_part.rfind("0x", 0) == 0)
+      return fmt::format("'{}' is a hexadecimal number; write it in decimal", shown);
+    if (unsigned_part == "inf" || unsigned_part == "infinity" || unsigned_part == "nan")
+      return fmt::format("'{}' is not a finite number", shown);
+    return fmt::format("cannot parse '{}' as a number", shown);
+  }
+  const char* begin = text.data() + (text[0] == '+');
+  const auto [end, ec] = std::from_chars(begin, text.data() + text.size(), value);
+  if (ec == std::errc::result_out_of_range) {
+    // Over the largest double, or nonzero but under the smallest subnormal (it would read as 0).
+    if (std::isinf(std::strtod(text.c_str(), nullptr)))
+      return fmt::format("'{}' is not a finite number (the largest double is 1.797e308)", shown);
+    return fmt::format("'{}' is below the smallest positive double (4.9e-324) and would read as 0", shown);
+  }
+  if (ec != std::errc() || end != text.data() + text.size())
+    return fmt::format("cannot parse '{}' as a number", shown);
+  return std::nullopt;
 }
 
 }  // namespace liftdyn::detail

@@ -1,7 +1,9 @@
 #pragma once
-// Internal: the line and field splitting of the lifts reader (io/lift_data.hpp), linear in the input.
+// Internal: what the file readers share (the lifts file, the uncertainty spec, the length profile): the
+// line reader with its limits, the CSV field splitting and the one number grammar, linear in the input.
 
 #include <istream>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,15 +12,26 @@
 
 namespace liftdyn::detail {
 
+/// Throws the reader's own error type (LiftDataError, UncertaintySpecError, ...) with `message`; never
+/// returns.
+using ReadFailure = void (*)(const std::string& message);
+
+/// The lifts reader's failure: throws LiftDataError.
+[[noreturn]] void throw_lift_data_error(const std::string& message);
+
 /// `s` without leading and trailing blanks (space, tab).
 std::string_view trim(std::string_view s);
 
-/// Splits a stream into lines ended by LF, CRLF or a lone CR (any mix), reading it in blocks, and
-/// throws LiftDataError for a line over limits.line_bytes or a stream over limits.file_bytes before
-/// storing the excess, or for a read error.
+/// True for a line without content (blanks only) or a `#` comment line.
+bool is_blank_or_comment(std::string_view line);
+
+/// Splits a stream into lines ended by LF, CRLF or a lone CR (any mix), reading it in blocks; removes a
+/// UTF-8 byte-order mark before the first line; calls `fail` for a line over limits.line_bytes or a
+/// stream over limits.file_bytes before storing the excess, or for a read error.
 class LineReader {
  public:
-  LineReader(std::istream& in, const std::string& label, const LiftReadLimits& limits);
+  LineReader(std::istream& in, const std::string& label, const LiftReadLimits& limits,
+             ReadFailure fail = throw_lift_data_error);
   /// The next line (terminator removed) into `line`; false at the end of the stream.
   bool next(std::string& line);
 
@@ -28,7 +41,8 @@ class LineReader {
 
   std::istream& in_;
   const std::string& label_;
-  const LiftReadLimits& limits_;
+  const LiftReadLimits limits_;
+  const ReadFailure fail_;
   std::vector<char> block_;
   std::size_t pos_ = 0, end_ = 0, total_ = 0;
   bool skip_lf_ = false;  ///< The last line ended in CR: a LF right after it belongs to it.
@@ -37,8 +51,15 @@ class LineReader {
 
 /// Splits one CSV line into `fields` (reusing their storage). A field may be double-quoted ("" inside
 /// quotes is a quote, blanks around the quotes are ignored); unquoted fields are trimmed. `label` and
-/// `line_number` prefix the LiftDataError for an unterminated quote or a stray quote ("FILE:LINE: ").
+/// `line_number` prefix the message of `fail` for an unterminated quote or a stray quote
+/// ("FILE:LINE: ").
 void split_csv(std::string_view line, const std::string& label, int line_number,
-               std::vector<std::string>& fields);
+               std::vector<std::string>& fields, ReadFailure fail = throw_lift_data_error);
+
+/// The number grammar of every reader: [+-]digits[.digits][(e|E)[+-]digits] with at least one mantissa
+/// digit (also ".5" and "5."), finite, subnormal values included. Hexadecimal floats, inf, nan, values
+/// beyond the largest double and nonzero values below the smallest subnormal are refused. Stores the
+/// number in `value` and returns nothing, or returns what is wrong with `text` (the text escaped).
+std::optional<std::string> decimal_number_problem(const std::string& text, double& value);
 
 }  // namespace liftdyn::detail

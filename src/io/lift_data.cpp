@@ -5,9 +5,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <charconv>
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +12,6 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "internal/csv_fields.hpp"
 #include "io/csv_lines.hpp"
 
 namespace liftdyn {
@@ -26,34 +22,10 @@ extern const char* const kBundledLiftsCsv;
 namespace {
 
 const std::vector<std::string> kOptionalColumns = {"H", "B", "d", "N", "E"};
-constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
-}
-
-/// [+-]digits[.digits][(e|E)[+-]digits], at least one mantissa digit: the only number syntax accepted.
-bool is_decimal_number(std::string_view s) {
-  std::size_t i = 0;
-  auto digits = [&] {
-    const std::size_t start = i;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
-    return i - start;
-  };
-  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-  std::size_t mantissa = digits();
-  if (i < s.size() && s[i] == '.') {
-    ++i;
-    mantissa += digits();
-  }
-  if (mantissa == 0) return false;
-  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    if (digits() == 0) return false;
-  }
-  return i == s.size();
 }
 
 class RowParser {
@@ -68,31 +40,8 @@ class RowParser {
   }
 
   double number(std::size_t column) const {
-    const std::string& text = fields_[column];
-    if (text.empty()) fail(column, "empty cell, a number is required");
-    auto shown = [&text] { return escape_for_message(text); };  // for messages only
-    if (!is_decimal_number(text)) {
-      const std::string l = lower(text);
-      const std::string_view unsigned_part = std::string_view(l).substr(l[0] == '-' || l[0] == '+');
-      if (unsigned_part.rfind("0x", 0) == 0)
-        fail(column, fmt::format("'{}' is a hexadecimal number; write it in decimal", shown()));
-      if (unsigned_part == "inf" || unsigned_part == "infinity" || unsigned_part == "nan")
-        fail(column, fmt::format("'{}' is not a finite number", shown()));
-      fail(column, fmt::format("cannot parse '{}' as a number", shown()));
-    }
-    const char* begin = text.data() + (text[0] == '+');
     double value = 0.0;
-    const auto [end, ec] = std::from_chars(begin, text.data() + text.size(), value);
-    if (ec == std::errc::result_out_of_range) {
-      // Over the largest double, or nonzero but under the smallest subnormal (it would read as 0).
-      if (std::isinf(std::strtod(text.c_str(), nullptr))) {
-        fail(column, fmt::format("'{}' is not a finite number (the largest double is 1.797e308)", shown()));
-      }
-      fail(column,
-           fmt::format("'{}' is below the smallest positive double (4.9e-324) and would read as 0", shown()));
-    }
-    if (ec != std::errc() || end != text.data() + text.size())
-      fail(column, fmt::format("cannot parse '{}' as a number", shown()));
+    if (const auto problem = detail::decimal_number_problem(fields_[column], value)) fail(column, *problem);
     return value;
   }
 
@@ -202,13 +151,8 @@ LiftTable parse_lift_table(std::istream& in, const std::string& file_label, cons
   int line_number = 0;
   while (reader.next(line)) {
     ++line_number;
-    std::string_view content(line);
-    if (line_number == 1 && content.substr(0, kUtf8ByteOrderMark.size()) == kUtf8ByteOrderMark) {
-      content.remove_prefix(kUtf8ByteOrderMark.size());
-    }
-    const std::string_view trimmed = detail::trim(content);
-    if (trimmed.empty() || trimmed[0] == '#') continue;
-    detail::split_csv(content, file_label, line_number, fields);
+    if (detail::is_blank_or_comment(line)) continue;
+    detail::split_csv(line, file_label, line_number, fields);
     if (header.empty()) {
       header = fields;
       plan = plan_columns(header, fmt::format("{}:{}", file_label, line_number));

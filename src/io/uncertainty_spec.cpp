@@ -9,13 +9,17 @@
 #include <limits>
 #include <optional>
 
-#include "internal/csv_fields.hpp"
+#include "io/csv_lines.hpp"
+#include "liftdyn/io/lift_data.hpp"
+#include "liftdyn/shiplift/model_inputs.hpp"
 
 namespace liftdyn {
 namespace {
 
 const std::vector<std::string> kColumns = {"parameter", "distribution", "p1", "p2", "p3", "lower", "upper"};
 enum Column : std::size_t { kParameter, kDistribution, kP1, kP2, kP3, kLower, kUpper };
+
+void throw_spec_error(const std::string& message) { throw UncertaintySpecError(message); }
 
 class SpecRow {
  public:
@@ -29,7 +33,7 @@ class SpecRow {
   const std::string& text(std::size_t column) const { return fields_[column]; }
   double number(std::size_t column) const {
     double value = 0.0;
-    if (const auto problem = detail::parse_number(fields_[column], value)) fail(column, *problem);
+    if (const auto problem = detail::decimal_number_problem(fields_[column], value)) fail(column, *problem);
     return value;
   }
   std::optional<double> optional_number(std::size_t column) const {
@@ -69,9 +73,23 @@ numerics::Distribution distribution_of(const SpecRow& row) {
     const double low = row.number(kP1), mode = row.number(kP2), high = row.number(kP3);
     return build(kP2, [&] { return numerics::Distribution::triangular(low, mode, high); });
   }
-  row.fail(
-      kDistribution,
-      fmt::format("unknown distribution '{}' (expected normal, lognormal, uniform or triangular)", kind));
+  row.fail(kDistribution,
+           fmt::format("unknown distribution '{}' (expected normal, lognormal, uniform or triangular)",
+                       escape_for_message(kind)));
+}
+
+/// Refuses a distribution with no probability where its input is valid (> 0, or >= 0 for t1, t2,
+/// gamma1..3: the truncation make_uncertainty_problem() applies), naming the row.
+void check_valid_range(const SpecRow& row, const UncertainInput& input) {
+  const bool may_be_zero = model_input_may_be_zero(input.input);
+  try {
+    (void)input.distribution.truncated(may_be_zero ? 0.0 : std::numeric_limits<double>::min(),
+                                       std::numeric_limits<double>::infinity());
+  } catch (const std::invalid_argument&) {
+    row.fail(kDistribution,
+             fmt::format("{} has no probability where {} is valid ({} 0)", input.distribution.describe(),
+                         model_input_name(input.input), may_be_zero ? ">=" : ">"));
+  }
 }
 
 }  // namespace
@@ -80,13 +98,15 @@ std::vector<UncertainInput> parse_uncertainty_spec(std::istream& in, const std::
   std::vector<UncertainInput> inputs;
   std::vector<int> lines;
   bool have_header = false;
+  detail::LineReader reader(in, file_label, {kMaxSpecLineBytes, kMaxSpecFileBytes}, throw_spec_error);
   std::string line;
+  std::vector<std::string> fields;
   int line_number = 0;
-  while (std::getline(in, line)) {
+  while (reader.next(line)) {
     ++line_number;
     if (detail::is_blank_or_comment(line)) continue;
     const std::string where = fmt::format("{}:{}", file_label, line_number);
-    const auto fields = detail::split_csv<UncertaintySpecError>(line, where);
+    detail::split_csv(line, file_label, line_number, fields, throw_spec_error);
     if (!have_header) {
       if (fields != kColumns) {
         throw UncertaintySpecError(
@@ -103,8 +123,8 @@ std::vector<UncertainInput> parse_uncertainty_spec(std::istream& in, const std::
     UncertainInput input{model_input_index(row.text(kParameter).c_str()),
                          numerics::Distribution::uniform(0, 1)};
     if (input.input < 0) {
-      row.fail(kParameter,
-               fmt::format("'{}' is not a numeric column of the lifts file", row.text(kParameter)));
+      row.fail(kParameter, fmt::format("'{}' is not a numeric column of the lifts file",
+                                       escape_for_message(row.text(kParameter))));
     }
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       if (inputs[i].input == input.input) {
@@ -112,6 +132,7 @@ std::vector<UncertainInput> parse_uncertainty_spec(std::istream& in, const std::
       }
     }
     input.distribution = distribution_of(row);
+    check_valid_range(row, input);
     const auto lower = row.optional_number(kLower), upper = row.optional_number(kUpper);
     if (lower || upper) {
       const double lo = lower.value_or(-std::numeric_limits<double>::infinity());
@@ -133,14 +154,16 @@ std::vector<UncertainInput> parse_uncertainty_spec(std::istream& in, const std::
 }
 
 std::vector<UncertainInput> read_uncertainty_spec(const std::string& path) {
+  if (path.empty()) throw UncertaintySpecError("the spec file name is empty");
+  const std::string shown = escape_for_message(path);
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    throw UncertaintySpecError(fmt::format("{}: cannot open spec file (it is a directory)", path));
+    throw UncertaintySpecError(fmt::format("{}: cannot open spec file (it is a directory)", shown));
   }
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw UncertaintySpecError(fmt::format("{}: cannot open spec file ({})", path, std::strerror(errno)));
-  return parse_uncertainty_spec(in, path);
+    throw UncertaintySpecError(fmt::format("{}: cannot open spec file ({})", shown, std::strerror(errno)));
+  return parse_uncertainty_spec(in, shown);
 }
 
 }  // namespace liftdyn

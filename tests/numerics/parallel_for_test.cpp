@@ -2,8 +2,12 @@
 #include "liftdyn/numerics/parallel_for.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdlib>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -15,8 +19,7 @@ namespace {
 TEST(ParallelFor, EveryIndexOnceWhateverTheThreadCount) {
   for (const int threads : {1, 2, 3, 7, 64}) {
     std::vector<int> hits(1000, 0);
-    parallel_for(hits.size(), resolve_threads(threads, hits.size(), "test"),
-                 [&](std::size_t i) { ++hits[i]; });
+    parallel_for(hits.size(), threads, [&](std::size_t i) { ++hits[i]; });
     for (int h : hits) ASSERT_EQ(h, 1) << threads << " threads";
   }
 }
@@ -44,11 +47,46 @@ TEST(ParallelFor, ExceptionOfTheLowestBlockIsRethrown) {
   }
 }
 
-TEST(ResolveThreads, ZeroMeansAllCoresAndCountBounds) {
-  EXPECT_GE(resolve_threads(0, 1000, "test"), 1);
-  EXPECT_EQ(resolve_threads(8, 3, "test"), 3);
+TEST(ResolveThreads, ZeroMeansAllCoresAndCoresAndCountBound) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_EQ(resolve_threads(0, 1000, "test"), std::min(cores, 1000));
+  EXPECT_EQ(resolve_threads(8, 3, "test"), std::min(cores, 3));
   EXPECT_EQ(resolve_threads(8, 0, "test"), 1);
+  EXPECT_EQ(resolve_threads(3000, 1'000'000, "test"), cores);  // no more threads than cores
+  EXPECT_EQ(resolve_threads(1, 1000, "test"), 1);
   EXPECT_THROW(resolve_threads(-1, 10, "test"), std::invalid_argument);
+}
+
+/// The process's address space in use [bytes] (/proc/self/statm: pages).
+std::size_t address_space_in_use() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0;
+  statm >> pages;
+  return pages * 4096;
+}
+
+// A thread the system cannot start (here: an address-space limit with room for a few stacks, not for
+// 199) is an error naming the thread, not std::terminate; no block has run.
+TEST(ParallelForDeathTest, AThreadThatCannotStartIsAnError) {
+  EXPECT_EXIT(
+      {
+        rlimit limit{};
+        getrlimit(RLIMIT_AS, &limit);
+        limit.rlim_cur = address_space_in_use() + (std::size_t{64} << 20);
+        setrlimit(RLIMIT_AS, &limit);
+        std::atomic<int> ran{0};
+        try {
+          parallel_for(200, 200, [&](std::size_t) { ++ran; });
+        } catch (const std::runtime_error& e) {
+          const std::string what = e.what();
+          std::exit(what.rfind("cannot start thread ", 0) == 0 &&
+                            what.find(" of 200 (") != std::string::npos && ran == 0
+                        ? 0
+                        : 1);
+        }
+        std::exit(2);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace

@@ -4,35 +4,39 @@
 /// [0, count) is split into `threads` contiguous blocks of (almost) equal size; block k runs on its
 /// own std::thread and writes only the results of its own indices, so the output does not depend on
 /// the number of threads or on scheduling. Exceptions are rethrown after every block has joined: the
-/// one of the lowest block, so the error a caller sees does not depend on timing either.
+/// one of the lowest block, so the error a caller sees does not depend on timing either. A thread the
+/// system cannot start (address space or process limits) is an error, not an abort: the threads already
+/// started are joined and std::runtime_error says how many started.
 
 #include <algorithm>
 #include <cstddef>
 #include <exception>
 #include <functional>
+#include <future>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
 namespace liftdyn::numerics {
 
-/// Threads to use for `count` items: `requested` (0 means std::thread::hardware_concurrency()),
-/// at least 1 and at most count. Throws std::invalid_argument for requested < 0.
+/// Threads to use for `count` items: what is useful of `requested` (0 means all cores), at least 1 and
+/// at most the hardware's thread count (std::thread::hardware_concurrency(), 1 when unknown) and count;
+/// more would only add stacks, not speed. Throws std::invalid_argument for requested < 0.
 inline int resolve_threads(int requested, std::size_t count, const char* caller) {
   if (requested < 0) {
     throw std::invalid_argument(std::string(caller) + ": threads must be >= 0 (0 = all cores), got " +
                                 std::to_string(requested));
   }
-  int threads =
-      requested == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : requested;
-  threads = static_cast<int>(
-      std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(1, count)));
-  return threads;
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t wanted = requested == 0 ? cores : std::min(cores, static_cast<std::size_t>(requested));
+  return static_cast<int>(std::min(wanted, std::max<std::size_t>(1, count)));
 }
 
 /// Calls body(i) for every i in [0, count), block k = [k count / threads, (k + 1) count / threads) on
-/// thread k (the calling thread runs block 0).
+/// thread k (the calling thread runs block 0). Throws std::runtime_error, after joining the threads
+/// already started and before any block runs, when a thread cannot be started.
 template <class Body>
 void parallel_for(std::size_t count, int threads, const Body& body) {
   auto run_block = [&](int k, std::exception_ptr& error) {
@@ -47,8 +51,23 @@ void parallel_for(std::size_t count, int threads, const Body& body) {
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
   std::vector<std::thread> workers;
   workers.reserve(static_cast<std::size_t>(threads));
-  for (int k = 1; k < threads; ++k)
-    workers.emplace_back(run_block, k, std::ref(errors[static_cast<std::size_t>(k)]));
+  // The workers wait for `start`, so a failed start leaves no block half done.
+  std::promise<bool> start;
+  const std::shared_future<bool> started = start.get_future().share();
+  auto run_when_started = [&](int k, std::exception_ptr& error) {
+    if (started.get()) run_block(k, error);
+  };
+  for (int k = 1; k < threads; ++k) {
+    try {
+      workers.emplace_back(run_when_started, k, std::ref(errors[static_cast<std::size_t>(k)]));
+    } catch (const std::system_error& e) {
+      start.set_value(false);
+      for (auto& worker : workers) worker.join();
+      throw std::runtime_error("cannot start thread " + std::to_string(k + 1) + " of " +
+                               std::to_string(threads) + " (" + e.what() + "); use fewer threads");
+    }
+  }
+  start.set_value(true);
   run_block(0, errors[0]);
   for (auto& worker : workers) worker.join();
   for (const auto& error : errors) {
