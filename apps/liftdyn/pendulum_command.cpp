@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -208,34 +209,67 @@ void run_robustness(const StudyCommand& c) {
   emit(d, parse_format(c.options.format));
 }
 
+/// A numerical failure (exit 3) rather than a refused request (PlanStatus).
+bool is_numerical_failure(const MethodPlan& p) {
+  return p.manoeuvre && (p.manoeuvre->status == PlanStatus::kIllConditioned ||
+                         p.manoeuvre->status == PlanStatus::kNotConverged);
+}
+
+/// Every method's row with its status and message: a method that is refused or fails leaves the
+/// others' rows (exit 3 after the table when one failed numerically; an error when none is usable).
 void run_compare(const StudyCommand& c) {
-  const std::optional<SwayModel> model = sway_model(c.options);
-  const std::vector<Manoeuvre> plans = plan_all(c, model, true);
-  const TrolleyData& trolley = c.options.trolley;
-  Document d = pendulum_document(
-      fmt::format("every method side by side, L = {} m, V = {} m/s", c.options.L, c.options.V));
+  const ManoeuvreOptions& o = c.options;
+  const std::optional<SwayModel> model = sway_model(o);
+  if (o.T) check_rope(o, model, *o.T);  // before the optimal plans integrate that rope
+  std::vector<MethodPlan> plans =
+      plan_each_method(make_request(o, model, parse_enum<crane::Task>(c.task), Method::kOptimal), true, true);
+  for (MethodPlan& p : plans) {
+    if (!p.usable()) continue;
+    try {
+      check_rope(o, model, p.manoeuvre->T);
+    } catch (const std::invalid_argument& e) {
+      p.problem = e.what();
+    }
+  }
+  const auto usable =
+      std::find_if(plans.begin(), plans.end(), [](const MethodPlan& p) { return p.usable(); });
+  if (usable == plans.end())
+    throw CommandFailure(plans.front().problem,
+                         is_numerical_failure(plans.front()) ? kExitNumerical : kExitUsage);
+  const TrolleyData& trolley = o.trolley;
+  Document d = pendulum_document(fmt::format("every method side by side, L = {} m, V = {} m/s", o.L, o.V));
   d.add("task", "", c.task);
-  d.add("L", "m", c.options.L);
-  d.add("V", "m/s", c.options.V);
+  d.add("L", "m", o.L);
+  d.add("V", "m/s", o.V);
   Table& table = d.add_table("methods");
   table.columns = {{"method", ""}, {"T", "s"},     {"u_peak", "m/s^2"},         {"psi_max", "rad"},
                    {"cost", "-"},  {"F_max", "N"}, {"residual_minus10", "rad"}, {"residual_plus10", "rad"}};
   if (model) table.columns.push_back({"residual_model", "rad"});
-  for (const Manoeuvre& m : plans) {
-    const ManoeuvreSummary s = summarize(m, trolley);
-    check_finite(s, m.request);
-    std::vector<Value> row{enum_name(m.request.method),
-                           s.T,
-                           s.u_peak,
-                           s.psi_max,
-                           s.cost,
-                           s.F_max,
-                           number(residual_sway(m, -0.1)),
-                           number(residual_sway(m, 0.1))};
-    if (model) row.push_back(number(model_response(m, *model).residual));
+  table.columns.push_back({"status", ""});
+  table.columns.push_back({"message", ""});
+  for (const MethodPlan& p : plans) {
+    std::vector<Value> row{enum_name(p.request.method)};
+    if (p.usable()) {
+      const Manoeuvre& m = *p.manoeuvre;
+      const ManoeuvreSummary s = summarize(m, trolley);
+      check_finite(s, m.request);
+      row.insert(row.end(), {s.T, s.u_peak, s.psi_max, s.cost, s.F_max, number(residual_sway(m, -0.1)),
+                             number(residual_sway(m, 0.1))});
+      if (model) row.push_back(number(model_response(m, *model).residual));
+      row.insert(row.end(), {"ok", ""});
+    } else {
+      // The optimal rows keep their T (the two paper times tell them apart); the others choose theirs.
+      row.push_back(p.request.method == Method::kOptimal ? number(p.request.T) : Value());
+      row.insert(row.end(), table.columns.size() - 4, nullptr);
+      const bool refused = !p.manoeuvre || p.manoeuvre->status == PlanStatus::kPlanned;  // or the rope check
+      row.push_back(refused ? "refused" : enum_name(p.manoeuvre->status));
+      row.push_back(p.problem);
+      if (is_numerical_failure(p) && !d.numerical_failure)
+        d.numerical_failure = fmt::format("{}: {}", enum_name(p.request.method), p.problem);
+    }
     table.add_row(std::move(row));
   }
-  emit(d, parse_format(c.options.format));
+  emit(d, parse_format(o.format));
 }
 
 void add_study_options(CLI::App* sub, StudyCommand& c) {

@@ -8,6 +8,7 @@
 #include "liftdyn/crane/model_response.hpp"
 #include "liftdyn/crane/time_optimal.hpp"
 #include "liftdyn/io/length_profile_file.hpp"
+#include "liftdyn/io/lift_data.hpp"
 #include "output.hpp"
 
 namespace liftdyn::cli {
@@ -53,27 +54,34 @@ SwayModel make_sway_model(const SwayModelOptions& o, double L) {
       throw std::invalid_argument(
           fmt::format("--hoist-speed must be a finite speed of at most 100 m/s, got {}", *o.hoist_speed));
     model.length = LengthProfile::constant_speed(L, *o.hoist_speed);
-  } else if (!o.length_profile.empty()) {
-    model.length = read_length_profile(o.length_profile);
+  } else if (o.length_profile) {
+    if (o.length_profile->empty()) throw std::invalid_argument("--length-profile: the file name is empty");
+    model.length = read_length_profile(*o.length_profile);
   }
   return model;
 }
 
 void check_rope_length(const SwayModelOptions& o, const SwayModel& model, double T) {
+  if (!model.length.covers(T)) {
+    throw std::invalid_argument(fmt::format(
+        "--length-profile {} covers t = {} .. {} s, not the whole manoeuvre t = 0 .. {} s (a profile is not "
+        "extrapolated)",
+        escape_for_message(*o.length_profile), model.length.first_time(), model.length.last_time(), T));
+  }
   const double L_min = model.length.min_length(T);
   if (L_min > 0.0) return;
   if (o.hoist_speed)
     throw std::invalid_argument(fmt::format("--hoist-speed {} m/s shortens the rope to {} m within T = {} s",
                                             *o.hoist_speed, L_min, T));
   throw std::invalid_argument(fmt::format("--length-profile {}: the rope length reaches {} m within T = {} s",
-                                          o.length_profile, L_min, T));
+                                          escape_for_message(*o.length_profile), L_min, T));
 }
 
 Group model_response_group(const SwayModelOptions& o, const SwayModel& model, const Manoeuvre& m) {
   const ModelResponse r = model_response(m, model);
   return {{{"nonlinear", "", o.nonlinear},
            {"hoist_speed", "m/s", number(o.hoist_speed)},
-           {"length_profile", "", o.length_profile.empty() ? Value() : Value(o.length_profile)},
+           {"length_profile", "", o.length_profile ? Value(*o.length_profile) : Value()},
            {"L_end", "m", model.length.length(m.T)},
            {"status", "", enum_name(r.status)},
            {"residual", "rad", r.residual},

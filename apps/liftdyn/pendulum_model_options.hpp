@@ -33,10 +33,10 @@ void add_trolley_options(CLI::App* sub, TrolleyOptions& options);
 struct SwayModelOptions {
   bool nonlinear = false;
   std::optional<double> hoist_speed;
-  std::string length_profile;
+  std::optional<std::string> length_profile;  ///< Given: the path (an empty one is refused).
 
   /// True when any of the three flags is given.
-  bool any() const { return nonlinear || hoist_speed || !length_profile.empty(); }
+  bool any() const { return nonlinear || hoist_speed || length_profile; }
 };
 
 void add_sway_model_options(CLI::App* sub, SwayModelOptions& options);
@@ -46,7 +46,8 @@ void add_sway_model_options(CLI::App* sub, SwayModelOptions& options);
 crane::SwayModel make_sway_model(const SwayModelOptions& options, double L);
 
 /// Throws std::invalid_argument naming the flags when the rope length reaches 0 within the
-/// manoeuvre's duration T [s].
+/// manoeuvre's duration T [s], or when a --length-profile does not cover [0, T] (it is not
+/// extrapolated).
 void check_rope_length(const SwayModelOptions& options, const crane::SwayModel& model, double T);
 
 /// The model and the response of `m` on it (the `sway_model` group of the pendulum documents).

@@ -71,6 +71,8 @@ double LengthProfile::min_length(double T) const {
   return m;
 }
 
+bool LengthProfile::covers(double T) const { return t_.empty() || (t_.front() <= 0.0 && t_.back() >= T); }
+
 bool LengthProfile::is_constant() const {
   if (t_.empty()) return speed_ == 0.0;
   return std::all_of(L_.begin(), L_.end(), [&](double L) { return L == L_.front(); });

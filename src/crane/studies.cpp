@@ -26,17 +26,23 @@ std::vector<ConstantsRow> integration_constants_table(double T_factor, Task task
   return rows;
 }
 
-std::vector<Manoeuvre> plan_every_method(const ManoeuvreRequest& request, bool with_table2_time,
+std::vector<MethodPlan> plan_each_method(const ManoeuvreRequest& request, bool with_table2_time,
                                          bool with_time_optimal) {
   ManoeuvreRequest r = request;
   const bool default_time = !r.T;
   if (default_time) r.T = kTable1TimeFactor * r.pendulum.period();
-  std::vector<Manoeuvre> plans;
+  std::vector<MethodPlan> plans;
   auto plan = [&](Method method) {
     r.method = method;
     r.model = method == Method::kOptimal ? request.model : std::nullopt;
-    plans.push_back(plan_manoeuvre(r));
-    require_planned(plans.back());
+    MethodPlan p{r, std::nullopt, ""};
+    try {
+      p.manoeuvre = plan_manoeuvre(r);
+      require_planned(*p.manoeuvre);
+    } catch (const std::invalid_argument& e) {
+      p.problem = e.what();
+    }
+    plans.push_back(std::move(p));
   };
   for (const Method method : kAllMethods) plan(method);
   if (default_time && with_table2_time) {
@@ -44,6 +50,16 @@ std::vector<Manoeuvre> plan_every_method(const ManoeuvreRequest& request, bool w
     plan(Method::kOptimal);
   }
   if (with_time_optimal && request.u_max) plan(Method::kTimeOptimal);
+  return plans;
+}
+
+std::vector<Manoeuvre> plan_every_method(const ManoeuvreRequest& request, bool with_table2_time,
+                                         bool with_time_optimal) {
+  std::vector<Manoeuvre> plans;
+  for (MethodPlan& p : plan_each_method(request, with_table2_time, with_time_optimal)) {
+    if (!p.usable()) throw std::invalid_argument(p.problem);
+    plans.push_back(std::move(*p.manoeuvre));
+  }
   return plans;
 }
 

@@ -64,10 +64,58 @@ TEST(PendulumCli, StudiesHaveTheirColumns) {
   const CliResult compare = run_cli("pendulum compare --L 7 --V 1.05 --format csv");
   ASSERT_EQ(compare.exit_code, 0) << compare.err;
   EXPECT_EQ(test::split_lines(compare.out).at(0),
-            "method,T,u_peak,psi_max,cost,F_max,residual_minus10,residual_plus10");
+            "method,T,u_peak,psi_max,cost,F_max,residual_minus10,residual_plus10,status,message");
   EXPECT_EQ(test::split_lines(compare.out).size(), 8u);  // six methods, optimal also at the digital T
   const CliResult given_T = run_cli("pendulum compare --L 7 --V 1.05 --T 4 --format csv");
   EXPECT_EQ(test::split_lines(given_T.out).size(), 7u);
+}
+
+// One method that cannot meet the request gets its row with a status and message; the others keep theirs.
+TEST(PendulumCli, CompareGivesEveryMethodItsRow) {
+  // The default T = 3.98 s is below the 4.39 s the bound needs: the optimal plan at T is infeasible.
+  const CliResult r = run_cli("pendulum compare --L 7 --V 1.05 --u-max 0.3 --format csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> rows = test::split_lines(r.out);
+  ASSERT_EQ(rows.size(), 9u);  // six methods, optimal at the digital T, time-optimal
+  EXPECT_EQ(rows[1].rfind("adaptive,", 0), 0u);
+  EXPECT_NE(rows[1].find(",ok,"), std::string::npos);
+  EXPECT_EQ(rows[7].rfind("optimal,3.98", 0), 0u) << rows[7];
+  EXPECT_NE(rows[7].find(",infeasible,\"u_max = 0.3 m/s^2 cannot be met in T = 3.98"), std::string::npos)
+      << rows[7];
+  EXPECT_NE(rows[7].find("shortest feasible T for that bound is 4.38679 s"), std::string::npos);
+  EXPECT_EQ(rows[8].rfind("time-optimal,4.38678", 0), 0u) << rows[8];
+  // The optimal plan at T = 1e12 s is ill-conditioned, a numerical failure: every row, then exit 3.
+  const CliResult long_T = run_cli("pendulum compare --L 6 --V 1.05 --T 1e12 --format json");
+  EXPECT_EQ(long_T.exit_code, 3) << long_T.err;
+  const auto methods = nlohmann::json::parse(long_T.out).at("methods");
+  ASSERT_EQ(methods.size(), 6u);
+  EXPECT_EQ(methods[0].at("status"), "ok");
+  EXPECT_EQ(methods[2].at("status"), "ill-conditioned");
+  EXPECT_TRUE(methods[2].at("u_peak").is_null());
+  EXPECT_NE(long_T.err.find(
+                "optimal: the optimal boundary-value problem overflows for L = 6 m and T = 1000000000000 s"),
+            std::string::npos)
+      << long_T.err;
+}
+
+// A profile is not extrapolated: one that does not cover [0, T] is refused, as is an empty path.
+TEST(PendulumCli, LengthProfileMustCoverTheManoeuvre) {
+  const std::string late = test::write_temp_file("t,L\n100,7\n200,6\n");
+  const std::string brief = test::write_temp_file("t,L\n0,7\n0.1,6.9\n");
+  const std::string whole = test::write_temp_file("t,L\n0,7\n20,6\n");
+  for (const auto& [args, text] : std::vector<std::pair<std::string, std::string>>{
+           {"pendulum brake --method adaptive --L 7 --V 1.05 --length-profile " + late,
+            "covers t = 100 .. 200 s"},
+           {"pendulum compare --L 7 --V 1.05 --length-profile " + brief, "covers t = 0 .. 0.1 s"},
+           {"pendulum brake --method adaptive --L 7 --V 1.05 --length-profile ''",
+            "--length-profile: the file name is empty"}}) {
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_TRUE(r.out.empty()) << args;
+    EXPECT_NE(r.err.find(text), std::string::npos) << args << ": " << r.err;
+  }
+  EXPECT_EQ(run_cli("pendulum brake --method adaptive --L 7 --V 1.05 --length-profile " + whole).exit_code,
+            0);
 }
 
 TEST(PendulumCli, BadInputIsOneLineOnStderrAndNothingOnStdout) {
@@ -82,10 +130,9 @@ TEST(PendulumCli, BadInputIsOneLineOnStderrAndNothingOnStdout) {
        "u_max = 0.05 m/s^2 cannot be met in T = 5 s"},
       // Issue 10 item 6: these differed between Release and Debug (an SVD of a non-finite matrix).
       {"pendulum brake --method optimal --L 1e-300 --V 1.05 --T 5 --format json", "L = 1e-300 m"},
-      {"pendulum compare --L 6 --V 1.05 --T 1e12", "L = 6 m and T = 1000000000000 s"},
       {"pendulum brake --method optimal --L 6 --V 1.05 --T 1e4 --format json", "L = 6 m and T = 10000 s"},
       {"pendulum brake --method optimal --L 6 --V 1.05 --T 1e12 --format json", "T = 1000000000000 s"},
-      {"pendulum compare --L 6 --V 1.05 --T 1e4 --format json", "T = 10000 s"},
+      {"pendulum compare --L 0 --V 1.05", "L must be"},
       {"pendulum brake --method optimal --L 6 --V 1.05 --T 300 --format json", "T = 300 s is too long"},
       {"pendulum brake --method adaptive --L 6 --V 1e300 --format json", "--V 1e+300 m/s is out of range"},
       {"pendulum brake --method adaptive --L 1e-300 --V 1 --format json", "--L 1e-300 m"},

@@ -31,6 +31,19 @@ TEST(LengthProfile, TableInterpolatesAndHolds) {
   EXPECT_DOUBLE_EQ(p.min_length(1.0), 6.0);
 }
 
+TEST(LengthProfile, CoversOnlyTheTableSpan) {
+  const LengthProfile late = LengthProfile::table({100.0, 200.0}, {7.0, 6.0});
+  EXPECT_FALSE(late.covers(5.0));  // starts after t = 0
+  EXPECT_DOUBLE_EQ(late.first_time(), 100.0);
+  EXPECT_DOUBLE_EQ(late.last_time(), 200.0);
+  const LengthProfile short_one = LengthProfile::table({0.0, 0.1}, {7.0, 6.0});
+  EXPECT_TRUE(short_one.covers(0.1));
+  EXPECT_FALSE(short_one.covers(0.10000001));  // ends before T
+  EXPECT_TRUE(LengthProfile::table({-1.0, 10.0}, {7.0, 6.0}).covers(10.0));
+  EXPECT_TRUE(LengthProfile::constant(7.0).covers(1e9));
+  EXPECT_TRUE(LengthProfile::constant_speed(7.0, -0.1).covers(50.0));
+}
+
 TEST(LengthProfile, RejectsBadInput) {
   EXPECT_THROW(LengthProfile::constant(0.0), std::invalid_argument);
   EXPECT_THROW(LengthProfile::constant_speed(7.0, INFINITY), std::invalid_argument);

@@ -25,6 +25,12 @@ class LengthProfile {
   double acceleration(double t) const;  ///< L''(t) [m/s^2]: 0 (piecewise linear between knots).
   /// Smallest L over [0, T] [m] (the profile is linear between knots, so at a knot or an end).
   double min_length(double T) const;
+  /// True when the profile itself defines L on all of [0, T] [s]: a table starts at t <= 0 and ends at
+  /// t >= T (outside it L would only be held at an end value); the other kinds always.
+  bool covers(double T) const;
+  /// First and last knot time of a table [s] (0 and 0 for the other kinds).
+  double first_time() const { return t_.empty() ? 0.0 : t_.front(); }
+  double last_time() const { return t_.empty() ? 0.0 : t_.back(); }
   /// True when L' = 0 everywhere.
   bool is_constant() const;
   double initial_length() const { return length(0.0); }

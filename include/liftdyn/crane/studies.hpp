@@ -5,6 +5,8 @@
 /// independent cross-checks of an optimal plan (closed form (25)-(28) and shooting against the exact
 /// solution through the matrix exponential).
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "liftdyn/crane/manoeuvre.hpp"
@@ -42,6 +44,19 @@ inline constexpr double kTable2TimeFactor = 0.75;
 /// request.u_max, the last plan is the time-optimal one under that bound. Throws like
 /// plan_manoeuvre(), and like require_planned() for a plan that is not usable.
 std::vector<Manoeuvre> plan_every_method(const ManoeuvreRequest& request, bool with_table2_time,
+                                         bool with_time_optimal = false);
+
+/// One plan of plan_each_method(): the manoeuvre, or why it cannot be used.
+struct MethodPlan {
+  ManoeuvreRequest request;            ///< The request as planned (its method and T).
+  std::optional<Manoeuvre> manoeuvre;  ///< Empty when plan_manoeuvre() refused the request.
+  std::string problem;  ///< Empty when the plan is usable; else the refusal or require_planned()'s sentence.
+  bool usable() const { return problem.empty(); }
+};
+
+/// The plans of plan_every_method(), in the same order, each with its own outcome: a method that is
+/// refused (a bound a piecewise method cannot meet) or fails numerically leaves the others planned.
+std::vector<MethodPlan> plan_each_method(const ManoeuvreRequest& request, bool with_table2_time,
                                          bool with_time_optimal = false);
 
 /// An optimal plan checked two independent ways.
