@@ -10,11 +10,11 @@ launcher=()
 if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DLIFTDYN_FUZZ=ON \
   -DLIFTDYN_BUILD_TESTS=OFF "${launcher[@]}" >&2
-cmake --build build-fuzz -j2 --target lift_data_fuzz cli_fuzz pendulum_fuzz >&2
+cmake --build build-fuzz -j2 --target lift_data_fuzz cli_fuzz pendulum_fuzz uncertainty_spec_fuzz length_profile_fuzz >&2
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 status=0
-for harness in lift_data cli pendulum; do
+for harness in lift_data cli pendulum uncertainty_spec length_profile; do
   work="build-fuzz/corpus/$harness"
   rm -rf "$work" && mkdir -p "$work"
   log="build-fuzz/$harness.log"

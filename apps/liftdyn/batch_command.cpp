@@ -111,10 +111,6 @@ void run(const BatchCommand& command) {
                    enum_name(row.status),
                    row.message});
     refused += row.status == BatchRowStatus::kInvalidInput;
-    for (const CriticalDistance* c : {&row.a_cr_static, &row.a_cr_eigen}) {
-      if (c->status == CriticalStatus::kFailed && !d.numerical_failure)
-        d.numerical_failure = fmt::format("batch: {}: {}", row.name, c->message);
-    }
     if (row.status == BatchRowStatus::kNumericalFailure && !d.numerical_failure)
       d.numerical_failure = fmt::format("batch: {}: {}", row.name, row.message);
     progress.count("batch", table.rows.size(), lifts.lifts.size());

@@ -1,12 +1,17 @@
 // The values, tables and documents of output.hpp, and the checked write to stdout.
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "distributed.hpp"
+#include "liftdyn/io/lift_data.hpp"
 #include "output.hpp"
 
 namespace liftdyn::cli {
@@ -63,6 +68,19 @@ Table& Document::add_table(std::string name) {
   return entries.back().value.table();
 }
 
+std::string escape_control_bytes(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7F)
+      out += fmt::format("\\x{:02X}", byte);
+    else
+      out += c;
+  }
+  return out;
+}
+
 void write_stdout(const std::string& text) {
   if (!is_root_process()) return;  // under mpirun rank 0 prints
   errno = 0;
@@ -74,8 +92,97 @@ void write_stdout(const std::string& text) {
   }
 }
 
-void emit(const Document& document, Format format) {
-  write_stdout(render(document, format));
+namespace {
+
+[[noreturn]] void fail_output(const std::string& path, const std::string& reason) {
+  throw OutputError(fmt::format("--output: cannot write '{}': {}", escape_for_message(path), reason));
+}
+
+/// The directory a relative or absolute path is in ("." for a bare name).
+std::string directory_of(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return parent.empty() ? std::string(".") : parent.string();
+}
+
+/// Writes all of text to fd; the errno of the failure, or 0.
+int write_all(int fd, const std::string& text) {
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return n < 0 ? errno : ENOSPC;
+    done += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::string output_file_problem(const std::string& path) {
+  if (path.empty()) return "the file name is empty";
+  const auto problem = [&](const std::string& reason) {
+    return fmt::format("cannot write '{}': {}", escape_for_message(path), reason);
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return problem("it is a directory");
+  const std::string directory = directory_of(path);
+  if (!std::filesystem::is_directory(directory, ec)) return problem("its directory does not exist");
+  if (access(directory.c_str(), W_OK) != 0) return problem(std::strerror(errno));
+  if (access(path.c_str(), F_OK) == 0 && access(path.c_str(), W_OK) != 0)
+    return problem(std::strerror(errno));
+  return "";
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  if (!is_root_process()) return;  // under mpirun rank 0 writes
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    // A device or pipe (/dev/null, a FIFO) cannot be replaced by a rename: written directly, checked.
+    const int fd = open(path.c_str(), O_WRONLY);
+    if (fd < 0) fail_output(path, std::strerror(errno));
+    const int error = write_all(fd, text);
+    if (close(fd) != 0 && error == 0) fail_output(path, std::strerror(errno));
+    if (error != 0) fail_output(path, std::strerror(error));
+    return;
+  }
+  std::string temporary = path + ".tmp.XXXXXX";
+  const int fd = mkstemp(temporary.data());
+  if (fd < 0) fail_output(path, std::strerror(errno));
+  const auto give_up = [&](int error) {
+    close(fd);
+    unlink(temporary.c_str());
+    fail_output(path, std::strerror(error));
+  };
+  if (const int error = write_all(fd, text)) give_up(error);
+  // A file made by mkstemp is private (0600): give it the mode a new file of the user would have.
+  const mode_t mask = umask(0);
+  umask(mask);
+  if (fchmod(fd, 0666 & ~mask) != 0 || fsync(fd) != 0) give_up(errno);
+  if (close(fd) != 0) {
+    const int error = errno;
+    unlink(temporary.c_str());
+    fail_output(path, std::strerror(error));
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    unlink(temporary.c_str());
+    fail_output(path, std::strerror(error));
+  }
+}
+
+void add_output_option(CLI::App* command, std::optional<std::string>& file) {
+  command
+      ->add_option("--output", file,
+                   "write the result to FILE instead of stdout (whole or not at all; under mpirun rank 0 "
+                   "writes it, and a failed write exits 2)")
+      ->check(CLI::Validator([](std::string& path) { return output_file_problem(path); }, "FILE"));
+}
+
+void emit(const Document& document, Format format, const std::optional<std::string>& file) {
+  if (file)
+    write_file(*file, render(document, format));
+  else
+    write_stdout(render(document, format));
   if (document.refused_rows) throw CommandFailure(*document.refused_rows, kExitUsage);
   if (document.numerical_failure) throw CommandFailure(*document.numerical_failure, kExitNumerical);
 }

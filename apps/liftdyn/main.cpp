@@ -15,9 +15,10 @@
 #include "output.hpp"
 
 int liftdyn::cli::run(int argc, char** argv) {
-  // Under mpirun every rank meets the same bad input; rank 0 alone says so.
+  // Under mpirun every rank meets the same bad input; rank 0 alone says so. Control bytes of an echoed
+  // value or path (ESC, CR, NUL, ...) are shown escaped, whichever message carries them.
   auto error = [](const std::string& text, int code) {
-    if (is_root_process()) std::fprintf(stderr, "liftdyn: error: %s\n", text.c_str());
+    if (is_root_process()) std::fprintf(stderr, "liftdyn: error: %s\n", escape_control_bytes(text).c_str());
     return code;
   };
   CLI::App app{

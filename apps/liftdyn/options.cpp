@@ -1,7 +1,11 @@
 #include "options.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <iostream>
 
@@ -103,6 +107,21 @@ CLI::Validator integer_at_least(long minimum) {
         return "";
       },
       "INTEGER");
+}
+
+CLI::Validator unsigned_64_integer() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
+          return std::isdigit(c) != 0;
+        });
+        if (!digits || std::from_chars(text.data(), end, v).ec != std::errc())
+          return "must be an integer from 0 to 18446744073709551615, got " + escape_for_message(text);
+        return "";
+      },
+      "UINT64");
 }
 
 }  // namespace liftdyn::cli

@@ -52,5 +52,8 @@ CLI::Validator finite_number();
 CLI::Validator non_negative_finite();
 /// An integer >= minimum (e.g. --threads, --steps).
 CLI::Validator integer_at_least(long minimum);
+/// A decimal integer from 0 to 2^64 - 1 (e.g. --seed): digits only, so -1 or 2^64 are refused, not
+/// wrapped or clamped to 2^64 - 1.
+CLI::Validator unsigned_64_integer();
 
 }  // namespace liftdyn::cli

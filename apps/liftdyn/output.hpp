@@ -7,6 +7,7 @@
 /// shortest round-trip precision in CSV and JSON (10 significant digits in tables); a value that
 /// cannot be computed is null (JSON) / empty (CSV) / "-" (table), never inf or nan.
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -139,9 +140,27 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `text` with every control byte (0x00-0x1F, 0x7F) written as \xHH; other bytes, UTF-8 included, kept:
+/// the last guard of the one-line error message against raw control bytes reaching a terminal.
+std::string escape_control_bytes(const std::string& text);
+
 /// Writes text to stdout at once and flushes; throws OutputError when the write fails. Under mpirun
 /// only rank 0 writes (distributed.hpp); the other ranks write nothing.
 void write_stdout(const std::string& text);
+
+/// What is wrong with `path` as an --output FILE, or empty: an empty path, a directory, a missing or
+/// unwritable directory, an unwritable file. Creates nothing, so an interrupted command leaves no file.
+std::string output_file_problem(const std::string& path);
+
+/// Writes text to `path` the checked way: a temporary file beside it, written, flushed and synced, then
+/// renamed over `path`, so the file is whole or absent; throws OutputError naming the path and the
+/// reason (full disk, no permission) and removes the temporary file. Under mpirun only rank 0 writes.
+void write_file(const std::string& path, const std::string& text);
+
+/// --output FILE of the commands that run under mpirun (and of `report`): the result goes to FILE,
+/// written by rank 0 with write_file(), instead of stdout; output_file_problem() is checked when the
+/// command line is parsed, on every rank, before any work.
+void add_output_option(CLI::App* command, std::optional<std::string>& file);
 
 /// A failure with its exit code (kExitUsage or kExitNumerical): the program says what() on stderr and
 /// exits with exit_code. emit() throws it after the whole output for a document that reports refused
@@ -152,8 +171,8 @@ class CommandFailure : public std::runtime_error {
   int exit_code;
 };
 
-/// render() then write_stdout(); then throws CommandFailure for document.refused_rows (exit 2) or
-/// document.numerical_failure (exit 3).
-void emit(const Document& document, Format format);
+/// render() then write_stdout() (or write_file() to `file`); then throws CommandFailure for
+/// document.refused_rows (exit 2) or document.numerical_failure (exit 3).
+void emit(const Document& document, Format format, const std::optional<std::string>& file = std::nullopt);
 
 }  // namespace liftdyn::cli

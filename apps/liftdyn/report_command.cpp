@@ -1,7 +1,6 @@
-#include <fmt/format.h>
-
-#include <fstream>
-#include <stdexcept>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "commands.hpp"
 #include "liftdyn/report/reproduction_report.hpp"
@@ -10,23 +9,17 @@
 namespace liftdyn::cli {
 
 void register_report_command(CLI::App& app) {
-  auto output = std::make_shared<std::string>();
+  auto output = std::make_shared<std::optional<std::string>>();
   CLI::App* sub = app.add_subcommand(
       "report", "the reproduction report docs/reproduction.md: every published number beside the engine's");
-  sub->add_option("--output", *output, "write the report to FILE instead of stdout");
+  add_output_option(sub, *output);
+  // The path is checked when parsed (before the seconds of computing) and written whole or not at all.
   sub->callback([output] {
-    const auto fail = [&] {
-      return std::invalid_argument(fmt::format("--output: cannot write '{}'", *output));
-    };
-    // Fail before the few seconds of computing when the file cannot be opened (append: nothing is lost).
-    if (!output->empty() && !std::ofstream(*output, std::ios::app)) throw fail();
     const std::string report = liftdyn::report::reproduction_report();
-    if (output->empty()) {
+    if (*output)
+      write_file(**output, report);
+    else
       write_stdout(report);
-      return;
-    }
-    std::ofstream file(*output, std::ios::binary);
-    if (!(file << report) || !file.flush()) throw fail();
   });
 }
 

@@ -24,10 +24,12 @@ void add_sampling_options(CLI::App* command, SamplingOptions& options) {
       ->required()
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   command->add_option("--seed", options.seed, "seed of the counter-based generator (0 .. 2^64 - 1)")
-      ->required();
+      ->required()
+      ->check(unsigned_64_integer());
   command->add_option("--criterion", options.criterion, "static (det S = 0, default), eigen or eq18")
       ->check(CLI::IsMember({"static", "eigen", "eq18"}));
   add_threads_option(command, options.threads);
+  add_output_option(command, options.output);
 }
 
 Document sampling_document(const SamplingOptions& options, const LiftTable& lifts,

@@ -1,10 +1,11 @@
 #pragma once
 /// \file sampling_options.hpp
 /// Options shared by the sampling commands (uncertainty, sobol): the lift, --spec, --samples, --seed,
-/// --criterion, --threads, and the header every output of theirs carries.
+/// --criterion, --threads, --output, and the header every output of theirs carries.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "liftdyn/shiplift/uncertainty.hpp"
@@ -20,6 +21,7 @@ struct SamplingOptions {
   std::uint64_t seed = 0;
   std::string criterion = "static";
   int threads = 0;
+  std::optional<std::string> output;  ///< --output FILE (output.hpp add_output_option()).
   /// Reads the spec and builds the problem (make_uncertainty_problem()) for the lift in `lifts`.
   UncertaintyProblem problem(const LiftTable& lifts, double n_required) const;
 };

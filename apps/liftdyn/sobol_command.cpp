@@ -73,7 +73,7 @@ void print(const SobolCommand& command, const LiftTable& lifts, const Uncertaint
   }
   d.notes = {
       "S1: first-order index (Saltelli 2010); ST: total index (Jansen); 95 % block-bootstrap intervals."};
-  emit(d, parse_format(command.format));
+  emit(d, parse_format(command.format), command.sampling.output);
 }
 
 void run(const SobolCommand& command) {

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -23,6 +24,7 @@ struct SweepCommand {
   SweepOptions sweep;  ///< Filled by the options, apart from `fixed`, `variant` and `progress`.
   std::vector<std::string> settings;
   std::string format;
+  std::optional<std::string> output;
 };
 
 /// "NAME=VALUE" of --set.
@@ -141,7 +143,7 @@ void run(const SweepCommand& command) {
     row.push_back(r.status);
     table.add_row(std::move(row));
   }
-  emit(d, parse_format(command.format));
+  emit(d, parse_format(command.format), command.output);
 }
 
 }  // namespace
@@ -163,6 +165,7 @@ void register_sweep_command(CLI::App& app) {
                   "NAME=VALUE set before the sweep (repeatable, applied in order)");
   add_threads_option(sub, command->sweep.threads);
   add_format_option(sub, command->format, {"table", "csv", "json"});
+  add_output_option(sub, command->output);
 }
 
 }  // namespace liftdyn::cli

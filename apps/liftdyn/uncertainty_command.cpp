@@ -60,7 +60,7 @@ void print(const UncertaintyCommand& command, const LiftTable& lifts, const Unce
                    std::int64_t(b.count)});
   d.notes = {
       "P(a0 <= a_cr): the as-built a0 is unstable; P(a0 / a_cr < n_required): the margin falls short."};
-  emit(d, parse_format(command.format));
+  emit(d, parse_format(command.format), command.sampling.output);
 }
 
 void run(const UncertaintyCommand& command) {

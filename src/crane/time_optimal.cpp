@@ -124,6 +124,12 @@ double shortest_feasible_time(const Pendulum& pendulum, double V, double u_max) 
     lower *= 0.5;
     g_lower = g(lower);
   } while (g_lower >= 0.0 && lower > 1e-9 * upper);
+  if (g_lower >= 0.0) {
+    throw std::invalid_argument(fmt::format(
+        "V = {} m/s with u_max = {} m/s^2 is done in less than {:.3g} s, under 1e-9 of the natural period "
+        "{:.6g} s (L = {} m): too short a manoeuvre to resolve",
+        V, u_max, lower, Tn, pendulum.L));
+  }
   return brent(g, lower, upper, g_lower, g(upper), 1e-12, 200).root;
 }
 

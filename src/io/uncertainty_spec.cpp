@@ -132,7 +132,6 @@ std::vector<UncertainInput> parse_uncertainty_spec(std::istream& in, const std::
       }
     }
     input.distribution = distribution_of(row);
-    check_valid_range(row, input);
     const auto lower = row.optional_number(kLower), upper = row.optional_number(kUpper);
     if (lower || upper) {
       const double lo = lower.value_or(-std::numeric_limits<double>::infinity());
@@ -145,6 +144,7 @@ std::vector<UncertainInput> parse_uncertainty_spec(std::istream& in, const std::
         row.fail(lower ? kLower : kUpper, e.what());
       }
     }
+    check_valid_range(row, input);
     inputs.push_back(input);
     lines.push_back(line_number);
   }

@@ -43,10 +43,14 @@ BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& option
   });
   CriticalDistanceOptions critical;
   critical.variant = options.variant;
-  attempt(row, "static", [&] { row.a_cr_static = a_cr_static(p, critical); });
+  attempt(row, "static", [&] {
+    row.a_cr_static = a_cr_static(p, critical);
+    note_failed_run(row, row.a_cr_static, "static");
+  });
   attempt(row, "eigen", [&] {
     row.a_cr_eigen = a_cr_eigen(p, critical);
     if (const auto a = row.a_cr_eigen.value()) row.n_eigen = safety_factor(p.a0, *a);
+    note_failed_run(row, row.a_cr_eigen, "eigen");
   });
   attempt(row, "verdict at a0", [&] {
     row.stable_at_a0 = spectral_verdict(state_matrix(p, p.a0, options.variant)) == Verdict::kStable;

@@ -28,3 +28,24 @@ foreach(case IN LISTS cases)
   endforeach()
   message(STATUS "identical for 1, 2, 4 ranks x 1, 2 threads: ${case}")
 endforeach()
+
+# --output FILE under mpirun: rank 0 writes the same bytes to the file, nothing goes to stdout, and a
+# failed write (/dev/full) exits 2 instead of being lost in mpirun's forwarding of stdout.
+set(output_case "uncertainty --lift GouPitan2 --spec ${SPEC} --samples 3000 --seed 7 --format csv")
+separate_arguments(args UNIX_COMMAND "${output_case}")
+execute_process(COMMAND ${CLI} ${args} OUTPUT_VARIABLE reference RESULT_VARIABLE rc)
+string(RANDOM LENGTH 8 suffix)
+set(file "${CMAKE_CURRENT_BINARY_DIR}/mpi_output_${suffix}.csv")
+execute_process(COMMAND ${MPIEXEC} --allow-run-as-root --oversubscribe -np 2 ${CLI} ${args} --output ${file}
+                OUTPUT_VARIABLE out RESULT_VARIABLE rc TIMEOUT 120)
+file(READ "${file}" written)
+file(REMOVE "${file}")
+if(NOT rc EQUAL 0 OR NOT out STREQUAL "" OR NOT written STREQUAL reference)
+  message(FATAL_ERROR "--output under mpirun -np 2: exit ${rc}, ${out} on stdout, or the file differs")
+endif()
+execute_process(COMMAND ${MPIEXEC} --allow-run-as-root --oversubscribe -np 2 ${CLI} ${args} --output /dev/full
+                OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc TIMEOUT 120)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--output: cannot write '/dev/full': No space left on device")
+  message(FATAL_ERROR "--output /dev/full under mpirun -np 2: exit ${rc}, stderr ${err}")
+endif()
+message(STATUS "--output under mpirun: the file holds the plain run's bytes; /dev/full exits 2")

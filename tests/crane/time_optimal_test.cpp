@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "liftdyn/crane/damping.hpp"
 #include "liftdyn/crane/optimal_control.hpp"
@@ -93,6 +95,25 @@ TEST(TimeOptimal, RejectsBadArguments) {
   EXPECT_THROW(minimum_peak_acceleration(p, 1.0, 0.0), std::invalid_argument);
   EXPECT_THROW(minimum_peak_acceleration(p, 1.0, 1e12), std::invalid_argument);
   EXPECT_EQ(time_optimal(p, Task::kBrake, 0.0, 1.0).T_min, 0.0);
+}
+
+// A manoeuvre shorter than 1e-9 of the period is refused in the user's terms (V, u_max, L), not with
+// the root finder's bracket text.
+TEST(TimeOptimal, TooShortAManoeuvreIsRefusedNamingVAndL) {
+  for (const auto& [L, V] : {std::pair{7.0, 1e-300}, std::pair{1e300, 1.05}}) {
+    try {
+      (void)shortest_feasible_time(Pendulum{L}, V, 0.3);
+      ADD_FAILURE() << "no error for L = " << L << ", V = " << V;
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.find("root bracket"), std::string::npos) << what;
+      EXPECT_NE(what.find("too short a manoeuvre to resolve"), std::string::npos) << what;
+      EXPECT_NE(what.find("u_max = 0.3 m/s^2"), std::string::npos) << what;
+    }
+  }
+  // Just above the limit it is still solved: V / u_max = 1e-8 periods.
+  const Pendulum p{7.0};
+  EXPECT_GT(shortest_feasible_time(p, 1e-8 * p.period() * 0.3, 0.3), 0.0);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 # libFuzzer harnesses (configure with clang and -DLIFTDYN_FUZZ=ON; scripts/fuzz.sh builds and runs
 # them on the seed corpora under tests/fuzz/corpus/).
-foreach(harness lift_data_fuzz pendulum_fuzz)
+foreach(harness lift_data_fuzz pendulum_fuzz uncertainty_spec_fuzz length_profile_fuzz)
   add_executable(${harness} ${harness}.cpp)
   target_link_libraries(${harness} PRIVATE liftdyn::liftdyn liftdyn_warnings)
   target_link_options(${harness} PRIVATE -fsanitize=fuzzer)

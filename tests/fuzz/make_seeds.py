@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""Writes the seed corpora of the fuzz harnesses into tests/fuzz/corpus/{lift_data,cli,pendulum}/ from the
-hostile-input suite (tests/hostile/generate_cases.py) and the inputs of the reliability issue: the lifts
-files of the structure, name and column cases (below 8 kB), the argument lists of the flag, io and
+"""Writes the seed corpora of the fuzz harnesses into
+tests/fuzz/corpus/{lift_data,cli,pendulum,uncertainty_spec,length_profile}/ from the hostile-input suite
+(tests/hostile/generate_cases.py) and the inputs of the reliability issues: the lifts files of the
+structure, name and column cases (below 8 kB), the specs and length profiles of the spec and profile
+cases (below 8 kB), the argument lists of the flag, io and
 reproducer cases (one argument per line, lifts files replaced by the bundled one), and pendulum inputs
 (task, method, L, V, T, u_max, length error) including the issue's extreme ones. Run it again after
 changing the suite; the corpora are committed."""
@@ -25,7 +27,8 @@ def write(corpus, data):
         f.write(data)
 
 
-for corpus in ("lift_data", "cli", "pendulum"):
+CORPORA = ("lift_data", "cli", "pendulum", "uncertainty_spec", "length_profile")
+for corpus in CORPORA:
     shutil.rmtree(os.path.join(HERE, "corpus", corpus), ignore_errors=True)
 
 for case in CASES:
@@ -34,6 +37,10 @@ for case in CASES:
         data = lifts.encode("utf-8")
         if len(data) < 8192 and (case["group"] != "column" or case["id"].endswith((".hex", ".subnormal", ".1e308"))):
             write("lift_data", data)
+    for key, corpus in (("spec", "uncertainty_spec"), ("profile", "length_profile")):
+        text = case.get(key)
+        if text is not None and len(text.encode("utf-8")) < 8192:
+            write(corpus, text.encode("utf-8"))
     if case["group"] in ("flag", "io", "reproducer") and case["io"] is None and case["stdin"] is None:
         argv = [a.replace("{lifts}", "/dev/null") for a in case["argv"]]
         write("cli", "\n".join(argv).encode("utf-8"))
@@ -52,5 +59,7 @@ for task in (0, 1):
             if u_max is not None:
                 data += struct.pack("<d", u_max)
             write("pendulum", data + struct.pack("<d", error))
-for name in ("lift_data", "cli", "pendulum"):
+with open(os.path.join(HERE, "..", "..", "data", "uncertainty_example.csv"), "rb") as f:
+    write("uncertainty_spec", f.read())
+for name in CORPORA:
     print(name, len(os.listdir(os.path.join(HERE, "corpus", name))), "seeds")

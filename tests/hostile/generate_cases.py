@@ -3,12 +3,17 @@
 under ctest (`generate_cases.py [--group G]` prints it as JSON lines). Each case:
 
   id       unique name, "<group>.<detail>"
-  group    structure | column | name | flag | io | reproducer
-  argv     the program's arguments; "{lifts}" stands for the case's lifts file
+  group    structure | column | name | flag | io | reproducer | spec | profile | seed | threads | output |
+           compare | message
+  argv     the program's arguments; "{lifts}", "{spec}", "{profile}" stand for the case's files, "{tmp}"
+           for its temporary directory
   lifts    text of the lifts file written for the case (or null)
+  spec     text of the uncertainty spec written for the case (or null)
+  profile  text of the length profile written for the case (or null)
+  rlimit_as  address-space limit [bytes] the program runs under (or null), as `prlimit --as`
   stdin    text on standard input (or null: /dev/null)
   io       special plumbing: "stdout-dev-full", "stdout-closed", "lifts-fifo", "lifts-dir",
-           "lifts-missing" (or null)
+           "lifts-missing", "output-file" (the result goes to {tmp}/out, which must then be whole) (or null)
   expect   the class: "error" (exit 2 or 3, empty stdout, one line on stderr matching `field`),
            "result" (exit 0, complete stdout), "rows" (exit 0 with every row ok, or exit 2/3 with
            every row printed, the bad one with its status, the reference row ok),
@@ -18,6 +23,7 @@ under ctest (`generate_cases.py [--group G]` prints it as JSON lines). Each case
 """
 import json
 import os
+import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -83,9 +89,11 @@ BATCH = ["batch", "--no-time", "--format", "csv", "--lifts", "{lifts}"]
 cases = []
 
 
-def case(id, argv, expect, field=None, lifts=None, stdin=None, io=None, pending=None, group=None):
+def case(id, argv, expect, field=None, lifts=None, stdin=None, io=None, pending=None, group=None, spec=None,
+         profile=None, rlimit_as=None):
     cases.append({"id": id, "group": group or id.split(".")[0], "argv": argv, "lifts": lifts, "stdin": stdin,
-                  "io": io, "expect": expect, "field": field, "pending": pending})
+                  "io": io, "expect": expect, "field": field, "pending": pending, "spec": spec,
+                  "profile": profile, "rlimit_as": rlimit_as})
 
 
 # ---- every numeric column x every hostile value --------------------------------------------------
@@ -292,6 +300,131 @@ case("reproducer.simulate-overflow-exact", ["simulate"] + G + ["--a", "1", "--un
 case("reproducer.simulate-alpha0-1e200", ["simulate"] + G + ["--a", "10", "--alpha0", "1e200", "--t-end", "10",
                                                              "--format", "csv"],
      "error", r"(overflow|non-finite|diverg)", pending="numfix")
+
+# ---- the second round: spec and length-profile readers, seeds, threads, --output, compare, messages -----
+SPEC_HEADER = "parameter,distribution,p1,p2,p3,lower,upper\n"
+ONE = SPEC_HEADER + "K,lognormal,3.0e7,0.05,,,\n"
+UNCERTAINTY = ["uncertainty", "--lift", "GouPitan2", "--spec", "{spec}", "--samples", "20", "--seed", "1",
+               "--format", "csv"]
+SOBOL = ["sobol", "--lift", "GouPitan2", "--spec", "{spec}", "--samples", "20", "--seed", "1", "--bootstrap",
+         "10", "--format", "csv"]
+SPECS = {
+    "valid": (ONE, "result", None),
+    "bom": ("\ufeff" + ONE, "result", None),
+    "crlf": (ONE.replace("\n", "\r\n"), "result", None),
+    "cr-only": (ONE.replace("\n", "\r"), "result", None),
+    "quoted-number": (SPEC_HEADER + 'K,lognormal,"3.0e7",0.05,,,\n', "result", None),
+    "hex": (SPEC_HEADER + "K,lognormal,0x1p24,0.05,,,\n", "error", r"spec\.csv:2: column 'p1' \(field 3\): '0x1p24' is a hexadecimal"),
+    "inf": (SPEC_HEADER + "K,lognormal,inf,0.05,,,\n", "error", r"spec\.csv:2: column 'p1' .*'inf' is not a finite"),
+    "nan": (SPEC_HEADER + "K,normal,3e7,nan,,,\n", "error", r"spec\.csv:2: column 'p2' .*'nan' is not a finite"),
+    "1e309": (SPEC_HEADER + "K,normal,1e309,1,,,\n", "error", r"spec\.csv:2: column 'p1' .*largest double"),
+    "esc-in-distribution": (SPEC_HEADER + "K,gau\x1b[2Jss,1,2,,,\n", "error", r"unknown distribution 'gau\\x1B\[2Jss'"),
+    "esc-in-parameter": (SPEC_HEADER + "K\x1b[31m,normal,1,2,,,\n", "error", r"'K\\x1B\[31m' is not a numeric column"),
+    "nul-in-number": (SPEC_HEADER + "K,normal,3e7\x00,1,,,\n", "error", r"cannot parse '3e7\\x00'"),
+    "uniform-below-valid-range": (SPEC_HEADER + "K,uniform,-5,-1,,,\n", "error",
+                                  r"spec\.csv:2: column 'distribution' \(field 2\): uniform\(-5, -1\) has no probability "
+                                  r"where K is valid \(> 0\)"),
+    "long-line": (SPEC_HEADER + "# " + "x" * 70_000 + "\n" + "K,normal,3e7,1e6,,,\n", "error",
+                  r"spec\.csv:2: the line is longer than the limit of 65536 bytes"),
+    "too-large": (SPEC_HEADER + ("# " + "x" * 1000 + "\n") * 1100, "error", r"spec\.csv: the file is larger than the limit"),
+    "header-only": (SPEC_HEADER, "error", r"spec\.csv: no parameter rows"),
+    "empty": ("", "error", r"spec\.csv: no header row"),
+    "binary-garbage": (bytes(range(256)).decode("latin-1") * 4, "error", r"spec\.csv:"),
+}
+for label, (text, expect, field) in SPECS.items():
+    case(f"spec.{label}", UNCERTAINTY, expect, field, spec=text)
+case("spec.sobol-hex", SOBOL, "error", r"hexadecimal", spec=SPECS["hex"][0])
+for label, path, field in [("dev-zero", "/dev/zero", r"/dev/zero:1: the line is longer than the limit"),
+                           ("dev-full", "/dev/full", r"/dev/full:1: the line is longer than the limit"),
+                           ("dev-null", "/dev/null", r"/dev/null: no header row"),
+                           ("empty-path", "", r"the spec file name is empty"),
+                           ("directory", "{tmp}", r"it is a directory"),
+                           ("missing", "{tmp}/missing.csv", r"cannot open spec file"),
+                           ("path-with-esc", "/nonexistent/a\x1b[2Jb.csv", r"a\\x1B\[2Jb\.csv")]:
+    argv = [a if a != "{spec}" else path for a in UNCERTAINTY]
+    case(f"spec.{label}", argv, "error", field)
+    if label == "dev-zero":
+        case("spec.sobol-dev-zero", [a if a != "{spec}" else path for a in SOBOL], "error", field)
+
+BRAKE = ["pendulum", "brake", "--method", "adaptive", "--L", "7", "--V", "1.05", "--format", "csv",
+         "--length-profile", "{profile}"]
+PROFILE_OK = "t,L\n0,7\n20,6\n"
+PROFILES = {
+    "valid": (PROFILE_OK, "result", None),
+    "bom-crlf": ("\ufeff" + PROFILE_OK.replace("\n", "\r\n"), "result", None),
+    "cr-only": (PROFILE_OK.replace("\n", "\r"), "result", None),
+    "quoted": ('t,L\n0,"7"\n20,6\n', "result", None),
+    "starts-late": ("t,L\n100,7\n200,6\n", "error", r"--length-profile .*covers t = 100 \.\. 200 s, not the whole"),
+    "ends-early": ("t,L\n0,7\n0.1,6.9\n", "error", r"covers t = 0 \.\. 0\.1 s, not the whole"),
+    "hex": ("t,L\n0,0x1p3\n20,6\n", "error", r"profile\.csv:2: L: '0x1p3' is a hexadecimal"),
+    "inf": ("t,L\n0,7\ninf,6\n", "error", r"profile\.csv:3: t: 'inf' is not a finite"),
+    "esc": ("t,L\n0,7\x1b[31m\n20,6\n", "error", r"profile\.csv:2: L: cannot parse '7\\x1B\[31m'"),
+    "long-line": ("t,L\n0," + "7" * 70_000 + "\n", "error", r"profile\.csv:2: the line is longer than the limit"),
+    "three-fields": ("t,L\n0,7,1\n", "error", r"profile\.csv:2: expected two comma-separated fields"),
+    "zero-length": ("t,L\n0,7\n20,0\n", "error", r"profile\.csv:3: L must be > 0"),
+    "one-row": ("t,L\n0,7\n", "error", r"need at least 2 rows"),
+}
+for label, (text, expect, field) in PROFILES.items():
+    case(f"profile.{label}", BRAKE, expect, field, profile=text)
+case("profile.compare-starts-late", ["pendulum", "compare", "--L", "7", "--V", "1.05", "--length-profile",
+                                     "{profile}"], "error", r"covers t = 100", profile=PROFILES["starts-late"][0])
+for label, path, field in [("empty-path", "", r"--length-profile: the file name is empty"),
+                           ("dev-zero", "/dev/zero", r"/dev/zero:1: the line is longer than the limit"),
+                           ("directory", "{tmp}", r"it is a directory"),
+                           ("missing", "{tmp}/missing.csv", r"cannot open the length profile")]:
+    case(f"profile.{label}", [a if a != "{profile}" else path for a in BRAKE], "error", field)
+
+SEED_FIELD = r"--seed.*must be an integer from 0 to 18446744073709551615, got "
+for label, seed in [("minus-one", "-1"), ("two-to-64", "18446744073709551616"), ("twenty-nines", "9" * 20),
+                    ("hex", "0x10"), ("fraction", "1.5"), ("text", "abc"), ("plus", "+5"), ("exponent", "1e3")]:
+    argv = list(UNCERTAINTY)
+    argv[argv.index("--seed") + 1] = seed
+    case(f"seed.{label}", argv, "error", SEED_FIELD + re.escape(seed), spec=ONE)
+for label, seed in [("zero", "0"), ("largest", "18446744073709551615")]:
+    argv = list(UNCERTAINTY)
+    argv[argv.index("--seed") + 1] = seed
+    case(f"seed.{label}", argv, "result", spec=ONE)
+argv = list(SOBOL)
+argv[argv.index("--seed") + 1] = "-1"
+case("seed.sobol-minus-one", argv, "error", SEED_FIELD + "-1", spec=ONE)
+
+# Threads beyond the cores are capped (no abort under an address-space limit of 4 GiB, prlimit --as).
+FOUR_GIB = 4 << 30
+for label, argv in [("sweep", ["sweep", "--lift", "GouPitan2", "--param", "t2", "--from", "0.5", "--to", "10",
+                               "--steps", "600", "--format", "csv"]),
+                    ("root-locus", ["root-locus", "--lift", "GouPitan2", "--from", "1", "--to", "50", "--steps",
+                                    "600", "--format", "csv"]),
+                    ("coeff-curve", ["coeff-curve", "--lift", "GouPitan2", "--steps", "600", "--format", "csv"])]:
+    case(f"threads.{label}-600-under-4GiB", argv + ["--threads", "600"], "result", rlimit_as=FOUR_GIB)
+
+SWEEP = ["sweep", "--lift", "GouPitan2", "--param", "K", "--from", "1e7", "--to", "5e7", "--steps", "3",
+         "--format", "csv"]
+for label, argv in [("sweep", SWEEP), ("uncertainty", UNCERTAINTY), ("sobol", SOBOL)]:
+    case(f"output.{label}-file", argv + ["--output", "{tmp}/out"], "result", io="output-file", spec=ONE)
+    case(f"output.{label}-dev-full", argv + ["--output", "/dev/full"], "error",
+         r"--output: cannot write '/dev/full': No space left on device", spec=ONE)
+    case(f"output.{label}-missing-directory", argv + ["--output", "/nonexistent-dir/out.csv"], "error",
+         r"--output: cannot write '/nonexistent-dir/out.csv': its directory does not exist", spec=ONE)
+case("output.sweep-empty-path", SWEEP + ["--output", ""], "error", r"--output: the file name is empty")
+case("output.sweep-directory", SWEEP + ["--output", "{tmp}"], "error", r"--output: cannot write .*it is a directory")
+case("output.report-missing-directory", ["report", "--output", "/nonexistent-dir/r.md"], "error",
+     r"--output: cannot write '/nonexistent-dir/r\.md'")
+case("output.sweep-path-with-esc", SWEEP + ["--output", "/nonexistent-dir/a\x1bb"], "error", r"a\\x1Bb")
+
+case("compare.u-max-below-default-T", ["pendulum", "compare", "--L", "7", "--V", "1.05", "--u-max", "0.3",
+                                       "--format", "csv"], "result")
+case("compare.nonlinear-not-converged", ["pendulum", "compare", "--L", "7", "--V", "1.05", "--u-max", "0.3",
+                                         "--nonlinear", "--format", "csv"], "error-or-result")
+case("compare.T-1e12", ["pendulum", "compare", "--L", "6", "--V", "1.05", "--T", "1e12"], "error-or-result")
+
+# Messages say what is wrong in the user's terms, never the internal root-bracket text.
+NO_INTERNAL = r"^(?!.*root bracket)"
+for label, argv in [("V-1e-300", ["--L", "7", "--V", "1e-300"]), ("L-1e300", ["--L", "1e300", "--V", "1.05"]),
+                    ("L-1e-300", ["--L", "1e-300", "--V", "1.05"])]:
+    case(f"message.time-optimal-{label}", ["pendulum", "time-optimal"] + argv + ["--u-max", "0.3"],
+         "error-or-result", NO_INTERNAL + r".*(--L|--V|L = |V = |V / u_max)")
+case("message.unknown-lift-esc-in-sweep", ["sweep", "--lift", "A\x1b[2JB", "--param", "K", "--from", "1",
+                                            "--to", "2", "--steps", "2"], "error", r"A\\x1B\[2JB")
 
 ids = [c["id"] for c in cases]
 assert len(ids) == len(set(ids)), "duplicate case id"

@@ -15,6 +15,7 @@ XFAIL and does not fail the run. Usage: run_cases.py LIFTDYN [--group G] [--time
 import concurrent.futures
 import os
 import re
+import resource
 import subprocess
 import sys
 import tempfile
@@ -52,7 +53,18 @@ def run_case(program, case, timeout):
         elif case["lifts"] is not None:
             with open(lifts, "wb") as f:
                 f.write(case["lifts"].encode("utf-8"))
-        argv = [program] + [a.replace("{lifts}", lifts) for a in case["argv"]]
+        paths = {"{lifts}": lifts, "{tmp}": tmp}
+        for kind in ("spec", "profile"):
+            paths["{" + kind + "}"] = os.path.join(tmp, kind + ".csv")
+            if case.get(kind) is not None:
+                with open(paths["{" + kind + "}"], "wb") as f:
+                    f.write(case[kind].encode("utf-8"))
+
+        def expand(arg):
+            for key, value in paths.items():
+                arg = arg.replace(key, value)
+            return arg
+        argv = [program] + [expand(a) for a in case["argv"]]
         stdin = case["stdin"].encode("utf-8") if case["stdin"] is not None else None
         stdout_target = subprocess.PIPE
         preexec = None
@@ -61,6 +73,9 @@ def run_case(program, case, timeout):
         elif io == "stdout-closed":
             stdout_target = None
             preexec = lambda: os.close(1)  # noqa: E731
+        if case.get("rlimit_as"):
+            limit = case["rlimit_as"]
+            preexec = lambda: resource.setrlimit(resource.RLIMIT_AS, (limit, limit))  # noqa: E731
         start = time.monotonic()
         try:
             p = subprocess.run(argv, input=stdin, stdin=None if stdin is not None else subprocess.DEVNULL,
@@ -73,7 +88,16 @@ def run_case(program, case, timeout):
         elapsed = time.monotonic() - start
         if writer is not None:
             writer.join(1)
-        return check(case, p.returncode, p.stdout or b"", p.stderr), elapsed
+        problems = check(case, p.returncode, p.stdout or b"", p.stderr)
+        if io == "output-file" and p.returncode == 0:
+            out_file = os.path.join(tmp, "out")
+            if p.stdout:
+                problems.append(f"{len(p.stdout)} bytes on stdout with --output")
+            if not os.path.isfile(out_file) or os.path.getsize(out_file) == 0:
+                problems.append("--output file missing or empty")
+            if any(name.startswith("out.tmp") for name in os.listdir(tmp)):
+                problems.append("temporary file left beside the --output file")
+        return problems, elapsed
 
 
 def check(case, code, out, err):

@@ -103,6 +103,8 @@ TEST(UncertaintySpec, NoProbabilityWhereTheInputIsValid) {
   // t2 may be 0: uniform on [-1, 0] keeps only a point of zero probability.
   EXPECT_NE(error_of("t2,uniform,-1,0,,,\n").find("where t2 is valid (>= 0)"), std::string::npos);
   EXPECT_EQ(error_of("t2,uniform,-1,1,,,\n"), "no error");
+  // The user's own truncation counts too: a normal K cut to [-5, -1] has nothing left above 0.
+  EXPECT_NE(error_of("K,normal,1,1,,-5,-1\n").find("where K is valid (> 0)"), std::string::npos);
 }
 
 TEST(UncertaintySpec, LineAndFileLimits) {

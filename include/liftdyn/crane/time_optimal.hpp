@@ -51,7 +51,8 @@ PeakBound minimum_peak_acceleration(const Pendulum& pendulum, double V, double T
 /// Shortest T [s] at which a zero-sway manoeuvre with |dv| = V fits |u| <= u_max: the root of
 /// D(T) = V / u_max by bisection on the dual (relative tolerance 1e-12). Independent of
 /// time_optimal(), which finds the same time from the primal side. NaN when that time would exceed
-/// kMaxDualPhase / k. Throws for a bad pendulum, V or u_max.
+/// kMaxDualPhase / k. Throws for a bad pendulum, V or u_max, and (std::invalid_argument naming V, u_max
+/// and L) when that time is below 1e-9 of the natural period (V = 1e-300 m/s, or L = 1e300 m).
 double shortest_feasible_time(const Pendulum& pendulum, double V, double u_max);
 
 /// The time-optimal manoeuvre.

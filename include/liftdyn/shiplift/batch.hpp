@@ -23,7 +23,7 @@ struct BatchOptions {
 enum class BatchRowStatus {
   kOk,                ///< Every stage ran (a column may still be empty: its own status says why).
   kInvalidInput,      ///< A stage refused the row's data (e.g. K = 1e308 overflows the model matrices).
-  kNumericalFailure,  ///< A time-domain run failed (the integrator gave up).
+  kNumericalFailure,  ///< A criterion failed numerically (static, eigen, or a time-domain run gave up).
 };
 /// Names of BatchRowStatus (enum_names.hpp): "ok", "invalid-input", "numerical-failure".
 template <>
