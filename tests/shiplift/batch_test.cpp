@@ -45,6 +45,23 @@ TEST(Batch, RowWhoseDataOverflowsTheModelGetsItsStatusNotAnException) {
   EXPECT_EQ(evaluate_batch_row(test::bundled_lifts().find("GouPitan2")).status, BatchRowStatus::kOk);
 }
 
+// A criterion that fails numerically marks its row (the program exits 3 after the table): the row says
+// which and why instead of `ok` with an empty message.
+TEST(Batch, RowWhoseStaticOrEigenCriterionFailsCarriesThatStatus) {
+  LiftRecord heavy = test::bundled_lifts().find("GouPitan2");
+  heavy.parameters.m2 = 1e308;  // the eigen search meets non-finite values
+  const BatchRow eigen = evaluate_batch_row(heavy);
+  ASSERT_EQ(eigen.a_cr_eigen.status, CriticalStatus::kFailed);
+  EXPECT_EQ(eigen.status, BatchRowStatus::kNumericalFailure);
+  EXPECT_EQ(eigen.message, "eigen: " + eigen.a_cr_eigen.message);
+  LiftRecord stiff = test::bundled_lifts().find("GouPitan2");
+  stiff.parameters.Cs = 1e308;  // a_cr^2 of det S(a) = 0 is beyond the range of double
+  const BatchRow statics = evaluate_batch_row(stiff);
+  ASSERT_EQ(statics.a_cr_static.status, CriticalStatus::kFailed);
+  EXPECT_EQ(statics.status, BatchRowStatus::kNumericalFailure);
+  EXPECT_EQ(statics.message, "static: " + statics.a_cr_static.message);
+}
+
 TEST(Batch, LiftBuiltBeyondTheSearchRangeStillGetsItsTimeDomainColumns) {
   // a0 = 1001 m lies above the bisection's a_max = 1000 m; the search starts from a_max instead.
   LiftRecord record = test::bundled_lifts().find("GouPitan2");
