@@ -14,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "commands.hpp"
@@ -219,6 +220,11 @@ bool is_numerical_failure(const MethodPlan& p) {
 /// others' rows (exit 3 after the table when one failed numerically; an error when none is usable).
 void run_compare(const StudyCommand& c) {
   const ManoeuvreOptions& o = c.options;
+  // What every row shares is checked first: a bad --T or --u-max is an error, not a refused row.
+  for (const auto& [flag, value] : {std::pair{"--T", o.T}, std::pair{"--u-max", o.u_max}}) {
+    if (value && !(std::isfinite(*value) && *value > 0.0))
+      throw std::invalid_argument(fmt::format("{} must be finite and > 0, got {}", flag, *value));
+  }
   const std::optional<SwayModel> model = sway_model(o);
   if (o.T) check_rope(o, model, *o.T);  // before the optimal plans integrate that rope
   std::vector<MethodPlan> plans =

@@ -133,6 +133,8 @@ TEST(PendulumCli, BadInputIsOneLineOnStderrAndNothingOnStdout) {
       {"pendulum brake --method optimal --L 6 --V 1.05 --T 1e4 --format json", "L = 6 m and T = 10000 s"},
       {"pendulum brake --method optimal --L 6 --V 1.05 --T 1e12 --format json", "T = 1000000000000 s"},
       {"pendulum compare --L 0 --V 1.05", "L must be"},
+      {"pendulum compare --L 7 --V 1.05 --T -1", "--T must be finite and > 0, got -1"},
+      {"pendulum compare --L 7 --V 1.05 --u-max nan", "--u-max must be finite and > 0, got nan"},
       {"pendulum brake --method optimal --L 6 --V 1.05 --T 300 --format json", "T = 300 s is too long"},
       {"pendulum brake --method adaptive --L 6 --V 1e300 --format json", "--V 1e+300 m/s is out of range"},
       {"pendulum brake --method adaptive --L 1e-300 --V 1 --format json", "--L 1e-300 m"},
