@@ -96,7 +96,7 @@ void print(const UncertaintyCommand& command, const LiftTable& lifts, const Unce
              "Intervals 95 %: quantiles from exact order-statistic ranks, probabilities Clopper-Pearson, "
              "mean and sd "
              "by the studentized bootstrap (docs/uncertainty.md)."};
-  emit(d, parse_format(command.format));
+  emit(d, parse_format(command.format), command.sampling.output);
 }
 
 void run(const UncertaintyCommand& command) {
