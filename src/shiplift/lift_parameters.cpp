@@ -9,12 +9,10 @@
 namespace liftdyn {
 namespace {
 
-enum class Range { kPositive, kNonNegative };
-
 struct RequiredField {
   const char* name;
   double LiftParameters::*member;
-  Range range;
+  ParameterRange range;
   const char* unit;
 };
 
@@ -25,24 +23,24 @@ struct OptionalField {
 };
 
 constexpr RequiredField kRequiredFields[] = {
-    {"a0", &LiftParameters::a0, Range::kPositive, "m"},
-    {"L", &LiftParameters::L, Range::kPositive, "m"},
-    {"h", &LiftParameters::h, Range::kPositive, "m"},
-    {"m1", &LiftParameters::m1, Range::kPositive, "kg"},
-    {"m2", &LiftParameters::m2, Range::kPositive, "kg"},
-    {"J1", &LiftParameters::J1, Range::kPositive, "kg m^2"},
-    {"J2", &LiftParameters::J2, Range::kPositive, "kg m^2"},
-    {"J3", &LiftParameters::J3, Range::kPositive, "kg m^2"},
-    {"Js", &LiftParameters::Js, Range::kPositive, "kg m^2"},
-    {"Cs", &LiftParameters::Cs, Range::kPositive, "N m/rad"},
-    {"K", &LiftParameters::K, Range::kPositive, "N/m"},
-    {"C", &LiftParameters::C, Range::kPositive, "N m/rad"},
-    {"R", &LiftParameters::R, Range::kPositive, "m"},
-    {"t1", &LiftParameters::t1, Range::kNonNegative, "-"},
-    {"t2", &LiftParameters::t2, Range::kNonNegative, "-"},
-    {"gamma1", &LiftParameters::gamma1, Range::kNonNegative, "N m s/rad"},
-    {"gamma2", &LiftParameters::gamma2, Range::kNonNegative, "N m s/rad"},
-    {"gamma3", &LiftParameters::gamma3, Range::kNonNegative, "N s/m"},
+    {"a0", &LiftParameters::a0, ParameterRange::kPositive, "m"},
+    {"L", &LiftParameters::L, ParameterRange::kPositive, "m"},
+    {"h", &LiftParameters::h, ParameterRange::kPositive, "m"},
+    {"m1", &LiftParameters::m1, ParameterRange::kPositive, "kg"},
+    {"m2", &LiftParameters::m2, ParameterRange::kPositive, "kg"},
+    {"J1", &LiftParameters::J1, ParameterRange::kPositive, "kg m^2"},
+    {"J2", &LiftParameters::J2, ParameterRange::kPositive, "kg m^2"},
+    {"J3", &LiftParameters::J3, ParameterRange::kPositive, "kg m^2"},
+    {"Js", &LiftParameters::Js, ParameterRange::kPositive, "kg m^2"},
+    {"Cs", &LiftParameters::Cs, ParameterRange::kPositive, "N m/rad"},
+    {"K", &LiftParameters::K, ParameterRange::kPositive, "N/m"},
+    {"C", &LiftParameters::C, ParameterRange::kPositive, "N m/rad"},
+    {"R", &LiftParameters::R, ParameterRange::kPositive, "m"},
+    {"t1", &LiftParameters::t1, ParameterRange::kNonNegative, "-"},
+    {"t2", &LiftParameters::t2, ParameterRange::kNonNegative, "-"},
+    {"gamma1", &LiftParameters::gamma1, ParameterRange::kNonNegative, "N m s/rad"},
+    {"gamma2", &LiftParameters::gamma2, ParameterRange::kNonNegative, "N m s/rad"},
+    {"gamma3", &LiftParameters::gamma3, ParameterRange::kNonNegative, "N s/m"},
 };
 
 constexpr OptionalField kOptionalFields[] = {
@@ -65,15 +63,14 @@ std::string ParameterProblem::describe() const {
 std::optional<ParameterProblem> LiftParameters::first_problem() const {
   for (const auto& f : kRequiredFields) {
     const double v = this->*f.member;
-    if (!std::isfinite(v)) return ParameterProblem{f.name, "finite", v};
-    if (f.range == Range::kPositive && !(v > 0.0)) return ParameterProblem{f.name, "> 0", v};
-    if (f.range == Range::kNonNegative && !(v >= 0.0)) return ParameterProblem{f.name, ">= 0", v};
+    if (const char* requirement = range_violation(f.range, v))
+      return ParameterProblem{f.name, requirement, v};
   }
   for (const auto& f : kOptionalFields) {
     const auto& v = this->*f.member;
     if (!v) continue;
-    if (!std::isfinite(*v)) return ParameterProblem{f.name, "finite", *v};
-    if (!(*v > 0.0)) return ParameterProblem{f.name, "> 0", *v};
+    if (const char* requirement = range_violation(ParameterRange::kPositive, *v))
+      return ParameterProblem{f.name, requirement, *v};
   }
   return std::nullopt;
 }
@@ -114,14 +111,17 @@ ParameterField::ParameterField(const std::string& field) {
   for (const auto& f : kRequiredFields) {
     if (field == f.name) {
       required_ = f.member;
+      range_ = f.range;
       return;
     }
+    ++position_;
   }
   for (const auto& f : kOptionalFields) {
     if (field == f.name) {
       optional_ = f.member;
       return;
     }
+    ++position_;
   }
   throw std::invalid_argument("unknown parameter '" + field + "'");
 }

@@ -8,8 +8,6 @@ namespace {
 constexpr const char* kNames[kNumModelInputs] = {"a0", "L",  "h",  "m1",     "m2",     "J1",
                                                  "J2", "J3", "Js", "Cs",     "K",      "C",
                                                  "R",  "t1", "t2", "gamma1", "gamma2", "gamma3"};
-constexpr int kFirstMayBeZero = 13;  // t1
-
 }  // namespace
 
 const char* model_input_name(int k) { return kNames[k]; }
@@ -21,7 +19,9 @@ int model_input_index(const char* name) {
   return -1;
 }
 
-bool model_input_may_be_zero(int k) { return k >= kFirstMayBeZero; }
+bool model_input_may_be_zero(int k) {
+  return ParameterField(kNames[k]).range() == ParameterRange::kNonNegative;
+}
 
 ModelInputs<double> model_inputs(const LiftParameters& p) {
   return {p.a0, p.L, p.h, p.m1, p.m2, p.J1, p.J2,     p.J3,     p.Js,

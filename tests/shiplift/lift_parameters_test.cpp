@@ -98,3 +98,33 @@ TEST(LiftParameters, EveryNamedFieldHasAUnit) {
 
 }  // namespace
 }  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(LiftParameters, FieldRangesAreThoseValidateApplies) {
+  const std::vector<std::string> names = parameter_names();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const ParameterField field(names[k]);
+    EXPECT_EQ(field.position(), static_cast<int>(k)) << names[k];
+    // validate() on a design with the field at 0 says whether 0 is allowed: the field's range.
+    LiftParameters p = test::goupitan();
+    field.set(p, 0.0);
+    const bool zero_allowed = !p.first_problem().has_value();
+    EXPECT_EQ(field.range() == ParameterRange::kNonNegative, zero_allowed) << names[k];
+  }
+  EXPECT_EQ(ParameterField("gamma2").range(), ParameterRange::kNonNegative);
+  EXPECT_EQ(ParameterField("H").range(), ParameterRange::kPositive);
+  for (const ParameterRange r : {ParameterRange::kPositive, ParameterRange::kNonNegative}) {
+    EXPECT_STREQ(range_violation(r, std::numeric_limits<double>::quiet_NaN()), "finite");
+    EXPECT_STREQ(range_violation(r, -std::numeric_limits<double>::infinity()), "finite");
+    EXPECT_EQ(range_violation(r, 1e-300), nullptr);
+  }
+  EXPECT_STREQ(range_violation(ParameterRange::kPositive, 0.0), "> 0");
+  EXPECT_STREQ(range_violation(ParameterRange::kPositive, -0.0), "> 0");
+  EXPECT_EQ(range_violation(ParameterRange::kNonNegative, -0.0), nullptr);
+  EXPECT_STREQ(range_violation(ParameterRange::kNonNegative, -1e-300), ">= 0");
+}
+
+}  // namespace
+}  // namespace liftdyn

@@ -2,11 +2,24 @@
 /// \file lift_parameters.hpp
 /// Physical parameters of one fully balanced hoist vertical ship lift (paper 1, Sec. 2), SI units.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace liftdyn {
+
+/// The range of a numeric field of LiftParameters: finite and > 0, or finite and >= 0 (t1, t2, gamma1..3).
+enum class ParameterRange { kPositive, kNonNegative };
+
+/// The requirement of `range` that `value` breaks, as ParameterProblem::requirement ("finite", "> 0",
+/// ">= 0"), or nullptr when `value` is in range: the one range check of LiftParameters::first_problem()
+/// and of the designs-as-columns of design_batch.hpp.
+inline const char* range_violation(ParameterRange range, double value) {
+  if (!std::isfinite(value)) return "finite";
+  if (range == ParameterRange::kPositive) return value > 0.0 ? nullptr : "> 0";
+  return value >= 0.0 ? nullptr : ">= 0";
+}
 
 /// The first field of a LiftParameters that is out of its range.
 struct ParameterProblem {
@@ -83,10 +96,17 @@ class ParameterField {
     else
       p.*optional_ = value;
   }
+  /// The range LiftParameters::validate() requires of the field (kPositive for H, B, d, N, E).
+  ParameterRange range() const { return range_; }
+  /// The position of the field in parameter_names() (the lifts file's order, which is the order in
+  /// which first_problem() checks the fields).
+  int position() const { return position_; }
 
  private:
   double LiftParameters::*required_ = nullptr;
   std::optional<double> LiftParameters::*optional_ = nullptr;
+  ParameterRange range_ = ParameterRange::kPositive;
+  int position_ = 0;
 };
 /// True when `field` names a numeric field of LiftParameters.
 bool is_parameter_name(const std::string& field);
