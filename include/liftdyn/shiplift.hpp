@@ -7,6 +7,7 @@
 #include "liftdyn/shiplift/coefficient_search.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/cvode_integrator.hpp"
+#include "liftdyn/shiplift/design_batch.hpp"
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/divergence.hpp"
 #include "liftdyn/shiplift/exact_propagator.hpp"

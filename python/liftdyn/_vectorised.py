@@ -1,9 +1,10 @@
 """One name for one design and for many: a_cr_static, a_cr_eigen, spectral_abscissa, stable.
 
 Many designs are a dict of arrays (one entry per field of LiftParameters, equal lengths; a scalar
-entry is the same for every design) or a NumPy structured array with those field names. They are
-evaluated in one C++ call by the library's deterministic parallel loop (``threads``: 0 = all cores;
-the result does not depend on it), without the GIL.
+entry is the same for every design) or a NumPy structured array with those field names, every value a
+real number (bool, complex, strings, objects and masked arrays raise TypeError). They are evaluated in
+one C++ call by the library's batch (shiplift/design_batch.hpp: ``threads``: 0 = all cores; the result
+does not depend on it), without the GIL; Ctrl-C raises KeyboardInterrupt within a fraction of a second.
 """
 
 import numpy as np
@@ -11,7 +12,8 @@ import numpy as np
 from . import _liftdyn
 from ._liftdyn import FIELDS, OPTIONAL_FIELDS, LiftParameters
 
-_SEARCH_DEFAULTS = dict(a_min=1e-3, a_max=1000.0, step_ratio=1.25, relative_tolerance=1e-13)
+_SEARCH_DEFAULTS = {name: getattr(_liftdyn.RootSearchOptions(), name)
+                    for name in ("a_min", "a_max", "step_ratio", "relative_tolerance")}
 
 
 class CriticalDistances:
@@ -38,8 +40,21 @@ class CriticalDistances:
         return f"CriticalDistances({len(self)} designs, {int(self.found.sum())} found)"
 
 
+def _real(what, value):
+    """value as float64 (an array, 0-d for a number; no copy where it is float64 already). TypeError for
+    what NumPy would convert silently: bool, complex, strings, objects (None, Decimal, pandas NA, ...),
+    dates, and masked arrays, whose mask the conversion would drop."""
+    if isinstance(value, np.ma.MaskedArray):
+        raise TypeError(f"{what}: masked arrays are not accepted (the mask would be ignored); pass the "
+                        "designs meant, e.g. value.compressed() or value.filled(x)")
+    array = np.asarray(value)
+    if array.dtype.kind not in "iuf":
+        raise TypeError(f"{what} must be real numbers (int or float), got {array.dtype} values")
+    return array.astype(np.float64, copy=False)
+
+
 def _columns(designs):
-    """(required columns, optional columns or None) as 1-D float64 arrays of one length."""
+    """(dict field -> 1-D float64 array, every one of the same length n; n)."""
     if isinstance(designs, np.ndarray):
         if designs.dtype.names is None:
             raise TypeError("designs: a NumPy array of designs must be a structured array with named fields")
@@ -51,15 +66,15 @@ def _columns(designs):
     if missing:
         raise ValueError(f"designs: missing field '{missing[0]}'")
     names = list(FIELDS) + [f for f in OPTIONAL_FIELDS if designs.get(f) is not None]
+    values = [_real(f"designs: {f}", designs[f]) for f in names]
     try:
-        arrays = np.broadcast_arrays(*(np.asarray(designs[f], dtype=np.float64) for f in names))
+        arrays = np.broadcast_arrays(*values)
     except ValueError:
-        lengths = sorted({np.shape(designs[f]) for f in names})
+        lengths = sorted({np.shape(v) for v in values})
         raise ValueError(f"designs: fields of different lengths {lengths}") from None
     if arrays[0].ndim != 1:
         raise ValueError("designs: every field must be a number or a one-dimensional array")
-    by_name = dict(zip(names, arrays))
-    return [by_name[f] for f in FIELDS], [by_name.get(f) for f in OPTIONAL_FIELDS], len(arrays[0])
+    return dict(zip(names, arrays)), len(arrays[0])
 
 
 def _is_many(p):
@@ -77,8 +92,8 @@ def _critical(scalar, many, p, model, undamped, threads, search):
     options = {**_SEARCH_DEFAULTS, **search}
     if not _is_many(p):
         return scalar(p, model=model, undamped=undamped, **options)
-    required, optional, _ = _columns(p)
-    return CriticalDistances(*many(required, optional, model, undamped, threads=threads, **options))
+    columns, _ = _columns(p)
+    return CriticalDistances(*many(columns, model, undamped, threads=threads, **options))
 
 
 def a_cr_static(p, *, model="eq12", undamped=False, threads=0, **search):
@@ -96,10 +111,12 @@ def a_cr_eigen(p, *, model="eq12", undamped=False, threads=0, **search):
 
 def _at_distance(scalar, many, p, a, model, undamped, threads):
     if not _is_many(p):
+        a = _real("a", a)
+        if a.ndim != 0:
+            raise TypeError(f"a must be a number for one design, got an array of shape {a.shape}")
         return scalar(p, float(a), model, undamped)
-    required, optional, n = _columns(p)
-    a = np.broadcast_to(np.asarray(a, dtype=np.float64), (n,))
-    return many(required, optional, a, model, undamped, threads)
+    columns, n = _columns(p)
+    return many(columns, np.broadcast_to(_real("a", a), (n,)), model, undamped, threads)
 
 
 def spectral_abscissa(p, a, *, model="eq12", undamped=False, threads=0):

@@ -41,7 +41,8 @@ decltype(auto) with_damping(const LiftParameters& p, bool undamped, F&& f) {
 double design_spectral_abscissa(const LiftParameters& p, double a, ModelVariant variant);
 bool design_stable(const LiftParameters& p, double a, ModelVariant variant);
 
-/// Options of the matrix methods a_cr_static / a_cr_eigen from the keyword arguments.
+/// Options of the matrix methods a_cr_static / a_cr_eigen from the keyword arguments, not validated (the
+/// library's calls validate them: CriticalDistanceOptions::validate()).
 CriticalDistanceOptions critical_options(const std::string& model, double a_min, double a_max,
                                          double step_ratio, double relative_tolerance);
 

@@ -1,8 +1,6 @@
 /// The critical distance of the lifting points a_cr: the printed design formulas of paper 1
 /// (Eqs. 18-32) and the engine's criteria (det S(a) = 0, max Re(lambda) = 0, time-domain bisection).
 
-#include <cmath>
-
 #include "bindings.hpp"
 
 namespace liftdyn::python {
@@ -20,19 +18,10 @@ std::string critical_str(const CriticalDistance& c) {
   return "a_cr = " + py::str(py::float_(c.a_cr).attr("__format__")(".6g")).cast<std::string>() + " m (found)";
 }
 
-void require(bool ok, const std::string& what, double value) {
-  if (!ok) throw py::value_error(what + ", got " + float_repr(value));
-}
-
 }  // namespace
 
 CriticalDistanceOptions critical_options(const std::string& model, double a_min, double a_max,
                                          double step_ratio, double relative_tolerance) {
-  require(std::isfinite(a_min) && a_min > 0.0, "a_min must be finite and > 0", a_min);
-  require(std::isfinite(a_max) && a_max > a_min, "a_max must be finite and > a_min", a_max);
-  require(std::isfinite(step_ratio) && step_ratio > 1.0, "step_ratio must be finite and > 1", step_ratio);
-  require(std::isfinite(relative_tolerance) && relative_tolerance > 0.0,
-          "relative_tolerance must be finite and > 0", relative_tolerance);
   CriticalDistanceOptions options;
   options.variant = parse_enum<ModelVariant>(model);
   options.search.a_min = a_min;
@@ -43,6 +32,14 @@ CriticalDistanceOptions critical_options(const std::string& model, double a_min,
 }
 
 void bind_critical(py::module_& m) {
+  py::class_<RootSearchOptions>(m, "RootSearchOptions",
+                                "The search options of a_cr_static / a_cr_eigen with the library's defaults.")
+      .def(py::init<>())
+      .def_readonly("a_min", &RootSearchOptions::a_min, "Smallest distance probed [m], > 0.")
+      .def_readonly("a_max", &RootSearchOptions::a_max, "Largest distance probed [m], > a_min.")
+      .def_readonly("step_ratio", &RootSearchOptions::step_ratio, "Ratio of successive probes, > 1.")
+      .def_readonly("relative_tolerance", &RootSearchOptions::relative_tolerance,
+                    "Root tolerance relative to max(1, a_cr), >= 0.");
   py::enum_<CriticalStatus>(m, "CriticalStatus", "Outcome of a critical-distance search.")
       .value("found", CriticalStatus::kFound)
       .value("no_crossing", CriticalStatus::kNoCrossing)

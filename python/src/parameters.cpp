@@ -32,17 +32,29 @@ std::vector<std::string> required_fields() {
   return fields;
 }
 
-/// LiftParameters from a mapping of field name -> value; every required field must be present, an
-/// optional one may be None. Raises TypeError for a missing or unknown field, ValueError (the
-/// library's validate() message) for a value out of range.
+/// True for a real number: a Python int or float, or a NumPy value of an integer or floating dtype. Not
+/// bool (True would become 1.0), complex (the imaginary part would be dropped), strings or objects.
+bool is_real_number(const py::handle& value) {
+  if (PyBool_Check(value.ptr())) return false;
+  if (PyFloat_Check(value.ptr()) || PyLong_Check(value.ptr())) return true;
+  if (!py::hasattr(value, "dtype")) return false;
+  const std::string kind = py::str(value.attr("dtype").attr("kind"));
+  return kind == "i" || kind == "u" || kind == "f";
+}
+
+/// The value of `field` as a double; TypeError for anything but a real number (is_real_number()).
 double number(const std::string& field, const py::handle& value) {
   try {
-    return value.cast<double>();
+    if (is_real_number(value)) return value.cast<double>();
   } catch (const py::cast_error&) {
-    throw py::type_error("LiftParameters: " + field + " must be a number, got " +
-                         py::str(py::type::of(value).attr("__name__")).cast<std::string>());
   }
+  throw py::type_error("LiftParameters: " + field + " must be a real number, got " +
+                       py::str(py::type::of(value).attr("__name__")).cast<std::string>());
 }
+
+/// LiftParameters from a mapping of field name -> value; every required field must be present, an
+/// optional one may be None. Raises TypeError for a missing or unknown field or a value that is not a
+/// real number, ValueError (the library's validate() message) for a value out of range.
 
 LiftParameters from_mapping(const py::dict& fields) {
   LiftParameters p;
@@ -132,11 +144,15 @@ raises TypeError; a value out of range raises ValueError with the library's mess
   for (const std::string& f : required_fields()) {
     cls.def_property(
         f.c_str(), [f](const LiftParameters& p) { return parameter_value(p, f); },
-        [f](LiftParameters& p, double v) { set_parameter_value(p, f, v); });
+        [f](LiftParameters& p, const py::handle& v) { set_parameter_value(p, f, number(f, v)); });
   }
   py::list optional_names;
   for (const OptionalField& f : kOptionalFields) {
-    cls.def_readwrite(f.name, f.member);
+    cls.def_property(
+        f.name, [f](const LiftParameters& p) { return p.*f.member; },
+        [f](LiftParameters& p, const py::handle& v) {
+          p.*f.member = v.is_none() ? std::nullopt : std::optional<double>(number(f.name, v));
+        });
     optional_names.append(f.name);
   }
   m.attr("FIELDS") = py::tuple(py::cast(required_fields()));

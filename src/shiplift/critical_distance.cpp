@@ -109,10 +109,15 @@ constexpr const char* kMarginalCriterion =
 }  // namespace
 
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options) {
+  return a_cr_eigen(p, options,
+                    static_critical_distance(model_inputs(p), options.search.a_min, options.search.a_max));
+}
+
+CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options,
+                            const StaticCriticalDistance& s) {
   p.validate();
   options.validate();
   const double a_max = options.search.a_max;
-  const StaticCriticalDistance s = static_critical_distance(model_inputs(p), options.search.a_min, a_max);
   if (s.status != CriticalStatus::kFound) return a_cr_eigen_search(p, options);
   // Stable at every probe above a_s: the spectral abscissa < 0 at the inner probes, the verdict (with
   // the eigenvalues' error bounds) stable at a_max, the last. Otherwise a flutter crossing or a model

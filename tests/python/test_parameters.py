@@ -32,7 +32,7 @@ def test_missing_and_unknown_fields_are_type_errors(lifts):
         liftdyn.LiftParameters(**fields)
     with pytest.raises(TypeError, match="unknown field 'Kx'"):
         liftdyn.LiftParameters(**lifts["ShuiKou"].to_dict(), Kx=1.0)
-    with pytest.raises(TypeError, match="K must be a number, got str"):
+    with pytest.raises(TypeError, match="K must be a real number, got str"):
         liftdyn.LiftParameters(**{**lifts["ShuiKou"].to_dict(), "K": "stiff"})
 
 

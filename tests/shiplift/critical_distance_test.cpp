@@ -7,6 +7,7 @@
 
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/stability.hpp"
+#include "liftdyn/shiplift/static_criterion.hpp"
 #include "support/test_utils.hpp"
 
 namespace liftdyn {
@@ -258,6 +259,40 @@ TEST(CriticalDistance, RigidModeOfT2ZeroIsMarginalForTheEigenCriterion) {
   EXPECT_TRUE(e.marginal);
   EXPECT_EQ(spectral_verdict(state_matrix(p, 1.01 * e.a_cr)), Verdict::kMarginal);
   EXPECT_EQ(spectral_verdict(state_matrix(p, 0.99 * e.a_cr)), Verdict::kUnstable);
+}
+
+}  // namespace
+}  // namespace liftdyn
+
+namespace liftdyn {
+namespace {
+
+TEST(CriticalDistance, EigenFromAGivenStaticRootIsTheSameCall) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    for (const bool undamped : {false, true}) {
+      SCOPED_TRACE(record.parameters.name + (undamped ? " undamped" : " damped"));
+      const LiftParameters p = undamped ? record.parameters.undamped() : record.parameters;
+      CriticalDistanceOptions options;
+      const StaticCriticalDistance s =
+          static_critical_distance(model_inputs(p), options.search.a_min, options.search.a_max);
+      const CriticalDistance given = a_cr_eigen(p, options, s), computed = a_cr_eigen(p, options);
+      EXPECT_EQ(given.status, computed.status);
+      EXPECT_EQ(given.a_cr, computed.a_cr);
+      EXPECT_EQ(given.evaluations, computed.evaluations);
+      EXPECT_EQ(given.marginal, computed.marginal);
+      EXPECT_EQ(given.message, computed.message);
+    }
+  }
+  // The root given is the one used: without one, the whole search runs (about 30 decompositions).
+  const LiftParameters p = test::goupitan();
+  const CriticalDistance searched =
+      a_cr_eigen(p, {}, StaticCriticalDistance{CriticalStatus::kNoCrossing, 0.0});
+  EXPECT_EQ(searched.evaluations, a_cr_eigen_search(p, {}).evaluations);
+  EXPECT_GT(searched.evaluations, CriticalDistanceOptions{}.eigen_probes);
+  LiftParameters bad = p;
+  bad.K = -1.0;  // validated as in a_cr_eigen(p, options)
+  EXPECT_THROW(a_cr_eigen(bad, {}, StaticCriticalDistance{CriticalStatus::kFound, 18.0}),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -17,6 +17,8 @@
 
 namespace liftdyn {
 
+struct StaticCriticalDistance;  // static_criterion.hpp
+
 enum class CriticalStatus {
   kFound,              ///< a_cr located; the model is stable (or marginal, undamped) on (a_cr, a_max].
   kNoCrossing,         ///< Stable on the whole probed range [a_min, a_max]: no critical distance.
@@ -81,6 +83,12 @@ CriticalDistance a_cr_static_search(const LiftParameters& p, const CriticalDista
 /// flutter window narrower than the probe spacing (ratio (a_max / a_s)^(1 / probes), about 2.2 for
 /// GouPitan2) can be missed, as any sampling can miss it.
 CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options = {});
+/// a_cr_eigen() from the static root already computed: `static_root` must be
+/// static_critical_distance(model_inputs(p), options.search.a_min, options.search.a_max)
+/// (static_criterion.hpp), as a batch row has it from its columns (design_batch.hpp). The same result
+/// without computing the root again; p and options are validated as there.
+CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptions& options,
+                            const StaticCriticalDistance& static_root);
 
 /// Eq. (18) as printed (design_formulas.hpp) as a CriticalDistance: found with its value, or failed
 /// where the formula has no real value; evaluations = 0. The `eq18` method of `liftdyn critical`.
