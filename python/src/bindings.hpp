@@ -47,7 +47,8 @@ std::int8_t design_stable(const LiftParameters& p, double a, ModelVariant varian
 /// The same code of a TriState.
 std::int8_t tri_state_code(TriState v);
 
-/// Options of the matrix methods a_cr_static / a_cr_eigen from the keyword arguments.
+/// Options of the matrix methods a_cr_static / a_cr_eigen from the keyword arguments, not validated (the
+/// library's calls validate them: CriticalDistanceOptions::validate()).
 CriticalDistanceOptions critical_options(const std::string& model, double a_min, double a_max,
                                          double step_ratio, double relative_tolerance);
 
