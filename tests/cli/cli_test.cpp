@@ -74,5 +74,25 @@ TEST(Cli, BadInputGivesOneLineErrorAndNothingOnStdout) {
   std::remove(bad.c_str());
 }
 
+TEST(Cli, ModelThatOverflowsIsRefusedInTheSameWordsEverywhere) {
+  // K = 1e308: K R^2 (1 + t2) overflows at every a. Every command that needs the matrices says so, with
+  // exit 2 and nothing on stdout; none prints a spectral abscissa or blames t1 or t2.
+  const std::string file = test::write_temp_file(
+      "name,a0,L,h,m1,m2,J1,J2,J3,Js,Cs,K,C,R,t1,t2,gamma1,gamma2,gamma3\n"
+      "Big,9.5231,48.844,3.082,2.686583e+06,2.511111e+06,1.325576e+07,1.282258e+07,6.716051e+08,"
+      "1.527152e+08,9.721778e+08,1e308,1.075635e+09,1.79101,3.3352,7.0739,1.553851e+07,3.943469e+07,"
+      "6.106753e+05\n");
+  const std::string words = "makes the model matrices overflow (non-finite entries)";
+  for (const char* command : {"sensitivity", "sensitivity --format csv", "sensitivity --a 20",
+                              "stability --a 9.5231", "critical --method eigen", "critical --method time"}) {
+    SCOPED_TRACE(command);
+    test::expect_clean_error(run_cli(std::string(command) + " --lifts " + file + " --lift Big"), words);
+  }
+  const auto batch = run_cli("batch --lifts " + file + " --format csv");
+  EXPECT_EQ(batch.exit_code, 2);
+  EXPECT_NE(batch.out.find(words), std::string::npos) << batch.out;
+  std::remove(file.c_str());
+}
+
 }  // namespace
 }  // namespace liftdyn

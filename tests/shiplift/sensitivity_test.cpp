@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <complex>
+#include <sstream>
 
+#include "liftdyn/io/lift_data.hpp"
+#include "liftdyn/numerics/counter_rng.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/stability.hpp"
@@ -152,12 +155,167 @@ TEST(Sensitivity, EigenvalueDerivativesMatchFiniteDifferencesAndTheStaticRoute) 
   EXPECT_NEAR(*r.rows[static_cast<std::size_t>(model_input_index("t2"))].elasticity_static, 0.0, 1e-12);
 }
 
+/// Designs nobody tuned to: H03 (S(a_cr) has an exactly zero last pivot in double), X08 (gamma2 = 0),
+/// X16 (gamma1 = gamma2 = 0: a second eigenvalue within 1e-7 of the critical one at a_cr), X28
+/// (gamma1 = gamma3 = 0). SI units, columns as in data/ship_lifts.csv.
+std::vector<LiftParameters> review_designs() {
+  std::istringstream in(
+      "name,a0,L,h,m1,m2,J1,J2,J3,Js,Cs,K,C,R,t1,t2,gamma1,gamma2,gamma3\n"
+      "H03,9.5231,48.844,3.082,2.686583e+06,2.511111e+06,1.325576e+07,1.282258e+07,6.716051e+08,"
+      "1.527152e+08,9.721778e+08,4.337809e+07,1.075635e+09,1.79101,3.3352,7.0739,1.553851e+07,"
+      "3.943469e+07,6.106753e+05\n"
+      "X08,90.9038967825739,106.59789772089181,0.800600129718539,520395.9612998984,450537.8770606609,"
+      "4047282.828772225,8021692.412012892,277351057.5360837,410208809.58627725,1965556319.6516798,"
+      "44792425.98780858,1621990731.1547558,2.892476184538241,5.166073877231077,1.1001384675840846,"
+      "6638264.573401951,0,317939.4165198073\n"
+      "X16,36.72913144191532,171.2047467275194,0.8346253096939598,1686119.9867367786,379998.41638014914,"
+      "7437485.296088464,15604335.454839762,1877555579.6976087,625860194.5032084,3509686070.5490775,"
+      "53439280.63839829,843964335.8110467,1.2424816961130487,5.863954359455607,2.0356517620534103,0,0,"
+      "898199.842467538\n"
+      "X28,13.898204130043016,119.24223314977777,1.0369587684361918,1325538.228207688,1386256.5242669184,"
+      "9092623.142309023,19079534.78228338,356020949.7632542,352153269.1578255,1935361113.3733234,"
+      "19824407.951413516,2388304841.7096148,1.0017319400106544,0.8042754416821032,3.5037933722726233,0,"
+      "257849731.12260562,0\n");
+  std::vector<LiftParameters> designs;
+  for (const LiftRecord& record : parse_lift_table(in, "review designs").lifts)
+    designs.push_back(record.parameters);
+  return designs;
+}
+
+/// `count` designs: every input of GouPitan2 times a factor log-uniform on [0.3, 3], each gamma set to
+/// 0 with probability 1/2 (so about one in eight undamped), from a counter-based stream of seed 19.
+std::vector<LiftParameters> random_designs(int count) {
+  const numerics::CounterRng rng(19);
+  const ModelInputs<double> base = model_inputs(test::goupitan());
+  std::vector<LiftParameters> designs;
+  for (int i = 0; i < count; ++i) {
+    ModelInputs<double> x = base;
+    const auto index = static_cast<std::uint64_t>(i);
+    for (int k = 0; k < kNumModelInputs; ++k) x[k] *= 0.3 * std::pow(10.0, rng.uniform(index, k));
+    for (double* gamma : {&x.gamma1, &x.gamma2, &x.gamma3}) {
+      if (rng.uniform(index, static_cast<std::uint32_t>(kNumModelInputs + (gamma - &x.gamma1))) < 0.5)
+        *gamma = 0.0;
+    }
+    LiftParameters p = with_model_inputs(test::goupitan(), x);
+    p.name = "random" + std::to_string(i);
+    designs.push_back(p);
+  }
+  return designs;
+}
+
+/// The closed form a_cr = sqrt(2 Cs / K + 2 Cs R^2 / ((2 + t1) C)) in double (static_criterion.hpp).
+double closed_form_a_cr(const LiftParameters& q) {
+  return std::sqrt(static_critical_distance_squared(model_inputs(q)));
+}
+
+/// Both elasticity columns of `liftdyn sensitivity` against central differences (h = 1e-5) of the closed
+/// form, to 1e-6, in both model variants; an input that is 0 has elasticity 0. An undamped design has no
+/// eigenvalue route, every other one must have it.
+void expect_elasticities_match_central_differences(const LiftParameters& p) {
+  SCOPED_TRACE(p.name);
+  const ModelInputs<double> x = model_inputs(p);
+  const double a_cr = closed_form_a_cr(p);
+  const bool damped = p.gamma1 > 0.0 || p.gamma2 > 0.0 || p.gamma3 > 0.0;
+  for (const ModelVariant v : {ModelVariant::kEq12, ModelVariant::kAppendixA}) {
+    const SensitivityReport r = sensitivity_report(p, std::nullopt, v);
+    ASSERT_TRUE(r.a_cr_static);
+    EXPECT_TRUE(test::RelNear(*r.a_cr_static, a_cr, 1e-12));
+    EXPECT_EQ(r.status, damped ? "ok" : "undamped: lambda = 0 is double at a_cr, no eigenvalue route");
+    for (int k = 0; k < kNumModelInputs; ++k) {
+      const ParameterSensitivity& row = r.rows[static_cast<std::size_t>(k)];
+      SCOPED_TRACE(row.parameter);
+      const double expected =
+          x[k] == 0.0 ? 0.0 : x[k] / a_cr * central_difference(p, k, 1e-5, closed_form_a_cr);
+      ASSERT_TRUE(row.elasticity_static);
+      EXPECT_NEAR(*row.elasticity_static, expected, 1e-6);
+      ASSERT_EQ(row.elasticity_static_eigen.has_value(), damped);
+      if (damped) {
+        EXPECT_NEAR(*row.elasticity_static_eigen, expected, 1e-6);
+      }
+    }
+  }
+}
+
+TEST(Sensitivity, BothElasticityColumnsMatchCentralDifferencesOfTheClosedForm) {
+  for (const LiftParameters& p : review_designs()) expect_elasticities_match_central_differences(p);
+  for (const LiftRecord& record : test::bundled_lifts().lifts)
+    expect_elasticities_match_central_differences(record.parameters);
+  int undamped = 0, partly_damped = 0;
+  for (const LiftParameters& p : random_designs(32)) {
+    const int zeros = (p.gamma1 == 0.0) + (p.gamma2 == 0.0) + (p.gamma3 == 0.0);
+    undamped += zeros == 3;
+    partly_damped += zeros == 1 || zeros == 2;
+    expect_elasticities_match_central_differences(p);
+  }
+  EXPECT_GE(undamped, 1);  // the stream covers every kind of design
+  EXPECT_GE(partly_damped, 10);
+}
+
+TEST(Sensitivity, StiffLiftKeepsItsGradients) {
+  // Every mass, inertia, stiffness and damping x 1e50 (a unit of force 1e50 N): A, a_cr and every
+  // elasticity are GouPitan2's, every entry of S is in range, det S (about 1e430) is not.
+  LiftParameters p = test::goupitan();
+  for (double* force :
+       {&p.m1, &p.m2, &p.J1, &p.J2, &p.J3, &p.Js, &p.Cs, &p.K, &p.C, &p.gamma1, &p.gamma2, &p.gamma3})
+    *force *= 1e50;
+  p.name = "GouPitan2 in units of 1e50 N";
+  expect_elasticities_match_central_differences(p);
+  // K x 1e60 alone: K R^2 / C = 9e58, so det S keeps no digit in double (the closed form still has
+  // a_cr = 2.6 m). The status says so instead of printing derivatives of rounding errors.
+  LiftParameters q = test::goupitan();
+  q.K *= 1e60;
+  const SensitivityReport r = sensitivity_report(q, std::nullopt);
+  EXPECT_FALSE(r.a_cr_static);
+  EXPECT_EQ(r.status, "static: det S(a) keeps no digit in double at these stiffnesses, no derivatives");
+  EXPECT_FALSE(r.rows[0].elasticity_static || r.rows[0].elasticity_static_eigen);
+}
+
+TEST(Sensitivity, CriticalEigenvalueDerivativeMatchesTheCharacteristicDeterminant) {
+  // At a_cr the eigensolver of A sees X16's critical eigenvalue and its neighbour as one complex pair
+  // (-3.6e-9 +- 5.8e-8 i): no eigenvector of A separates them, the null vectors of S do. Independent
+  // check without eigenvectors: P(lambda, a) = det(M lambda^2 + D lambda + S(a)) has P(0, a_cr) = 0, so
+  // d lambda / da = -P_a / P_lambda, with P_a and P_lambda = d det(S + lambda D) / d lambda at lambda = 0
+  // from one dual determinant.
+  std::vector<LiftParameters> designs = review_designs();
+  designs.push_back(test::goupitan());
+  for (const LiftParameters& p : designs) {
+    SCOPED_TRACE(p.name);
+    const std::optional<EigenvalueGradient> g = critical_eigenvalue_gradient(p);
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->lambda, 0.0);
+    using D2 = numerics::Dual<2>;
+    const auto x = convert_inputs<D2>(model_inputs(p));
+    const auto s = assemble_model(x, D2::variable(closed_form_a_cr(p), 0), ModelVariant::kEq12);
+    DofArray<D2> pencil = s.S;
+    for (std::size_t i = 0; i < pencil.size(); ++i)
+      for (std::size_t j = 0; j < pencil.size(); ++j) pencil[i][j] += D2::variable(0.0, 1) * s.D[i][j];
+    const D2 det = numerics::determinant(pencil);
+    EXPECT_TRUE(test::RelNear(g->d_da.real(), -det.d[0] / det.d[1], 1e-7)) << g->d_da;
+    EXPECT_EQ(g->d_da.imag(), 0.0);
+    EXPECT_FALSE(critical_eigenvalue_gradient(p.undamped()));
+  }
+}
+
 TEST(Sensitivity, UndampedAndInvalidInputs) {
   const SensitivityReport r = sensitivity_report(test::goupitan().undamped(), 20.0);
   EXPECT_NE(r.status.find("undamped"), std::string::npos);
   EXPECT_FALSE(r.rows[0].elasticity_static_eigen);
   EXPECT_TRUE(r.rows[0].elasticity_static);
   EXPECT_THROW(abscissa_eigenvalue_gradient(test::goupitan(), -1.0), std::invalid_argument);
+  // K = 1e308 overflows the matrices at every a: the message of assemble_second_order(), as `stability`
+  // gives it, not a spectral abscissa of 0 or a missing root.
+  LiftParameters huge = test::goupitan();
+  huge.K = 1e308;
+  try {
+    sensitivity_report(huge, std::nullopt);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "a = 36.2 m makes the model matrices overflow (non-finite entries)");
+  }
+  // Without a root the status is a_cr_static()'s message.
+  LiftParameters no_root = test::goupitan();
+  no_root.t1 = 0.0;
+  EXPECT_EQ(sensitivity_report(no_root, std::nullopt).status, a_cr_static(no_root).message);
 }
 
 }  // namespace

@@ -8,10 +8,11 @@
 ///   (static_criterion.hpp) with c0 = det S(0) and c2 = (det S(a_cr) - c0) / a_cr^2 from dual
 ///   determinants of the assembled S, so a_cr = sqrt(-c0 / c2) carries d a_cr / dp;
 /// - Eqs. (18), (23), (29) as printed;
-/// - d lambda / dp = w^H (dA/dp) v / (w^H v) (left and right eigenvectors, here the rows of V^-1 and the
-///   columns of V) for the eigenvalue that sets the spectral abscissa at a given a, and for the critical
-///   eigenvalue (the one through 0) at a = a_cr, which gives a third route to d a_cr / dp =
-///   -(d lambda / dp) / (d lambda / da) where the model is damped (undamped, lambda = 0 is double).
+/// - d lambda / dp = y^T (dA/dp) x / (y^T x) (left and right eigenvectors) for the eigenvalue that sets
+///   the spectral abscissa at a given a (x, y the columns of V and rows of V^-1 of the eigensolver), and
+///   for the critical eigenvalue lambda = 0 at a = a_cr (x, y exact from the null vectors of S(a_cr)),
+///   which gives a second route to d a_cr / dp = -(d lambda / dp) / (d lambda / da) where the model is
+///   damped (undamped, lambda = 0 is double).
 ///
 /// Elasticities (p / a_cr) d a_cr / dp [-]: the per-cent change of a_cr per per-cent change of p.
 
@@ -48,12 +49,20 @@ struct EigenvalueGradient {
   std::complex<double> d_da;                                       ///< d lambda / da [1/(s m)]
 };
 /// The eigenvalue of A(a) with the largest real part (the spectral abscissa; of a complex pair the one
-/// with Im >= 0). Throws std::invalid_argument for an invalid lift or a not > 0.
+/// with Im >= 0). Throws std::invalid_argument for an invalid lift, a not > 0, or matrices that overflow
+/// at a (the message of assemble_second_order()).
 EigenvalueGradient abscissa_eigenvalue_gradient(const LiftParameters& p, double a,
                                                 ModelVariant variant = ModelVariant::kEq12);
-/// The eigenvalue of A(a) nearest 0 (the critical one at a = a_cr).
-EigenvalueGradient critical_eigenvalue_gradient(const LiftParameters& p, double a,
-                                                ModelVariant variant = ModelVariant::kEq12);
+/// The critical eigenvalue lambda = 0 of A(a_cr), a_cr the model's (static_criterion.hpp), and its
+/// derivatives. Its eigenvectors are known exactly from the null vectors of S(a_cr), S u = 0 and
+/// w^T S = 0 (the singular vectors of the smallest singular value): the right one is X = (v, q) =
+/// (0, u), the left one Y = (M^T w, D^T w) in the state order of Eq. (15), with Y^T X = w^T D u. So
+/// d lambda / dp = Y^T (dA / dp) X / (w^T D u) holds however weakly the dampers reach the critical mode
+/// (a partly damped lift has a second eigenvalue within rounding of 0 there, which an eigensolver of A
+/// cannot separate from the critical one). Empty without a_cr or when w^T D u = 0 (undamped: lambda = 0
+/// is double). Throws like abscissa_eigenvalue_gradient() when the matrices overflow at a_cr.
+std::optional<EigenvalueGradient> critical_eigenvalue_gradient(const LiftParameters& p,
+                                                               ModelVariant variant = ModelVariant::kEq12);
 
 /// One row of `liftdyn sensitivity`.
 struct ParameterSensitivity {
@@ -71,10 +80,14 @@ struct SensitivityReport {
   std::optional<double> a_cr_static, a_cr_eq18, a_prime_eq23, a_dprime_eq29;  ///< [m]
   double spectral_abscissa = 0.0;                                             ///< At a [1/s]
   std::vector<ParameterSensitivity> rows;  ///< The 18 inputs in file order.
-  std::string status;                      ///< "ok" or what is missing and why.
+  /// "ok"; without a_cr the message of a_cr_static() (e.g. t1 = 0 or t2 = 0); "undamped: ..." without
+  /// the eigenvalue route.
+  std::string status;
 };
 
-/// Everything of `liftdyn sensitivity`: a defaults to the lift's a0 when empty.
+/// Everything of `liftdyn sensitivity`: a defaults to the lift's a0 when empty. Throws
+/// std::invalid_argument for an invalid lift or a, and with the message of assemble_second_order() when
+/// the model matrices overflow at a or at a_cr (as `stability` and `critical --method eigen` do).
 SensitivityReport sensitivity_report(const LiftParameters& p, std::optional<double> a,
                                      ModelVariant variant = ModelVariant::kEq12);
 
