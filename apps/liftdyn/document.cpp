@@ -11,8 +11,8 @@
 #include <filesystem>
 
 #include "distributed.hpp"
-#include "liftdyn/shiplift/stability.hpp"
 #include "liftdyn/io/lift_data.hpp"
+#include "liftdyn/shiplift/stability.hpp"
 #include "output.hpp"
 
 namespace liftdyn::cli {

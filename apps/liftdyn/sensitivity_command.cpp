@@ -10,6 +10,9 @@
 namespace liftdyn::cli {
 namespace {
 
+/// Elasticities d ln a_cr / d ln p are O(0.01..1); below this they are rounding [-].
+constexpr double kElasticityResolution = 1e-12;
+
 struct SensitivityCommand {
   LiftOptions lift;
   std::optional<double> a;
@@ -32,11 +35,18 @@ void run(const SensitivityCommand& command) {
   d.add("status", "", r.status);
   Table& table = d.add_table("rows");
   // The parameters have different units: `unit` names each row's, the derivatives are per that unit.
-  table.columns = {{"parameter", ""},          {"unit", ""},
-                   {"value", "unit"},          {"d_a_cr_static", "m/unit"},
-                   {"elasticity_static", "-"}, {"elasticity_static_eigen", "-"},
-                   {"elasticity_eq18", "-"},   {"elasticity_eq23", "-"},
-                   {"elasticity_eq29", "-"},   {"d_sigma", "1/s/unit"}};
+  // An elasticity below kElasticityResolution is the rounding of a parameter the criterion does not
+  // depend on (8e-16 for L in the static criterion): 0 in the table format.
+  table.columns = {{"parameter", ""},
+                   {"unit", ""},
+                   {"value", "unit"},
+                   {"d_a_cr_static", "m/unit"},
+                   {"elasticity_static", "-", kElasticityResolution},
+                   {"elasticity_static_eigen", "-", kElasticityResolution},
+                   {"elasticity_eq18", "-", kElasticityResolution},
+                   {"elasticity_eq23", "-", kElasticityResolution},
+                   {"elasticity_eq29", "-", kElasticityResolution},
+                   {"d_sigma", "1/s/unit"}};
   for (const ParameterSensitivity& s : r.rows)
     table.add_row({s.parameter, parameter_unit(s.parameter), number(s.value), number(s.d_static),
                    number(s.elasticity_static), number(s.elasticity_static_eigen), number(s.elasticity_eq18),
