@@ -88,7 +88,8 @@ def run_case(program, case, timeout):
         elapsed = time.monotonic() - start
         if writer is not None:
             writer.join(1)
-        problems = check(case, p.returncode, p.stdout or b"", p.stderr)
+        # The scratch directory's random name (letters, digits, '_') is no internal name of the program.
+        problems = check(case, p.returncode, p.stdout or b"", p.stderr.replace(tmp.encode(), b"TMPDIR"))
         if io == "output-file" and p.returncode == 0:
             out_file = os.path.join(tmp, "out")
             if p.stdout:
