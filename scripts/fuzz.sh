@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses of tests/fuzz/ with clang (ASan + UBSan + libFuzzer) in build-fuzz/
-# and runs each for LIFTDYN_FUZZ_SECONDS (default 60) from its seed corpus tests/fuzz/corpus/<name>/.
+# and runs each for LIFTDYN_FUZZ_SECONDS (default 40: five harnesses in about the time three took at 60)
+# from its seed corpus tests/fuzz/corpus/<name>/.
 # Fails on a crash, a sanitizer report, a leak, an uncaught exception (abort), a hang (an input taking
 # more than 25 s) or running out of memory (2 GB). Prints executions and corpus size per harness.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${LIFTDYN_FUZZ_SECONDS:-60}"
+seconds="${LIFTDYN_FUZZ_SECONDS:-40}"
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 launcher=()
 if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "internal/percentile.hpp"
+
 namespace liftdyn::numerics {
 namespace {
 
@@ -30,14 +32,6 @@ Pivots pivots(const MomentSums& s) {
   p.log_sd_se = 0.5 * std::sqrt(excess / n);
   p.ok = true;
   return p;
-}
-
-/// The q-quantile of sorted values (linear interpolation between order statistics).
-double percentile(const std::vector<double>& sorted, double q) {
-  const double x = q * static_cast<double>(sorted.size() - 1);
-  const auto i = static_cast<std::size_t>(x);
-  if (i + 1 >= sorted.size()) return sorted.back();
-  return sorted[i] + (x - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
 }
 
 }  // namespace
@@ -97,10 +91,10 @@ MomentIntervals moment_intervals(const std::vector<MomentSums>& blocks, double r
   }
   std::sort(t_mean.begin(), t_mean.end());
   std::sort(t_sd.begin(), t_sd.end());
-  r.mean.lower = reference + point.mean - percentile(t_mean, 0.975) * point.mean_se;
-  r.mean.upper = reference + point.mean - percentile(t_mean, 0.025) * point.mean_se;
-  r.sd.lower = point.sd * std::exp(-percentile(t_sd, 0.975) * point.log_sd_se);
-  r.sd.upper = point.sd * std::exp(-percentile(t_sd, 0.025) * point.log_sd_se);
+  r.mean.lower = reference + point.mean - ::liftdyn::detail::percentile(t_mean, 0.975) * point.mean_se;
+  r.mean.upper = reference + point.mean - ::liftdyn::detail::percentile(t_mean, 0.025) * point.mean_se;
+  r.sd.lower = point.sd * std::exp(-::liftdyn::detail::percentile(t_sd, 0.975) * point.log_sd_se);
+  r.sd.upper = point.sd * std::exp(-::liftdyn::detail::percentile(t_sd, 0.025) * point.log_sd_se);
   r.status = "ok";
   return r;
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "internal/percentile.hpp"
 #include "liftdyn/numerics/counter_rng.hpp"
 
 namespace liftdyn::numerics {
@@ -34,14 +35,6 @@ Indices estimate(const SobolBlockSums& s, double reference, double resolution) {
     r.total.push_back(s.total[i] / (2.0 * n) / r.variance);
   }
   return r;
-}
-
-/// The q-quantile of sorted values (linear interpolation).
-double percentile(const std::vector<double>& sorted, double q) {
-  const double x = q * static_cast<double>(sorted.size() - 1);
-  const auto i = static_cast<std::size_t>(x);
-  if (i + 1 >= sorted.size()) return sorted.back();
-  return sorted[i] + (x - static_cast<double>(i)) * (sorted[i + 1] - sorted[i]);
 }
 
 }  // namespace
@@ -161,10 +154,12 @@ SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSum
     std::sort(first[i].begin(), first[i].end());
     std::sort(total[i].begin(), total[i].end());
     const bool any = !first[i].empty();
-    result.first.push_back({point.first[i], any ? percentile(first[i], 0.025) : point.first[i],
-                            any ? percentile(first[i], 0.975) : point.first[i]});
-    result.total.push_back({point.total[i], any ? percentile(total[i], 0.025) : point.total[i],
-                            any ? percentile(total[i], 0.975) : point.total[i]});
+    result.first.push_back({point.first[i],
+                            any ? ::liftdyn::detail::percentile(first[i], 0.025) : point.first[i],
+                            any ? ::liftdyn::detail::percentile(first[i], 0.975) : point.first[i]});
+    result.total.push_back({point.total[i],
+                            any ? ::liftdyn::detail::percentile(total[i], 0.025) : point.total[i],
+                            any ? ::liftdyn::detail::percentile(total[i], 0.975) : point.total[i]});
   }
   return result;
 }
