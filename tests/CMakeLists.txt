@@ -48,10 +48,14 @@ endif()
 
 # The hostile-input suite (tests/hostile/, docs/reliability.md): one ctest per group of cases.
 if(LIFTDYN_PYTHON3)
+  set(hostile_flags "")
+  if(LIFTDYN_SANITIZE)
+    set(hostile_flags --sanitized)
+  endif()
   foreach(group structure column name flag io reproducer spec profile seed threads output compare message)
     add_test(NAME hostile.${group}
       COMMAND ${LIFTDYN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_cases.py $<TARGET_FILE:liftdyn_cli>
-              --group ${group} --timeout 20)
+              --group ${group} --timeout 20 ${hostile_flags})
     set_tests_properties(hostile.${group} PROPERTIES TIMEOUT 300)
   endforeach()
 endif()

@@ -168,6 +168,11 @@ def main():
     timeout = float(args[args.index("--timeout") + 1]) if "--timeout" in args else 20.0
     jobs = int(args[args.index("--jobs") + 1]) if "--jobs" in args else 2
     cases = [c for c in CASES if group is None or c["group"] == group]
+    # --sanitized: the program is an ASan build, which reserves terabytes of shadow memory at start, so
+    # under an address-space limit the runtime fails before the program runs: those cases are skipped
+    # (the Release build runs them).
+    skipped = [c for c in cases if "--sanitized" in args and c.get("rlimit_as")]
+    cases = [c for c in cases if c not in skipped]
     failed, xfail, xpass = [], [], []
     slowest = (0.0, "")
     with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
@@ -187,8 +192,8 @@ def main():
     for case, problems in failed:
         print(f"FAIL  {case['id']}: {'; '.join(problems)}")
     print(f"{len(cases)} cases{' in group ' + group if group else ''}: {len(cases) - len(failed) - len(xfail)} "
-          f"passed, {len(failed)} failed, {len(xfail)} pending (XFAIL), {len(xpass)} XPASS; "
-          f"slowest {slowest[1]} {slowest[0]:.2f} s")
+          f"passed, {len(failed)} failed, {len(xfail)} pending (XFAIL), {len(xpass)} XPASS, "
+          f"{len(skipped)} skipped (address-space limits under ASan); slowest {slowest[1]} {slowest[0]:.2f} s")
     return 1 if failed else 0
 
 

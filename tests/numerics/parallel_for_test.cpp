@@ -68,6 +68,11 @@ std::size_t address_space_in_use() {
 // A thread the system cannot start (here: an address-space limit with room for a few stacks, not for
 // 199) is an error naming the thread, not std::terminate; no block has run.
 TEST(ParallelForDeathTest, AThreadThatCannotStartIsAnError) {
+#ifdef LIFTDYN_SANITIZE_BUILD
+  // ASan reserves terabytes of shadow memory and maps a fake stack for every thread: under an
+  // address-space limit the runtime itself fails first, so the limit would test it, not parallel_for.
+  GTEST_SKIP() << "address-space limits are not meaningful under AddressSanitizer (Release build runs this)";
+#endif
   EXPECT_EXIT(
       {
         rlimit limit{};
