@@ -6,6 +6,7 @@ option(LIFTDYN_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench
 option(LIFTDYN_PYTHON "Build the Python module liftdyn (pybind11) under python/" OFF)
 option(LIFTDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LIFTDYN_FUZZ "Build the libFuzzer harnesses of tests/fuzz/ (clang only; implies the sanitizers)" OFF)
+option(LIFTDYN_UNITY_BUILD "Compile the command-line program's command files in unity batches" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

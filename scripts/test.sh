@@ -24,6 +24,6 @@ stage "release suite passed"
 if [ $extended = 1 ]; then
   bash scripts/sanitize.sh
   stage "sanitizer suite passed"
-  bash scripts/fuzz.sh
+  LIFTDYN_FUZZ_BUILD_DIR=build-sanitize bash scripts/fuzz.sh
   stage "fuzzing done"
 fi
