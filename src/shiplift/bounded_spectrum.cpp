@@ -1,18 +1,21 @@
 /// \file bounded_spectrum.cpp
 /// bounded_spectrum() and spectral_verdict() of stability.hpp: the eigenvalues with their first-order
 /// bounds from one Schur form, and the verified discs of numerics/eigenvalue_enclosure.hpp for the
-/// eigenvalues whose sign those bounds leave open.
+/// eigenvalues whose sign those bounds leave open. spectral_verdict(A) asks the screen of
+/// verdict_screen.hpp first and computes the bounded spectrum only where the screen leaves the case open.
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "internal/eigenvalue_order.hpp"
 #include "liftdyn/numerics/eigenvalue_enclosure.hpp"
 #include "liftdyn/numerics/schur_conditions.hpp"
 #include "liftdyn/shiplift/stability.hpp"
+#include "liftdyn/shiplift/verdict_screen.hpp"
 
 namespace liftdyn {
 
@@ -152,6 +155,7 @@ Verdict spectral_verdict(const ComplexStateVector& lambda, const StateVector& bo
 }
 
 Verdict spectral_verdict(const StateMatrix& A) {
+  if (const std::optional<Verdict> screened = screened_verdict(A)) return *screened;
   const BoundedSpectrum spectrum = bounded_spectrum(A);
   return spectral_verdict(spectrum.eigenvalues, spectrum.error_bounds);
 }

@@ -120,7 +120,9 @@ enum class Verdict { kStable, kMarginal, kUnstable };
 /// (certainly in the right half-plane), else marginal when some |Re(lambda_i)| <= bound_i (the
 /// computation cannot tell its sign: an undamped mode), else stable (every Re(lambda_i) < -bound_i).
 Verdict spectral_verdict(const ComplexStateVector& lambda, const StateVector& bounds);
-/// The verdict of bounded_spectrum(A): its eigenvalues with their bounds.
+/// The verdict of bounded_spectrum(A): its eigenvalues with their bounds. Decided first by the faster
+/// screen of verdict_screen.hpp (the same verdict where it decides), which leaves the eigenvalues within
+/// a margin of their bounds, and the clusters, to bounded_spectrum().
 Verdict spectral_verdict(const StateMatrix& A);
 
 /// "Asymptotically stable" as a certified answer: kTrue for stable, kFalse for unstable (an eigenvalue
