@@ -2,10 +2,14 @@
 // and the critical distance by the static and the eigenvalue criteria (GouPitan2 of the bundled data).
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Eigenvalues>
+
 #include "liftdyn/io/lift_data.hpp"
+#include "liftdyn/numerics/fixed_schur.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/model.hpp"
 #include "liftdyn/shiplift/stability.hpp"
+#include "liftdyn/shiplift/verdict_screen.hpp"
 
 namespace {
 
@@ -24,6 +28,55 @@ void BM_AssembleAndDecide(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AssembleAndDecide);
+
+// The same verdict without the screen of verdict_screen.hpp: bounded_spectrum() (Eigen's RealSchur).
+void BM_AssembleAndDecideWithoutScreen(benchmark::State& state) {
+  const liftdyn::LiftParameters& p = goupitan();
+  for (auto _ : state) {
+    const liftdyn::BoundedSpectrum s = liftdyn::bounded_spectrum(liftdyn::state_matrix(p, p.a0));
+    const liftdyn::Verdict v = liftdyn::spectral_verdict(s.eigenvalues, s.error_bounds);
+    benchmark::DoNotOptimize(v);
+  }
+}
+BENCHMARK(BM_AssembleAndDecideWithoutScreen);
+
+// The parts: assembling A, balancing it, and the real Schur form of the balanced matrix by Eigen and by
+// numerics/fixed_schur.hpp.
+void BM_AssembleOnly(benchmark::State& state) {
+  for (auto _ : state) {
+    liftdyn::StateMatrix A = liftdyn::state_matrix(goupitan(), goupitan().a0);
+    benchmark::DoNotOptimize(A);
+  }
+}
+BENCHMARK(BM_AssembleOnly);
+
+void BM_Balance(benchmark::State& state) {
+  const liftdyn::StateMatrix A = liftdyn::state_matrix(goupitan(), goupitan().a0);
+  for (auto _ : state) {
+    liftdyn::StateMatrix B = liftdyn::balance(A);
+    benchmark::DoNotOptimize(B);
+  }
+}
+BENCHMARK(BM_Balance);
+
+void BM_SchurEigen(benchmark::State& state) {
+  const liftdyn::StateMatrix B = liftdyn::balance(liftdyn::state_matrix(goupitan(), goupitan().a0));
+  for (auto _ : state) {
+    const Eigen::RealSchur<liftdyn::StateMatrix> schur(B, /*computeU=*/false);
+    benchmark::DoNotOptimize(schur.matrixT().data());
+  }
+}
+BENCHMARK(BM_SchurEigen);
+
+void BM_SchurFixed(benchmark::State& state) {
+  const liftdyn::StateMatrix B = liftdyn::balance(liftdyn::state_matrix(goupitan(), goupitan().a0));
+  for (auto _ : state) {
+    liftdyn::StateMatrix T = B;
+    benchmark::DoNotOptimize(liftdyn::numerics::real_schur_form<liftdyn::kNumStates>(T));
+    benchmark::DoNotOptimize(T.data());
+  }
+}
+BENCHMARK(BM_SchurFixed);
 
 void BM_EigenvaluesOnly(benchmark::State& state) {
   const liftdyn::StateMatrix A = liftdyn::state_matrix(goupitan(), goupitan().a0);

@@ -14,7 +14,8 @@ std::optional<Verdict> screened_verdict(const StateMatrix& A) {
   constexpr double u = 0.5 * std::numeric_limits<double>::epsilon();
   const double backward_error = kNumStates * u * T.norm();  // as bounded_spectrum(): 14 u ||B||_F
   if (!numerics::real_schur_form<kNumStates>(T)) return std::nullopt;
-  const numerics::SchurConditions<kNumStates> schur = numerics::schur_conditions<kNumStates>(T);
+  const numerics::SchurConditions<kNumStates> schur =
+      numerics::schur_conditions<kNumStates>(T, /*pairs_once=*/true);
   StateVector first_order;
   for (int i = 0; i < kNumStates; ++i) {
     first_order(i) = backward_error * schur.conditions(i);

@@ -79,5 +79,31 @@ TEST(SchurConditions, EqualTheConditionsFromTheEigenvectorMatrixOnRandomMatrices
   }
 }
 
+// pairs_once: the second eigenvalue of each complex pair takes the first's condition, which must equal
+// the one its own substitution gives (conjugate eigenvectors), and the real eigenvalues keep theirs.
+TEST(SchurConditions, PairsOnceGivesEachPartnerTheSameCondition) {
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> normal;
+  int pairs = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix<double, 14, 14> A;
+    for (int i = 0; i < 14; ++i)
+      for (int j = 0; j < 14; ++j) A(i, j) = normal(rng) * (j > i ? 1.0 + trial : 1.0);
+    const Eigen::RealSchur<Eigen::Matrix<double, 14, 14>> schur(A, false);
+    const SchurConditions<14> full = schur_conditions<14>(schur.matrixT());
+    const SchurConditions<14> once = schur_conditions<14>(schur.matrixT(), /*pairs_once=*/true);
+    EXPECT_EQ(once.eigenvalues, full.eigenvalues);
+    for (int i = 0; i < 14; ++i) {
+      EXPECT_NEAR(once.conditions(i), full.conditions(i), 1e-9 * full.conditions(i)) << trial << " " << i;
+      if (i > 0 && once.eigenvalues(i) == std::conj(once.eigenvalues(i - 1)) &&
+          once.eigenvalues(i).imag() != 0) {
+        EXPECT_EQ(once.conditions(i), once.conditions(i - 1));
+        ++pairs;
+      }
+    }
+  }
+  EXPECT_GT(pairs, 20);
+}
+
 }  // namespace
 }  // namespace liftdyn::numerics

@@ -61,9 +61,11 @@ bool solve_shifted_block(const Eigen::Matrix<double, N, N>& T, int k, int size, 
 }  // namespace detail
 
 /// Eigenvalues and condition numbers of the real quasi-upper-triangular T of a real Schur form (1x1
-/// and 2x2 diagonal blocks, as Eigen::RealSchur returns it). N: the fixed size.
+/// and 2x2 diagonal blocks, as Eigen::RealSchur returns it). N: the fixed size. With `pairs_once`, the
+/// second eigenvalue of each complex pair gets the condition of the first (its eigenvectors are the
+/// conjugates, so the condition is the same in exact arithmetic), which halves the substitutions.
 template <int N>
-SchurConditions<N> schur_conditions(const Eigen::Matrix<double, N, N>& T) {
+SchurConditions<N> schur_conditions(const Eigen::Matrix<double, N, N>& T, bool pairs_once = false) {
   using detail::Complex;
   using ComplexVector = Eigen::Matrix<Complex, N, 1>;
   SchurConditions<N> out;
@@ -89,6 +91,10 @@ SchurConditions<N> schur_conditions(const Eigen::Matrix<double, N, N>& T) {
     for (int e = 0; e < size; ++e, ++index) {
       const Complex lambda = roots[e];
       out.eigenvalues(index) = lambda;
+      if (pairs_once && e == 1) {
+        out.conditions(index) = out.conditions(index - 1);
+        continue;
+      }
       // The block's own eigenvectors: (M - lambda I) v = 0 and w (M - lambda I) = 0.
       ComplexVector x = ComplexVector::Zero(), y = ComplexVector::Zero();
       if (size == 1) {
