@@ -6,7 +6,8 @@ Both work on the same 14x14 state matrix A (GouPitan2 at a = a0, exported by `li
 from the parameters too) is spectral_verdict(A): every eigenvalue with its error bound 14 u ||A||_F
 kappa_i from the right and left eigenvectors. The same work in SciPy: scipy.linalg.eig(A, left=True)
 and kappa_i = ||x_i|| ||y_i|| / |y_i^H x_i|, then Re(lambda_i) + bound_i < 0 for all i. NumPy's
-uncertified numpy.linalg.eigvals(A) and max(Re) < 0 is set beside BM_EigenvaluesOnly. The sides are
+uncertified numpy.linalg.eigvals(A) and max(Re) < 0 is set beside BM_EigenvaluesOnly and beside the
+certified decision (the target of docs/benchmarks.md: the certified verdict >= 8x faster). The sides are
 timed alternately in one run; medians and ratios are printed.
 Run with Debian's python3 (/usr/bin/python3) after building with -DLIFTDYN_BUILD_BENCHMARKS=ON.
 """
@@ -56,18 +57,22 @@ def main():
     ours = np.sort_complex(np.array([complex(*z) for z in report["eigenvalues"]]))
     theirs = np.sort_complex(np.linalg.eigvals(A))
     print(f"max |lambda_liftdyn - lambda_numpy| = {np.abs(ours - theirs).max():.2e} 1/s")
-    numpy_times, certified_times, decide_times, eig_times = [], [], [], []
+    numpy_times, certified_times, decide_times, eig_times, unscreened_times = [], [], [], [], []
     for _ in range(ROUNDS):
         numpy_times.append(numpy_decide_us(A))
         certified_times.append(scipy_certified_decide_us(A))
         t = liftdyn_us()
         decide_times.append(t["BM_AssembleAndDecide"])
         eig_times.append(t["BM_EigenvaluesOnly"])
-    n, c, d, e = (statistics.median(x) for x in (numpy_times, certified_times, decide_times, eig_times))
+        unscreened_times.append(t["BM_AssembleAndDecideWithoutScreen"])
+    n, c, d, e, w = (statistics.median(x)
+                     for x in (numpy_times, certified_times, decide_times, eig_times, unscreened_times))
     print(f"scipy eig (left, right) + bounds + decide  median {c:8.2f} us")
     print(f"liftdyn assemble A + certified decide      median {d:8.2f} us   ratio scipy/liftdyn = {c / d:.2f}x")
+    print(f"liftdyn the same without the screen        median {w:8.2f} us   ratio scipy/liftdyn = {c / w:.2f}x")
     print(f"numpy.linalg.eigvals + max Re < 0          median {n:8.2f} us")
     print(f"liftdyn eigenvalues only                   median {e:8.2f} us   ratio numpy/liftdyn = {n / e:.2f}x")
+    print(f"numpy eigvals (uncertified) / liftdyn certified decide = {n / d:.2f}x (target >= 8x, and <= 3 us)")
 
 
 if __name__ == "__main__":
