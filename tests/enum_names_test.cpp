@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "liftdyn/liftdyn.hpp"
+#include "liftdyn/numerics/sobol.hpp"
 
 namespace liftdyn {
 namespace {
@@ -67,6 +68,7 @@ TEST(EnumNames, EveryTableIsCompleteUniqueAndFollowsTheConvention) {
   expect_complete_table<crane::Method>();
   expect_complete_table<crane::Shaper>();
   expect_complete_table<crane::StageSolveStatus>();
+  expect_complete_table<numerics::SobolStatus>();
 }
 
 TEST(EnumNames, SpellingsThatReachOutputs) {

@@ -60,16 +60,16 @@ void print(const SobolCommand& command, const LiftTable& lifts, const Uncertaint
   d.add("rows", "", std::int64_t(r.rows));
   d.add("excluded_rows", "", std::int64_t(r.excluded));
   d.add("model_evaluations", "", std::int64_t(problem.samples * (problem.inputs.size() + 2)));
-  d.add("mean", "m", r.ok ? number(r.mean) : Value());
-  d.add("variance", "m^2", r.ok ? number(r.variance) : Value());
-  d.add("status", "", r.status);
+  d.add("mean", "m", r.ok() ? number(r.mean) : Value());
+  d.add("variance", "m^2", r.ok() ? number(r.variance) : Value());
+  d.add("status", "", r.message);
   Table& table = d.add_table("indices");
   table.columns = {{"parameter", ""},      {"S1", "-"}, {"S1_ci95_lower", "-"},
                    {"S1_ci95_upper", "-"}, {"ST", "-"}, {"ST_ci95_lower", "-"},
                    {"ST_ci95_upper", "-"}};
   for (std::size_t i = 0; i < problem.inputs.size(); ++i) {
     const std::string name = model_input_name(problem.inputs[i].input);
-    if (!r.ok) {
+    if (!r.ok()) {
       table.add_row({name, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr});
       continue;
     }

@@ -115,21 +115,24 @@ SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSum
   const Indices point = estimate(all, plan.reference, plan.resolution);
   result.mean = point.mean;
   result.variance = point.variance;
-  result.ok = point.ok;
   if (!point.ok) {
     if (all.rows < 2.0) {
-      result.status = "no variance: fewer than 2 rows with a value";
+      result.status = SobolStatus::kTooFewRows;
+      result.message = "no variance: fewer than 2 rows with a value";
     } else if (!(point.variance > 0.0)) {
-      result.status = "no variance: the model value is the same on every row";
+      result.status = SobolStatus::kNoVariance;
+      result.message = "no variance: the model value is the same on every row";
     } else {
-      result.status = fmt::format(
+      result.status = SobolStatus::kVarianceNotResolved;
+      result.message = fmt::format(
           "variance not resolved: the sd of f, {:.3g}, is within 10 x the model's "
           "accuracy {:.3g}",
           std::sqrt(point.variance), plan.resolution);
     }
     return result;
   }
-  result.status = "ok";
+  result.status = SobolStatus::kOk;
+  result.message = "ok";
   const auto k = static_cast<std::size_t>(plan.dimensions);
   const auto nb = static_cast<std::uint64_t>(blocks.size());
   // Replicate r draws block floor(u nb) for draw d with u = u(seed, r nb + d, 2k): a stream the

@@ -24,6 +24,14 @@ std::vector<SobolBlockSums> all_blocks(const SobolPlan& plan, const SobolModel& 
   return blocks;
 }
 
+/// f = u0 + 2 u1, always a value.
+SobolModel linear_2d() {
+  return [](const std::vector<double>& u, double& v) {
+    v = u[0] + 2 * u[1];
+    return true;
+  };
+}
+
 TEST(Sobol, IshigamiIndicesLieInsideTheBootstrapIntervals) {
   // Closed forms (Sobol' & Levitan 1999): V = a^2/8 + b pi^4/5 + b^2 pi^8/18 + 1/2,
   // V1 = (1 + b pi^4/5)^2 / 2, V2 = a^2/8, V3 = 0, VT1 = V1 + 8 b^2 pi^8/225, VT2 = V2, VT3 = 8 b^2 pi^8/225.
@@ -36,7 +44,7 @@ TEST(Sobol, IshigamiIndicesLieInsideTheBootstrapIntervals) {
   plan.dimensions = 3;
   plan.seed = 2026;
   const SobolResult r = sobol_indices(plan, all_blocks(plan, ishigami));
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.rows, plan.samples);
   EXPECT_NEAR(r.variance, V, 0.05 * V);
   for (int i = 0; i < 3; ++i) {
@@ -86,6 +94,32 @@ TEST(Sobol, AdditiveModelHasFirstEqualTotalAndExcludedRowsAreCounted) {
   const SobolResult e = sobol_indices(plan, all_blocks(plan, g));
   EXPECT_GT(e.excluded, 0u);
   EXPECT_EQ(e.rows + e.excluded, plan.samples);
+}
+
+TEST(Sobol, WithoutIndicesTheStatusSaysWhyAndTheMessageExplains) {
+  SobolPlan plan;
+  plan.samples = 100;
+  plan.dimensions = 2;
+  plan.seed = 3;
+  plan.bootstrap = 10;
+  const SobolModel none = [](const std::vector<double>&, double&) { return false; };
+  const SobolResult empty = sobol_indices(plan, all_blocks(plan, none));
+  EXPECT_EQ(empty.status, SobolStatus::kTooFewRows);
+  EXPECT_FALSE(empty.ok());
+  EXPECT_EQ(empty.message, "no variance: fewer than 2 rows with a value");
+  EXPECT_TRUE(empty.first.empty() && empty.total.empty());
+  const SobolModel constant = [](const std::vector<double>&, double& v) {
+    v = 4.0;
+    return true;
+  };
+  const SobolResult flat = sobol_indices(plan, all_blocks(plan, constant));
+  EXPECT_EQ(flat.status, SobolStatus::kNoVariance);
+  EXPECT_EQ(flat.message, "no variance: the model value is the same on every row");
+  EXPECT_STREQ(enum_name(flat.status), "no-variance");
+  const SobolResult good = sobol_indices(plan, all_blocks(plan, linear_2d()));
+  EXPECT_EQ(good.status, SobolStatus::kOk);
+  EXPECT_EQ(good.message, "ok");
+  EXPECT_EQ(good.first.size(), 2u);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ TEST(GlobalSensitivity, InputsTheCriticalDistanceIgnoresHaveZeroIndicesAndBlocks
   const numerics::SobolPlan plan = sobol_plan(problem, 200);
   const auto blocks = run_sobol_blocks(problem, plan, 0, numerics::sobol_block_count(plan.samples), 2);
   const numerics::SobolResult r = numerics::sobol_indices(plan, blocks);
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.first[1].estimate, 0.0);
   EXPECT_EQ(r.total[1].estimate, 0.0);
   EXPECT_NEAR(r.first[0].estimate, 1.0, 0.05);
@@ -41,9 +41,10 @@ TEST(GlobalSensitivity, ARoundingLevelVarianceIsNotResolvedAndGivesNoIndices) {
   const numerics::SobolResult result = numerics::sobol_indices(
       plan, run_sobol_blocks(problem, plan, 0, numerics::sobol_block_count(plan.samples), 1));
   EXPECT_GT(result.variance, 0.0);  // rounding gives some spread
-  EXPECT_FALSE(result.ok);
+  EXPECT_FALSE(result.ok());
   EXPECT_TRUE(result.first.empty());
-  EXPECT_NE(result.status.find("variance not resolved"), std::string::npos) << result.status;
+  EXPECT_EQ(result.status, numerics::SobolStatus::kVarianceNotResolved);
+  EXPECT_NE(result.message.find("variance not resolved"), std::string::npos) << result.message;
 }
 
 }  // namespace

@@ -115,12 +115,12 @@ numerics::SobolResult sobol(const std::vector<UncertainInput>& inputs, std::uint
 /// is not exactly 0 (inputs a_cr does not depend on have S1 = ST = 0 in every row and replicate).
 void check_sobol_coverage(const std::vector<UncertainInput>& inputs) {
   const numerics::SobolResult ref = sobol(inputs, 200'000, 987654321, 10);
-  ASSERT_TRUE(ref.ok);
+  ASSERT_TRUE(ref.ok());
   const std::size_t k = inputs.size();
   std::vector<int> first(k, 0), total(k, 0);
   for (int s = 0; s < kSeeds; ++s) {
     const numerics::SobolResult r = sobol(inputs, kSmall, 1000 + s, 1000);
-    ASSERT_TRUE(r.ok);
+    ASSERT_TRUE(r.ok());
     for (std::size_t i = 0; i < k; ++i) {
       first[i] += r.first[i].lower <= ref.first[i].estimate && ref.first[i].estimate <= r.first[i].upper;
       total[i] += r.total[i].lower <= ref.total[i].estimate && ref.total[i].estimate <= r.total[i].upper;

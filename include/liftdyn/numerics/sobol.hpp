@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/enum_names.hpp"
+
 namespace liftdyn::numerics {
 
 /// The model as a function of k uniforms in (0, 1): it maps them to its inputs itself. Returns false
@@ -55,15 +57,41 @@ struct SobolIndex {
   double estimate = 0.0, lower = 0.0, upper = 0.0;  ///< Point estimate and 95 % bootstrap interval.
 };
 
+/// Whether sobol_indices() could give indices.
+enum class SobolStatus {
+  kOk,                   ///< Indices and their intervals.
+  kTooFewRows,           ///< Fewer than 2 rows with a value: no variance.
+  kNoVariance,           ///< The model value is the same on every row.
+  kVarianceNotResolved,  ///< The sd of f is within 10 x the model's accuracy (SobolPlan::resolution).
+};
+
 struct SobolResult {
-  std::vector<SobolIndex> first, total;  ///< One per dimension.
-  double mean = 0.0, variance = 0.0;     ///< Of f over the rows of A and B.
-  std::uint64_t rows = 0, excluded = 0;  ///< Rows used and rows without a value.
-  bool ok = false;                       ///< False when fewer than 2 rows remain or V is not resolved.
-  std::string status;                    ///< "ok", or why there are no indices.
+  std::vector<SobolIndex> first, total;           ///< One per dimension.
+  double mean = 0.0, variance = 0.0;              ///< Of f over the rows of A and B.
+  std::uint64_t rows = 0, excluded = 0;           ///< Rows used and rows without a value.
+  SobolStatus status = SobolStatus::kTooFewRows;  ///< first / total are filled only with kOk.
+  /// "ok", or why there are no indices for people, e.g. "no variance: fewer than 2 rows with a value",
+  /// "variance not resolved: the sd of f, 2e-16, is within 10 x the model's accuracy 1e-13".
+  std::string message;
+  bool ok() const { return status == SobolStatus::kOk; }
 };
 
 /// The indices from every block's sums, in block order (blocks.size() == sobol_block_count(N)).
 SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSums>& blocks);
 
 }  // namespace liftdyn::numerics
+
+namespace liftdyn {
+
+/// Names of numerics::SobolStatus (enum_names.hpp).
+template <>
+struct EnumNames<numerics::SobolStatus> {
+  static constexpr const char* kWhat = "Sobol status";
+  static constexpr std::array kEntries{
+      std::pair{numerics::SobolStatus::kOk, "ok"},
+      std::pair{numerics::SobolStatus::kTooFewRows, "too-few-rows"},
+      std::pair{numerics::SobolStatus::kNoVariance, "no-variance"},
+      std::pair{numerics::SobolStatus::kVarianceNotResolved, "variance-not-resolved"}};
+};
+
+}  // namespace liftdyn
