@@ -77,4 +77,72 @@ std::pair<std::uint64_t, std::uint64_t> rank_range(std::uint64_t count) {
   return {count * r / n, count * (r + 1) / n};
 }
 
+namespace {
+
+template <class V>
+void append(std::vector<char>& out, const V& value) {
+  static_assert(std::is_trivially_copyable_v<V>);
+  const char* bytes = reinterpret_cast<const char*>(&value);
+  out.insert(out.end(), bytes, bytes + sizeof value);
+}
+
+}  // namespace
+
+// The tags are the alternatives' indices: monostate, double, int64, Flag, string.
+static_assert(std::variant_size_v<FieldValue> == 5 &&
+              std::is_same_v<std::variant_alternative_t<4, FieldValue>, std::string>);
+
+void pack_field_values(const std::vector<FieldValue>& values, std::vector<char>& out) {
+  for (const FieldValue& value : values) {
+    out.push_back(static_cast<char>(value.index()));
+    if (const auto* x = std::get_if<double>(&value)) append(out, *x);
+    if (const auto* n = std::get_if<std::int64_t>(&value)) append(out, *n);
+    if (const auto* f = std::get_if<Flag>(&value)) out.push_back(static_cast<char>(*f ? (**f ? 1 : 0) : 2));
+    if (const auto* t = std::get_if<std::string>(&value)) {
+      append(out, static_cast<std::uint64_t>(t->size()));
+      out.insert(out.end(), t->begin(), t->end());
+    }
+  }
+}
+
+std::vector<std::vector<FieldValue>> unpack_field_rows(const std::vector<char>& bytes, std::size_t fields) {
+  std::size_t at = 0;
+  auto take = [&](std::size_t count) {
+    if (bytes.size() - at < count) throw std::logic_error("unpack_field_rows: truncated bytes");
+    const char* from = bytes.data() + at;
+    at += count;
+    return from;
+  };
+  auto read = [&](auto& value) { std::memcpy(&value, take(sizeof value), sizeof value); };
+  std::vector<std::vector<FieldValue>> rows;
+  while (at < bytes.size()) {
+    std::vector<FieldValue> row;
+    for (std::size_t k = 0; k < fields; ++k) {
+      const auto tag = static_cast<std::size_t>(*take(1));
+      if (tag == 0) {
+        row.emplace_back(std::monostate{});
+      } else if (tag == 1) {
+        double x = 0.0;
+        read(x);
+        row.emplace_back(x);
+      } else if (tag == 2) {
+        std::int64_t n = 0;
+        read(n);
+        row.emplace_back(n);
+      } else if (tag == 3) {
+        const char f = *take(1);
+        row.emplace_back(f == 2 ? Flag() : Flag(f == 1));
+      } else if (tag == 4) {
+        std::uint64_t length = 0;
+        read(length);
+        row.emplace_back(std::string(take(length), length));
+      } else {
+        throw std::logic_error("unpack_field_rows: unknown tag");
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace liftdyn::cli

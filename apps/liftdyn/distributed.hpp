@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "liftdyn/field_table.hpp"
+
 namespace liftdyn::cli {
 
 /// Initialises MPI when launched by mpirun; finalises it on destruction.
@@ -45,6 +47,23 @@ std::vector<T> gather_values(const std::vector<T>& mine) {
   std::vector<T> values(all.size() / sizeof(T));
   if (!values.empty()) std::memcpy(values.data(), all.data(), values.size() * sizeof(T));
   return values;
+}
+
+/// Rows of field values (field_table.hpp) as bytes, a value a tag byte (its alternative) and its payload
+/// (8 bytes of a number or count, 1 of a flag, a length and the bytes of a text), and back; the values,
+/// texts included, come back bit for bit.
+void pack_field_values(const std::vector<FieldValue>& values, std::vector<char>& out);
+/// The rows of pack_field_values(), `fields` values each; throws std::logic_error for bytes it did not
+/// write (a programming error).
+std::vector<std::vector<FieldValue>> unpack_field_rows(const std::vector<char>& bytes, std::size_t fields);
+
+/// The field values of every rank's results (field_table<T>()), in rank order, on rank 0 (empty
+/// elsewhere): the MPI gather of rows of any self-describing result.
+template <class T>
+std::vector<std::vector<FieldValue>> gather_field_rows(const std::vector<T>& mine) {
+  std::vector<char> bytes;
+  for (const T& result : mine) pack_field_values(field_values(result), bytes);
+  return unpack_field_rows(gather_bytes(bytes), field_table<T>().size());
 }
 
 }  // namespace liftdyn::cli

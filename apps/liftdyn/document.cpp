@@ -52,8 +52,15 @@ Value::Value(Table v) : kind_(Kind::kTable), table_(std::make_shared<Table>(std:
 
 Value number(double value) { return Value(value); }
 Value number(const std::optional<double>& value) { return value ? number(*value) : Value(nullptr); }
-Value tri_state(TriState value) {
-  return value == TriState::kUnresolved ? Value(enum_name(value)) : Value(value == TriState::kTrue);
+Value tri_state(TriState value) { return field_value(flag(value)); }
+
+Value field_value(const FieldValue& value) {
+  if (const auto* x = std::get_if<double>(&value)) return Value(*x);
+  if (const auto* n = std::get_if<std::int64_t>(&value)) return Value(*n);
+  if (const auto* f = std::get_if<Flag>(&value))
+    return *f ? Value(**f) : Value(enum_name(TriState::kUnresolved));
+  if (const auto* t = std::get_if<std::string>(&value)) return Value(*t);
+  return Value(nullptr);
 }
 
 void Table::add_row(std::vector<Value> row) {

@@ -44,8 +44,7 @@ void run_check(const LiftsCheckCommand& command) {
       }
     }
     for (const std::string& key : published) {
-      const auto it = r.published.find(key);
-      row.push_back(it == r.published.end() ? Value(nullptr) : number(it->second));
+      row.push_back(number(r.published_value(key)));
     }
     row.push_back(r.source);
     table.add_row(std::move(row));

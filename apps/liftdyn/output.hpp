@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/field_table.hpp"
+
 namespace liftdyn {
 enum class TriState;  // shiplift/stability.hpp
 }
@@ -120,6 +122,27 @@ struct Table {
   void add_row(std::vector<Value> row);
 };
 
+/// A field value (field_table.hpp) as an output value: nothing is null, a flag without value the text
+/// "unresolved" (as tri_state()).
+Value field_value(const FieldValue& value);
+
+/// The columns of T's field table (name, unit, resolution), in table order.
+template <class T>
+std::vector<Column> field_columns() {
+  std::vector<Column> columns;
+  for (const Field<T>& field : field_table<T>())
+    columns.push_back({field.name, field.unit, field.resolution});
+  return columns;
+}
+
+/// One row of T's field table: field_value() of every field of `result`.
+template <class T>
+std::vector<Value> field_row(const T& result) {
+  std::vector<Value> row;
+  for (const Field<T>& field : field_table<T>()) row.push_back(field_value(field.get(result)));
+  return row;
+}
+
 /// The whole result of one command.
 struct Document {
   std::string model;  ///< Model variant ("eq12", "appendix-a", "linear-pendulum"); JSON key `model`.
@@ -134,6 +157,12 @@ struct Document {
   std::optional<std::string> refused_rows;
 
   void add(std::string name, std::string unit, Value value);
+  /// add() of every field of `result` (field_table.hpp), in table order.
+  template <class T>
+  void add_fields(const T& result) {
+    for (const Field<T>& field : field_table<T>())
+      add(field.name, field.unit, field_value(field.get(result)));
+  }
   /// Adds a table under `name` (JSON array of row objects); the first table is the CSV of the document,
   /// followed by the tables marked csv_block.
   Table& add_table(std::string name);

@@ -3,7 +3,6 @@
 #include <utility>
 
 #include "commands.hpp"
-#include "liftdyn/report/batch.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "options.hpp"
 

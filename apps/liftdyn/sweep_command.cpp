@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -40,60 +38,15 @@ std::pair<std::string, double> parse_setting(const std::string& text) {
   return {name, v};
 }
 
-/// A row as 12 doubles (NaN: no value; no value is ever NaN) and its status, for the gather.
-void pack(const SweepRow& r, std::vector<char>& out) {
-  const std::optional<double> v[] = {
-      r.value,    r.a_cr_eq18,  r.a_prime_eq23, r.a_dprime_eq29, r.a_cr_static, r.a_cr_eigen,
-      r.eta_eq24, r.eta_static, r.xi_eq30,      r.xi_static,     r.K,           r.R};
-  for (const auto& x : v) {
-    const double d = x.value_or(std::numeric_limits<double>::quiet_NaN());
-    out.insert(out.end(), reinterpret_cast<const char*>(&d), reinterpret_cast<const char*>(&d) + sizeof d);
+/// Each rank computes its share of the rows; rank 0 gets the field values of all of them in order
+/// (distributed.hpp).
+std::vector<std::vector<FieldValue>> distributed_sweep(const LiftParameters& p, SweepOptions options) {
+  if (process_count() > 1) {
+    const auto [first, end] = rank_range(static_cast<std::uint64_t>(std::max(options.steps, 0)));
+    options.first_row = static_cast<int>(first);
+    options.end_row = static_cast<int>(end);
   }
-  const std::uint64_t length = r.status.size();
-  out.insert(out.end(), reinterpret_cast<const char*>(&length),
-             reinterpret_cast<const char*>(&length) + sizeof length);
-  out.insert(out.end(), r.status.begin(), r.status.end());
-}
-
-std::vector<SweepRow> unpack(const std::vector<char>& bytes) {
-  std::vector<SweepRow> rows;
-  std::size_t at = 0;
-  auto read = [&](auto& value) {
-    std::memcpy(&value, bytes.data() + at, sizeof value);
-    at += sizeof value;
-  };
-  while (at < bytes.size()) {
-    SweepRow r;
-    std::optional<double>* v[] = {
-        nullptr,     &r.a_cr_eq18,  &r.a_prime_eq23, &r.a_dprime_eq29, &r.a_cr_static, &r.a_cr_eigen,
-        &r.eta_eq24, &r.eta_static, &r.xi_eq30,      &r.xi_static,     &r.K,           &r.R};
-    for (auto* x : v) {
-      double d = 0.0;
-      read(d);
-      if (x == nullptr) {
-        r.value = d;
-      } else if (!std::isnan(d)) {
-        *x = d;
-      }
-    }
-    std::uint64_t length = 0;
-    read(length);
-    r.status.assign(bytes.data() + at, length);
-    at += length;
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-/// Each rank computes its share of the rows; rank 0 gets all of them in order (distributed.hpp).
-std::vector<SweepRow> distributed_sweep(const LiftParameters& p, SweepOptions options) {
-  if (process_count() == 1) return run_sweep(p, options);
-  const auto [first, end] = rank_range(static_cast<std::uint64_t>(std::max(options.steps, 0)));
-  options.first_row = static_cast<int>(first);
-  options.end_row = static_cast<int>(end);
-  std::vector<char> bytes;
-  for (const SweepRow& r : run_sweep(p, options)) pack(r, bytes);
-  return unpack(gather_bytes(bytes));
+  return gather_field_rows(run_sweep(p, options));
 }
 
 void run(const SweepCommand& command) {
@@ -105,27 +58,22 @@ void run(const SweepCommand& command) {
   Progress progress;
   if (progress.enabled() && is_root_process())
     options.progress = [&](std::size_t done, std::size_t total) { progress.count("sweep", done, total); };
-  const std::vector<SweepRow> rows = distributed_sweep(p, options);
+  const std::vector<std::vector<FieldValue>> rows = distributed_sweep(p, options);
   progress.clear();
   if (!is_root_process()) return;
 
-  // The swept value first; the K and R actually used after the criteria, except the one swept (the
-  // first column already holds it).
-  std::vector<Column> columns = {
-      {options.parameter, is_parameter_name(options.parameter) ? parameter_unit(options.parameter) : "-"},
-      {"a_cr_eq18", "m"},
-      {"a_prime_eq23", "m"},
-      {"a_dprime_eq29", "m"},
-      {"a_cr_static", "m"},
-      {"a_cr_eigen", "m"},
-      {"eta_eq24", "-"},
-      {"eta_static", "-"},
-      {"xi_eq30", "-"},
-      {"xi_static", "-"}};
-  const bool K_column = options.parameter != "K", R_column = options.parameter != "R";
-  if (K_column) columns.push_back({"K", "N/m"});
-  if (R_column) columns.push_back({"R", "m"});
-  columns.push_back({"status", ""});
+  // The swept value first, named after the parameter; the K and R actually used after the criteria,
+  // except the one swept (the first column already holds it).
+  const FieldTable<SweepRow>& fields = field_table<SweepRow>();
+  std::vector<Column> columns;
+  std::vector<std::size_t> shown;
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    if (k > 0 && fields[k].name == options.parameter) continue;
+    shown.push_back(k);
+    columns.push_back({fields[k].name, fields[k].unit});
+  }
+  columns.front() = {options.parameter,
+                     is_parameter_name(options.parameter) ? parameter_unit(options.parameter) : "-"};
 
   Document d = std::move(lift.document);
   d.title = fmt::format("sweep of {} over {}", p.name, options.parameter);
@@ -133,14 +81,9 @@ void run(const SweepCommand& command) {
   d.add("parameter", "", options.parameter);
   Table& table = d.add_table("rows");
   table.columns = columns;
-  for (const SweepRow& r : rows) {
-    std::vector<Value> row = {number(r.value),         number(r.a_cr_eq18),   number(r.a_prime_eq23),
-                              number(r.a_dprime_eq29), number(r.a_cr_static), number(r.a_cr_eigen),
-                              number(r.eta_eq24),      number(r.eta_static),  number(r.xi_eq30),
-                              number(r.xi_static)};
-    if (K_column) row.push_back(number(r.K));
-    if (R_column) row.push_back(number(r.R));
-    row.push_back(r.status);
+  for (const std::vector<FieldValue>& r : rows) {
+    std::vector<Value> row;
+    for (const std::size_t k : shown) row.push_back(field_value(r[k]));
     table.add_row(std::move(row));
   }
   emit(d, parse_format(command.format), command.output);

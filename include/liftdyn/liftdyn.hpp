@@ -5,6 +5,7 @@
 
 #include "liftdyn/constants.hpp"
 #include "liftdyn/crane.hpp"
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/io.hpp"
 #include "liftdyn/numerics.hpp"
 #include "liftdyn/report.hpp"

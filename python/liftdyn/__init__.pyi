@@ -289,6 +289,16 @@ class BatchRow:
     n_eq18: Optional[float]
     n_eigen: Optional[float]
     stable_at_a0: Optional[bool]  # None: unresolved (see message)
+    time_domain: bool
+    pub_a_cr: Optional[float]
+    pub_a_prime: Optional[float]
+    pub_a_dprime: Optional[float]
+    pub_n: Optional[float]
+    dev_a_cr_eq18_pct: Optional[float]
+    dev_a_prime_pct: Optional[float]
+    dev_a_dprime_pct: Optional[float]
+    status: str  # "ok" | "invalid-input" | "numerical-failure"
     message: str
+    def to_dict(self) -> Dict[str, Any]: ...
 
 def batch_row(record: LiftRecord, *, time_domain: bool = ..., model: Model = ...) -> BatchRow: ...

@@ -52,6 +52,19 @@ std::int8_t tri_state_code(TriState v);
 CriticalDistanceOptions critical_options(const std::string& model, double a_min, double a_max,
                                          double step_ratio, double relative_tolerance);
 
+/// A field value (field_table.hpp) as a Python object: None (not computed), float, int, True / False /
+/// None (an unresolved flag), str.
+py::object field_object(const FieldValue& value);
+
+/// to_dict() of a self-describing result: field name -> field_object(), in the order of its field table
+/// (the CLI's columns and keys).
+template <class T>
+py::dict field_dict(const T& result) {
+  py::dict d;
+  for (const Field<T>& field : field_table<T>()) d[field.name] = field_object(field.get(result));
+  return d;
+}
+
 /// repr() of a double as Python writes it (shortest round-trip form).
 std::string float_repr(double value);
 

@@ -20,6 +20,15 @@ IntegratorOptions integrator_options(const std::string& kind, double rtol, doubl
 
 std::string float_repr(double value) { return py::repr(py::float_(value)).cast<std::string>(); }
 
+py::object field_object(const FieldValue& value) {
+  if (const auto* x = std::get_if<double>(&value)) return py::float_(*x);
+  if (const auto* n = std::get_if<std::int64_t>(&value)) return py::int_(*n);
+  if (const auto* f = std::get_if<Flag>(&value))
+    return *f ? py::object(py::bool_(**f)) : py::object(py::none());
+  if (const auto* t = std::get_if<std::string>(&value)) return py::str(*t);
+  return py::none();
+}
+
 }  // namespace liftdyn::python
 
 PYBIND11_MODULE(_liftdyn, m) {

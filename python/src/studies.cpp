@@ -1,6 +1,7 @@
 /// Parameter studies of paper 1: sweeps (Figs. 4-7), the (H, d) design (Sec. 3.4), the coefficient
 /// extrema (Sec. 3.1), the root locus in a, and the `batch` row of Table 1.
 
+#include <algorithm>
 #include <limits>
 
 #include "bindings.hpp"
@@ -8,38 +9,31 @@
 namespace liftdyn::python {
 namespace {
 
-/// An optional column as a float array: NaN where the row has no value (the row's status says why).
-py::array_t<double> column(const std::vector<SweepRow>& rows, std::optional<double> SweepRow::*member) {
-  py::array_t<double> out(static_cast<py::ssize_t>(rows.size()));
-  auto o = out.mutable_unchecked<1>();
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    o(static_cast<py::ssize_t>(k)) = (rows[k].*member).value_or(std::numeric_limits<double>::quiet_NaN());
-  return out;
-}
-
+/// The rows as columns, keyed by the field names of SweepRow (the CLI's columns), the swept values under
+/// the parameter's name: number fields as float arrays (NaN where a row has no value; its status says
+/// why), text fields as lists.
 py::dict sweep_table(const std::vector<SweepRow>& rows, const std::string& parameter) {
   py::dict d;
-  std::vector<double> values;
-  py::list status;
-  for (const SweepRow& r : rows) {
-    values.push_back(r.value);
-    status.append(r.status);
+  for (const Field<SweepRow>& field : field_table<SweepRow>()) {
+    const bool text = std::any_of(rows.begin(), rows.end(), [&](const SweepRow& r) {
+      return std::holds_alternative<std::string>(field.get(r));
+    });
+    const std::string name = std::string(field.name) == "value" ? parameter : field.name;
+    if (text) {
+      py::list texts;
+      for (const SweepRow& r : rows) texts.append(field_object(field.get(r)));
+      d[name.c_str()] = texts;
+      continue;
+    }
+    py::array_t<double> column(static_cast<py::ssize_t>(rows.size()));
+    auto o = column.mutable_unchecked<1>();
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const FieldValue v = field.get(rows[k]);
+      const double* x = std::get_if<double>(&v);
+      o(static_cast<py::ssize_t>(k)) = x ? *x : std::numeric_limits<double>::quiet_NaN();
+    }
+    d[name.c_str()] = column;
   }
-  d[parameter.c_str()] = py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
-  const std::pair<const char*, std::optional<double> SweepRow::*> columns[] = {
-      {"a_cr_eq18", &SweepRow::a_cr_eq18},
-      {"a_prime_eq23", &SweepRow::a_prime_eq23},
-      {"a_dprime_eq29", &SweepRow::a_dprime_eq29},
-      {"a_cr_static", &SweepRow::a_cr_static},
-      {"a_cr_eigen", &SweepRow::a_cr_eigen},
-      {"eta_eq24", &SweepRow::eta_eq24},
-      {"eta_static", &SweepRow::eta_static},
-      {"xi_eq30", &SweepRow::xi_eq30},
-      {"xi_static", &SweepRow::xi_static},
-      {"K", &SweepRow::K},
-      {"R", &SweepRow::R}};
-  for (const auto& [name, member] : columns) d[name] = column(rows, member);
-  d["status"] = status;
   return d;
 }
 
@@ -232,7 +226,19 @@ void bind_studies(py::module_& m) {
             return r.stable_at_a0 == TriState::kTrue;
           },
           "The spectral verdict at a0: True, False (shown unstable) or None (unresolved: marginal).")
-      .def_readonly("message", &BatchRow::message);
+      .def_readonly("time_domain", &BatchRow::time_domain)
+      .def_readonly("pub_a_cr", &BatchRow::pub_a_cr, "Paper 1, Table 1 [m] (None where the file has none).")
+      .def_readonly("pub_a_prime", &BatchRow::pub_a_prime, "[m]")
+      .def_readonly("pub_a_dprime", &BatchRow::pub_a_dprime, "[m]")
+      .def_readonly("pub_n", &BatchRow::pub_n, "[-]")
+      .def_readonly("dev_a_cr_eq18_pct", &BatchRow::dev_a_cr_eq18_pct, "100 (a_cr_eq18 / pub_a_cr - 1) [%].")
+      .def_readonly("dev_a_prime_pct", &BatchRow::dev_a_prime_pct,
+                    "100 (a_prime_eq23 / pub_a_prime - 1) [%].")
+      .def_readonly("dev_a_dprime_pct", &BatchRow::dev_a_dprime_pct,
+                    "100 (a_dprime_eq29 / pub_a_dprime - 1) [%].")
+      .def_property_readonly("status", [](const BatchRow& r) { return enum_name(r.status); })
+      .def_readonly("message", &BatchRow::message)
+      .def("to_dict", &field_dict<BatchRow>, "Column name -> value, as the CSV row of `liftdyn batch`.");
   m.def(
       "batch_row",
       [](const LiftRecord& record, bool time_domain, const std::string& model) {

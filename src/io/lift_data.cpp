@@ -129,6 +129,17 @@ const std::vector<std::string>& required_lift_columns() {
   return columns;
 }
 
+std::optional<double> LiftRecord::published_value(const std::string& key) const {
+  const auto it = published.find(key);
+  if (it == published.end()) return std::nullopt;
+  return it->second;
+}
+
+double LiftRecord::required_published_value(const std::string& key) const {
+  if (const std::optional<double> value = published_value(key)) return *value;
+  throw std::invalid_argument("lift " + parameters.name + ": no pub_" + key + " column");
+}
+
 const LiftRecord& LiftTable::find(const std::string& name) const {
   const std::string key = lower(name);
   for (const auto& record : lifts) {

@@ -13,13 +13,6 @@
 namespace liftdyn::report::detail {
 namespace {
 
-double published_column(const LiftRecord& record, const std::string& column) {
-  const auto it = record.published.find(column);
-  if (it == record.published.end())
-    throw std::invalid_argument(fmt::format("lift {}: no pub_{} column", record.parameters.name, column));
-  return it->second;
-}
-
 struct MinMax {
   double min = INFINITY, max = -INFINITY;
   void add(double x) { min = std::min(min, x), max = std::max(max, x); }
@@ -36,9 +29,10 @@ TemplateValues paper1_table1_values(const ReportContext& context) {
   for (std::size_t k = 0; k < context.lifts.lifts.size(); ++k) {
     const LiftRecord& record = context.lifts.lifts[k];
     const BatchRow& row = context.batch[k];
-    const double pub_a_cr = published_column(record, "a_cr"),
-                 pub_a_prime = published_column(record, "a_prime");
-    const double pub_a_dprime = published_column(record, "a_dprime"), pub_n = published_column(record, "n");
+    const double pub_a_cr = record.required_published_value("a_cr"),
+                 pub_a_prime = record.required_published_value("a_prime");
+    const double pub_a_dprime = record.required_published_value("a_dprime"),
+                 pub_n = record.required_published_value("n");
     const double eq18 = row.a_cr_eq18.value(), eq23 = row.a_prime_eq23.value();
     rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", row.name,
                         fmt::format("{}", row.a0), fixed(eq18, 3), fmt::format("{:.2f}", pub_a_cr),
@@ -52,11 +46,11 @@ TemplateValues paper1_table1_values(const ReportContext& context) {
     pub_error_dprime.add((pub_a_cr - pub_a_dprime) / pub_a_cr);
     if (row.name != kPublishedLift) other_dev.add((eq18 - pub_a_cr) / pub_a_cr);
     if (row.n_eigen) n_eigen.add(*row.n_eigen);
-    const double n_from_table = published_column(record, "a0") / pub_a_cr;
+    const double n_from_table = record.required_published_value("a0") / pub_a_cr;
     // Table 1 prints n to two decimals at most: a difference above 0.01 is not rounding.
     if (std::abs(n_from_table - pub_n) > 0.01) {
       n_mismatches.push_back(fmt::format("for {} the printed {} is not {} / {:.2f} = {:.2f}", row.name, pub_n,
-                                         published_column(record, "a0"), pub_a_cr, n_from_table));
+                                         record.required_published_value("a0"), pub_a_cr, n_from_table));
     }
     if (row.stable_at_a0 == TriState::kTrue) ++stable;
   }
@@ -64,14 +58,14 @@ TemplateValues paper1_table1_values(const ReportContext& context) {
 
   const BatchRow& gp = context.row(kPublishedLift);
   const LiftRecord& gp_record = context.lift(kPublishedLift);
-  const double gp_pub_a_cr = published_column(gp_record, "a_cr");
+  const double gp_pub_a_cr = gp_record.required_published_value("a_cr");
   const double gp_eq18 = gp.a_cr_eq18.value(), gp_static = gp.a_cr_static.value().value();
   v["gp_a_dprime"] = fixed(gp.a_dprime_eq29, 4);
-  v["gp_pub_a_dprime"] = fmt::format("{:.2f}", published_column(gp_record, "a_dprime"));
+  v["gp_pub_a_dprime"] = fmt::format("{:.2f}", gp_record.required_published_value("a_dprime"));
   v["gp_eq18"] = fixed(gp_eq18, 2);
   v["gp_eq18_dev"] = percent(gp_eq18, gp_pub_a_cr, 2);
   v["gp_pub_a_cr"] = fmt::format("{:.2f}", gp_pub_a_cr);
-  v["gp_pub_a_prime"] = fmt::format("{:.2f}", published_column(gp_record, "a_prime"));
+  v["gp_pub_a_prime"] = fmt::format("{:.2f}", gp_record.required_published_value("a_prime"));
   v["pub_ratio_min"] = fixed(pub_ratio.min, 4);
   v["pub_ratio_max"] = fixed(pub_ratio.max, 4);
   v["gp_eq18_over_eq23"] = fixed(gp_eq18 / gp.a_prime_eq23.value(), 3);

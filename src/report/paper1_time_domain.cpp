@@ -126,8 +126,10 @@ TemplateValues paper1_time_domain_values(const ReportContext& context) {
   v["pub_eq18"] = context.printed("p1.sec31.a_cr");
   v["gp_eq18_dev"] = percent(eq18, pub_eq18, 1);
   v["gp_eq29"] = fixed(row.a_dprime_eq29, 3);
-  v["gp_eq29_dev"] = percent(row.a_dprime_eq29, context.lift(kPublishedLift).published.at("a_dprime"), 1);
-  v["pub_a_dprime"] = fmt::format("{:.2f}", context.lift(kPublishedLift).published.at("a_dprime"));
+  v["gp_eq29_dev"] =
+      percent(row.a_dprime_eq29, context.lift(kPublishedLift).required_published_value("a_dprime"), 1);
+  v["pub_a_dprime"] =
+      fmt::format("{:.2f}", context.lift(kPublishedLift).required_published_value("a_dprime"));
   // The paper's "errors" 9.02 % and 9.30 % are (Eq. 18 - time) / time.
   v["pub_error_damped"] = context.printed("p1.sec4.error_damped");
   v["pub_error_undamped"] = context.printed("p1.sec4.error_undamped");

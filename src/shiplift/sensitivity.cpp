@@ -204,4 +204,40 @@ SensitivityReport sensitivity_report(const LiftParameters& p, std::optional<doub
   return r;
 }
 
+template <>
+const FieldTable<ParameterSensitivity>& field_table<ParameterSensitivity>() {
+  using R = const ParameterSensitivity&;
+  static const FieldTable<ParameterSensitivity> table = {
+      {"parameter", "", [](R s) -> FieldValue { return s.parameter; }},
+      {"unit", "", [](R s) -> FieldValue { return std::string(parameter_unit(s.parameter)); }},
+      {"value", "unit", [](R s) { return field_number(s.value); }},
+      {"d_a_cr_static", "m/unit", [](R s) { return field_number(s.d_static); }},
+      {"elasticity_static", "-", [](R s) { return field_number(s.elasticity_static); },
+       kElasticityResolution},
+      {"elasticity_static_eigen", "-", [](R s) { return field_number(s.elasticity_static_eigen); },
+       kElasticityResolution},
+      {"elasticity_eq18", "-", [](R s) { return field_number(s.elasticity_eq18); }, kElasticityResolution},
+      {"elasticity_eq23", "-", [](R s) { return field_number(s.elasticity_eq23); }, kElasticityResolution},
+      {"elasticity_eq29", "-", [](R s) { return field_number(s.elasticity_eq29); }, kElasticityResolution},
+      {"d_sigma", "1/s/unit", [](R s) { return field_number(s.d_sigma); }},
+  };
+  return table;
+}
+
+template <>
+const FieldTable<SensitivityReport>& field_table<SensitivityReport>() {
+  using R = const SensitivityReport&;
+  static const FieldTable<SensitivityReport> table = {
+      {"lift", "", [](R r) -> FieldValue { return r.lift; }},
+      {"a", "m", [](R r) { return field_number(r.a); }},
+      {"a_cr_static", "m", [](R r) { return field_number(r.a_cr_static); }},
+      {"a_cr_eq18", "m", [](R r) { return field_number(r.a_cr_eq18); }},
+      {"a_prime_eq23", "m", [](R r) { return field_number(r.a_prime_eq23); }},
+      {"a_dprime_eq29", "m", [](R r) { return field_number(r.a_dprime_eq29); }},
+      {"spectral_abscissa", "1/s", [](R r) { return field_number(r.spectral_abscissa); }},
+      {"status", "", [](R r) -> FieldValue { return r.status; }},
+  };
+  return table;
+}
+
 }  // namespace liftdyn

@@ -10,6 +10,7 @@
 
 #include "internal/eigenvalue_order.hpp"
 #include "liftdyn/numerics/hessenberg_qr-inl.hpp"
+#include "liftdyn/shiplift/lift_parameters.hpp"
 
 namespace liftdyn {
 namespace {
@@ -272,6 +273,16 @@ StabilityReport analyze_stability(const StateMatrix& A) {
       report.verdict == report.hurwitz_verdict ||
       (!report.hurwitz_resolved && report.hurwitz.all_positive == (report.verdict == Verdict::kStable));
   return report;
+}
+
+std::string unresolved_verdict_cause(const LiftParameters& p) {
+  if (!p.damped())
+    return "unresolved: undamped modes (gamma1 = gamma2 = gamma3 = 0), eigenvalues on the imaginary axis: "
+           "give gamma1..gamma3 or --damping-ratio";
+  if (p.gamma1 == 0.0 || p.gamma2 == 0.0 || p.gamma3 == 0.0)
+    return "unresolved: a mode within its verified error bound of Re = 0 (some gamma is 0: a mode no damper "
+           "reaches): give gamma1..gamma3 or --damping-ratio";
+  return "unresolved: an eigenvalue's verified enclosure contains a point of Re = 0 (marginal)";
 }
 
 }  // namespace liftdyn

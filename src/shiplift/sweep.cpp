@@ -160,4 +160,25 @@ std::vector<SweepRow> run_sweep(const LiftParameters& base, const SweepOptions& 
   return rows;
 }
 
+template <>
+const FieldTable<SweepRow>& field_table<SweepRow>() {
+  using R = const SweepRow&;
+  static const FieldTable<SweepRow> table = {
+      {"value", "", [](R r) { return field_number(r.value); }},
+      {"a_cr_eq18", "m", [](R r) { return field_number(r.a_cr_eq18); }},
+      {"a_prime_eq23", "m", [](R r) { return field_number(r.a_prime_eq23); }},
+      {"a_dprime_eq29", "m", [](R r) { return field_number(r.a_dprime_eq29); }},
+      {"a_cr_static", "m", [](R r) { return field_number(r.a_cr_static); }},
+      {"a_cr_eigen", "m", [](R r) { return field_number(r.a_cr_eigen); }},
+      {"eta_eq24", "-", [](R r) { return field_number(r.eta_eq24); }},
+      {"eta_static", "-", [](R r) { return field_number(r.eta_static); }},
+      {"xi_eq30", "-", [](R r) { return field_number(r.xi_eq30); }},
+      {"xi_static", "-", [](R r) { return field_number(r.xi_static); }},
+      {"K", "N/m", [](R r) { return field_number(r.K); }},
+      {"R", "m", [](R r) { return field_number(r.R); }},
+      {"status", "", [](R r) -> FieldValue { return r.status; }},
+  };
+  return table;
+}
+
 }  // namespace liftdyn

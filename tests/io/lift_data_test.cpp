@@ -58,6 +58,20 @@ TEST(LiftData, CommentsUnknownColumnsOptionalAndQuotedCells) {
   EXPECT_EQ(table.lifts[0].line, 5);
 }
 
+TEST(LiftData, PublishedValueByKeyIsEmptyOrRequiredWithTheLiftNamed) {
+  std::istringstream in(kHeader + ",pub_a_cr,pub_n\n" + kRow + ",18.7,\n");
+  const LiftRecord record = parse_lift_table(in, "x.csv").lifts.at(0);
+  EXPECT_EQ(record.published_value("a_cr"), std::optional<double>(18.7));
+  EXPECT_EQ(record.published_value("n"), std::nullopt);  // an empty cell is no value
+  EXPECT_EQ(record.required_published_value("a_cr"), 18.7);
+  try {
+    record.required_published_value("a_prime");
+    ADD_FAILURE() << "no pub_a_prime column was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "lift " + record.parameters.name + ": no pub_a_prime column");
+  }
+}
+
 TEST(LiftData, MissingColumnIsNamed) {
   const std::string header = kHeader.substr(0, kHeader.rfind(','));  // drop gamma3
   const std::string row = kRow.substr(0, kRow.rfind(','));

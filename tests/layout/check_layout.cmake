@@ -3,7 +3,8 @@ cmake_policy(SET CMP0007 NEW)
 #
 # 1. The layer order. Every #include (quoted or in <>) of include/liftdyn/, src/, apps/ and python/src/
 #    names a layer at or below its own:
-#      base      constants.hpp, enum_names.hpp, version.hpp             includes base only
+#      base      constants.hpp, enum_names.hpp, field_table.hpp,        includes base only
+#                version.hpp
 #      internal  src/internal/ (private helpers)                        includes base
 #      numerics  general numerics, no physics                           includes base, internal
 #      shiplift  paper 1          } siblings: neither includes          include base, internal, numerics
@@ -37,7 +38,7 @@ set(library_layers internal numerics shiplift crane io report)
 # The layer of the file `rel` (relative to SOURCE_DIR) into `out`; empty when it is in none.
 function(layer_of_file rel out)
   set(layer "")
-  if(rel MATCHES "^include/liftdyn/(constants|enum_names|version)\\.hpp$")
+  if(rel MATCHES "^include/liftdyn/(constants|enum_names|field_table|version)\\.hpp$")
     set(layer base)
   elseif(rel STREQUAL "include/liftdyn/liftdyn.hpp")
     set(layer all)
@@ -54,7 +55,7 @@ endfunction()
 # The layer named by the include path `path` into `out`; empty when it names none.
 function(layer_of_include path out)
   set(layer "")
-  if(path MATCHES "^liftdyn/(constants|enum_names|version)\\.hpp$")
+  if(path MATCHES "^liftdyn/(constants|enum_names|field_table|version)\\.hpp$")
     set(layer base)
   elseif(path STREQUAL "liftdyn/liftdyn.hpp")
     set(layer all)

@@ -51,6 +51,12 @@ def test_batch_columns(cli_json):
         assert liftdyn.stable(p, p.a0) == tri_state(row["stable_at_a0"])
         batch = liftdyn.batch_row(record)
         assert (batch.n_eq18, batch.a_cr_eigen.a_cr) == (row["n_eq18"], row["a_cr_eigen"])
+        # to_dict() reads the field table the CLI's columns come from: the same names, in order, and values.
+        d = batch.to_dict()
+        assert list(d) == list(row)
+        assert d["stable_at_a0"] == tri_state(row["stable_at_a0"])
+        assert {k: v for k, v in d.items() if k != "stable_at_a0"} == {k: v for k, v in row.items() if k != "stable_at_a0"}
+        assert batch.dev_a_cr_eq18_pct == row["dev_a_cr_eq18_pct"] and batch.pub_a_cr == row["pub_a_cr"]
 
 
 @pytest.mark.parametrize("lift", LIFTS)
@@ -111,6 +117,7 @@ def test_simulate(cli_csv, lifts, integrator):
 def test_sweep(cli_csv, lifts):
     rows = cli_csv("sweep", "--lift", "GouPitan2", "--param", "t2", "--from", 0.5, "--to", 10, "--steps", 5)
     s = liftdyn.sweep(lifts["GouPitan2"], "t2", 0.5, 10, 5)
+    assert list(s) == list(rows[0])  # one field table: the CLI's columns are the dict's keys, in order
     for k, row in enumerate(rows):
         for column in ["t2", "a_cr_eq18", "a_prime_eq23", "a_dprime_eq29", "a_cr_static"]:
             assert same_as_printed(s[column][k], row[column]), (column, k)

@@ -135,5 +135,60 @@ TEST(Batch, DeviationIsFiniteOrEmptyForEveryInput) {
   EXPECT_FALSE(deviation_percent(std::numeric_limits<double>::infinity(), 18.73).has_value());
 }
 
+// The batch row carries Table 1's published values and the deviations of the printed formulas from
+// them (paper 1, Table 1), computed from the record by deviation_percent().
+TEST(Batch, RowCarriesThePublishedValuesAndTheDeviationsFromThem) {
+  for (const auto& record : test::bundled_lifts().lifts) {
+    const BatchRow row = evaluate_batch_row(record);
+    EXPECT_EQ(row.pub_a_cr, record.published.at("a_cr")) << row.name;
+    EXPECT_EQ(row.pub_a_prime, record.published.at("a_prime")) << row.name;
+    EXPECT_EQ(row.pub_a_dprime, record.published.at("a_dprime")) << row.name;
+    EXPECT_EQ(row.pub_n, record.published.at("n")) << row.name;
+    ASSERT_TRUE(row.dev_a_cr_eq18_pct && row.dev_a_prime_pct && row.dev_a_dprime_pct) << row.name;
+    EXPECT_DOUBLE_EQ(*row.dev_a_cr_eq18_pct, 100.0 * (*row.a_cr_eq18 / record.published.at("a_cr") - 1.0));
+    EXPECT_DOUBLE_EQ(*row.dev_a_dprime_pct,
+                     100.0 * (row.a_dprime_eq29 / record.published.at("a_dprime") - 1.0));
+  }
+  LiftRecord bare = test::bundled_lifts().find("GouPitan2");
+  bare.published.clear();
+  const BatchRow row = evaluate_batch_row(bare);
+  EXPECT_FALSE(row.pub_a_cr || row.pub_n || row.dev_a_cr_eq18_pct || row.dev_a_prime_pct ||
+               row.dev_a_dprime_pct);
+}
+
+// Every field of the batch table has a unit string and reads its member of the row.
+TEST(Batch, FieldTableReadsEveryMemberOfTheRow) {
+  BatchOptions options;
+  options.time_domain = true;
+  const BatchRow row = evaluate_batch_row(test::bundled_lifts().find("GouPitan2"), options);
+  const FieldTable<BatchRow>& table = field_table<BatchRow>();
+  ASSERT_EQ(table.size(), 28u);
+  for (const Field<BatchRow>& field : table) EXPECT_NE(field.unit, nullptr) << field.name;
+  auto get = [&](const char* name) { return find_field<BatchRow>(name).get(row); };
+  EXPECT_EQ(get("name"), FieldValue(row.name));
+  EXPECT_EQ(get("a0"), FieldValue(row.a0));
+  EXPECT_EQ(get("a_cr_eq18"), FieldValue(*row.a_cr_eq18));
+  EXPECT_EQ(get("a_dprime_eq29"), FieldValue(row.a_dprime_eq29));
+  EXPECT_EQ(get("a_cr_static"), FieldValue(row.a_cr_static.a_cr));
+  EXPECT_EQ(get("a_cr_eigen"), FieldValue(row.a_cr_eigen.a_cr));
+  EXPECT_EQ(get("a_cr_time_damped"), FieldValue(*row.a_cr_time_damped));
+  EXPECT_EQ(get("n_eigen"), FieldValue(*row.n_eigen));
+  EXPECT_EQ(get("stable_at_a0"), FieldValue(Flag(true)));
+  EXPECT_EQ(get("a_cr_static_status"), FieldValue(std::string("found")));
+  EXPECT_EQ(get("a_cr_time_damped_status"), FieldValue(std::string("found")));
+  EXPECT_EQ(get("pub_a_cr"), FieldValue(*row.pub_a_cr));
+  EXPECT_EQ(get("dev_a_prime_pct"), FieldValue(*row.dev_a_prime_pct));
+  EXPECT_EQ(find_field<BatchRow>("dev_a_prime_pct").resolution, 1e-9);
+  EXPECT_STREQ(find_field<BatchRow>("dev_a_prime_pct").unit, "%");
+  EXPECT_STREQ(find_field<BatchRow>("a_cr_eigen").unit, "m");
+  EXPECT_EQ(get("status"), FieldValue(std::string("ok")));
+  EXPECT_EQ(get("message"), FieldValue(row.message));
+  // Without the time domain its columns are empty and say so.
+  const BatchRow quick = evaluate_batch_row(test::bundled_lifts().find("GouPitan2"));
+  EXPECT_EQ(find_field<BatchRow>("a_cr_time_damped").get(quick), FieldValue());
+  EXPECT_EQ(find_field<BatchRow>("a_cr_time_undamped_status").get(quick),
+            FieldValue(std::string("not-computed")));
+}
+
 }  // namespace
 }  // namespace liftdyn

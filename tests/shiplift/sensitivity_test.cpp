@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <complex>
 #include <sstream>
 
@@ -303,6 +304,27 @@ TEST(Sensitivity, UndampedAndInvalidInputs) {
   LiftParameters no_root = test::goupitan();
   no_root.t1 = 0.0;
   EXPECT_EQ(sensitivity_report(no_root, std::nullopt).status, a_cr_static(no_root).message);
+}
+
+// The field tables read the members of the report and of its rows, with their units.
+TEST(Sensitivity, FieldTablesReadTheMembers) {
+  const SensitivityReport r = sensitivity_report(test::goupitan(), std::nullopt);
+  EXPECT_EQ(find_field<SensitivityReport>("a").get(r), FieldValue(r.a));
+  EXPECT_EQ(find_field<SensitivityReport>("a_cr_static").get(r), FieldValue(*r.a_cr_static));
+  EXPECT_EQ(find_field<SensitivityReport>("spectral_abscissa").get(r), FieldValue(r.spectral_abscissa));
+  EXPECT_EQ(find_field<SensitivityReport>("status").get(r), FieldValue(r.status));
+  EXPECT_STREQ(find_field<SensitivityReport>("spectral_abscissa").unit, "1/s");
+  ASSERT_FALSE(r.rows.empty());
+  const auto is_k = [](const ParameterSensitivity& s) { return s.parameter == "K"; };
+  const ParameterSensitivity& k = *std::find_if(r.rows.begin(), r.rows.end(), is_k);
+  EXPECT_EQ(find_field<ParameterSensitivity>("parameter").get(k), FieldValue(std::string("K")));
+  EXPECT_EQ(find_field<ParameterSensitivity>("unit").get(k), FieldValue(std::string("N/m")));
+  EXPECT_EQ(find_field<ParameterSensitivity>("value").get(k), FieldValue(k.value));
+  EXPECT_EQ(find_field<ParameterSensitivity>("d_a_cr_static").get(k), FieldValue(*k.d_static));
+  EXPECT_EQ(find_field<ParameterSensitivity>("elasticity_eq18").get(k), FieldValue(*k.elasticity_eq18));
+  EXPECT_EQ(find_field<ParameterSensitivity>("elasticity_static").resolution, kElasticityResolution);
+  EXPECT_STREQ(find_field<ParameterSensitivity>("d_sigma").unit, "1/s/unit");
+  EXPECT_EQ(field_table<ParameterSensitivity>().size(), 10u);
 }
 
 }  // namespace

@@ -329,5 +329,18 @@ TEST(Verdict, PartlyDampedDesignsAreCertifiedWhereTheyAreStable) {
   std::cout << unresolved << " of " << designs.size() << " partly damped variants unresolved\n";
 }
 
+// The cause named for a marginal verdict follows the lift's dampers (batch's stable_at_a0 message and the
+// stability command's note).
+TEST(Verdict, UnresolvedCauseNamesTheMissingDampers) {
+  const LiftParameters p = test::goupitan();
+  EXPECT_NE(unresolved_verdict_cause(p.undamped()).find("undamped modes (gamma1 = gamma2 = gamma3 = 0)"),
+            std::string::npos);
+  LiftParameters partly = p;
+  partly.gamma2 = 0.0;
+  EXPECT_NE(unresolved_verdict_cause(partly).find("some gamma is 0"), std::string::npos);
+  EXPECT_NE(unresolved_verdict_cause(p).find("verified enclosure contains a point of Re = 0"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace liftdyn

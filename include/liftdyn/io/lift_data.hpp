@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <istream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -46,6 +47,12 @@ struct LiftRecord {
   std::map<std::string, double> published;  ///< `pub_*` columns that have a value, key without `pub_`.
   std::string source;                       ///< Free-text `source` column (may be empty).
   int line = 0;                             ///< Line number in the file (1-based).
+
+  /// The published value pub_<key> (e.g. "a_cr"), or nothing when the row has none.
+  std::optional<double> published_value(const std::string& key) const;
+  /// The published value pub_<key>; throws std::invalid_argument("lift GouPitan2: no pub_a_cr column")
+  /// when the row has none.
+  double required_published_value(const std::string& key) const;
 };
 
 /// All rows of one lifts file, in file order.

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/io/lift_data.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/stability.hpp"
@@ -51,6 +52,18 @@ struct BatchRow {
   /// is_stable() of the spectral verdict at a = a0: true, false (an eigenvalue certainly in the right
   /// half-plane) or unresolved (marginal; also when the verdict stage refused the row's data).
   TriState stable_at_a0 = TriState::kUnresolved;
+  /// Whether the time-domain columns were evaluated (BatchOptions::time_domain): their status is
+  /// "not-computed" otherwise.
+  bool time_domain = false;
+  /// Paper 1, Table 1 (the record's pub_* columns; empty where the lifts file has none).
+  std::optional<double> pub_a_cr;      ///< [m]
+  std::optional<double> pub_a_prime;   ///< [m]
+  std::optional<double> pub_a_dprime;  ///< [m]
+  std::optional<double> pub_n;         ///< [-]
+  /// deviation_percent() of the printed formulas from the published values [%].
+  std::optional<double> dev_a_cr_eq18_pct;  ///< a_cr_eq18 from pub_a_cr
+  std::optional<double> dev_a_prime_pct;    ///< a_prime_eq23 from pub_a_prime
+  std::optional<double> dev_a_dprime_pct;   ///< a_dprime_eq29 from pub_a_dprime
   BatchRowStatus status = BatchRowStatus::kOk;
   /// "<stage>: <what went wrong>" of the first stage that failed, e.g. "eigen: a = 36.2 m makes the
   /// model matrices overflow (non-finite entries)"; the columns of a failed stage and of the stages
@@ -59,10 +72,12 @@ struct BatchRow {
   std::string message;
 };
 
-/// Why the spectral verdict of p is marginal (stable_at_a0 unresolved), for people: a mode that no damper
-/// reaches when some gamma is 0 (all of them: the undamped model, whose eigenvalues are on the imaginary
-/// axis), else an eigenvalue whose verified enclosure touches Re = 0.
-std::string unresolved_verdict_cause(const LiftParameters& p);
+/// The columns of `liftdyn batch`, in output order: name, a0, each critical distance, the safety factors,
+/// stable_at_a0, each value's status ("ok" / "no-real-value" for a formula, the CriticalStatus of a
+/// criterion, "found" / "not-found" / "not-computed" for a time-domain bisection), the published values,
+/// the deviations (resolution 1e-9 %), status and message.
+template <>
+const FieldTable<BatchRow>& field_table<BatchRow>();
 
 /// Evaluates the formula and matrix columns for one lift, and the time-domain columns when
 /// options.time_domain (they stay empty when a bisection finds no critical distance). Never throws

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
 #include "liftdyn/shiplift/model_inputs.hpp"
@@ -84,6 +85,20 @@ struct SensitivityReport {
   /// the eigenvalue route.
   std::string status;
 };
+
+/// Elasticities d ln a_cr / d ln p are O(0.01..1); below this they are rounding (8e-16 for L, on which the
+/// static criterion does not depend) [-]: the resolution of the elasticity fields.
+inline constexpr double kElasticityResolution = 1e-12;
+
+/// The columns of a sensitivity row: parameter, its unit (the parameter's SI unit, parameter_unit()),
+/// value [unit], d_a_cr_static [m/unit], the five elasticities [-] (resolution kElasticityResolution),
+/// d_sigma [1/s/unit]. The units "unit", "m/unit" and "1/s/unit" are per the row's own unit.
+template <>
+const FieldTable<ParameterSensitivity>& field_table<ParameterSensitivity>();
+/// The scalar entries of the report (every field but the rows): lift, a [m], the critical distances
+/// [m], spectral_abscissa [1/s], status.
+template <>
+const FieldTable<SensitivityReport>& field_table<SensitivityReport>();
 
 /// Everything of `liftdyn sensitivity`: a defaults to the lift's a0 when empty. Throws
 /// std::invalid_argument for an invalid lift or a, and with the message of assemble_second_order() when

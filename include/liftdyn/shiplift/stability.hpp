@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/shiplift/types.hpp"
 
 namespace liftdyn {
@@ -73,6 +74,11 @@ struct ScaledValue {
 /// the computation in double (with the refinement of bounded_spectrum()) cannot decide, which for the
 /// stability of a lift means a marginal design, a mode that no damper reaches.
 enum class TriState { kFalse, kTrue, kUnresolved };
+/// The field value of a TriState (field_table.hpp): true, false, or nothing where unresolved.
+inline Flag flag(TriState value) {
+  if (value == TriState::kUnresolved) return std::nullopt;
+  return value == TriState::kTrue;
+}
 
 /// Hurwitz determinants Delta_k, k = 1..13, of the polynomial b (Eq. 21), computed without overflow:
 /// the polynomial is scaled r -> s r with s = |b14|^(1/14) (roots of order one), each k x k Hurwitz
@@ -156,6 +162,13 @@ struct StabilityReport {
   bool verdicts_agree = false;
 };
 StabilityReport analyze_stability(const StateMatrix& A);
+
+struct LiftParameters;  // lift_parameters.hpp
+
+/// Why the spectral verdict of p is marginal (is_stable() unresolved), for people: a mode that no damper
+/// reaches when some gamma is 0 (all of them: the undamped model, whose eigenvalues are on the imaginary
+/// axis), else an eigenvalue whose verified enclosure touches Re = 0.
+std::string unresolved_verdict_cause(const LiftParameters& p);
 
 }  // namespace liftdyn
 

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/shiplift/hd_design.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
@@ -71,6 +72,11 @@ struct SweepRow {
   /// counterweights).
   std::string status;
 };
+
+/// The columns of a sweep row, in output order: `value` (the swept parameter; outputs name it after the
+/// parameter, in its unit), each critical distance [m], eta and xi [-], K [N/m], R [m], status.
+template <>
+const FieldTable<SweepRow>& field_table<SweepRow>();
 
 /// The rows of a sweep (all, or [first_row, end_row)), in increasing order of the parameter. Throws
 /// std::invalid_argument for an unknown parameter, an empty or inverted range, steps < 2, a fixed setting
