@@ -8,8 +8,11 @@
 #include <string>
 #include <string_view>
 
+#include "liftdyn/crane/time_optimal.hpp"
 #include "liftdyn/liftdyn.hpp"
+#include "liftdyn/numerics/distributions.hpp"
 #include "liftdyn/numerics/sobol.hpp"
+#include "liftdyn/shiplift/uncertainty.hpp"
 
 namespace liftdyn {
 namespace {
@@ -68,7 +71,11 @@ TEST(EnumNames, EveryTableIsCompleteUniqueAndFollowsTheConvention) {
   expect_complete_table<crane::Method>();
   expect_complete_table<crane::Shaper>();
   expect_complete_table<crane::StageSolveStatus>();
+  expect_complete_table<crane::TimeOptimalStatus>();
+  expect_complete_table<crane::BoundaryConditioning>();
   expect_complete_table<numerics::SobolStatus>();
+  expect_complete_table<numerics::DistributionKind>();
+  expect_complete_table<UncertaintyCriterion>();
 }
 
 TEST(EnumNames, SpellingsThatReachOutputs) {
@@ -87,6 +94,16 @@ TEST(EnumNames, ParseErrorNamesWhatAndTheChoices) {
     EXPECT_STREQ(e.what(), "unknown integrator 'euler': expected rk45, cvode or exact");
   }
   EXPECT_EQ(enum_choices<crane::Task>(), "brake or accelerate");
+}
+
+// The words of the option lists (CLI::IsMember) and of the spec file come from the tables.
+TEST(EnumNames, NameListsAndTheSpellingsOfOptionsAndFiles) {
+  EXPECT_EQ(enum_choices<ModelVariant>(), "eq12 or appendix-a");
+  EXPECT_EQ(enum_choices<CriticalMethod>(), "eq18, static, eigen or time");
+  EXPECT_EQ(enum_choices<UncertaintyCriterion>(), "static, eigen or eq18");
+  EXPECT_EQ(enum_choices<numerics::DistributionKind>(), "normal, lognormal, uniform or triangular");
+  EXPECT_EQ(parse_enum<UncertaintyCriterion>("eigen"), UncertaintyCriterion::kEigen);
+  EXPECT_STREQ(enum_name(numerics::DistributionKind::kLognormal), "lognormal");
 }
 
 }  // namespace

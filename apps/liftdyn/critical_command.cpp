@@ -66,7 +66,7 @@ void register_critical_command(CLI::App& app) {
   sub->add_option("--method", command->method,
                   "eq18 (as printed), static (det S = 0), eigen (max Re = 0), time")
       ->required()
-      ->check(CLI::IsMember({"eq18", "static", "eigen", "time"}));
+      ->check(CLI::IsMember(enum_name_list<CriticalMethod>()));
   sub->add_flag("--undamped", command->undamped, "set gamma1 = gamma2 = gamma3 = 0");
   add_integrator_flags(sub, command->integrator, IntegratorKind::kRk45);
   sub->add_option("--tolerance", command->tolerance, "--method time: bisection tolerance on a [m]")

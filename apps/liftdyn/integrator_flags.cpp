@@ -18,7 +18,7 @@ void add_integrator_flags(CLI::App* command, IntegratorFlags& flags, IntegratorK
   command
       ->add_option("--integrator", flags.integrator,
                    "rk45 (Dormand-Prince), cvode (SUNDIALS) or exact (exp(A h))")
-      ->check(CLI::IsMember({"rk45", "cvode", "exact"}))
+      ->check(CLI::IsMember(enum_name_list<IntegratorKind>()))
       ->capture_default_str();
   command->add_option("--rtol", flags.rtol, "relative tolerance of rk45 and cvode")
       ->check(positive_finite())
@@ -27,7 +27,7 @@ void add_integrator_flags(CLI::App* command, IntegratorFlags& flags, IntegratorK
       ->check(positive_finite())
       ->capture_default_str();
   command->add_option("--cvode-method", flags.cvode_method, "CVODE family: bdf or adams")
-      ->check(CLI::IsMember({"bdf", "adams"}))
+      ->check(CLI::IsMember(enum_name_list<CvodeMethod>()))
       ->capture_default_str();
 }
 

@@ -41,7 +41,7 @@ void add_lifts_file_options(CLI::App* command, LiftsFileOptions& options) {
   command->add_option("--lifts", options.lifts_file,
                       "lifts file, - for standard input (default: the bundled data/ship_lifts.csv)");
   command->add_option("--model", options.model, "model variant: eq12 (Eqs. 12, default) or appendix-a")
-      ->check(CLI::IsMember({"eq12", "appendix-a"}));
+      ->check(CLI::IsMember(enum_name_list<ModelVariant>()));
   command
       ->add_option(
           "--damping-ratio", options.damping_ratio,

@@ -14,6 +14,15 @@
 
 namespace liftdyn::cli {
 
+/// Every name of E (enum_names.hpp) in table order: the allowed values of an option,
+/// `->check(CLI::IsMember(enum_name_list<E>()))`, so a new enumerator is accepted at once.
+template <class E>
+std::vector<std::string> enum_name_list() {
+  std::vector<std::string> names;
+  for (const auto& entry : EnumNames<E>::kEntries) names.emplace_back(entry.second);
+  return names;
+}
+
 /// --lifts FILE, --model eq12|appendix-a and --damping-ratio Z.
 struct LiftsFileOptions {
   /// Not given: the bundled data/ship_lifts.csv; "-": standard input; "" is refused.

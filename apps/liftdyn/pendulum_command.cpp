@@ -281,7 +281,7 @@ void run_compare(const StudyCommand& c) {
 void add_study_options(CLI::App* sub, StudyCommand& c) {
   add_manoeuvre_options(sub, c.options, "time of the optimal manoeuvre [s] (default 2 pi sqrt(L/g))");
   sub->add_option("--task", c.task, "brake (default) or accelerate")
-      ->check(CLI::IsMember({"brake", "accelerate"}));
+      ->check(CLI::IsMember(enum_name_list<Task>()));
 }
 
 }  // namespace
@@ -297,7 +297,7 @@ void register_pendulum_command(CLI::App& app) {
       ->required()
       ->check(positive_finite());
   sub->add_option("--task", constants->task, "brake (default, Tables 1-2) or accelerate")
-      ->check(CLI::IsMember({"brake", "accelerate"}));
+      ->check(CLI::IsMember(enum_name_list<Task>()));
   add_format_option(sub, constants->format, {"table", "csv", "json"});
 
   for (const Task task : {Task::kBrake, Task::kAccelerate}) {

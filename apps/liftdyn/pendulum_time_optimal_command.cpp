@@ -81,7 +81,7 @@ void register_pendulum_time_optimal(CLI::App* pendulum) {
   add_trolley_options(sub, *command);
   sub->add_option("--u-max", command->u_max, "limit on |u| [m/s^2], > 0")->required();
   sub->add_option("--task", command->task, "brake (default) or accelerate")
-      ->check(CLI::IsMember({"brake", "accelerate"}));
+      ->check(CLI::IsMember(enum_name_list<crane::Task>()));
   sub->add_option("--dt", command->dt, "sampling step of the csv trajectory [s] (default 0.01)");
   add_format_option(sub, command->format, {"table", "csv", "json"});
 }

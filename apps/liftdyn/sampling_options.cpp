@@ -11,7 +11,7 @@ UncertaintyProblem SamplingOptions::problem(const LiftTable& lifts, double n_req
   numerics::require_samples(samples, max_samples);
   const LiftParameters nominal = lifts.find(lift.lift).parameters;
   return make_uncertainty_problem(nominal, read_uncertainty_spec(spec),
-                                  parse_uncertainty_criterion(criterion), lift.variant(), samples, seed,
+                                  parse_enum<UncertaintyCriterion>(criterion), lift.variant(), samples, seed,
                                   n_required);
 }
 
@@ -32,7 +32,7 @@ void add_sampling_options(CLI::App* command, SamplingOptions& options) {
       ->required()
       ->check(unsigned_64_integer());
   command->add_option("--criterion", options.criterion, "static (det S = 0, default), eigen or eq18")
-      ->check(CLI::IsMember({"static", "eigen", "eq18"}));
+      ->check(CLI::IsMember(enum_name_list<UncertaintyCriterion>()));
   add_threads_option(command, options.threads);
   add_output_option(command, options.output);
 }
@@ -41,7 +41,7 @@ Document sampling_document(const SamplingOptions& options, const LiftTable& lift
                            const UncertaintyProblem& problem) {
   Document d = options.lift.document(lifts);
   d.add("lift", "", problem.nominal.name);
-  d.add("criterion", "", uncertainty_criterion_name(problem.criterion));
+  d.add("criterion", "", enum_name(problem.criterion));
   d.add("spec", "", options.spec);
   d.add("samples", "", std::int64_t(problem.samples));
   d.add("seed", "", std::to_string(problem.seed));  // up to 2^64 - 1: text, exact in every format

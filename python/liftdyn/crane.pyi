@@ -50,6 +50,8 @@ class OptimalSolution:
     initial: FloatArray
     condition_number: float
     well_conditioned: bool
+    conditioning: str  # "well-conditioned" | "ill-conditioned"
+    message: str
     def state_at(self, t: float) -> FloatArray: ...
     def cost(self) -> float: ...
 

@@ -122,7 +122,10 @@ void bind_crane(py::module_& m) {
       .def_readonly("T", &OptimalSolution::T, "[s]")
       .def_readonly("initial", &OptimalSolution::initial, "X0 = [psi, psi', v, lambda1, lambda2, lambda3].")
       .def_readonly("condition_number", &OptimalSolution::condition_number)
-      .def_readonly("well_conditioned", &OptimalSolution::well_conditioned)
+      .def_property_readonly("well_conditioned", &OptimalSolution::well_conditioned)
+      .def_property_readonly("conditioning",
+                             [](const OptimalSolution& s) { return enum_name(s.conditioning); })
+      .def_readonly("message", &OptimalSolution::message)
       .def("state_at", &optimal_state_at, py::arg("t"), "X(t) [6] for 0 <= t <= T.")
       .def("cost", &optimal_cost, "Exact cost of Eq. (8).");
   m.def(

@@ -55,10 +55,9 @@ MotionPoint make_point(const Manoeuvre& m, const TrolleyData& trolley, double t,
 void plan_optimal(Manoeuvre& m) {
   const ManoeuvreRequest& request = m.request;
   if (!request.T) throw std::invalid_argument("the optimal method needs T");
-  detail::require_positive("T", *request.T);
-  m.T = *request.T;
+  m.T = *request.T;  // solve_optimal_exact() checks it
   m.optimal = solve_optimal_exact(request.pendulum, request.task, request.V, m.T);
-  if (!m.optimal.well_conditioned) {
+  if (!m.optimal.well_conditioned()) {
     m.status = PlanStatus::kIllConditioned;
     return;
   }
@@ -106,7 +105,7 @@ Manoeuvre plan_manoeuvre(const ManoeuvreRequest& request) {
     case Method::kTimeOptimal: {
       if (!request.u_max) throw std::invalid_argument("the time-optimal method needs u_max");
       const TimeOptimal fastest = time_optimal(p, request.task, request.V, *request.u_max);
-      if (!fastest.found) m.status = PlanStatus::kInfeasible;
+      if (!fastest.found()) m.status = PlanStatus::kInfeasible;
       m.stages = fastest.stages;
       break;
     }

@@ -1,5 +1,7 @@
 #include "liftdyn/crane/optimal.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
@@ -54,6 +56,18 @@ void check_task(double V, double T) {
   detail::require_positive("T", T);
 }
 
+/// conditioning and message from condition_number.
+void set_conditioning(OptimalSolution& solution) {
+  if (solution.condition_number <= kMaxBoundaryConditionNumber) {
+    solution.conditioning = BoundaryConditioning::kWellConditioned;
+    return;
+  }
+  solution.conditioning = BoundaryConditioning::kIllConditioned;
+  solution.message = fmt::format(
+      "the boundary-value problem is ill-conditioned at T = {} s: cond(Phi_y_lambda(T)) = {:.3g} > {:.3g}",
+      solution.T, solution.condition_number, kMaxBoundaryConditionNumber);
+}
+
 }  // namespace
 
 OptimalSolution solve_optimal_exact(const Pendulum& pendulum, Task task, double V, double T) {
@@ -68,7 +82,7 @@ OptimalSolution solve_optimal_exact(const Pendulum& pendulum, Task task, double 
   solution.pendulum = pendulum;
   solution.T = T;
   solution.condition_number = condition_number(Phi_yl);
-  solution.well_conditioned = solution.condition_number <= kMaxBoundaryConditionNumber;
+  set_conditioning(solution);
   solution.initial << y0, Eigen::Vector3d::Zero();
   // An overflowed exponential (tiny L, huge T) has no usable costates: they stay 0.
   if (std::isfinite(solution.condition_number))
@@ -202,7 +216,7 @@ OptimalShooting solve_optimal_shooting(const Pendulum& pendulum, Task task, doub
   out.solution.T = T;
   out.solution.initial = out.report.initial_state;
   out.solution.condition_number = condition_number(out.report.jacobian);
-  out.solution.well_conditioned = out.solution.condition_number <= kMaxBoundaryConditionNumber;
+  set_conditioning(out.solution);
   return out;
 }
 

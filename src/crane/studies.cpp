@@ -16,7 +16,7 @@ std::vector<ConstantsRow> integration_constants_table(double T_factor, Task task
     const Pendulum p{L};
     const double T = T_factor * p.period();
     // The conditioning of the boundary-value problem depends on L and T only, not on V.
-    if (!solve_optimal_exact(p, task, 1.0, T).well_conditioned)
+    if (!solve_optimal_exact(p, task, 1.0, T).well_conditioned())
       throw std::invalid_argument(fmt::format(
           "the T factor {} gives T = {:.6g} s for L = {} m: the boundary-value problem is ill-conditioned "
           "(condition number above {:.0e})",

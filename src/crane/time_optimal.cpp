@@ -174,7 +174,7 @@ TimeOptimal time_optimal(const Pendulum& pendulum, Task task, double V, double u
   const VelocityChange bc = velocity_change(task, V);
   detail::require_positive("u_max", u_max);
   TimeOptimal best;
-  best.found = true;
+  best.status = TimeOptimalStatus::kFound;
   if (V == 0.0) return best;
   const double k = pendulum.omega();
   const double Tn = pendulum.period();
@@ -212,8 +212,12 @@ TimeOptimal time_optimal(const Pendulum& pendulum, Task task, double V, double u
       h0 = h1;
     }
   }
-  best.found = std::isfinite(best.T_min);
-  if (!best.found) return best;
+  if (!std::isfinite(best.T_min)) {
+    best.status = TimeOptimalStatus::kNotFound;
+    best.message =
+        fmt::format("no pulse count N = 1..{} gives a bang-bang command that ends without sway", n_max);
+    return best;
+  }
   // The command: u = base except on the pulses, centred at T/2 + (j - (N - 1)/2) T_n.
   const double base = bc.v_end > bc.v_start ? u_max : -u_max;
   double t = 0.0;

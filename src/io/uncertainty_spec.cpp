@@ -60,22 +60,22 @@ numerics::Distribution distribution_of(const SpecRow& row) {
       row.fail(column, e.what());
     }
   };
-  if (kind == "normal" || kind == "lognormal" || kind == "uniform") {
-    row.require_empty(kP3, kind);
-    const double p1 = row.number(kP1), p2 = row.number(kP2);
-    if (kind == "normal") return build(kP2, [&] { return numerics::Distribution::normal(p1, p2); });
-    if (kind == "lognormal") {
-      return build(p1 > 0.0 ? kP2 : kP1, [&] { return numerics::Distribution::lognormal(p1, p2); });
-    }
-    return build(kP2, [&] { return numerics::Distribution::uniform(p1, p2); });
-  }
-  if (kind == "triangular") {
+  using numerics::DistributionKind;
+  const std::optional<DistributionKind> known = find_enum<DistributionKind>(kind);
+  if (!known)
+    row.fail(kDistribution, fmt::format("unknown distribution '{}' (expected {})", escape_for_message(kind),
+                                        enum_choices<DistributionKind>()));
+  if (*known == DistributionKind::kTriangular) {
     const double low = row.number(kP1), mode = row.number(kP2), high = row.number(kP3);
     return build(kP2, [&] { return numerics::Distribution::triangular(low, mode, high); });
   }
-  row.fail(kDistribution,
-           fmt::format("unknown distribution '{}' (expected normal, lognormal, uniform or triangular)",
-                       escape_for_message(kind)));
+  row.require_empty(kP3, kind);
+  const double p1 = row.number(kP1), p2 = row.number(kP2);
+  if (*known == DistributionKind::kNormal)
+    return build(kP2, [&] { return numerics::Distribution::normal(p1, p2); });
+  if (*known == DistributionKind::kLognormal)
+    return build(p1 > 0.0 ? kP2 : kP1, [&] { return numerics::Distribution::lognormal(p1, p2); });
+  return build(kP2, [&] { return numerics::Distribution::uniform(p1, p2); });
 }
 
 /// Refuses a distribution with no probability where its input is valid (> 0, or >= 0 for t1, t2,

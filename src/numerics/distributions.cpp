@@ -98,20 +98,6 @@ double normal_quantile(double p) {
   return quantile_in_open_unit(p);
 }
 
-const char* distribution_kind_name(DistributionKind kind) {
-  switch (kind) {
-    case DistributionKind::kNormal:
-      return "normal";
-    case DistributionKind::kLognormal:
-      return "lognormal";
-    case DistributionKind::kUniform:
-      return "uniform";
-    case DistributionKind::kTriangular:
-      return "triangular";
-  }
-  return "?";
-}
-
 Distribution::Distribution(DistributionKind kind, double p1, double p2, double p3)
     : kind_(kind), p1_(p1), p2_(p2), p3_(p3) {}
 
@@ -222,7 +208,7 @@ double Distribution::untruncated_mean() const {
 std::string Distribution::describe() const {
   std::string text = kind_ == DistributionKind::kTriangular
                          ? fmt::format("triangular({:g}, {:g}, {:g})", p1_, p2_, p3_)
-                         : fmt::format("{}({:g}, {:g})", distribution_kind_name(kind_), p1_, p2_);
+                         : fmt::format("{}({:g}, {:g})", enum_name(kind_), p1_, p2_);
   const bool lower_cut = cdf_lower_ > kNegligibleTruncation,
              upper_cut = cdf_upper_ < 1.0 - kNegligibleTruncation;
   if (lower_cut && upper_cut) text += fmt::format(" truncated to [{:g}, {:g}]", lower_, upper_);

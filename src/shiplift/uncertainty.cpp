@@ -138,25 +138,6 @@ double histogram_bin_edge(std::size_t b, double reference) {
   return reference * std::pow(kHistogramSpan, t);
 }
 
-const char* uncertainty_criterion_name(UncertaintyCriterion criterion) {
-  switch (criterion) {
-    case UncertaintyCriterion::kStatic:
-      return "static";
-    case UncertaintyCriterion::kEigen:
-      return "eigen";
-    case UncertaintyCriterion::kEq18:
-      return "eq18";
-  }
-  return "?";
-}
-
-UncertaintyCriterion parse_uncertainty_criterion(const std::string& text) {
-  if (text == "static") return UncertaintyCriterion::kStatic;
-  if (text == "eigen") return UncertaintyCriterion::kEigen;
-  if (text == "eq18") return UncertaintyCriterion::kEq18;
-  throw std::invalid_argument("criterion must be static, eigen or eq18, got '" + text + "'");
-}
-
 UncertaintyProblem make_uncertainty_problem(const LiftParameters& nominal, std::vector<UncertainInput> inputs,
                                             UncertaintyCriterion criterion, ModelVariant variant,
                                             std::uint64_t samples, std::uint64_t seed, double n_required) {

@@ -116,11 +116,11 @@ TEST(Manoeuvre, BadRequestsNameTheValue) {
 
 TEST(Manoeuvre, NumericalOutcomesAreStatuses) {
   // An ill-conditioned boundary-value problem (T too short or too long) and an infeasible bound are
-  // outcomes of a valid request: statuses, as solve_optimal_exact() reports well_conditioned.
+  // outcomes of a valid request: statuses, as solve_optimal_exact() reports its conditioning.
   for (const double T : {0.05, 300.0, 1e4, 1e12}) {
     const Manoeuvre m = plan_manoeuvre(request(Method::kOptimal, 7.0, 1.0, T));
     EXPECT_EQ(m.status, PlanStatus::kIllConditioned) << T;
-    EXPECT_FALSE(m.optimal.well_conditioned);
+    EXPECT_FALSE(m.optimal.well_conditioned());
     EXPECT_TRUE(m.optimal.initial.allFinite());
   }
   ManoeuvreRequest r = request(Method::kOptimal, 7.0, 1.05, 5.3);
@@ -149,7 +149,7 @@ TEST(Manoeuvre, OverflowIsNeverUninitialised) {
   // non-finite matrix, whose singular values Eigen leaves unset), the costates are 0, not garbage.
   const OptimalSolution s = solve_optimal_exact(Pendulum{1e-300}, Task::kBrake, 1.05, 5.0);
   EXPECT_EQ(s.condition_number, std::numeric_limits<double>::infinity());
-  EXPECT_FALSE(s.well_conditioned);
+  EXPECT_FALSE(s.well_conditioned());
   EXPECT_TRUE(s.initial.allFinite());
   EXPECT_EQ(plan_manoeuvre(request(Method::kOptimal, 1e-300, 1.05, 5.0)).status, PlanStatus::kIllConditioned);
   // A piecewise plan with an extreme V or L is planned, but its summary says it overflowed.

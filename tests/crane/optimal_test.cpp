@@ -83,7 +83,7 @@ TEST(OptimalClosedForm, AgreesWithExactPropagator) {
   for (const Task task : {Task::kBrake, Task::kAccelerate}) {
     const double T = 0.75 * p.period();
     const OptimalSolution exact = solve_optimal_exact(p, task, 1.05, T);
-    ASSERT_TRUE(exact.well_conditioned);
+    ASSERT_TRUE(exact.well_conditioned());
     const IntegrationConstants C = integration_constants(p, task, 1.05, T);
     const ClosedFormCoefficients cf = closed_form_coefficients(p);
     for (int i = 0; i <= 20; ++i) {
@@ -123,12 +123,15 @@ TEST(OptimalExact, ResidualAndCost) {
 
 TEST(OptimalExact, IllConditionedShortAndLongTimes) {
   const Pendulum p = pendulum(7.0);
-  EXPECT_TRUE(solve_optimal_exact(p, Task::kBrake, 1.0, 0.5).well_conditioned);
+  EXPECT_TRUE(solve_optimal_exact(p, Task::kBrake, 1.0, 0.5).well_conditioned());
   const OptimalSolution s = solve_optimal_exact(p, Task::kBrake, 1.0, 0.05);
-  EXPECT_FALSE(s.well_conditioned);
+  EXPECT_FALSE(s.well_conditioned());
   EXPECT_GT(s.condition_number, kMaxBoundaryConditionNumber);
-  EXPECT_TRUE(solve_optimal_exact(p, Task::kBrake, 1.0, 200.0).well_conditioned);
-  EXPECT_FALSE(solve_optimal_exact(p, Task::kBrake, 1.0, 300.0).well_conditioned);  // exp(2 a T) growth
+  EXPECT_EQ(s.conditioning, BoundaryConditioning::kIllConditioned);
+  EXPECT_NE(s.message.find("ill-conditioned at T = 0.05 s"), std::string::npos) << s.message;
+  EXPECT_EQ(solve_optimal_exact(p, Task::kBrake, 1.0, 0.5).message, "");
+  EXPECT_TRUE(solve_optimal_exact(p, Task::kBrake, 1.0, 200.0).well_conditioned());
+  EXPECT_FALSE(solve_optimal_exact(p, Task::kBrake, 1.0, 300.0).well_conditioned());  // exp(2 a T) growth
   expect_throws_with([&] { solve_optimal_exact(p, Task::kBrake, 1.0, 0.0); },
                      "T must be finite and > 0, got 0");
 }

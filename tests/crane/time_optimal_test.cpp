@@ -27,7 +27,9 @@ TEST(TimeOptimal, ObeysTheBoundWithZeroResidualSway) {
     const Pendulum p{c.L};
     for (const Task task : {Task::kBrake, Task::kAccelerate}) {
       const TimeOptimal fastest = time_optimal(p, task, c.V, c.u_max);
-      ASSERT_TRUE(fastest.found) << c.L << " " << c.V << " " << c.u_max;
+      ASSERT_TRUE(fastest.found()) << c.L << " " << c.V << " " << c.u_max;
+      EXPECT_EQ(fastest.status, TimeOptimalStatus::kFound);
+      EXPECT_EQ(fastest.message, "");
       EXPECT_NEAR(total_duration(fastest.stages), fastest.T_min, 1e-12 * fastest.T_min);
       EXPECT_LE(peak_acceleration(fastest.stages), c.u_max * (1.0 + 1e-15));
       const VelocityChange bc = velocity_change(task, c.V);

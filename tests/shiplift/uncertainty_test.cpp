@@ -136,7 +136,7 @@ TEST(Uncertainty, RejectsBadProblems) {
   EXPECT_THROW(problem_with({k, k}, 10), std::invalid_argument);
   EXPECT_THROW(problem_with({k}, 0), std::invalid_argument);
   EXPECT_THROW(problem_with({k}, 10, -1.0), std::invalid_argument);
-  EXPECT_THROW(parse_uncertainty_criterion("time"), std::invalid_argument);
+  EXPECT_THROW(parse_enum<UncertaintyCriterion>("time"), std::invalid_argument);
   // Truncation to the valid range: a normal K far into the negative keeps every sample > 0.
   const UncertaintyProblem p =
       problem_with({{model_input_index("K"), numerics::Distribution::normal(1e6, 5e6)}}, 2000);

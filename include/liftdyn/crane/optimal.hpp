@@ -11,8 +11,10 @@
 /// phi = 0.5 arctan(sqrt(4 L^2 + 4 g L - 1) / (2 g L - 1)). See docs/crane.md.
 
 #include <Eigen/Core>
+#include <string>
 
 #include "liftdyn/crane/pendulum.hpp"
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/numerics/integration_summary.hpp"
 #include "liftdyn/numerics/rk45_options.hpp"
 #include "liftdyn/numerics/shooting.hpp"
@@ -40,19 +42,29 @@ CostateMatrix state_costate_matrix(const Pendulum& pendulum);
 /// The control row of Eq. (12).
 ControlRow control_row(const Pendulum& pendulum);
 
+/// Whether the boundary-value problem (13) determines lambda(0) to a usable accuracy.
+enum class BoundaryConditioning {
+  kWellConditioned,  ///< condition_number <= kMaxBoundaryConditionNumber.
+  kIllConditioned,   ///< Above it (or not finite): T too short or too long for this pendulum.
+};
+
 /// Solution of the two-point boundary-value problem (13) with (6) or (7): X(t) = exp(A t) X0.
 struct OptimalSolution {
   Pendulum pendulum;
   double T = 0.0;                 ///< Manoeuvre time t_c - t_0 [s].
   CostateVector initial;          ///< X0 = [y(0), lambda(0)].
   double condition_number = 0.0;  ///< 2-norm condition number of Phi_{y lambda}(T) [-].
-  bool well_conditioned = false;  ///< condition_number <= kMaxBoundaryConditionNumber.
+  BoundaryConditioning conditioning = BoundaryConditioning::kIllConditioned;
+  /// Empty when well conditioned, else e.g. "the boundary-value problem is ill-conditioned at T = 0.05 s:
+  /// cond(Phi_y_lambda(T)) = 3.1e9 > 1e8".
+  std::string message;
+  bool well_conditioned() const { return conditioning == BoundaryConditioning::kWellConditioned; }
 };
 
 /// Solves the boundary-value problem exactly: with Phi = exp(A T), lambda(0) is the solution of
 /// Phi_{y lambda} lambda(0) = y(T) - Phi_{yy} y(0), one 3x3 linear solve. Throws
 /// std::invalid_argument("T must be finite and > 0, got 0") for a bad T or V;
-/// an ill-conditioned problem is reported by well_conditioned = false.
+/// an ill-conditioned problem is reported by conditioning kIllConditioned and its message.
 OptimalSolution solve_optimal_exact(const Pendulum& pendulum, Task task, double V, double T);
 
 /// X(t) = exp(A t) X0 for 0 <= t <= T.
@@ -100,3 +112,16 @@ Eigen::Matrix<double, 4, 6> closed_form_basis(const Pendulum& pendulum, const Cl
 IntegrationConstants integration_constants(const Pendulum& pendulum, Task task, double V, double T);
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+/// Names of crane::BoundaryConditioning (enum_names.hpp).
+template <>
+struct EnumNames<crane::BoundaryConditioning> {
+  static constexpr const char* kWhat = "boundary conditioning";
+  static constexpr std::array kEntries{
+      std::pair{crane::BoundaryConditioning::kWellConditioned, "well-conditioned"},
+      std::pair{crane::BoundaryConditioning::kIllConditioned, "ill-conditioned"}};
+};
+
+}  // namespace liftdyn

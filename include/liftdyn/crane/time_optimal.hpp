@@ -55,20 +55,28 @@ PeakBound minimum_peak_acceleration(const Pendulum& pendulum, double V, double T
 /// and L) when that time is below 1e-9 of the natural period (V = 1e-300 m/s, or L = 1e300 m).
 double shortest_feasible_time(const Pendulum& pendulum, double V, double u_max);
 
+/// Whether time_optimal() found a bang-bang command.
+enum class TimeOptimalStatus {
+  kFound,     ///< T_min, the pulses and the stages are filled.
+  kNotFound,  ///< No pulse count N up to |dv| / (u_max T_n) + 2 solved (a numerical failure).
+};
+
 /// The time-optimal manoeuvre.
 struct TimeOptimal {
-  bool found = false;             ///< False if no pulse count N up to |dv| / (u_max T_n) + 2 solved.
+  TimeOptimalStatus status = TimeOptimalStatus::kNotFound;
+  std::string message;            ///< Empty when found, else why not (the largest N tried).
   double T_min = 0.0;             ///< Minimum manoeuvre time [s] (0 for V = 0).
   int pulses = 0;                 ///< N, the number of pulses of the opposite sign.
   double pulse_width = 0.0;       ///< w [s].
   std::vector<double> switching;  ///< Switching times in (0, T_min) [s], ascending (2 N of them).
   PiecewiseControl stages;        ///< The bang-bang command, +-u_max stage by stage.
+  bool found() const { return status == TimeOptimalStatus::kFound; }
 };
 
 /// Time-optimal braking (Task::kBrake) or acceleration under |u| <= u_max [m/s^2] > 0 for the trolley
 /// speed V [m/s] >= 0 (closed form per N, see the file comment). V = 0 gives T_min = 0 and no stages.
-/// A numerical failure is found = false. Throws std::invalid_argument naming the value for a bad
-/// pendulum, V or u_max, or when V / u_max spans more than 100000 natural periods.
+/// A numerical failure is status kNotFound with its message. Throws std::invalid_argument naming the value
+/// for a bad pendulum, V or u_max, or when V / u_max spans more than 100000 natural periods.
 TimeOptimal time_optimal(const Pendulum& pendulum, Task task, double V, double u_max);
 
 }  // namespace liftdyn::crane
@@ -81,6 +89,18 @@ struct EnumNames<crane::DualStatus> {
   static constexpr const char* kWhat = "dual status";
   static constexpr std::array kEntries{std::pair{crane::DualStatus::kConverged, "converged"},
                                        std::pair{crane::DualStatus::kMaxIterations, "max-iterations"}};
+};
+
+}  // namespace liftdyn
+
+namespace liftdyn {
+
+/// Names of crane::TimeOptimalStatus (enum_names.hpp).
+template <>
+struct EnumNames<crane::TimeOptimalStatus> {
+  static constexpr const char* kWhat = "time-optimal status";
+  static constexpr std::array kEntries{std::pair{crane::TimeOptimalStatus::kFound, "found"},
+                                       std::pair{crane::TimeOptimalStatus::kNotFound, "not-found"}};
 };
 
 }  // namespace liftdyn

@@ -8,6 +8,8 @@
 #include <limits>
 #include <string>
 
+#include "liftdyn/enum_names.hpp"
+
 namespace liftdyn::numerics {
 
 /// Standard normal CDF Phi(z) = erfc(-z / sqrt 2) / 2.
@@ -16,9 +18,8 @@ double normal_cdf(double z);
 /// 1e-16, rational functions and one log, no iteration. Throws std::invalid_argument outside (0, 1).
 double normal_quantile(double p);
 
+/// Names (EnumNames below): "normal", "lognormal", "uniform", "triangular", as in a spec file.
 enum class DistributionKind { kNormal, kLognormal, kUniform, kTriangular };
-/// "normal", "lognormal", "uniform", "triangular".
-const char* distribution_kind_name(DistributionKind kind);
 
 /// A distribution and its truncation. Build with the factories; they check the parameters.
 class Distribution {
@@ -61,3 +62,17 @@ class Distribution {
 };
 
 }  // namespace liftdyn::numerics
+
+namespace liftdyn {
+
+/// Names of numerics::DistributionKind (enum_names.hpp): the `distribution` column of a spec file.
+template <>
+struct EnumNames<numerics::DistributionKind> {
+  static constexpr const char* kWhat = "distribution";
+  static constexpr std::array kEntries{std::pair{numerics::DistributionKind::kNormal, "normal"},
+                                       std::pair{numerics::DistributionKind::kLognormal, "lognormal"},
+                                       std::pair{numerics::DistributionKind::kUniform, "uniform"},
+                                       std::pair{numerics::DistributionKind::kTriangular, "triangular"}};
+};
+
+}  // namespace liftdyn

@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "liftdyn/enum_names.hpp"
 #include "liftdyn/numerics/distributions.hpp"
 #include "liftdyn/numerics/moment_bootstrap.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
@@ -37,9 +38,14 @@ enum class UncertaintyCriterion {
   kEigen,   ///< a_cr_eigen(): every eigenvalue Re < 0 above it.
   kEq18,    ///< Eq. (18) as printed.
 };
-const char* uncertainty_criterion_name(UncertaintyCriterion criterion);
-/// "static", "eigen", "eq18"; throws std::invalid_argument naming the value otherwise.
-UncertaintyCriterion parse_uncertainty_criterion(const std::string& text);
+/// Names of UncertaintyCriterion (enum_names.hpp): "static", "eigen", "eq18" (--criterion).
+template <>
+struct EnumNames<UncertaintyCriterion> {
+  static constexpr const char* kWhat = "criterion";
+  static constexpr std::array kEntries{std::pair{UncertaintyCriterion::kStatic, "static"},
+                                       std::pair{UncertaintyCriterion::kEigen, "eigen"},
+                                       std::pair{UncertaintyCriterion::kEq18, "eq18"}};
+};
 
 /// One uncertain input: which of the 18 model inputs, and its distribution (truncated to the input's
 /// valid range by make_uncertainty_problem()).
