@@ -15,51 +15,17 @@ struct SobolCommand {
   std::string format;
 };
 
-/// Block sums as 6 + 2k doubles each, for the gather.
-std::vector<double> flatten(const std::vector<numerics::SobolBlockSums>& blocks) {
-  std::vector<double> flat;
-  for (const auto& b : blocks) {
-    flat.insert(flat.end(), {b.rows, b.excluded, b.sum_a, b.sum_a2, b.sum_b, b.sum_b2});
-    flat.insert(flat.end(), b.first.begin(), b.first.end());
-    flat.insert(flat.end(), b.total.begin(), b.total.end());
-  }
-  return flat;
-}
-
-std::vector<numerics::SobolBlockSums> unflatten(const std::vector<double>& flat, std::size_t k) {
-  std::vector<numerics::SobolBlockSums> blocks;
-  const std::size_t stride = 6 + 2 * k;
-  for (std::size_t at = 0; at + stride <= flat.size(); at += stride) {
-    numerics::SobolBlockSums b;
-    b.rows = flat[at];
-    b.excluded = flat[at + 1];
-    b.sum_a = flat[at + 2];
-    b.sum_a2 = flat[at + 3];
-    b.sum_b = flat[at + 4];
-    b.sum_b2 = flat[at + 5];
-    b.first.assign(flat.begin() + static_cast<std::ptrdiff_t>(at + 6),
-                   flat.begin() + static_cast<std::ptrdiff_t>(at + 6 + k));
-    b.total.assign(flat.begin() + static_cast<std::ptrdiff_t>(at + 6 + k),
-                   flat.begin() + static_cast<std::ptrdiff_t>(at + stride));
-    blocks.push_back(b);
-  }
-  return blocks;
-}
-
 void print(const SobolCommand& command, const LiftTable& lifts, const UncertaintyProblem& problem,
            const numerics::SobolResult& r) {
-  if (r.rows == 0) {
-    throw CommandFailure(fmt::format("sobol: all {} rows failed: no row has an a_cr at all of its {} points",
-                                     problem.samples, problem.inputs.size() + 2),
-                         kExitNumerical);
-  }
+  if (const std::string failure = sobol_failure(problem, r); !failure.empty())
+    throw CommandFailure("sobol: " + failure, kExitNumerical);
   Document d = sampling_document(command.sampling, lifts, problem);
   d.title = fmt::format("Sobol indices of a_cr of {} (Saltelli 2010, Jansen)", problem.nominal.name);
   d.add("bootstrap", "", std::int64_t{command.bootstrap});
   d.add("bootstrap_blocks", "", std::int64_t(numerics::sobol_block_count(problem.samples)));
   d.add("rows", "", std::int64_t(r.rows));
   d.add("excluded_rows", "", std::int64_t(r.excluded));
-  d.add("model_evaluations", "", std::int64_t(problem.samples * (problem.inputs.size() + 2)));
+  d.add("model_evaluations", "", std::int64_t(sobol_model_evaluations(problem)));
   d.add("mean", "m", r.ok() ? number(r.mean) : Value());
   d.add("variance", "m^2", r.ok() ? number(r.variance) : Value());
   d.add("status", "", r.message);
@@ -86,10 +52,11 @@ void run(const SobolCommand& command) {
   const UncertaintyProblem problem = command.sampling.problem(lifts, 1.0);
   const numerics::SobolPlan plan = sobol_plan(problem, command.bootstrap);
   const auto [first, end] = rank_range(numerics::sobol_block_count(plan.samples));
-  const std::vector<double> all =
-      gather_values(flatten(run_sobol_blocks(problem, plan, first, end, command.sampling.threads)));
+  const std::vector<double> all = gather_values(
+      numerics::sobol_block_numbers(run_sobol_blocks(problem, plan, first, end, command.sampling.threads)));
   if (!is_root_process()) return;
-  print(command, lifts, problem, numerics::sobol_indices(plan, unflatten(all, problem.inputs.size())));
+  print(command, lifts, problem,
+        numerics::sobol_indices(plan, numerics::sobol_blocks_from_numbers(all, problem.inputs.size())));
 }
 
 }  // namespace

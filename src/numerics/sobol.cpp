@@ -167,4 +167,35 @@ SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSum
   return result;
 }
 
+std::vector<double> sobol_block_numbers(const std::vector<SobolBlockSums>& blocks) {
+  std::vector<double> numbers;
+  for (const SobolBlockSums& b : blocks) {
+    numbers.insert(numbers.end(), {b.rows, b.excluded, b.sum_a, b.sum_a2, b.sum_b, b.sum_b2});
+    numbers.insert(numbers.end(), b.first.begin(), b.first.end());
+    numbers.insert(numbers.end(), b.total.begin(), b.total.end());
+  }
+  return numbers;
+}
+
+std::vector<SobolBlockSums> sobol_blocks_from_numbers(const std::vector<double>& numbers, std::size_t k) {
+  const std::size_t stride = 6 + 2 * k;
+  if (numbers.size() % stride != 0)
+    throw std::invalid_argument(
+        fmt::format("sobol: {} numbers are no whole blocks of {}", numbers.size(), stride));
+  std::vector<SobolBlockSums> blocks;
+  for (auto at = numbers.begin(); at != numbers.end(); at += static_cast<std::ptrdiff_t>(stride)) {
+    SobolBlockSums b;
+    b.rows = at[0];
+    b.excluded = at[1];
+    b.sum_a = at[2];
+    b.sum_a2 = at[3];
+    b.sum_b = at[4];
+    b.sum_b2 = at[5];
+    b.first.assign(at + 6, at + 6 + static_cast<std::ptrdiff_t>(k));
+    b.total.assign(at + 6 + static_cast<std::ptrdiff_t>(k), at + static_cast<std::ptrdiff_t>(stride));
+    blocks.push_back(std::move(b));
+  }
+  return blocks;
+}
+
 }  // namespace liftdyn::numerics

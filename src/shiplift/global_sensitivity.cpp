@@ -48,4 +48,14 @@ std::vector<numerics::SobolBlockSums> run_sobol_blocks(const UncertaintyProblem&
   return blocks;
 }
 
+std::uint64_t sobol_model_evaluations(const UncertaintyProblem& problem) {
+  return problem.samples * (problem.inputs.size() + 2);
+}
+
+std::string sobol_failure(const UncertaintyProblem& problem, const numerics::SobolResult& result) {
+  if (result.rows > 0) return "";
+  return fmt::format("all {} rows failed: no row has an a_cr at all of its {} points", problem.samples,
+                     problem.inputs.size() + 2);
+}
+
 }  // namespace liftdyn

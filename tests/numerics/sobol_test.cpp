@@ -122,5 +122,29 @@ TEST(Sobol, WithoutIndicesTheStatusSaysWhyAndTheMessageExplains) {
   EXPECT_EQ(good.first.size(), 2u);
 }
 
+// The blocks travel between processes as numbers: the round trip keeps every sum bit for bit, so the
+// indices of the gathered blocks equal those of the blocks themselves.
+TEST(Sobol, BlocksRoundTripThroughTheirNumbers) {
+  SobolPlan plan;
+  plan.samples = 300;
+  plan.dimensions = 3;
+  plan.seed = 11;
+  plan.bootstrap = 20;
+  const std::vector<SobolBlockSums> blocks = all_blocks(plan, ishigami);
+  const std::vector<double> numbers = sobol_block_numbers(blocks);
+  EXPECT_EQ(numbers.size(), blocks.size() * (6 + 2 * 3));
+  const std::vector<SobolBlockSums> back = sobol_blocks_from_numbers(numbers, 3);
+  ASSERT_EQ(back.size(), blocks.size());
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    EXPECT_EQ(back[b].rows, blocks[b].rows);
+    EXPECT_EQ(back[b].sum_b2, blocks[b].sum_b2);
+    EXPECT_EQ(back[b].first, blocks[b].first);
+    EXPECT_EQ(back[b].total, blocks[b].total);
+  }
+  EXPECT_EQ(sobol_indices(plan, back).total[2].upper, sobol_indices(plan, blocks).total[2].upper);
+  EXPECT_THROW(sobol_blocks_from_numbers(std::vector<double>(numbers.begin(), numbers.end() - 1), 3),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace liftdyn::numerics

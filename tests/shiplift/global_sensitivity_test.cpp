@@ -47,5 +47,18 @@ TEST(GlobalSensitivity, ARoundingLevelVarianceIsNotResolvedAndGivesNoIndices) {
   EXPECT_NE(result.message.find("variance not resolved"), std::string::npos) << result.message;
 }
 
+TEST(GlobalSensitivity, EvaluationCountAndTheFailureOfAStudyWithoutRows) {
+  const UncertaintyProblem problem =
+      make_uncertainty_problem(test::goupitan(),
+                               {{model_input_index("K"), numerics::Distribution::uniform(2.9e7, 3.1e7)},
+                                {model_input_index("t2"), numerics::Distribution::uniform(3.0, 5.0)}},
+                               UncertaintyCriterion::kStatic, ModelVariant::kEq12, 500, 5, 1.0);
+  EXPECT_EQ(sobol_model_evaluations(problem), 500u * 4u);
+  numerics::SobolResult none;
+  EXPECT_EQ(sobol_failure(problem, none), "all 500 rows failed: no row has an a_cr at all of its 4 points");
+  none.rows = 1;
+  EXPECT_EQ(sobol_failure(problem, none), "");
+}
+
 }  // namespace
 }  // namespace liftdyn

@@ -79,6 +79,13 @@ struct SobolResult {
 /// The indices from every block's sums, in block order (blocks.size() == sobol_block_count(N)).
 SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSums>& blocks);
 
+/// Block sums as 6 + 2k numbers each (rows, excluded, the four sums, first, total), in block order: the
+/// form the blocks travel in between processes. sobol_blocks_from_numbers(sobol_block_numbers(b), k) == b.
+std::vector<double> sobol_block_numbers(const std::vector<SobolBlockSums>& blocks);
+/// The blocks of sobol_block_numbers() with k dimensions; throws std::invalid_argument when the count of
+/// numbers is not a multiple of 6 + 2k.
+std::vector<SobolBlockSums> sobol_blocks_from_numbers(const std::vector<double>& numbers, std::size_t k);
+
 }  // namespace liftdyn::numerics
 
 namespace liftdyn {

@@ -6,6 +6,7 @@
 /// criterion's a_cr, and a row where some evaluation has no a_cr is excluded and counted.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "liftdyn/numerics/sobol.hpp"
@@ -21,5 +22,13 @@ numerics::SobolPlan sobol_plan(const UncertaintyProblem& problem, int bootstrap)
 std::vector<numerics::SobolBlockSums> run_sobol_blocks(const UncertaintyProblem& problem,
                                                        const numerics::SobolPlan& plan, std::uint64_t first,
                                                        std::uint64_t end, int threads);
+
+/// Model evaluations of the study: N (k + 2), every row of A, B and the k matrices A_B^(i).
+std::uint64_t sobol_model_evaluations(const UncertaintyProblem& problem);
+
+/// Why the study has no result at all, "all 500 rows failed: no row has an a_cr at all of its 4 points",
+/// when no row has a value (result.rows == 0); empty otherwise (a result without indices says why in its
+/// status and message).
+std::string sobol_failure(const UncertaintyProblem& problem, const numerics::SobolResult& result);
 
 }  // namespace liftdyn
