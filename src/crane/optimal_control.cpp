@@ -60,10 +60,19 @@ ControlState optimal_control_rhs(const OptimalControlProblem& problem, double t,
   return d;
 }
 
-ControlState optimal_control_start(const OptimalControlProblem& problem, const Eigen::Vector3d& lambda0) {
+namespace {
+
+/// [0, 0, v_start, lambda0, 0].
+ControlState start_state(double v_start, const Eigen::Vector3d& lambda0) {
   ControlState X;
-  X << 0.0, 0.0, velocity_change(problem.task, problem.V).v_start, lambda0, 0.0;
+  X << 0.0, 0.0, v_start, lambda0, 0.0;
   return X;
+}
+
+}  // namespace
+
+ControlState optimal_control_start(const OptimalControlProblem& problem, const Eigen::Vector3d& lambda0) {
+  return start_state(velocity_change(problem.task, problem.V).v_start, lambda0);
 }
 
 IntegrationSummary trace_optimal_control(
@@ -112,7 +121,7 @@ numerics::ShootingResult<7, 3> shoot_integrated(const OptimalControlProblem& pro
                                                 const Eigen::Vector3d& guess,
                                                 const OptimalControlOptions& options,
                                                 IntegrationStatus& last) {
-  const double v_end = velocity_change(problem.task, problem.V).v_end;
+  const VelocityChange bc = velocity_change(problem.task, problem.V);  // once per shooting, not per iteration
   const auto rhs = [&](double t, const ControlState& x, ControlState& dxdt) {
     dxdt = optimal_control_rhs(problem, t, x);
   };
@@ -132,10 +141,10 @@ numerics::ShootingResult<7, 3> shoot_integrated(const OptimalControlProblem& pro
     }
     return last == IntegrationStatus::kSuccess;
   };
-  const auto initial_state = [&](const Eigen::Vector3d& lambda0) {
-    return optimal_control_start(problem, lambda0);
+  const auto initial_state = [&](const Eigen::Vector3d& lambda0) { return start_state(bc.v_start, lambda0); };
+  const auto residual = [&](const ControlState& x1) {
+    return Eigen::Vector3d(x1[0], x1[1], x1[2] - bc.v_end);
   };
-  const auto residual = [&](const ControlState& x1) { return Eigen::Vector3d(x1[0], x1[1], x1[2] - v_end); };
   return numerics::shoot<7, 3>(flow, initial_state, residual, guess, options.shooting);
 }
 
@@ -144,14 +153,14 @@ numerics::ShootingResult<7, 3> shoot_integrated(const OptimalControlProblem& pro
 numerics::ShootingResult<7, 3> shoot_arcs(const OptimalControlProblem& problem, const ArcPropagator& arcs,
                                           const Eigen::Vector3d& guess, const OptimalControlOptions& options,
                                           IntegrationStatus& last) {
-  const double v_end = velocity_change(problem.task, problem.V).v_end;
+  const VelocityChange bc = velocity_change(problem.task, problem.V);  // once per shooting, not per iteration
   const auto evaluate = [&](const Eigen::Vector3d& lambda0, ControlState& x0, ControlState& x1,
                             Eigen::Vector3d& r, Eigen::Matrix3d& dr_dlambda0) {
-    x0 = optimal_control_start(problem, lambda0);
+    x0 = start_state(bc.v_start, lambda0);
     const ArcFlow flow = arcs.flow(x0.head<6>(), problem.u_max, false);
     last = flow.status;
     x1 << flow.X_end, 0.0;
-    r = Eigen::Vector3d(x1[0], x1[1], x1[2] - v_end);
+    r = Eigen::Vector3d(x1[0], x1[1], x1[2] - bc.v_end);
     dr_dlambda0 = flow.dX_dlambda0.topRows<3>();
     return last == IntegrationStatus::kSuccess;
   };
