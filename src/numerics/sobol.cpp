@@ -115,21 +115,24 @@ SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSum
   const Indices point = estimate(all, plan.reference, plan.resolution);
   result.mean = point.mean;
   result.variance = point.variance;
-  result.ok = point.ok;
   if (!point.ok) {
     if (all.rows < 2.0) {
-      result.status = "no variance: fewer than 2 rows with a value";
+      result.status = SobolStatus::kTooFewRows;
+      result.message = "no variance: fewer than 2 rows with a value";
     } else if (!(point.variance > 0.0)) {
-      result.status = "no variance: the model value is the same on every row";
+      result.status = SobolStatus::kNoVariance;
+      result.message = "no variance: the model value is the same on every row";
     } else {
-      result.status = fmt::format(
+      result.status = SobolStatus::kVarianceNotResolved;
+      result.message = fmt::format(
           "variance not resolved: the sd of f, {:.3g}, is within 10 x the model's "
           "accuracy {:.3g}",
           std::sqrt(point.variance), plan.resolution);
     }
     return result;
   }
-  result.status = "ok";
+  result.status = SobolStatus::kOk;
+  result.message = "ok";
   const auto k = static_cast<std::size_t>(plan.dimensions);
   const auto nb = static_cast<std::uint64_t>(blocks.size());
   // Replicate r draws block floor(u nb) for draw d with u = u(seed, r nb + d, 2k): a stream the
@@ -162,6 +165,37 @@ SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSum
                             any ? ::liftdyn::detail::percentile(total[i], 0.975) : point.total[i]});
   }
   return result;
+}
+
+std::vector<double> sobol_block_numbers(const std::vector<SobolBlockSums>& blocks) {
+  std::vector<double> numbers;
+  for (const SobolBlockSums& b : blocks) {
+    numbers.insert(numbers.end(), {b.rows, b.excluded, b.sum_a, b.sum_a2, b.sum_b, b.sum_b2});
+    numbers.insert(numbers.end(), b.first.begin(), b.first.end());
+    numbers.insert(numbers.end(), b.total.begin(), b.total.end());
+  }
+  return numbers;
+}
+
+std::vector<SobolBlockSums> sobol_blocks_from_numbers(const std::vector<double>& numbers, std::size_t k) {
+  const std::size_t stride = 6 + 2 * k;
+  if (numbers.size() % stride != 0)
+    throw std::invalid_argument(
+        fmt::format("sobol: {} numbers are no whole blocks of {}", numbers.size(), stride));
+  std::vector<SobolBlockSums> blocks;
+  for (auto at = numbers.begin(); at != numbers.end(); at += static_cast<std::ptrdiff_t>(stride)) {
+    SobolBlockSums b;
+    b.rows = at[0];
+    b.excluded = at[1];
+    b.sum_a = at[2];
+    b.sum_a2 = at[3];
+    b.sum_b = at[4];
+    b.sum_b2 = at[5];
+    b.first.assign(at + 6, at + 6 + static_cast<std::ptrdiff_t>(k));
+    b.total.assign(at + 6 + static_cast<std::ptrdiff_t>(k), at + static_cast<std::ptrdiff_t>(stride));
+    blocks.push_back(std::move(b));
+  }
+  return blocks;
 }
 
 }  // namespace liftdyn::numerics

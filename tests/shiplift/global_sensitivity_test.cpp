@@ -17,7 +17,7 @@ TEST(GlobalSensitivity, InputsTheCriticalDistanceIgnoresHaveZeroIndicesAndBlocks
   const numerics::SobolPlan plan = sobol_plan(problem, 200);
   const auto blocks = run_sobol_blocks(problem, plan, 0, numerics::sobol_block_count(plan.samples), 2);
   const numerics::SobolResult r = numerics::sobol_indices(plan, blocks);
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.first[1].estimate, 0.0);
   EXPECT_EQ(r.total[1].estimate, 0.0);
   EXPECT_NEAR(r.first[0].estimate, 1.0, 0.05);
@@ -41,9 +41,23 @@ TEST(GlobalSensitivity, ARoundingLevelVarianceIsNotResolvedAndGivesNoIndices) {
   const numerics::SobolResult result = numerics::sobol_indices(
       plan, run_sobol_blocks(problem, plan, 0, numerics::sobol_block_count(plan.samples), 1));
   EXPECT_GT(result.variance, 0.0);  // rounding gives some spread
-  EXPECT_FALSE(result.ok);
+  EXPECT_FALSE(result.ok());
   EXPECT_TRUE(result.first.empty());
-  EXPECT_NE(result.status.find("variance not resolved"), std::string::npos) << result.status;
+  EXPECT_EQ(result.status, numerics::SobolStatus::kVarianceNotResolved);
+  EXPECT_NE(result.message.find("variance not resolved"), std::string::npos) << result.message;
+}
+
+TEST(GlobalSensitivity, EvaluationCountAndTheFailureOfAStudyWithoutRows) {
+  const UncertaintyProblem problem =
+      make_uncertainty_problem(test::goupitan(),
+                               {{model_input_index("K"), numerics::Distribution::uniform(2.9e7, 3.1e7)},
+                                {model_input_index("t2"), numerics::Distribution::uniform(3.0, 5.0)}},
+                               UncertaintyCriterion::kStatic, ModelVariant::kEq12, 500, 5, 1.0);
+  EXPECT_EQ(sobol_model_evaluations(problem), 500u * 4u);
+  numerics::SobolResult none;
+  EXPECT_EQ(sobol_failure(problem, none), "all 500 rows failed: no row has an a_cr at all of its 4 points");
+  none.rows = 1;
+  EXPECT_EQ(sobol_failure(problem, none), "");
 }
 
 }  // namespace
