@@ -122,8 +122,9 @@ def sobol(data, out):
     fig, ax = plt.subplots(figsize=(6.4, 3.6))
     for offset, key, label in ((-0.2, "S1", "first order S1"), (0.2, "ST", "total ST")):
         v = [number(e[key]) for e in r]
-        lo = [number(e[key]) - number(e[f"{key}_ci95_lower"]) for e in r]
-        hi = [number(e[f"{key}_ci95_upper"]) - number(e[key]) for e in r]
+        # An index without an interval (its status says why) has no error bar.
+        lo = [number(e[key]) - number(e[f"{key}_ci95_lower"]) if e[f"{key}_ci95_lower"] else 0.0 for e in r]
+        hi = [number(e[f"{key}_ci95_upper"]) - number(e[key]) if e[f"{key}_ci95_upper"] else 0.0 for e in r]
         ax.bar([i + offset for i in x], v, width=0.4, yerr=[lo, hi], capsize=2, label=label)
     ax.set_xticks(list(x))
     ax.set_xticklabels(names, rotation=45)

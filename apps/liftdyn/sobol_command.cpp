@@ -64,20 +64,22 @@ void print(const SobolCommand& command, const LiftTable& lifts, const Uncertaint
   d.add("variance", "m^2", r.ok ? number(r.variance) : Value());
   d.add("status", "", r.status);
   Table& table = d.add_table("indices");
-  table.columns = {{"parameter", ""},      {"S1", "-"}, {"S1_ci95_lower", "-"},
-                   {"S1_ci95_upper", "-"}, {"ST", "-"}, {"ST_ci95_lower", "-"},
-                   {"ST_ci95_upper", "-"}};
+  table.columns = {{"parameter", ""},     {"S1", "-"},        {"S1_ci95_lower", "-"},
+                   {"S1_ci95_upper", "-"}, {"S1_status", ""},  {"ST", "-"},
+                   {"ST_ci95_lower", "-"}, {"ST_ci95_upper", "-"}, {"ST_status", ""}};
   for (std::size_t i = 0; i < problem.inputs.size(); ++i) {
     const std::string name = model_input_name(problem.inputs[i].input);
     if (!r.ok) {
-      table.add_row({name, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr});
+      table.add_row({name, nullptr, nullptr, nullptr, r.status, nullptr, nullptr, nullptr, r.status});
       continue;
     }
-    table.add_row({name, number(r.first[i].estimate), number(r.first[i].lower), number(r.first[i].upper),
-                   number(r.total[i].estimate), number(r.total[i].lower), number(r.total[i].upper)});
+    const numerics::SobolIndex &s1 = r.first[i], &st = r.total[i];
+    table.add_row({name, number(s1.estimate), number(s1.lower), number(s1.upper), s1.status, number(st.estimate),
+                   number(st.lower), number(st.upper), st.status});
   }
   d.notes = {
-      "S1: first-order index (Saltelli 2010); ST: total index (Jansen); 95 % block-bootstrap intervals."};
+      "S1: first-order index (Saltelli 2010); ST: total index (Jansen); 95 % bootstrap-t block-bootstrap "
+      "intervals, empty where the status says why (too few rows for the tails)."};
   emit(d, parse_format(command.format), command.sampling.output);
 }
 

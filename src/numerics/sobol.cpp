@@ -9,31 +9,97 @@
 
 #include "internal/percentile.hpp"
 #include "liftdyn/numerics/counter_rng.hpp"
+#include "liftdyn/numerics/pareto_tail.hpp"
 
 namespace liftdyn::numerics {
 namespace {
 
 constexpr std::uint64_t kMaxBlocks = 256;
 
-struct Indices {
-  std::vector<double> first, total;
+/// The indices of a set of blocks (all of them, or a bootstrap draw) with their delta-method
+/// standard errors. Each index is a ratio X / D of sums over the blocks, D = n V = Q/2 - S^2/(4n)
+/// (S, Q the sums of f and f^2 over A and B, n the rows): X = sum f(B) (f(A_B) - f(A)) for S1 and
+/// half the sum of (f(A) - f(A_B))^2 for ST. Its linearisation in the block sums gives block b the
+/// influence L_b = (X_b - theta W_b) / D with W_b = sum over the block's rows of ((f(A) - m)^2 +
+/// (f(B) - m)^2) / 2, m = S / (2n), and the standard error sqrt(sum_b L_b^2) (the L_b sum to 0).
+struct Fit {
+  std::vector<double> first, total, first_se, total_se;
+  std::vector<std::vector<double>> first_influence, total_influence;  ///< L_b, when asked for.
   double mean = 0.0, variance = 0.0;
   bool ok = false;
 };
 
-Indices estimate(const SobolBlockSums& s, double reference, double resolution) {
-  Indices r;
+Fit fit(const std::vector<const SobolBlockSums*>& draw, double reference, double resolution, std::size_t k,
+        bool keep_influence) {
+  SobolBlockSums s;
+  for (const SobolBlockSums* b : draw) s.add(*b);
+  Fit r;
   const double n = s.rows;
   if (n < 2.0) return r;
-  const double mean = (s.sum_a + s.sum_b) / (2.0 * n);
-  r.variance = (s.sum_a2 + s.sum_b2) / (2.0 * n) - mean * mean;
-  r.mean = reference + mean;
+  const double m = (s.sum_a + s.sum_b) / (2.0 * n);
+  r.variance = (s.sum_a2 + s.sum_b2) / (2.0 * n) - m * m;
+  r.mean = reference + m;
   if (!(r.variance > 0.0) || !(std::sqrt(r.variance) > 10.0 * resolution)) return r;
   r.ok = true;
-  for (std::size_t i = 0; i < s.first.size(); ++i) {
-    r.first.push_back(s.first[i] / n / r.variance);
-    r.total.push_back(s.total[i] / (2.0 * n) / r.variance);
+  const double d = n * r.variance;
+  for (std::size_t i = 0; i < k; ++i) {
+    r.first.push_back(s.first[i] / d);
+    r.total.push_back(0.5 * s.total[i] / d);
   }
+  r.first_se.assign(k, 0.0);
+  r.total_se.assign(k, 0.0);
+  if (keep_influence) {
+    r.first_influence.assign(k, {});
+    r.total_influence.assign(k, {});
+  }
+  for (const SobolBlockSums* b : draw) {
+    const double w = 0.5 * (b->sum_a2 + b->sum_b2) - m * (b->sum_a + b->sum_b) + m * m * b->rows;
+    for (std::size_t i = 0; i < k; ++i) {
+      const double lf = (b->first[i] - r.first[i] * w) / d, lt = (0.5 * b->total[i] - r.total[i] * w) / d;
+      r.first_se[i] += lf * lf;
+      r.total_se[i] += lt * lt;
+      if (keep_influence) {
+        r.first_influence[i].push_back(lf);
+        r.total_influence[i].push_back(lt);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < k; ++i) {
+    r.first_se[i] = std::sqrt(r.first_se[i]);
+    r.total_se[i] = std::sqrt(r.total_se[i]);
+  }
+  return r;
+}
+
+/// One index's interval from its point estimate, standard error, block influences and bootstrap
+/// pivots t = (theta* - theta) / se* (see sobol.hpp).
+SobolIndex interval(double estimate, double se, const std::vector<double>& influence,
+                    std::vector<double> pivots, int replicates, std::uint64_t rows) {
+  SobolIndex r;
+  r.estimate = estimate;
+  if (se == 0.0) {  // every block's influence is 0: the index is the same on every row (e.g. 0)
+    r.lower = r.upper = estimate;
+    return r;
+  }
+  if (pareto_tail_length(influence.size()) < kMinimumParetoTail) {
+    r.status = fmt::format("too few rows for an interval: needs >= 21, got {}", influence.size());
+    return r;
+  }
+  r.tail_shape = pareto_tail_shape_both(influence);
+  const double limit = pareto_shape_threshold(static_cast<double>(influence.size()));
+  if (r.tail_shape > limit) {
+    r.status = fmt::format(
+        "tail too heavy for an interval from {} rows: Pareto k of the rows' influence {:.2f} > {:.2f}", rows,
+        r.tail_shape, limit);
+    return r;
+  }
+  if (2 * pivots.size() < static_cast<std::size_t>(replicates)) {
+    r.status = "no spread in most bootstrap replicates";
+    return r;
+  }
+  std::sort(pivots.begin(), pivots.end());
+  r.lower = estimate - ::liftdyn::detail::percentile(pivots, 0.975) * se;
+  r.upper = estimate - ::liftdyn::detail::percentile(pivots, 0.025) * se;
   return r;
 }
 
@@ -107,17 +173,20 @@ SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSum
     throw std::invalid_argument("sobol: every block is needed and bootstrap must be >= 10, got " +
                                 std::to_string(plan.bootstrap));
   }
-  SobolBlockSums all;
-  for (const auto& b : blocks) all.add(b);
+  const auto k = static_cast<std::size_t>(plan.dimensions);
+  std::vector<const SobolBlockSums*> all;
+  for (const auto& b : blocks) all.push_back(&b);
   SobolResult result;
-  result.rows = static_cast<std::uint64_t>(all.rows);
-  result.excluded = static_cast<std::uint64_t>(all.excluded);
-  const Indices point = estimate(all, plan.reference, plan.resolution);
+  for (const SobolBlockSums* b : all) {
+    result.rows += static_cast<std::uint64_t>(b->rows);
+    result.excluded += static_cast<std::uint64_t>(b->excluded);
+  }
+  const Fit point = fit(all, plan.reference, plan.resolution, k, true);
   result.mean = point.mean;
   result.variance = point.variance;
   result.ok = point.ok;
   if (!point.ok) {
-    if (all.rows < 2.0) {
+    if (result.rows < 2) {
       result.status = "no variance: fewer than 2 rows with a value";
     } else if (!(point.variance > 0.0)) {
       result.status = "no variance: the model value is the same on every row";
@@ -130,36 +199,29 @@ SobolResult sobol_indices(const SobolPlan& plan, const std::vector<SobolBlockSum
     return result;
   }
   result.status = "ok";
-  const auto k = static_cast<std::size_t>(plan.dimensions);
   const auto nb = static_cast<std::uint64_t>(blocks.size());
   // Replicate r draws block floor(u nb) for draw d with u = u(seed, r nb + d, 2k): a stream the
   // sampling does not use.
   const CounterRng rng(plan.seed);
   std::vector<std::vector<double>> first(k), total(k);
+  std::vector<const SobolBlockSums*> draw(nb);
   for (int r = 0; r < plan.bootstrap; ++r) {
-    SobolBlockSums resample;
     for (std::uint64_t d = 0; d < nb; ++d) {
       const double u = rng.uniform(static_cast<std::uint64_t>(r) * nb + d, static_cast<std::uint32_t>(2 * k));
-      resample.add(
-          blocks[std::min<std::uint64_t>(nb - 1, static_cast<std::uint64_t>(u * static_cast<double>(nb)))]);
+      draw[d] = all[std::min<std::uint64_t>(nb - 1, static_cast<std::uint64_t>(u * static_cast<double>(nb)))];
     }
-    const Indices e = estimate(resample, plan.reference, plan.resolution);
+    const Fit e = fit(draw, plan.reference, plan.resolution, k, false);
     if (!e.ok) continue;
     for (std::size_t i = 0; i < k; ++i) {
-      first[i].push_back(e.first[i]);
-      total[i].push_back(e.total[i]);
+      if (e.first_se[i] > 0.0) first[i].push_back((e.first[i] - point.first[i]) / e.first_se[i]);
+      if (e.total_se[i] > 0.0) total[i].push_back((e.total[i] - point.total[i]) / e.total_se[i]);
     }
   }
   for (std::size_t i = 0; i < k; ++i) {
-    std::sort(first[i].begin(), first[i].end());
-    std::sort(total[i].begin(), total[i].end());
-    const bool any = !first[i].empty();
-    result.first.push_back({point.first[i],
-                            any ? ::liftdyn::detail::percentile(first[i], 0.025) : point.first[i],
-                            any ? ::liftdyn::detail::percentile(first[i], 0.975) : point.first[i]});
-    result.total.push_back({point.total[i],
-                            any ? ::liftdyn::detail::percentile(total[i], 0.025) : point.total[i],
-                            any ? ::liftdyn::detail::percentile(total[i], 0.975) : point.total[i]});
+    result.first.push_back(interval(point.first[i], point.first_se[i], point.first_influence[i],
+                                    std::move(first[i]), plan.bootstrap, result.rows));
+    result.total.push_back(interval(point.total[i], point.total_se[i], point.total_influence[i],
+                                    std::move(total[i]), plan.bootstrap, result.rows));
   }
   return result;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace liftdyn::numerics {
 namespace {
@@ -41,14 +42,75 @@ TEST(Sobol, IshigamiIndicesLieInsideTheBootstrapIntervals) {
   EXPECT_NEAR(r.variance, V, 0.05 * V);
   for (int i = 0; i < 3; ++i) {
     SCOPED_TRACE(i);
-    EXPECT_LE(r.first[i].lower, first[i]);
-    EXPECT_GE(r.first[i].upper, first[i]);
-    EXPECT_LE(r.total[i].lower, total[i]);
-    EXPECT_GE(r.total[i].upper, total[i]);
+    ASSERT_EQ(r.first[i].status, "ok");
+    ASSERT_EQ(r.total[i].status, "ok");
+    EXPECT_LE(*r.first[i].lower, first[i]);
+    EXPECT_GE(*r.first[i].upper, first[i]);
+    EXPECT_LE(*r.total[i].lower, total[i]);
+    EXPECT_GE(*r.total[i].upper, total[i]);
     // The intervals are informative: narrower than 0.1.
-    EXPECT_LT(r.first[i].upper - r.first[i].lower, 0.1);
-    EXPECT_LT(r.total[i].upper - r.total[i].lower, 0.1);
+    EXPECT_LT(*r.first[i].upper - *r.first[i].lower, 0.1);
+    EXPECT_LT(*r.total[i].upper - *r.total[i].lower, 0.1);
   }
+}
+
+TEST(Sobol, IshigamiIntervalsCoverTheClosedFormsAtTheNominalLevel) {
+  // 200 seeds of N = 500 rows: each closed-form index inside its printed interval in 95 % of the
+  // seeds, to within the binomial band (3.29 sd); S1 of x3 is 0 with a nonzero ST, so its rows are
+  // not all 0. The tail check may withhold a few intervals (the x3^4 term is skewed enough that a few
+  // samples of 256 blocks look heavy-tailed; 0-6 of 200 here), never most.
+  const double pi4 = std::pow(kPi, 4), pi8 = pi4 * pi4;
+  const double V = kA * kA / 8 + kB * pi4 / 5 + kB * kB * pi8 / 18 + 0.5;
+  const double V1 = 0.5 * std::pow(1 + kB * pi4 / 5, 2), V2 = kA * kA / 8, V13 = 8 * kB * kB * pi8 / 225;
+  const double truth[] = {V1 / V, V2 / V, 0.0, (V1 + V13) / V, V2 / V, V13 / V};
+  constexpr int kSeeds = 200;
+  int covered[6] = {}, printed[6] = {};
+  for (int s = 0; s < kSeeds; ++s) {
+    SobolPlan plan;
+    plan.samples = 500;
+    plan.dimensions = 3;
+    plan.seed = 100 + s;
+    const SobolResult r = sobol_indices(plan, all_blocks(plan, ishigami));
+    for (int j = 0; j < 6; ++j) {
+      const SobolIndex& e = j < 3 ? r.first[j] : r.total[j - 3];
+      if (!e.lower) continue;
+      ++printed[j];
+      covered[j] += *e.lower <= truth[j] && truth[j] <= *e.upper;
+    }
+  }
+  for (int j = 0; j < 6; ++j) {
+    SCOPED_TRACE(j);
+    EXPECT_GE(printed[j], 0.9 * kSeeds);
+    const double sd = std::sqrt(printed[j] * 0.95 * 0.05);
+    EXPECT_NEAR(covered[j], 0.95 * printed[j], 3.29 * sd + 1.0) << covered[j] << " of " << printed[j];
+  }
+}
+
+TEST(Sobol, HeavyTailsOrTooFewRowsGiveAStatusAndNoInterval) {
+  // f = u0 + 1e-3 (1 - u1)^-0.9: the second input's part has a Pareto tail of shape 0.9 (infinite
+  // variance), far above the 0.57 a mean of 200 rows takes.
+  const SobolModel f = [](const std::vector<double>& u, double& v) {
+    v = u[0] + 1e-3 * std::pow(1.0 - u[1], -0.9);
+    return true;
+  };
+  SobolPlan plan;
+  plan.samples = 200;
+  plan.dimensions = 2;
+  plan.seed = 4;
+  const SobolResult r = sobol_indices(plan, all_blocks(plan, f));
+  ASSERT_TRUE(r.ok);
+  EXPECT_FALSE(r.total[1].lower.has_value());
+  EXPECT_GT(r.total[1].tail_shape, 0.57);
+  EXPECT_NE(r.total[1].status.find("tail too heavy for an interval from 200 rows"), std::string::npos)
+      << r.total[1].status;
+  EXPECT_GT(r.total[1].estimate, 0.0);  // the estimate is kept
+  SobolPlan small;
+  small.samples = 20;
+  small.dimensions = 3;
+  small.seed = 4;
+  const SobolResult few = sobol_indices(small, all_blocks(small, ishigami));
+  EXPECT_FALSE(few.first[0].lower.has_value());
+  EXPECT_EQ(few.first[0].status, "too few rows for an interval: needs >= 21, got 20");
 }
 
 TEST(Sobol, BlocksGiveTheSameBitsInAnyGrouping) {

@@ -1,9 +1,11 @@
 // Coverage of every 95 % interval that `uncertainty` prints: many seeds at a small N against a large
 // reference run, on the example spec (data/uncertainty_example.csv) and a heavy-tailed spec (C and t1
-// truncated near 0); and of the Sobol intervals on the example spec (on the heavy-tailed one the
-// block bootstrap undercovers at N = 200: docs/uncertainty.md). Each statistic's coverage must lie within the
+// truncated near 0), and of the Sobol intervals on both. Each statistic's coverage must lie within the
 // binomial band (3.29 standard deviations, 99.9 %) of its level: 0.95 for the bootstrap intervals,
 // and the exact coverage the ranks or the Clopper-Pearson ends give for the distribution-free ones.
+// A Sobol index may have no interval (its status says the rows are too few for its tails): its
+// printed intervals must then miss in at most the band of 5 % of the seeds, and where it has one in at
+// least half of the seeds, those must cover at the level.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,6 +24,13 @@ namespace {
 constexpr std::uint64_t kSmall = 200;
 constexpr int kSeeds = 400;
 constexpr double kNRequired = 1.9;
+// The Sobol seeds: 400 (the bands below are +-3.3 % of the seeds at 95 %); 100 under the sanitizers,
+// whose 10x slower model calls would make the two Sobol cases a few minutes.
+#ifdef LIFTDYN_SANITIZE_BUILD
+constexpr int kSobolSeeds = 100;
+#else
+constexpr int kSobolSeeds = 400;
+#endif
 
 std::vector<UncertainInput> example_spec() {
   return read_uncertainty_spec(std::string(LIFTDYN_DATA_DIR) + "/uncertainty_example.csv");
@@ -111,27 +120,39 @@ numerics::SobolResult sobol(const std::vector<UncertainInput>& inputs, std::uint
                                  run_sobol_blocks(problem, plan, 0, numerics::sobol_block_count(rows), 1));
 }
 
-/// Sobol block-bootstrap intervals at N = 200 rows against a run of 2e5 rows, for every index that
-/// is not exactly 0 (inputs a_cr does not depend on have S1 = ST = 0 in every row and replicate).
-void check_sobol_coverage(const std::vector<UncertainInput>& inputs) {
+/// Sobol bootstrap-t intervals at N = 200 rows against a run of 2e5 rows, for every index that is not
+/// exactly 0 (inputs a_cr does not depend on have S1 = ST = 0 in every row and replicate). Returns, per
+/// index (S1 then ST of each input), the seeds where an interval was printed.
+std::vector<int> check_sobol_coverage(const std::vector<UncertainInput>& inputs) {
   const numerics::SobolResult ref = sobol(inputs, 200'000, 987654321, 10);
-  ASSERT_TRUE(ref.ok);
+  EXPECT_TRUE(ref.ok);
   const std::size_t k = inputs.size();
-  std::vector<int> first(k, 0), total(k, 0);
-  for (int s = 0; s < kSeeds; ++s) {
+  std::vector<int> printed(2 * k, 0), covered(2 * k, 0);
+  for (int s = 0; s < kSobolSeeds; ++s) {
     const numerics::SobolResult r = sobol(inputs, kSmall, 1000 + s, 1000);
-    ASSERT_TRUE(r.ok);
-    for (std::size_t i = 0; i < k; ++i) {
-      first[i] += r.first[i].lower <= ref.first[i].estimate && ref.first[i].estimate <= r.first[i].upper;
-      total[i] += r.total[i].lower <= ref.total[i].estimate && ref.total[i].estimate <= r.total[i].upper;
+    EXPECT_TRUE(r.ok);
+    for (std::size_t j = 0; j < 2 * k; ++j) {
+      const numerics::SobolIndex& e = j < k ? r.first[j] : r.total[j - k];
+      const double truth = j < k ? ref.first[j].estimate : ref.total[j - k].estimate;
+      EXPECT_EQ(e.lower.has_value(), e.status == "ok") << e.status;
+      if (!e.lower) continue;
+      ++printed[j];
+      covered[j] += *e.lower <= truth && truth <= *e.upper;
     }
   }
-  for (std::size_t i = 0; i < k; ++i) {
+  const double band = 3.29 * std::sqrt(kSobolSeeds * 0.05 * 0.95) + 1.0;
+  for (std::size_t j = 0; j < 2 * k; ++j) {
+    const std::size_t i = j % k;
     if (ref.total[i].estimate == 0.0) continue;
-    const std::string name = model_input_name(inputs[i].input);
-    expect_within_band(("S1 " + name).c_str(), first[i], 0.95);
-    expect_within_band(("ST " + name).c_str(), total[i], 0.95);
+    const std::string name = std::string(j < k ? "S1 " : "ST ") + model_input_name(inputs[i].input);
+    std::cout << name << ": printed in " << printed[j] << " of " << kSobolSeeds << " seeds, " << covered[j]
+              << " cover\n";
+    EXPECT_LE(printed[j] - covered[j], 0.05 * kSobolSeeds + band) << name << ": printed intervals that miss";
+    if (2 * printed[j] < kSobolSeeds) continue;
+    const double expected = 0.95 * printed[j], sd = std::sqrt(printed[j] * 0.95 * 0.05);
+    EXPECT_NEAR(covered[j], expected, 3.29 * sd + 1.0) << name << ": " << covered[j] << " of " << printed[j];
   }
+  return printed;
 }
 
 TEST(UncertaintyCoverage, ExampleSpecEveryIntervalCoversAtItsLevel) { check_coverage(example_spec()); }
@@ -139,7 +160,23 @@ TEST(UncertaintyCoverage, ExampleSpecEveryIntervalCoversAtItsLevel) { check_cove
 TEST(UncertaintyCoverage, HeavyTailedSpecEveryIntervalCoversAtItsLevel) { check_coverage(heavy_spec()); }
 
 TEST(UncertaintyCoverage, SobolIntervalsOfTheExampleSpecCoverAtTheNominalLevel) {
-  check_sobol_coverage(example_spec());
+  const std::vector<int> printed = check_sobol_coverage(example_spec());
+  // Light tails: an interval in (nearly) every seed.
+  for (const int p : printed) EXPECT_GE(p, 0.95 * kSobolSeeds);
+}
+
+TEST(UncertaintyCoverage, SobolIntervalsOfTheHeavyTailedSpecCoverOrSayTheRowsAreTooFew) {
+  const std::vector<UncertainInput> inputs = heavy_spec();
+  const std::vector<int> printed = check_sobol_coverage(inputs);
+  // ST of R and t1 carry most of their variance in rows rarer than 1 in 200 (docs/uncertainty.md):
+  // at N = 200 their tail diagnostic withholds the interval in most seeds.
+  const std::size_t k = inputs.size();
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::string name = model_input_name(inputs[i].input);
+    if (name == "R" || name == "t1") {
+      EXPECT_LT(printed[k + i], kSobolSeeds / 10) << "ST " << name;
+    }
+  }
 }
 
 }  // namespace

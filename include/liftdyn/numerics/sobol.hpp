@@ -9,12 +9,23 @@
 ///   ST_i = (1/2N) sum_j (f(A)_j - f(A_B^(i))_j)^2 / V                       (Jansen 1999, Eq. f)
 ///
 /// The N rows are cut into sobol_block_count(N) blocks fixed by N alone; each block keeps its sums, so
-/// blocks may be computed anywhere (threads, ranks) and the result is the same bit for bit. Confidence
-/// intervals: percentile bootstrap over the blocks (a block bootstrap: blocks are independent and
-/// identically sized to within one row), resampled with the same counter generator.
+/// blocks may be computed anywhere (threads, ranks) and the result is the same bit for bit.
+///
+/// 95 % intervals: studentized (bootstrap-t) block bootstrap (Efron & Tibshirani 1993, Sec. 12.5;
+/// blocks are independent and identically sized to within one row, so drawing blocks with
+/// replacement is a bootstrap of the rows), resampled with the same counter generator. Each index is
+/// a ratio of block sums; its standard error is the delta-method one, sqrt(sum_b L_b^2) over the
+/// blocks' influences L_b (sobol.cpp), in the sample and in every replicate, and the interval inverts
+/// the replicates' 2.5 % and 97.5 % points of t = (theta* - theta) / se*. The central-limit behaviour
+/// this rests on needs rows enough for the tails of the L_b: an index whose L_b have a Pareto tail
+/// shape above 1 - 1/log10(blocks) (pareto_tail.hpp, Vehtari et al. 2024) gets no interval and a
+/// status that says so, as does one from fewer than 21 blocks (too few for the tail fit). Coverage
+/// measured in tests/shiplift/uncertainty_coverage_test.cpp and docs/uncertainty.md.
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,7 +63,10 @@ struct SobolBlockSums {
 SobolBlockSums sobol_block(const SobolPlan& plan, const SobolModel& model, std::uint64_t block);
 
 struct SobolIndex {
-  double estimate = 0.0, lower = 0.0, upper = 0.0;  ///< Point estimate and 95 % bootstrap interval.
+  double estimate = 0.0;               ///< Point estimate.
+  std::optional<double> lower, upper;  ///< 95 % bootstrap-t interval; empty when status says why.
+  double tail_shape = -INFINITY;       ///< Pareto k of the blocks' influences (-inf: not fitted).
+  std::string status = "ok";           ///< "ok", or why the interval is empty.
 };
 
 struct SobolResult {
