@@ -33,8 +33,10 @@ void run_check(const LiftsCheckCommand& command) {
   for (const std::string& name : names) table.columns.push_back({name, parameter_unit(name)});
   for (const std::string& key : published) table.columns.push_back({"pub_" + key, ""});
   table.columns.push_back({"source", ""});
+  table.rows.reserve(lifts.lifts.size());
   for (const LiftRecord& r : lifts.lifts) {
     std::vector<Value> row{r.parameters.name, std::int64_t{r.line}};
+    row.reserve(table.columns.size());
     for (const std::string& name : names) {
       const bool present = is_parameter_name(name);
       try {

@@ -157,6 +157,50 @@ Json json_value(const Value& value) {
   return nullptr;
 }
 
+/// `text` (a dump at indent 2) with each line after the first indented by `depth` more levels: the
+/// dump of a value nested `depth` deep.
+std::string nested(const std::string& text, int depth) {
+  const std::string pad(2 * static_cast<std::size_t>(depth), ' ');
+  std::string out;
+  for (const char c : text) {
+    out += c;
+    if (c == '\n') out += pad;
+  }
+  return out;
+}
+
+/// The document as Json::dump(2) writes it, each top-level table dumped a row at a time (no JSON tree
+/// of the whole table: for 1e5 rows of 30 columns that tree alone is about 170 MB).
+std::string json_text(const Document& document, const Json& units) {
+  std::string out = "{";
+  auto member = [&out](const std::string& name) {
+    out += (out.size() > 1 ? ",\n  " : "\n  ") + Json(name).dump() + ": ";
+  };
+  member("version");
+  out += Json(program_version()).dump();
+  member("model");
+  out += Json(document.model).dump();
+  for (const Entry& e : document.entries) {
+    member(e.name);
+    if (e.value.kind() != Value::Kind::kTable) {
+      out += nested(json_value(e.value).dump(2), 1);
+      continue;
+    }
+    const Table& table = e.value.table();
+    out += table.rows.empty() ? "[]" : "[";
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      Json object = Json::object();
+      for (std::size_t c = 0; c < table.columns.size(); ++c)
+        object[table.columns[c].name] = json_value(table.rows[r][c]);
+      out += (r ? ",\n    " : "\n    ") + nested(object.dump(2), 2);
+    }
+    if (!table.rows.empty()) out += "\n  ]";
+  }
+  member("units");
+  out += nested(units.dump(2), 1);
+  return out + "\n}\n";
+}
+
 // ---- CSV and tables ----------------------------------------------------------------------------
 
 struct TextGrid {
@@ -171,14 +215,29 @@ std::string csv_cell(const std::string& cell) {
   return escaped + "\"";
 }
 
+void append_csv_line(std::string& out, const std::vector<std::string>& cells) {
+  for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + csv_cell(cells[i]);
+  out += '\n';
+}
+
 std::string render_csv_grid(const TextGrid& grid) {
   std::string out;
-  auto append = [&](const std::vector<std::string>& cells) {
-    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + csv_cell(cells[i]);
-    out += '\n';
-  };
-  append(grid.header);
-  for (const auto& row : grid.rows) append(row);
+  append_csv_line(out, grid.header);
+  for (const auto& row : grid.rows) append_csv_line(out, row);
+  return out;
+}
+
+/// A table as CSV, formatted a row at a time (no text copy of the whole table).
+std::string render_csv_table(const Table& table) {
+  std::vector<std::string> cells;
+  for (const Column& c : table.columns) cells.push_back(c.name);
+  std::string out;
+  append_csv_line(out, cells);
+  for (const auto& row : table.rows) {
+    cells.clear();
+    for (const Value& v : row) cells.push_back(scalar_text(v, true));
+    append_csv_line(out, cells);
+  }
   return out;
 }
 
@@ -186,72 +245,65 @@ bool is_numeric_text(const std::string& s) {
   return !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '+');
 }
 
-std::string render_aligned(const TextGrid& grid) {
-  std::vector<std::size_t> width(grid.header.size());
-  for (std::size_t i = 0; i < width.size(); ++i) width[i] = grid.header[i].size();
-  for (const auto& row : grid.rows) {
-    if (row.size() > width.size()) width.resize(row.size(), 0);
-    for (std::size_t i = 0; i < row.size(); ++i)
-      width[i] = std::max(width[i], std::max<std::size_t>(row[i].size(), 1));
+/// The table format's view of a table: the summary columns unless `wide`, and numbers below their
+/// column's resolution as 0.
+struct TableView {
+  const Table& table;
+  std::vector<std::size_t> shown;  ///< Column indices, in order.
+
+  std::string header(std::size_t k) const {
+    const Column& c = table.columns[shown[k]];
+    return c.unit.empty() ? c.name : c.name + " [" + c.unit + "]";
+  }
+  std::string cell(const std::vector<Value>& row, std::size_t k) const {
+    const Value& v = row[shown[k]];
+    const bool noise =
+        v.kind() == Value::Kind::kNumber && std::abs(v.number()) < table.columns[shown[k]].resolution;
+    return scalar_text(noise ? Value(0.0) : v, false);
+  }
+};
+
+TableView readable(const Table& table, bool wide) {
+  TableView view{table, {}};
+  if (wide || table.summary.empty()) {
+    for (std::size_t i = 0; i < table.columns.size(); ++i) view.shown.push_back(i);
+    return view;
+  }
+  for (const std::string& name : table.summary) {
+    const auto it = std::find_if(table.columns.begin(), table.columns.end(),
+                                 [&](const Column& c) { return c.name == name; });
+    if (it == table.columns.end())
+      throw std::logic_error("output: summary column '" + name + "' is not a column");
+    view.shown.push_back(static_cast<std::size_t>(it - table.columns.begin()));
+  }
+  return view;
+}
+
+/// Aligned columns: each cell is formatted twice (for the widths, then for the line) rather than
+/// kept, so the text of the whole table is never held but once, as the output.
+std::string render_aligned(const TableView& view) {
+  const std::size_t n = view.shown.size();
+  std::vector<std::size_t> width(n);
+  for (std::size_t k = 0; k < n; ++k) width[k] = view.header(k).size();
+  for (const auto& row : view.table.rows) {
+    for (std::size_t k = 0; k < n; ++k)
+      width[k] = std::max(width[k], std::max<std::size_t>(view.cell(row, k).size(), 1));
   }
   std::string out;
-  auto append = [&](const std::vector<std::string>& cells, bool header) {
+  auto append = [&](const std::vector<Value>* row) {
     std::string line;
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      const std::string cell = cells[i].empty() && !header ? "-" : cells[i];
-      const bool right = !header && is_numeric_text(cell);
-      line += (i ? "  " : "") +
-              (right ? fmt::format("{:>{}}", cell, width[i]) : fmt::format("{:<{}}", cell, width[i]));
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::string text = row ? view.cell(*row, k) : view.header(k);
+      const std::string cell = text.empty() && row ? "-" : text;
+      const bool right = row && is_numeric_text(cell);
+      line += (k ? "  " : "") +
+              (right ? fmt::format("{:>{}}", cell, width[k]) : fmt::format("{:<{}}", cell, width[k]));
     }
     while (!line.empty() && line.back() == ' ') line.pop_back();
     out += line + '\n';
   };
-  if (!grid.header.empty()) append(grid.header, true);
-  for (const auto& row : grid.rows) append(row, false);
-  return out;
-}
-
-TextGrid table_grid(const Table& table, bool full, bool units_in_header) {
-  TextGrid grid;
-  for (const Column& c : table.columns)
-    grid.header.push_back(units_in_header && !c.unit.empty() ? c.name + " [" + c.unit + "]" : c.name);
-  for (const auto& row : table.rows) {
-    std::vector<std::string> cells;
-    for (const Value& v : row) cells.push_back(scalar_text(v, full));
-    grid.rows.push_back(std::move(cells));
-  }
-  return grid;
-}
-
-/// The table format's view of a table: the summary columns unless `wide`, and numbers below their
-/// column's resolution as 0.
-Table readable(const Table& table, bool wide) {
-  std::vector<std::size_t> shown;
-  if (wide || table.summary.empty()) {
-    for (std::size_t i = 0; i < table.columns.size(); ++i) shown.push_back(i);
-  } else {
-    for (const std::string& name : table.summary) {
-      const auto it = std::find_if(table.columns.begin(), table.columns.end(),
-                                   [&](const Column& c) { return c.name == name; });
-      if (it == table.columns.end())
-        throw std::logic_error("output: summary column '" + name + "' is not a column");
-      shown.push_back(static_cast<std::size_t>(it - table.columns.begin()));
-    }
-  }
-  Table out;
-  for (const std::size_t i : shown) out.columns.push_back(table.columns[i]);
-  for (const auto& row : table.rows) {
-    std::vector<Value> cells;
-    for (std::size_t k = 0; k < shown.size(); ++k) cells.push_back(row[shown[k]]);
-    out.rows.push_back(std::move(cells));
-  }
-  for (std::size_t k = 0; k < shown.size(); ++k) {
-    const double resolution = out.columns[k].resolution;
-    for (auto& row : out.rows) {
-      if (row[k].kind() == Value::Kind::kNumber && std::abs(row[k].number()) < resolution)
-        row[k] = Value(0.0);
-    }
-  }
+  if (n > 0) append(nullptr);
+  for (const auto& row : view.table.rows) append(&row);
   return out;
 }
 
@@ -276,10 +328,10 @@ const Table* first_table(const Document& document) {
 
 std::string render_csv(const Document& document) {
   if (const Table* table = first_table(document)) {
-    std::string out = render_csv_grid(table_grid(*table, true, false));
+    std::string out = render_csv_table(*table);
     for (const Entry& e : document.entries) {
       if (e.value.kind() == Value::Kind::kTable && &e.value.table() != table && e.value.table().csv_block)
-        out += "\n" + render_csv_grid(table_grid(e.value.table(), true, false));
+        out += "\n" + render_csv_table(e.value.table());
     }
     return out;
   }
@@ -339,7 +391,7 @@ std::string render_table(const Document& document) {
       const Table& table = e.value.table();
       if (!table.show_in_table) continue;
       out += (out.empty() ? "" : "\n") + (flat.empty() ? "" : e.name + ":\n");
-      out += render_aligned(table_grid(readable(table, document.wide), false, true));
+      out += render_aligned(readable(table, document.wide));
       if (!document.wide && !table.summary.empty() && table.summary.size() < table.columns.size())
         out += fmt::format("({} of {} columns; --wide for all, --format csv|json for full precision)\n",
                            table.summary.size(), table.columns.size());
@@ -376,14 +428,8 @@ std::string render(const Document& document, Format format) {
       check.level(header, "the CSV header");
       return out;
     }
-    case Format::kJson: {
-      Json out = Json::object();
-      out["version"] = program_version();
-      out["model"] = document.model;
-      for (const Entry& e : document.entries) out[e.name] = json_value(e.value);
-      out["units"] = check.units();
-      return out.dump(2) + "\n";
-    }
+    case Format::kJson:
+      return json_text(document, check.units());
     case Format::kTable:
     default:
       return render_table(document);
