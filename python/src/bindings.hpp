@@ -52,6 +52,14 @@ std::int8_t tri_state_code(TriState v);
 CriticalDistanceOptions critical_options(const std::string& model, double a_min, double a_max,
                                          double step_ratio, double relative_tolerance);
 
+/// The library's progress callback (numerics/progress.hpp) for a call that runs without the GIL. Every
+/// 20 ms at most it takes the GIL and runs the Python signal handlers (PyErr_CheckSignals: Ctrl-C
+/// raises KeyboardInterrupt); unless `callback` is None it then calls callback(done, total), at the
+/// start, at most every 0.1 s and at the end (done == total). What either raises stops the work and is
+/// raised by the call. `callback` must outlive the call (it is not copied: no reference counting
+/// without the GIL).
+numerics::Progress python_progress(const py::object& callback);
+
 /// repr() of a double as Python writes it (shortest round-trip form).
 std::string float_repr(double value);
 

@@ -1,9 +1,8 @@
 /// The criteria over many designs in one call: a_cr_static, a_cr_eigen, spectral_abscissa and stable
 /// for n designs given as a dict of float64 columns (liftdyn/_vectorised.py checks their types and
 /// broadcasts them), proxies of the library's batch functions (shiplift/design_batch.hpp), run without
-/// the GIL. Ctrl-C is honoured between blocks of designs.
+/// the GIL. Ctrl-C and the progress callable are served between blocks of designs.
 
-#include <chrono>
 #include <string>
 
 #include "bindings.hpp"
@@ -30,23 +29,13 @@ DesignColumns design_columns(const py::dict& columns, std::vector<Column>& keep)
   return designs;
 }
 
-/// Seconds between two checks for signals: a fraction of the 0.5 s in which Ctrl-C must be honoured.
-constexpr std::chrono::milliseconds kSignalCheckInterval{20};
-
-/// The batch options of a vectorised call: its threads, its model, and a poll that, every
-/// kSignalCheckInterval at most, takes the GIL briefly and runs the Python signal handlers
-/// (PyErr_CheckSignals): KeyboardInterrupt, or what another handler raises, stops the call.
-DesignBatchOptions batch_options(int threads, bool undamped) {
+/// The batch options of a vectorised call: its threads, its model, and its progress (python_progress():
+/// Ctrl-C and the `progress` callable).
+DesignBatchOptions batch_options(int threads, bool undamped, const py::object& progress) {
   DesignBatchOptions batch;
   batch.threads = threads;
   batch.undamped = undamped;
-  batch.poll = [last = std::chrono::steady_clock::now()]() mutable {
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last < kSignalCheckInterval) return;
-    last = now;
-    const py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-  };
+  batch.progress = python_progress(progress);
   return batch;
 }
 
@@ -56,7 +45,8 @@ using CriticalBatch = void (*)(const DesignColumns&, const CriticalDistanceOptio
 
 /// (a_cr with NaN where not found, status code, evaluations) of every design.
 py::tuple critical_many(CriticalBatch batch_function, const py::dict& columns,
-                        const CriticalDistanceOptions& options, bool undamped, int threads) {
+                        const CriticalDistanceOptions& options, bool undamped, int threads,
+                        const py::object& progress) {
   std::vector<Column> keep;
   const DesignColumns designs = design_columns(columns, keep);
   const auto n = static_cast<py::ssize_t>(designs.size());
@@ -64,7 +54,7 @@ py::tuple critical_many(CriticalBatch batch_function, const py::dict& columns,
   py::array_t<std::int8_t> status(n);
   py::array_t<std::int32_t> evaluations(n);
   const CriticalDistanceColumns out{a_cr.mutable_data(), status.mutable_data(), evaluations.mutable_data()};
-  const DesignBatchOptions batch = batch_options(threads, undamped);
+  const DesignBatchOptions batch = batch_options(threads, undamped, progress);
   {
     const py::gil_scoped_release release;
     batch_function(designs, options, batch, out);
@@ -77,14 +67,14 @@ template <class T>
 py::array_t<T> at_distance_many(void (*batch_function)(const DesignColumns&, const ColumnView&, ModelVariant,
                                                        const DesignBatchOptions&, T*),
                                 const py::dict& columns, const Column& a, const std::string& model,
-                                bool undamped, int threads) {
+                                bool undamped, int threads, const py::object& progress) {
   std::vector<Column> keep;
   const DesignColumns designs = design_columns(columns, keep);
   const ColumnView a_view = column_view("a", a);
   const ModelVariant variant = parse_enum<ModelVariant>(model);
   py::array_t<T> out(static_cast<py::ssize_t>(designs.size()));
   T* o = out.mutable_data();
-  const DesignBatchOptions batch = batch_options(threads, undamped);
+  const DesignBatchOptions batch = batch_options(threads, undamped, progress);
   {
     const py::gil_scoped_release release;
     batch_function(designs, a_view, variant, batch, o);
@@ -123,28 +113,36 @@ void bind_vectorised(py::module_& m) {
     m.def(
         name,
         [batch_function](const py::dict& columns, const std::string& model, bool undamped, double a_min,
-                         double a_max, double step_ratio, double relative_tolerance, int threads) {
+                         double a_max, double step_ratio, double relative_tolerance, int threads,
+                         const py::object& progress) {
           return critical_many(batch_function, columns,
                                critical_options(model, a_min, a_max, step_ratio, relative_tolerance),
-                               undamped, threads);
+                               undamped, threads, progress);
         },
         py::arg("columns"), py::arg("model"), py::arg("undamped"), py::arg("a_min"), py::arg("a_max"),
-        py::arg("step_ratio"), py::arg("relative_tolerance"), py::arg("threads"));
+        py::arg("step_ratio"), py::arg("relative_tolerance"), py::arg("threads"),
+        py::arg("progress") = py::none());
   };
   critical("_a_cr_static_many", &a_cr_static_batch);
   critical("_a_cr_eigen_many", &a_cr_eigen_batch);
   m.def(
       "_spectral_abscissa_many",
-      [](const py::dict& columns, const Column& a, const std::string& model, bool undamped, int threads) {
-        return at_distance_many<double>(&spectral_abscissa_batch, columns, a, model, undamped, threads);
+      [](const py::dict& columns, const Column& a, const std::string& model, bool undamped, int threads,
+         const py::object& progress) {
+        return at_distance_many<double>(&spectral_abscissa_batch, columns, a, model, undamped, threads,
+                                        progress);
       },
-      py::arg("columns"), py::arg("a"), py::arg("model"), py::arg("undamped"), py::arg("threads"));
+      py::arg("columns"), py::arg("a"), py::arg("model"), py::arg("undamped"), py::arg("threads"),
+      py::arg("progress") = py::none());
   m.def(
       "_stable_many",
-      [](const py::dict& columns, const Column& a, const std::string& model, bool undamped, int threads) {
-        return at_distance_many<std::int8_t>(&stable_codes_batch, columns, a, model, undamped, threads);
+      [](const py::dict& columns, const Column& a, const std::string& model, bool undamped, int threads,
+         const py::object& progress) {
+        return at_distance_many<std::int8_t>(&stable_codes_batch, columns, a, model, undamped, threads,
+                                             progress);
       },
-      py::arg("columns"), py::arg("a"), py::arg("model"), py::arg("undamped"), py::arg("threads"));
+      py::arg("columns"), py::arg("a"), py::arg("model"), py::arg("undamped"), py::arg("threads"),
+      py::arg("progress") = py::none());
 }
 
 }  // namespace liftdyn::python

@@ -58,7 +58,8 @@ void SobolBlockSums::add(const SobolBlockSums& o) {
   }
 }
 
-SobolBlockSums sobol_block(const SobolPlan& plan, const SobolModel& model, std::uint64_t block) {
+SobolBlockSums sobol_block(const SobolPlan& plan, const SobolModel& model, std::uint64_t block,
+                           ProgressReporter* progress) {
   const std::uint64_t blocks = sobol_block_count(plan.samples);
   if (plan.samples < 2 || plan.dimensions < 1 || block >= blocks) {
     throw std::invalid_argument("sobol: needs samples >= 2, dimensions >= 1 and a block in range");
@@ -82,6 +83,7 @@ SobolBlockSums sobol_block(const SobolPlan& plan, const SobolModel& model, std::
       uab[i] = ub[i];
       ok = model(uab, fab[i]);
     }
+    if (progress != nullptr) progress->advance(1);
     if (!ok) {
       s.excluded += 1.0;
       continue;

@@ -86,8 +86,9 @@ class FirstFailure {
 };
 
 /// Calls body(i, model inputs of design i) for every design i in range, kDesignBlock designs at a time
-/// on `batch.threads` workers (the calling thread is worker 0 and polls); the workers stop at an
-/// interruption or past the lowest failure, then the interruption or the failure is thrown.
+/// on `batch.threads` workers (the calling thread is worker 0 and reports the progress); the workers stop
+/// when the progress callback throws or past the lowest failure, then its exception or the failure is
+/// thrown.
 template <class Body>
 void for_each_design(const DesignColumns& designs, const DesignBatchOptions& batch, const char* caller,
                      const Body& body) {
@@ -96,45 +97,39 @@ void for_each_design(const DesignColumns& designs, const DesignBatchOptions& bat
   const std::size_t blocks = (n + kDesignBlock - 1) / kDesignBlock;
   const int threads = numerics::resolve_threads(batch.threads, blocks, caller);
   std::atomic<std::size_t> next_block{0};
-  std::atomic<bool> interrupted{false};
-  std::exception_ptr interruption;  // written by worker 0 only, read after every worker has joined
   FirstFailure failure(n);
-  numerics::parallel_for(static_cast<std::size_t>(threads), threads, [&](std::size_t worker) {
-    ModelInputs<double> x[kDesignBlock];
-    bool valid[kDesignBlock];
-    while (!interrupted.load()) {
-      const std::size_t begin = next_block.fetch_add(1) * kDesignBlock;
-      if (begin >= n || begin > failure.index()) return;  // blocks are taken in increasing order
-      const std::size_t m = std::min(kDesignBlock, n - begin);
-      designs.read(begin, m, x, valid);
-      for (std::size_t j = 0; j < m; ++j) {
-        const std::size_t i = begin + j;
-        if (!valid[j]) {
-          failure.record(i, nullptr);
-          break;
+  numerics::ProgressReporter progress(batch.progress, n);
+  numerics::parallel_for(
+      static_cast<std::size_t>(threads), threads,
+      [&](std::size_t) {
+        ModelInputs<double> x[kDesignBlock];
+        bool valid[kDesignBlock];
+        for (;;) {
+          const std::size_t begin = next_block.fetch_add(1) * kDesignBlock;
+          if (begin >= n || begin > failure.index()) return;  // blocks are taken in increasing order
+          const std::size_t m = std::min(kDesignBlock, n - begin);
+          designs.read(begin, m, x, valid);
+          for (std::size_t j = 0; j < m; ++j) {
+            const std::size_t i = begin + j;
+            if (!valid[j]) {
+              failure.record(i, nullptr);
+              break;
+            }
+            try {
+              body(i, x[j]);
+            } catch (const std::invalid_argument& e) {
+              failure.record(i, std::make_exception_ptr(
+                                    std::invalid_argument("design " + std::to_string(i) + ": " + e.what())));
+              break;
+            } catch (...) {
+              failure.record(i, std::current_exception());
+              break;
+            }
+          }
+          progress.advance(m);
         }
-        try {
-          body(i, x[j]);
-        } catch (const std::invalid_argument& e) {
-          failure.record(i, std::make_exception_ptr(
-                                std::invalid_argument("design " + std::to_string(i) + ": " + e.what())));
-          break;
-        } catch (...) {
-          failure.record(i, std::current_exception());
-          break;
-        }
-      }
-      if (worker == 0 && batch.poll) {
-        try {
-          batch.poll();
-        } catch (...) {
-          interruption = std::current_exception();
-          interrupted.store(true);
-        }
-      }
-    }
-  });
-  if (interruption) std::rethrow_exception(interruption);
+      },
+      progress);
   failure.rethrow(designs);
 }
 

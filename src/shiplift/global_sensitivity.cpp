@@ -25,7 +25,8 @@ numerics::SobolPlan sobol_plan(const UncertaintyProblem& problem, int bootstrap)
 
 std::vector<numerics::SobolBlockSums> run_sobol_blocks(const UncertaintyProblem& problem,
                                                        const numerics::SobolPlan& plan, std::uint64_t first,
-                                                       std::uint64_t end, int threads) {
+                                                       std::uint64_t end, int threads,
+                                                       const numerics::Progress& progress) {
   if (first > end || end > numerics::sobol_block_count(plan.samples)) {
     throw std::invalid_argument(fmt::format("sobol blocks [{}, {}) out of range", first, end));
   }
@@ -43,8 +44,13 @@ std::vector<numerics::SobolBlockSums> run_sobol_blocks(const UncertaintyProblem&
   };
   const auto count = static_cast<std::size_t>(end - first);
   std::vector<numerics::SobolBlockSums> blocks(count);
-  numerics::parallel_for(count, numerics::resolve_threads(threads, count, "sobol"),
-                         [&](std::size_t b) { blocks[b] = numerics::sobol_block(plan, model, first + b); });
+  const int workers = numerics::resolve_threads(threads, count, "sobol");
+  const std::uint64_t blocks_in_all = numerics::sobol_block_count(plan.samples);
+  const auto row = [&](std::uint64_t b) { return plan.samples * b / blocks_in_all; };  // first row of block b
+  numerics::ProgressReporter reporter(progress, row(end) - row(first));
+  numerics::parallel_for(
+      count, workers,
+      [&](std::size_t b) { blocks[b] = numerics::sobol_block(plan, model, first + b, &reporter); }, reporter);
   return blocks;
 }
 

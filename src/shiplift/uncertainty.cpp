@@ -227,7 +227,8 @@ void UncertaintyPartial::merge(const UncertaintyPartial& next) {
 }
 
 UncertaintyPartial run_uncertainty_chunks(const UncertaintyProblem& problem, std::uint64_t first,
-                                          std::uint64_t end, int threads) {
+                                          std::uint64_t end, int threads,
+                                          const numerics::Progress& progress) {
   const std::uint64_t total = uncertainty_chunk_count(problem);
   if (first > end || end > total) {
     throw std::invalid_argument(fmt::format("chunks [{}, {}) are not within [0, {})", first, end, total));
@@ -239,14 +240,20 @@ UncertaintyPartial run_uncertainty_chunks(const UncertaintyProblem& problem, std
   const int workers = numerics::resolve_threads(threads, count, "uncertainty");
   std::vector<std::vector<std::uint64_t>> histograms(static_cast<std::size_t>(workers),
                                                      std::vector<std::uint64_t>(kHistogramBins + 2, 0));
-  numerics::parallel_for(static_cast<std::size_t>(workers), workers, [&](std::size_t w) {
-    const std::size_t begin = count * w / static_cast<std::size_t>(workers);
-    const std::size_t stop = count * (w + 1) / static_cast<std::size_t>(workers);
-    for (std::size_t c = begin; c < stop; ++c) {
-      const auto [j0, j1] = uncertainty_chunk_samples(problem, first + c);
-      for (std::uint64_t j = j0; j < j1; ++j) accumulate(problem, j, partial.chunks[c], histograms[w]);
-    }
-  });
+  numerics::ProgressReporter reporter(progress, uncertainty_chunk_samples(problem, end).first -
+                                                    uncertainty_chunk_samples(problem, first).first);
+  numerics::parallel_for(
+      static_cast<std::size_t>(workers), workers,
+      [&](std::size_t w) {
+        const std::size_t begin = count * w / static_cast<std::size_t>(workers);
+        const std::size_t stop = count * (w + 1) / static_cast<std::size_t>(workers);
+        for (std::size_t c = begin; c < stop; ++c) {
+          const auto [j0, j1] = uncertainty_chunk_samples(problem, first + c);
+          for (std::uint64_t j = j0; j < j1; ++j) accumulate(problem, j, partial.chunks[c], histograms[w]);
+          reporter.advance(j1 - j0);
+        }
+      },
+      reporter);
   partial.histogram.assign(kHistogramBins + 2, 0);
   for (const auto& h : histograms) {
     for (std::size_t b = 0; b < h.size(); ++b) partial.histogram[b] += h[b];

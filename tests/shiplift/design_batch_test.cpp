@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
@@ -256,7 +260,7 @@ TEST(DesignBatch, ColumnsAreCheckedByName) {
 
 struct Stop {};
 
-TEST(DesignBatch, APollThatThrowsStopsEveryWorker) {
+TEST(DesignBatch, AProgressCallbackThatThrowsStopsEveryWorker) {
   const std::size_t blocks = 100;
   const Designs designs(blocks * kDesignBlock);
   const double a = 30.0;
@@ -265,16 +269,18 @@ TEST(DesignBatch, APollThatThrowsStopsEveryWorker) {
     std::vector<double> sigma(designs.size(), std::numeric_limits<double>::quiet_NaN());
     DesignBatchOptions batch;
     batch.threads = threads;
-    int polls = 0;
+    batch.progress.interval = std::chrono::nanoseconds(0);
+    int calls = 0;
     const std::thread::id caller = std::this_thread::get_id();
-    batch.poll = [&] {
+    batch.progress.report = [&](std::uint64_t, std::uint64_t total) {
       EXPECT_EQ(std::this_thread::get_id(), caller);
-      if (++polls == 2) throw Stop{};
+      EXPECT_EQ(total, designs.size());
+      if (++calls == 3) throw Stop{};  // the start, after one block, after two
     };
     EXPECT_THROW(spectral_abscissa_batch(designs.columns(), {&a, 0, designs.size()}, ModelVariant::kEq12,
                                          batch, sigma.data()),
                  Stop);
-    EXPECT_EQ(polls, 2);
+    EXPECT_EQ(calls, 3);
     // Two blocks on the calling thread, at most a few on the others: far from the 100 blocks.
     std::size_t written = 0;
     for (const double s : sigma) written += !std::isnan(s);
@@ -283,18 +289,27 @@ TEST(DesignBatch, APollThatThrowsStopsEveryWorker) {
   }
 }
 
-TEST(DesignBatch, APollThatReturnsChangesNothing) {
+TEST(DesignBatch, ProgressCountsTheDesignsToTheTotalAndChangesNothing) {
   const Designs designs(3 * kDesignBlock + 5);
-  CriticalOut plain(designs.size()), polled(designs.size());
+  CriticalOut plain(designs.size()), reported(designs.size());
   DesignBatchOptions batch;
   batch.threads = 2;
-  a_cr_static_batch(designs.columns(), {}, batch, plain.columns());
-  int polls = 0;
-  batch.poll = [&] { ++polls; };
-  a_cr_static_batch(designs.columns(), {}, batch, polled.columns());
-  EXPECT_GE(polls, 1);
-  EXPECT_EQ(plain.a_cr, polled.a_cr);
-  EXPECT_EQ(plain.status, polled.status);
+  a_cr_eigen_batch(designs.columns(), {}, batch, plain.columns());
+  std::vector<std::uint64_t> done;
+  batch.progress.interval = std::chrono::nanoseconds(0);
+  batch.progress.report = [&](std::uint64_t d, std::uint64_t total) {
+    EXPECT_EQ(total, designs.size());
+    done.push_back(d);
+  };
+  a_cr_eigen_batch(designs.columns(), {}, batch, reported.columns());
+  ASSERT_GE(done.size(), 2u);
+  EXPECT_EQ(done.front(), 0u);
+  EXPECT_EQ(done.back(), designs.size());
+  EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
+  // Bit for bit (NaN where not found).
+  EXPECT_EQ(std::memcmp(plain.a_cr.data(), reported.a_cr.data(), designs.size() * sizeof(double)), 0);
+  EXPECT_EQ(plain.status, reported.status);
+  EXPECT_EQ(plain.evaluations, reported.evaluations);
 }
 
 }  // namespace

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+#include <vector>
+
 #include "support/test_utils.hpp"
 
 namespace liftdyn {
@@ -44,6 +49,47 @@ TEST(GlobalSensitivity, ARoundingLevelVarianceIsNotResolvedAndGivesNoIndices) {
   EXPECT_FALSE(result.ok);
   EXPECT_TRUE(result.first.empty());
   EXPECT_NE(result.status.find("variance not resolved"), std::string::npos) << result.status;
+}
+
+TEST(GlobalSensitivity, ProgressCountsTheRowsAndChangesNoBit) {
+  const UncertaintyProblem problem =
+      make_uncertainty_problem(test::goupitan(),
+                               {{model_input_index("Cs"), numerics::Distribution::normal(4.77e9, 2e8)},
+                                {model_input_index("K"), numerics::Distribution::lognormal(3e7, 0.1)}},
+                               UncertaintyCriterion::kEigen, ModelVariant::kEq12, 300, 5, 1.0);
+  const numerics::SobolPlan plan = sobol_plan(problem, 100);
+  const std::uint64_t first = 10, end = numerics::sobol_block_count(plan.samples);
+  const std::uint64_t rows = plan.samples - plan.samples * first / end;  // block b starts at row b N / B
+  const auto plain = run_sobol_blocks(problem, plan, first, end, 2);
+  numerics::Progress progress;
+  progress.interval = std::chrono::nanoseconds(0);
+  std::vector<std::uint64_t> done;
+  progress.report = [&](std::uint64_t d, std::uint64_t total) {
+    EXPECT_EQ(total, rows);
+    done.push_back(d);
+  };
+  const auto reported = run_sobol_blocks(problem, plan, first, end, 2, progress);
+  ASSERT_GE(done.size(), 2u);
+  EXPECT_EQ(done.front(), 0u);
+  EXPECT_EQ(done.back(), rows);
+  EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
+  ASSERT_EQ(plain.size(), reported.size());
+  for (std::size_t b = 0; b < plain.size(); ++b) {
+    SCOPED_TRACE(b);
+    EXPECT_EQ(plain[b].rows, reported[b].rows);
+    EXPECT_EQ(plain[b].excluded, reported[b].excluded);
+    EXPECT_EQ(plain[b].sum_a, reported[b].sum_a);
+    EXPECT_EQ(plain[b].sum_a2, reported[b].sum_a2);
+    EXPECT_EQ(plain[b].sum_b, reported[b].sum_b);
+    EXPECT_EQ(plain[b].sum_b2, reported[b].sum_b2);
+    EXPECT_EQ(plain[b].first, reported[b].first);
+    EXPECT_EQ(plain[b].total, reported[b].total);
+  }
+  // A callback that throws stops the run with its exception.
+  progress.report = [](std::uint64_t d, std::uint64_t) {
+    if (d > 0) throw std::runtime_error("stop");
+  };
+  EXPECT_THROW(run_sobol_blocks(problem, plan, first, end, 2, progress), std::runtime_error);
 }
 
 }  // namespace

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "liftdyn/numerics/distributions.hpp"
 #include "liftdyn/shiplift/static_criterion.hpp"
@@ -141,6 +145,54 @@ TEST(Uncertainty, RejectsBadProblems) {
   const UncertaintyProblem p =
       problem_with({{model_input_index("K"), numerics::Distribution::normal(1e6, 5e6)}}, 2000);
   for (std::uint64_t j = 0; j < 2000; ++j) ASSERT_GT(sample_inputs(p, j).K, 0.0);
+}
+
+TEST(Uncertainty, ProgressCountsTheSamplesAndChangesNoBitWhateverTheCriterion) {
+  const auto inputs =
+      std::vector<UncertainInput>{{model_input_index("K"), numerics::Distribution::lognormal(3e7, 0.1)},
+                                  {model_input_index("gamma3"), numerics::Distribution::uniform(1e4, 1e6)}};
+  for (const auto criterion :
+       {UncertaintyCriterion::kStatic, UncertaintyCriterion::kEigen, UncertaintyCriterion::kEq18}) {
+    SCOPED_TRACE(uncertainty_criterion_name(criterion));
+    const UncertaintyProblem problem =
+        make_uncertainty_problem(test::goupitan(), inputs, criterion, ModelVariant::kEq12, 3000, 4, 1.5);
+    const std::uint64_t first = 100, end = uncertainty_chunk_count(problem);
+    const UncertaintyPartial plain = run_uncertainty_chunks(problem, first, end, 2);
+    numerics::Progress progress;
+    progress.interval = std::chrono::nanoseconds(0);
+    std::vector<std::uint64_t> done;
+    progress.report = [&](std::uint64_t d, std::uint64_t total) {
+      EXPECT_EQ(total, problem.samples - uncertainty_chunk_samples(problem, first).first);
+      done.push_back(d);
+    };
+    const UncertaintyPartial reported = run_uncertainty_chunks(problem, first, end, 2, progress);
+    ASSERT_GE(done.size(), 2u);
+    EXPECT_EQ(done.front(), 0u);
+    EXPECT_EQ(done.back(), problem.samples - uncertainty_chunk_samples(problem, first).first);
+    EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
+    EXPECT_EQ(plain.histogram, reported.histogram);
+    ASSERT_EQ(plain.chunks.size(), reported.chunks.size());
+    for (std::size_t c = 0; c < plain.chunks.size(); ++c) {
+      ASSERT_EQ(std::memcmp(&plain.chunks[c], &reported.chunks[c], sizeof(UncertaintyChunkSums)), 0) << c;
+    }
+  }
+}
+
+struct Stop {};
+
+TEST(Uncertainty, AProgressCallbackThatThrowsStopsTheRun) {
+  const UncertaintyProblem problem = problem_with(
+      {{model_input_index("K"), numerics::Distribution::lognormal(3e7, 0.1)}}, 100 * kMaxUncertaintyChunks);
+  numerics::Progress progress;
+  progress.interval = std::chrono::nanoseconds(0);
+  std::uint64_t last = 0;
+  progress.report = [&](std::uint64_t d, std::uint64_t) {
+    last = d;
+    if (d > 0) throw Stop{};
+  };
+  EXPECT_THROW(run_uncertainty_chunks(problem, 0, kMaxUncertaintyChunks, 2, progress), Stop);
+  EXPECT_GT(last, 0u);
+  EXPECT_LT(last, problem.samples / 2);
 }
 
 }  // namespace

@@ -9,15 +9,19 @@
 /// started are joined and std::runtime_error says how many started.
 
 #include <algorithm>
+#include <condition_variable>
 #include <cstddef>
 #include <exception>
 #include <functional>
 #include <future>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 #include <thread>
 #include <vector>
+
+#include "liftdyn/numerics/progress.hpp"
 
 namespace liftdyn::numerics {
 
@@ -34,11 +38,11 @@ inline int resolve_threads(int requested, std::size_t count, const char* caller)
   return static_cast<int>(std::min(wanted, std::max<std::size_t>(1, count)));
 }
 
-/// Calls body(i) for every i in [0, count), block k = [k count / threads, (k + 1) count / threads) on
-/// thread k (the calling thread runs block 0). Throws std::runtime_error, after joining the threads
-/// already started and before any block runs, when a thread cannot be started.
+namespace detail {
+
+/// parallel_for() with an optional progress reporter (nullptr: none).
 template <class Body>
-void parallel_for(std::size_t count, int threads, const Body& body) {
+void parallel_for(std::size_t count, int threads, const Body& body, ProgressReporter* progress) {
   auto run_block = [&](int k, std::exception_ptr& error) {
     const std::size_t begin = count * static_cast<std::size_t>(k) / static_cast<std::size_t>(threads);
     const std::size_t end = count * static_cast<std::size_t>(k + 1) / static_cast<std::size_t>(threads);
@@ -54,8 +58,14 @@ void parallel_for(std::size_t count, int threads, const Body& body) {
   // The workers wait for `start`, so a failed start leaves no block half done.
   std::promise<bool> start;
   const std::shared_future<bool> started = start.get_future().share();
+  std::mutex finished_mutex;
+  std::condition_variable finished;
+  int running = threads - 1;  // workers whose block has not ended (guarded by finished_mutex)
   auto run_when_started = [&](int k, std::exception_ptr& error) {
     if (started.get()) run_block(k, error);
+    const std::lock_guard<std::mutex> lock(finished_mutex);
+    --running;
+    finished.notify_one();
   };
   for (int k = 1; k < threads; ++k) {
     try {
@@ -69,10 +79,41 @@ void parallel_for(std::size_t count, int threads, const Body& body) {
   }
   start.set_value(true);
   run_block(0, errors[0]);
+  if (progress != nullptr && progress->active()) {
+    // The caller keeps reporting (and noticing a cancellation) until the last worker is done.
+    std::unique_lock<std::mutex> lock(finished_mutex);
+    while (!finished.wait_for(lock, progress->interval(), [&] { return running == 0; })) {
+      lock.unlock();
+      progress->poll();
+      lock.lock();
+    }
+  }
   for (auto& worker : workers) worker.join();
+  if (progress != nullptr) progress->rethrow();
   for (const auto& error : errors) {
     if (error) std::rethrow_exception(error);
   }
+  if (progress != nullptr) progress->finish();
+}
+
+}  // namespace detail
+
+/// Calls body(i) for every i in [0, count), block k = [k count / threads, (k + 1) count / threads) on
+/// thread k (the calling thread runs block 0). Throws std::runtime_error, after joining the threads
+/// already started and before any block runs, when a thread cannot be started.
+template <class Body>
+void parallel_for(std::size_t count, int threads, const Body& body) {
+  detail::parallel_for(count, threads, body, nullptr);
+}
+
+/// parallel_for() whose body counts its items with progress.advance() (progress.hpp). The calling
+/// thread reports while it runs block 0 and then, once per interval, until the last block has ended.
+/// When the callback throws, the workers stop at their next advance() and its exception is rethrown
+/// (before any exception of a block); otherwise the final report (total, total) is made after the
+/// blocks' exceptions, if any, are rethrown.
+template <class Body>
+void parallel_for(std::size_t count, int threads, const Body& body, ProgressReporter& progress) {
+  detail::parallel_for(count, threads, body, &progress);
 }
 
 }  // namespace liftdyn::numerics

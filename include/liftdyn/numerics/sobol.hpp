@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/numerics/progress.hpp"
+
 namespace liftdyn::numerics {
 
 /// The model as a function of k uniforms in (0, 1): it maps them to its inputs itself. Returns false
@@ -48,8 +50,10 @@ struct SobolBlockSums {
   void add(const SobolBlockSums& o);
 };
 
-/// The sums of block b (N (k + 2) model calls over all blocks).
-SobolBlockSums sobol_block(const SobolPlan& plan, const SobolModel& model, std::uint64_t block);
+/// The sums of block b (N (k + 2) model calls over all blocks). Each row is counted by
+/// progress->advance(1) once its model calls are made, when `progress` is given (progress.hpp).
+SobolBlockSums sobol_block(const SobolPlan& plan, const SobolModel& model, std::uint64_t block,
+                           ProgressReporter* progress = nullptr);
 
 struct SobolIndex {
   double estimate = 0.0, lower = 0.0, upper = 0.0;  ///< Point estimate and 95 % bootstrap interval.

@@ -13,10 +13,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <functional>
 #include <string>
 #include <vector>
 
+#include "liftdyn/numerics/progress.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
@@ -26,7 +26,7 @@
 namespace liftdyn {
 
 /// Designs read (and evaluated) together: 23 columns x 256 doubles = 46 kB, in L2 while the block is
-/// evaluated. Between two blocks a worker sees an interruption or an earlier failure.
+/// evaluated. Between two blocks a worker sees a cancellation or an earlier failure.
 inline constexpr std::size_t kDesignBlock = 256;
 
 /// `size` doubles at data, data + stride, data + 2 stride, ... (stride [bytes]; 0 repeats one value; no
@@ -79,10 +79,10 @@ struct DesignBatchOptions {
   int threads = 0;        ///< Workers, 0 = all cores; >= 0. The results do not depend on it.
   bool undamped = false;  ///< Evaluate every design's undamped model (LiftParameters::undamped(), paper
                           ///< 1, Sec. 4); the gamma columns are still checked as given.
-  /// Called on the calling thread after each block it evaluated (empty: never). An exception it throws
-  /// stops every worker after its current block and is rethrown once all have stopped; the outputs are
-  /// then partly written. The Python module checks for Ctrl-C here.
-  std::function<void()> poll;
+  /// Reports the designs evaluated, a block at a time, on the calling thread (numerics/progress.hpp).
+  /// An exception its callback throws stops every worker after its current block and is rethrown once
+  /// all have stopped; the outputs are then partly written. The Python module checks for Ctrl-C here.
+  numerics::Progress progress;
 };
 
 /// Where a batch of critical distances goes: arrays of designs.size() entries owned by the caller.
@@ -95,7 +95,7 @@ struct CriticalDistanceColumns {
 /// a_cr_static() of every design (the closed form of static_criterion.hpp from the columns, without the
 /// message). Throws std::invalid_argument for invalid options, a missing column, or the lowest design out
 /// of range: "design 3: lift <unnamed>: K must be > 0, got -1" (the scalar call's words after "design
-/// i: "); resolve_threads()'s error for threads < 0; what `batch.poll` throws.
+/// i: "); resolve_threads()'s error for threads < 0; what `batch.progress` throws.
 void a_cr_static_batch(const DesignColumns& designs, const CriticalDistanceOptions& options,
                        const DesignBatchOptions& batch, const CriticalDistanceColumns& out);
 /// a_cr_eigen() of every design, its static root computed once from the columns (a_cr_eigen(p, options,

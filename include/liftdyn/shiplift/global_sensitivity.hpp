@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "liftdyn/numerics/progress.hpp"
 #include "liftdyn/numerics/sobol.hpp"
 #include "liftdyn/shiplift/uncertainty.hpp"
 
@@ -17,9 +18,11 @@ namespace liftdyn {
 /// reference = a_cr of the nominal lift, resolution = 1e-13 of it (the criteria's relative accuracy).
 numerics::SobolPlan sobol_plan(const UncertaintyProblem& problem, int bootstrap);
 
-/// Blocks [first, end) of the plan on `threads` threads (0 = all cores), in block order.
+/// Blocks [first, end) of the plan on `threads` threads (0 = all cores), in block order. `progress`
+/// counts their base rows (each k + 2 model evaluations); it changes nothing in the sums.
 std::vector<numerics::SobolBlockSums> run_sobol_blocks(const UncertaintyProblem& problem,
                                                        const numerics::SobolPlan& plan, std::uint64_t first,
-                                                       std::uint64_t end, int threads);
+                                                       std::uint64_t end, int threads,
+                                                       const numerics::Progress& progress = {});
 
 }  // namespace liftdyn

@@ -24,6 +24,7 @@
 
 #include "liftdyn/numerics/distributions.hpp"
 #include "liftdyn/numerics/moment_bootstrap.hpp"
+#include "liftdyn/numerics/progress.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
@@ -130,9 +131,11 @@ struct UncertaintyPartial {
   void merge(const UncertaintyPartial& next);
 };
 
-/// Chunks [first, end) on `threads` threads (0 = all cores).
+/// Chunks [first, end) on `threads` threads (0 = all cores). `progress` counts their samples, a chunk
+/// at a time (numerics/progress.hpp); it changes nothing in the results.
 UncertaintyPartial run_uncertainty_chunks(const UncertaintyProblem& problem, std::uint64_t first,
-                                          std::uint64_t end, int threads);
+                                          std::uint64_t end, int threads,
+                                          const numerics::Progress& progress = {});
 
 /// An estimate with its 95 % confidence interval; an end that cannot be given honestly is empty and
 /// `status` says why ("ok" otherwise).
