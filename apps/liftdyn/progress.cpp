@@ -5,6 +5,8 @@
 
 #include <cstdio>
 
+#include "distributed.hpp"
+
 namespace liftdyn::cli {
 
 Progress::Progress() : enabled_(isatty(fileno(stderr)) != 0) {}
@@ -38,6 +40,16 @@ void Progress::clear() {
   if (!enabled_) return;
   const std::lock_guard<std::mutex> lock(mutex_);
   if (width_ > 0) write("");
+}
+
+numerics::Progress terminal_progress(Progress& progress, const std::string& label) {
+  numerics::Progress callback;
+  if (progress.enabled() && is_root_process()) {
+    callback.report = [&progress, label](std::uint64_t done, std::uint64_t total) {
+      progress.count(label, done, total);
+    };
+  }
+  return callback;
 }
 
 std::string progress_text(const std::string& label, std::size_t done, std::size_t total, double elapsed_s) {

@@ -1,12 +1,14 @@
 #pragma once
 /// \file progress.hpp
-/// Progress lines on stderr for long runs (sweeps, batch, bisections): shown only when stderr is a
+/// Progress lines on stderr for long runs (sweeps, batch, bisections, sampling): shown only when stderr is a
 /// terminal, so pipes, files and tests stay silent.
 
 #include <chrono>
 #include <cstddef>
 #include <mutex>
 #include <string>
+
+#include "liftdyn/numerics/progress.hpp"
 
 namespace liftdyn::cli {
 
@@ -37,6 +39,10 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
   std::mutex mutex_;
 };
+
+/// The library's progress callback (numerics/progress.hpp) that shows `label`'s count() lines on
+/// `progress`, on rank 0 and when stderr is a terminal; no callback (nothing counted) otherwise.
+numerics::Progress terminal_progress(Progress& progress, const std::string& label);
 
 /// The text of one count() line: "sweep: 120 of 20000 (85.3/s, about 233 s left)".
 std::string progress_text(const std::string& label, std::size_t done, std::size_t total, double elapsed_s);

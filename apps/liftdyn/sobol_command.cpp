@@ -4,6 +4,7 @@
 #include "distributed.hpp"
 #include "liftdyn/shiplift/global_sensitivity.hpp"
 #include "output.hpp"
+#include "progress.hpp"
 #include "sampling_options.hpp"
 
 namespace liftdyn::cli {
@@ -86,8 +87,11 @@ void run(const SobolCommand& command) {
   const UncertaintyProblem problem = command.sampling.problem(lifts, 1.0);
   const numerics::SobolPlan plan = sobol_plan(problem, command.bootstrap);
   const auto [first, end] = rank_range(numerics::sobol_block_count(plan.samples));
-  const std::vector<double> all =
-      gather_values(flatten(run_sobol_blocks(problem, plan, first, end, command.sampling.threads)));
+  Progress progress;
+  const std::vector<numerics::SobolBlockSums> mine = run_sobol_blocks(
+      problem, plan, first, end, command.sampling.threads, terminal_progress(progress, "sobol rows"));
+  progress.clear();
+  const std::vector<double> all = gather_values(flatten(mine));
   if (!is_root_process()) return;
   print(command, lifts, problem, numerics::sobol_indices(plan, unflatten(all, problem.inputs.size())));
 }

@@ -6,6 +6,7 @@
 #include "liftdyn/shiplift/uncertainty.hpp"
 #include "options.hpp"
 #include "output.hpp"
+#include "progress.hpp"
 #include "sampling_options.hpp"
 
 namespace liftdyn::cli {
@@ -17,10 +18,14 @@ struct UncertaintyCommand {
   std::string format;
 };
 
-/// Every rank computes its chunks; rank 0 gets all of them (two gathers and one sum per run).
+/// Every rank computes its chunks; rank 0 gets all of them (two gathers and one sum per run) and shows
+/// its own samples' progress on a terminal.
 UncertaintyPartial gather_partial(const UncertaintyProblem& problem, int threads) {
   const auto [first, end] = rank_range(uncertainty_chunk_count(problem));
-  const UncertaintyPartial mine = run_uncertainty_chunks(problem, first, end, threads);
+  Progress progress;
+  const UncertaintyPartial mine = run_uncertainty_chunks(problem, first, end, threads,
+                                                         terminal_progress(progress, "uncertainty samples"));
+  progress.clear();
   UncertaintyPartial all;
   all.first_chunk = 0;
   all.chunks = gather_values(mine.chunks);

@@ -1,11 +1,15 @@
 // The sampling commands (`uncertainty`, `sobol`) at the program's surface: the sample limit, every
 // sample failing, the two CSV blocks of `uncertainty` and the status of an interval that cannot be
-// given (docs/cli.md).
+// given (docs/cli.md); progress lines on a terminal only.
 #include <gtest/gtest.h>
+#include <pty.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "support/test_utils.hpp"
 
@@ -97,6 +101,52 @@ TEST(SamplingCli, UncertaintyCsvHasTheStatisticsThenTheHistogramBlock) {
   const std::string row = stats.substr(q01, stats.find('\n', q01) - q01);
   EXPECT_NE(row.find(",,"), std::string::npos) << row;
   EXPECT_NE(row.find("too few samples for the lower end (needs 368 found)"), std::string::npos) << row;
+}
+
+/// The program run with its stderr on a pseudo-terminal and its stdout into a file: (stdout, what
+/// the terminal received).
+std::pair<std::string, std::string> run_with_terminal_stderr(const std::string& arguments) {
+  int master = -1, slave = -1;
+  if (openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) return {"", "openpty failed"};
+  char out_name[] = "/tmp/liftdyn_cli_out_XXXXXX";
+  close(mkstemp(out_name));
+  const pid_t child = fork();
+  if (child == 0) {
+    close(master);
+    dup2(slave, 2);
+    const std::string command = std::string(LIFTDYN_CLI) + " " + arguments + " >" + out_name + " </dev/null";
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(slave);
+  std::string terminal;
+  char buffer[4096];
+  for (ssize_t n; (n = read(master, buffer, sizeof buffer)) > 0;)
+    terminal.append(buffer, static_cast<std::size_t>(n));
+  close(master);  // read() fails with EIO once the child has closed the terminal
+  int status = 0;
+  waitpid(child, &status, 0);
+  std::ifstream in(out_name);
+  std::stringstream out;
+  out << in.rdbuf();
+  std::remove(out_name);
+  return {out.str(), terminal};
+}
+
+TEST(SamplingCli, ProgressLinesGoToATerminalOnlyAndChangeNoOutput) {
+  for (const std::string command : {"uncertainty", "sobol"}) {
+    SCOPED_TRACE(command);
+    const std::string arguments =
+        command + " --lift GouPitan2 --spec " + kSpec + " --samples 3000 --seed 1 --format csv";
+    const auto redirected = run_cli(arguments);
+    ASSERT_EQ(redirected.exit_code, 0) << redirected.err;
+    EXPECT_TRUE(redirected.err.empty()) << redirected.err;  // no progress into a file or a pipe
+    const auto [out, terminal] = run_with_terminal_stderr(arguments);
+    EXPECT_EQ(out, redirected.out);
+    const std::string label = command == "uncertainty" ? "uncertainty samples: " : "sobol rows: ";
+    EXPECT_NE(terminal.find(label + "0 of 3000"), std::string::npos) << terminal;
+    EXPECT_NE(terminal.find(label + "3000 of 3000"), std::string::npos) << terminal;
+  }
 }
 
 }  // namespace
