@@ -85,6 +85,7 @@ from ._vectorised import (  # noqa: F401
     spectral_abscissa,
     stable,
 )
+from ._sampling import SobolResult, UncertaintyResult, sobol, uncertainty  # noqa: F401
 from ._frames import to_dataframe  # noqa: F401
 from . import crane  # noqa: F401
 

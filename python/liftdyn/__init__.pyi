@@ -1,6 +1,7 @@
 """Type stubs of liftdyn (paper 1: ship-lift stability; liftdyn.crane: paper 2). SI units."""
 
-from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Tuple, Union, overload
+import os
+from typing import Any, Callable, Dict, List, Literal, Mapping, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -14,6 +15,10 @@ FloatArray = npt.NDArray[np.float64]
 ComplexArray = npt.NDArray[np.complex128]
 #: Many designs: one entry per field (FIELDS, optional OPTIONAL_FIELDS), equal lengths or scalars.
 Designs = Union[Mapping[str, Union[float, npt.ArrayLike]], np.ndarray]
+#: progress=: None or False (no reports), True (a tqdm bar, or a line on stderr), or callable(done, total).
+Progress = Union[None, bool, Callable[[int, int], object]]
+#: An uncertainty spec: a file's path, a pandas DataFrame with its columns, or parameter -> row.
+Spec = Union[str, os.PathLike[str], Any, Mapping[str, Union[Sequence[Any], Mapping[str, Any]]]]
 
 FIELDS: Tuple[str, ...]
 OPTIONAL_FIELDS: Tuple[str, ...]
@@ -138,23 +143,79 @@ class CriticalDistances:
     def __len__(self) -> int: ...
 
 @overload
-def a_cr_static(p: LiftParameters, *, model: Model = ..., undamped: bool = ..., threads: int = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistance:
+def a_cr_static(p: LiftParameters, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistance:
     """Largest root of det S(a) = 0 [m] (paper 1 Eqs. 12; b14 = 0 of Eq. 16)."""
 @overload
-def a_cr_static(p: Designs, *, model: Model = ..., undamped: bool = ..., threads: int = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistances: ...
+def a_cr_static(p: Designs, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistances: ...
 @overload
-def a_cr_eigen(p: LiftParameters, *, model: Model = ..., undamped: bool = ..., threads: int = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistance:
+def a_cr_eigen(p: LiftParameters, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistance:
     """Smallest a [m] above which every eigenvalue of A(a) (Eq. 14) has Re < 0."""
 @overload
-def a_cr_eigen(p: Designs, *, model: Model = ..., undamped: bool = ..., threads: int = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistances: ...
+def a_cr_eigen(p: Designs, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistances: ...
 @overload
-def spectral_abscissa(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ..., threads: int = ...) -> float: ...
+def spectral_abscissa(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ...) -> float: ...
 @overload
-def spectral_abscissa(p: Designs, a: npt.ArrayLike, *, model: Model = ..., undamped: bool = ..., threads: int = ...) -> FloatArray: ...
+def spectral_abscissa(p: Designs, a: npt.ArrayLike, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ...) -> FloatArray: ...
 @overload
-def stable(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ..., threads: int = ...) -> Optional[bool]: ...
+def stable(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ...) -> Optional[bool]: ...
 @overload
-def stable(p: Designs, a: npt.ArrayLike, *, model: Model = ..., undamped: bool = ..., threads: int = ...) -> npt.NDArray[np.object_]: ...
+def stable(p: Designs, a: npt.ArrayLike, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ...) -> npt.NDArray[np.object_]: ...
+class UncertaintyResult:
+    """Monte Carlo distribution of a_cr (liftdyn uncertainty); estimates are dicts value, ci95_lower, ci95_upper, status."""
+    lift: str
+    criterion: str
+    inputs: Dict[str, str]
+    samples: int
+    seed: int
+    n_required: float
+    found: int
+    no_crossing: int
+    unstable_at_maximum: int
+    failed: int
+    failures: Dict[str, int]
+    first_failure: Optional[str]
+    mean_a_cr: Dict[str, Any]  # [m]
+    sd_a_cr: Dict[str, Any]  # [m]
+    quantiles_a_cr: Dict[float, Dict[str, Any]]  # probability -> estimate [m]
+    unstable_at_a0: int
+    below_required: int
+    decided: int
+    p_unstable: Dict[str, Any]
+    p_below_required: Dict[str, Any]
+    histogram_lower: FloatArray  # [m]
+    histogram_upper: FloatArray  # [m]
+    histogram_count: npt.NDArray[np.uint64]
+    outside_histogram: int
+    def to_dict(self) -> Dict[str, Any]: ...
+
+class SobolResult:
+    """Sobol indices of a_cr (liftdyn sobol): S1, ST and their 95 % intervals, one entry per parameter."""
+    lift: str
+    criterion: str
+    inputs: Dict[str, str]
+    samples: int
+    seed: int
+    bootstrap: int
+    model_evaluations: int
+    rows: int
+    excluded_rows: int
+    ok: bool
+    status: str
+    mean: Optional[float]  # [m]
+    variance: Optional[float]  # [m^2]
+    parameters: List[str]
+    S1: FloatArray
+    S1_ci95_lower: FloatArray
+    S1_ci95_upper: FloatArray
+    ST: FloatArray
+    ST_ci95_lower: FloatArray
+    ST_ci95_upper: FloatArray
+    def to_dict(self) -> Dict[str, Any]: ...
+
+def uncertainty(p: LiftParameters, spec: Spec, *, samples: int, seed: int, criterion: Literal["static", "eigen", "eq18"] = ..., n_required: float = ..., model: Model = ..., threads: int = ..., max_samples: int = ..., progress: Progress = ...) -> UncertaintyResult:
+    """Monte Carlo distribution of a_cr [m] over the spec's inputs, as liftdyn uncertainty."""
+def sobol(p: LiftParameters, spec: Spec, *, samples: int, seed: int, criterion: Literal["static", "eigen", "eq18"] = ..., model: Model = ..., bootstrap: int = ..., threads: int = ..., max_samples: int = ..., progress: Progress = ...) -> SobolResult:
+    """First-order and total Sobol indices of a_cr over the spec's inputs, as liftdyn sobol."""
 def a_cr_time(p: LiftParameters, *, integrator: Integrator = ..., undamped: bool = ..., model: Model = ..., tolerance: float = ..., t_end: float = ..., growth_factor: float = ..., rtol: float = ..., atol: float = ..., cvode_method: Literal["bdf", "adams"] = ..., step: float = ...) -> CriticalDistance:
     """Time-domain a_cr [m] of paper 1, Sec. 4 (500 s runs from alpha0, theta0), bisected to tolerance [m]."""
 def a_cr_static_closed_form(p: LiftParameters, *, model: Model = ...) -> Optional[float]: ...

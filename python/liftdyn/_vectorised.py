@@ -5,12 +5,15 @@ entry is the same for every design) or a NumPy structured array with those field
 real number (bool, complex, strings, objects and masked arrays raise TypeError). They are evaluated in
 one C++ call by the library's batch (shiplift/design_batch.hpp: ``threads``: 0 = all cores; the result
 does not depend on it), without the GIL; Ctrl-C raises KeyboardInterrupt within a fraction of a second.
+``progress`` (many designs only): None, a callable(done, total) counting designs, or True for a bar
+(liftdyn/_progress.py); it changes no result.
 """
 
 import numpy as np
 
 from . import _liftdyn
 from ._liftdyn import FIELDS, OPTIONAL_FIELDS, LiftParameters
+from ._progress import reporting
 
 _SEARCH_DEFAULTS = {name: getattr(_liftdyn.RootSearchOptions(), name)
                     for name in ("a_min", "a_max", "step_ratio", "relative_tolerance")}
@@ -85,7 +88,7 @@ def _is_many(p):
     raise TypeError(f"expected LiftParameters, a dict of arrays or a structured array, got {type(p).__name__}")
 
 
-def _critical(scalar, many, p, model, undamped, threads, search):
+def _critical(name, scalar, many, p, model, undamped, threads, progress, search):
     unknown = set(search) - set(_SEARCH_DEFAULTS)
     if unknown:
         raise TypeError(f"unexpected keyword argument '{sorted(unknown)[0]}'")
@@ -93,46 +96,51 @@ def _critical(scalar, many, p, model, undamped, threads, search):
     if not _is_many(p):
         return scalar(p, model=model, undamped=undamped, **options)
     columns, _ = _columns(p)
-    return CriticalDistances(*many(columns, model, undamped, threads=threads, **options))
+    with reporting(progress, name) as callback:
+        return CriticalDistances(*many(columns, model, undamped, threads=threads, progress=callback, **options))
 
 
-def a_cr_static(p, *, model="eq12", undamped=False, threads=0, **search):
+def a_cr_static(p, *, model="eq12", undamped=False, threads=0, progress=None, **search):
     """The static critical distance [m]: the largest root of det S(a) on (0, a_max], S the stiffness
     matrix of paper 1, Eqs. (12) (b14 = 0 of Eq. 16). One design: a CriticalDistance; many designs:
     CriticalDistances. search: a_min [m], a_max [m], step_ratio, relative_tolerance."""
-    return _critical(_liftdyn._a_cr_static, _liftdyn._a_cr_static_many, p, model, undamped, threads, search)
+    return _critical("a_cr_static", _liftdyn._a_cr_static, _liftdyn._a_cr_static_many, p, model, undamped,
+                     threads, progress, search)
 
 
-def a_cr_eigen(p, *, model="eq12", undamped=False, threads=0, **search):
+def a_cr_eigen(p, *, model="eq12", undamped=False, threads=0, progress=None, **search):
     """The smallest a [m] above which every eigenvalue of A(a) (Eq. 14) has Re < 0 (Re <= tol for the
     undamped model). One design: a CriticalDistance; many designs: CriticalDistances."""
-    return _critical(_liftdyn._a_cr_eigen, _liftdyn._a_cr_eigen_many, p, model, undamped, threads, search)
+    return _critical("a_cr_eigen", _liftdyn._a_cr_eigen, _liftdyn._a_cr_eigen_many, p, model, undamped,
+                     threads, progress, search)
 
 
-def _at_distance(scalar, many, p, a, model, undamped, threads):
+def _at_distance(name, scalar, many, p, a, model, undamped, threads, progress):
     if not _is_many(p):
         a = _real("a", a)
         if a.ndim != 0:
             raise TypeError(f"a must be a number for one design, got an array of shape {a.shape}")
         return scalar(p, float(a), model, undamped)
     columns, n = _columns(p)
-    return many(columns, np.broadcast_to(_real("a", a), (n,)), model, undamped, threads)
+    with reporting(progress, name) as callback:
+        return many(columns, np.broadcast_to(_real("a", a), (n,)), model, undamped, threads, progress=callback)
 
 
-def spectral_abscissa(p, a, *, model="eq12", undamped=False, threads=0):
+def spectral_abscissa(p, a, *, model="eq12", undamped=False, threads=0, progress=None):
     """max Re(lambda) [1/s] of A(a) at the distance of the lifting points a [m] (a number, or one per
     design). One design: a float; many designs: a float array."""
-    return _at_distance(_liftdyn._spectral_abscissa, _liftdyn._spectral_abscissa_many, p, a, model, undamped, threads)
+    return _at_distance("spectral_abscissa", _liftdyn._spectral_abscissa, _liftdyn._spectral_abscissa_many, p, a,
+                        model, undamped, threads, progress)
 
 
 _TRI_STATE = {1: True, 0: False, -1: None}
 
 
-def stable(p, a, *, model="eq12", undamped=False, threads=0):
+def stable(p, a, *, model="eq12", undamped=False, threads=0, progress=None):
     """The spectral verdict of A(a) as True (stable: every eigenvalue certainly in Re < 0), False
     (unstable: one certainly in Re > 0) or None (unresolved: marginal, e.g. a mode no damper reaches).
     One design: True, False or None; many designs: an object array of them."""
-    codes = _at_distance(_liftdyn._stable, _liftdyn._stable_many, p, a, model, undamped, threads)
+    codes = _at_distance("stable", _liftdyn._stable, _liftdyn._stable_many, p, a, model, undamped, threads, progress)
     if np.ndim(codes) == 0:
         return _TRI_STATE[int(codes)]
     out = np.full(codes.shape, None, dtype=object)

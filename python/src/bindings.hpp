@@ -25,6 +25,7 @@ void bind_critical(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_studies(py::module_& m);
 void bind_vectorised(py::module_& m);
+void bind_sampling(py::module_& m);
 void bind_crane(py::module_& crane);
 
 /// The integrator keyword arguments of simulate() and a_cr_time(): integrator "rk45" | "cvode" |

@@ -34,6 +34,7 @@ PYBIND11_MODULE(_liftdyn, m) {
   bind_simulation(m);
   bind_studies(m);
   bind_vectorised(m);
+  bind_sampling(m);
   py::module_ crane = m.def_submodule("crane", "Crane trolley with a constant-length pendulum (paper 2)");
   bind_crane(crane);
 }

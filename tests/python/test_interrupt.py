@@ -1,8 +1,9 @@
-"""Ctrl-C during a vectorised call: KeyboardInterrupt within 0.5 s, also with several threads.
+"""Ctrl-C during a vectorised call, uncertainty or sobol: KeyboardInterrupt within 0.5 s, also with
+several threads.
 
 Each case runs in its own interpreter (a stray KeyboardInterrupt must not reach pytest): a timer
-thread sends SIGINT to the process 1 s into a call over 4e5 designs (a_cr_eigen takes minutes for
-them), and the child prints the seconds from the signal to the KeyboardInterrupt, which comes only
+thread sends SIGINT to the process 1 s into a call over 4e5 designs or samples (the eigen criterion
+takes minutes for them), and the child prints the seconds from the signal to the KeyboardInterrupt, which comes only
 once every worker has stopped (the call joins them before it returns)."""
 
 import os
@@ -28,9 +29,12 @@ def interrupt():
 
 threading.Timer(1.0, interrupt).start()
 start = time.monotonic()
+spec = os.path.join(os.environ["LIFTDYN_DATA_DIR"], "uncertainty_example.csv")
 try:
     if call == "a_cr_eigen":
         liftdyn.a_cr_eigen(designs, threads=threads)
+    elif call in ("uncertainty", "sobol"):  # minutes with the eigen criterion
+        getattr(liftdyn, call)(p, spec, samples=n, seed=1, criterion="eigen", threads=threads)
     else:
         getattr(liftdyn, call)(designs, 30.0, threads=threads)
 except KeyboardInterrupt:
@@ -40,7 +44,8 @@ else:
 """
 
 
-@pytest.mark.parametrize("call,threads", [("a_cr_eigen", 1), ("a_cr_eigen", 2), ("spectral_abscissa", 3)])
+@pytest.mark.parametrize("call,threads", [("a_cr_eigen", 1), ("a_cr_eigen", 2), ("spectral_abscissa", 3),
+                                          ("uncertainty", 2), ("sobol", 2)])
 def test_sigint_raises_keyboard_interrupt_within_half_a_second(call, threads):
     done = subprocess.run([sys.executable, "-c", CHILD, call, str(threads)], capture_output=True, text=True,
                           env=os.environ, timeout=120)

@@ -28,10 +28,12 @@ def public_names(module):
 
 
 def test_every_public_name_has_a_stub():
-    for module, aliases in [(liftdyn, {"Model", "Integrator", "FloatArray", "ComplexArray", "Designs"}),
+    for module, aliases in [(liftdyn, {"Model", "Integrator", "FloatArray", "ComplexArray", "Designs",
+                                        "Progress", "Spec"}),
                             (liftdyn.crane, {"Task", "Method", "FloatArray"})]:
-        stubs = stub_names(module) - aliases - {"Any", "Dict", "List", "Literal", "Mapping", "Optional", "Sequence",
-                                                "Tuple", "Union", "overload", "np", "npt", "__version__"}
+        stubs = stub_names(module) - aliases - {"Any", "Callable", "Dict", "List", "Literal", "Mapping", "Optional",
+                                                "Sequence", "Tuple", "Union", "overload", "np", "npt", "os",
+                                                "__version__"}
         public = public_names(module) - {"annotations"}
         assert public - stubs == set(), f"{module.__name__}: no stub"
         assert stubs - public == set(), f"{module.__name__}: stub without a name"

@@ -1,0 +1,100 @@
+"""The sampling studies of docs/uncertainty.md, as the program's ``uncertainty`` and ``sobol``: the
+same library calls, defaults and checks. The spec is a file's path (e.g. data/uncertainty_example.csv),
+a pandas DataFrame with the spec's columns, or a dict parameter -> (distribution, p1, p2[, p3[, lower[,
+upper]]]) or parameter -> dict with those keys; every form is read by the spec reader of the program,
+with its messages. ``progress``: see liftdyn/_progress.py (samples for uncertainty, base rows for sobol).
+"""
+
+import os
+
+from . import _liftdyn
+from ._progress import reporting
+
+_SPEC_COLUMNS = ("distribution", "p1", "p2", "p3", "lower", "upper")
+
+
+def _cell(value):
+    if value is None or (isinstance(value, float) and value != value):
+        return ""
+    return repr(float(value)) if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
+
+
+def _spec(spec):
+    """(path or CSV text, whether it is text)."""
+    if isinstance(spec, (str, os.PathLike)):
+        return os.fspath(spec), False
+    if hasattr(spec, "to_csv"):
+        return spec.to_csv(index=False), True
+    if isinstance(spec, dict):
+        lines = ["parameter," + ",".join(_SPEC_COLUMNS)]
+        for parameter, row in spec.items():
+            if isinstance(row, dict):
+                unknown = set(row) - set(_SPEC_COLUMNS)
+                if unknown:
+                    raise ValueError(f"spec: {parameter}: unknown key '{sorted(unknown)[0]}'")
+                cells = [row.get(key) for key in _SPEC_COLUMNS]
+            else:
+                cells = list(row) + [None] * (len(_SPEC_COLUMNS) - len(row))
+                if len(cells) != len(_SPEC_COLUMNS):
+                    raise ValueError(f"spec: {parameter}: at most {len(_SPEC_COLUMNS)} values, got {len(row)}")
+            lines.append(",".join([str(parameter)] + [_cell(c) for c in cells]))
+        return "\n".join(lines) + "\n", True
+    raise TypeError(f"spec must be a path, a DataFrame or a dict, got {type(spec).__name__}")
+
+
+class _Result:
+    """A study's result: its entries as attributes and to_dict()."""
+
+    def __init__(self, entries):
+        self._entries = entries
+        for key, value in entries.items():
+            setattr(self, key, value)
+
+    def to_dict(self):
+        """The entries (arrays stay NumPy arrays)."""
+        return dict(self._entries)
+
+
+class UncertaintyResult(_Result):
+    """The Monte Carlo distribution of a_cr: counts of outcomes, estimates with 95 % intervals (dicts
+    with value, ci95_lower, ci95_upper [m or -], status), quantiles_a_cr (probability -> estimate) and
+    the histogram as arrays (histogram_lower, histogram_upper [m], histogram_count)."""
+
+    def __repr__(self):
+        mean = self.mean_a_cr["value"]
+        p = self.p_below_required["value"]
+        mean_text = "none" if mean is None else f"{mean:.6g} m"
+        p_text = "none" if p is None else f"{p:.4g}"
+        return (f"UncertaintyResult({self.lift}, {self.criterion}, {self.samples} samples: mean a_cr {mean_text}, "
+                f"P(n < {self.n_required:g}) {p_text}, {self.failed} failed)")
+
+
+class SobolResult(_Result):
+    """Sobol indices of a_cr: parameters, S1 and ST with their 95 % bootstrap intervals (arrays in the
+    order of parameters; empty when ok is False, with the reason in status)."""
+
+    def __repr__(self):
+        indices = ", ".join(f"{name} S1 {s1:.3g} ST {st:.3g}" for name, s1, st in zip(self.parameters, self.S1, self.ST))
+        return f"SobolResult({self.lift}, {self.criterion}, {self.samples} rows, {self.status}: {indices})"
+
+
+def uncertainty(p, spec, *, samples, seed, criterion="static", n_required=1.0, model="eq12", threads=0,
+                max_samples=_liftdyn.DEFAULT_MAX_SAMPLES, progress=None):
+    """The Monte Carlo distribution of the critical distance of lift p over the spec's inputs, as
+    ``liftdyn uncertainty``: the same numbers for any ``threads``. criterion 'static' | 'eigen' |
+    'eq18'; n_required the required safety factor of P(a0 / a_cr < n_required). An UncertaintyResult."""
+    text, is_text = _spec(spec)
+    with reporting(progress, "uncertainty samples") as callback:
+        return UncertaintyResult(_liftdyn._uncertainty(p, text, is_text, samples, seed, criterion, n_required,
+                                                       model, threads, max_samples, callback))
+
+
+def sobol(p, spec, *, samples, seed, criterion="static", model="eq12", bootstrap=1000, threads=0,
+          max_samples=_liftdyn.DEFAULT_MAX_SAMPLES, progress=None):
+    """First-order and total Sobol indices of the critical distance over the spec's inputs, as
+    ``liftdyn sobol`` (samples base rows, each k + 2 model evaluations; bootstrap >= 10 replicates of
+    the intervals). A SobolResult."""
+    text, is_text = _spec(spec)
+    with reporting(progress, "sobol rows") as callback:
+        return SobolResult(_liftdyn._sobol(p, text, is_text, samples, seed, criterion, model, bootstrap, threads,
+                                           max_samples, callback))
