@@ -103,8 +103,7 @@ void run(const SweepCommand& command) {
   for (const std::string& s : command.settings) options.fixed.push_back(parse_setting(s));
   options.variant = command.lift.variant();
   Progress progress;
-  if (progress.enabled() && is_root_process())
-    options.progress = [&](std::size_t done, std::size_t total) { progress.count("sweep", done, total); };
+  options.progress = terminal_progress(progress, "sweep");
   const std::vector<SweepRow> rows = distributed_sweep(p, options);
   progress.clear();
   if (!is_root_process()) return;

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
 
 #include "liftdyn/numerics/grid.hpp"
@@ -147,16 +146,14 @@ std::vector<SweepRow> run_sweep(const LiftParameters& base, const SweepOptions& 
   const auto first = static_cast<std::size_t>(options.first_row);
   const std::size_t count = static_cast<std::size_t>(end_row) - first;
   std::vector<SweepRow> rows(count);
-  std::mutex progress_mutex;
-  std::size_t done = 0;
+  numerics::ProgressReporter progress(options.progress, count);
   numerics::parallel_for(
-      count, numerics::resolve_threads(options.threads, count, "run_sweep"), [&](std::size_t k) {
+      count, numerics::resolve_threads(options.threads, count, "run_sweep"),
+      [&](std::size_t k) {
         rows[k] = evaluate_row(p, options, numerics::grid_point(options.from, options.to, first + k, n));
-        if (options.progress) {
-          const std::lock_guard<std::mutex> lock(progress_mutex);
-          options.progress(++done, count);
-        }
-      });
+        progress.advance(1);
+      },
+      progress);
   return rows;
 }
 

@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/design_formulas.hpp"
@@ -157,23 +161,30 @@ TEST(Sweep, RejectsBadInput) {
 namespace liftdyn {
 namespace {
 
-TEST(Sweep, ProgressCountsEveryPointOnceAndEndsAtTheTotal) {
+TEST(Sweep, ProgressCountsThePointsToTheTotalAndChangesNoRow) {
   SweepOptions o;
   o.parameter = "t2";
   o.from = 1.0;
   o.to = 5.0;
   o.steps = 9;
   o.threads = 3;
-  std::vector<std::size_t> seen;
-  o.progress = [&](std::size_t done, std::size_t total) {
+  const std::vector<SweepRow> plain = run_sweep(test::goupitan(), o);
+  std::vector<std::uint64_t> seen;
+  o.progress.interval = std::chrono::nanoseconds(0);
+  o.progress.report = [&](std::uint64_t done, std::uint64_t total) {
     EXPECT_EQ(total, 9u);
-    seen.push_back(done);  // serialised by run_sweep: no lock needed here
+    seen.push_back(done);  // on the calling thread: no lock needed here
   };
-  const std::vector<SweepRow> rows = run_sweep(test::goupitan(), o);
-  ASSERT_EQ(seen.size(), 9u);
-  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], i + 1);
-  o.progress = nullptr;
-  EXPECT_EQ(run_sweep(test::goupitan(), o).size(), rows.size());
+  const std::vector<SweepRow> reported = run_sweep(test::goupitan(), o);
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_EQ(seen.front(), 0u);
+  EXPECT_EQ(seen.back(), 9u);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  expect_same_rows(plain, reported);
+  o.progress.report = [](std::uint64_t done, std::uint64_t) {
+    if (done > 0) throw std::runtime_error("stop");
+  };
+  EXPECT_THROW(run_sweep(test::goupitan(), o), std::runtime_error);
 }
 
 }  // namespace

@@ -4,13 +4,12 @@
 /// runs over a range, the printed formulas (Eqs. 18, 23, 24, 29, 30) beside the engine's criteria
 /// (det S(a) = 0 and max Re(lambda) = 0, critical_distance.hpp).
 
-#include <cstddef>
-#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "liftdyn/numerics/progress.hpp"
 #include "liftdyn/shiplift/hd_design.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
@@ -44,9 +43,9 @@ struct SweepOptions {
   /// each row is the same as in the whole sweep.
   int first_row = 0;
   int end_row = -1;
-  /// Called after each point with (points done, all points); calls are serialised (never concurrent)
-  /// but may come from any worker thread. Empty: no calls.
-  std::function<void(std::size_t, std::size_t)> progress;
+  /// Reports (points done, points of [first_row, end_row)) on the calling thread (numerics/progress.hpp);
+  /// a callback that throws stops the sweep. It changes no row.
+  numerics::Progress progress;
 };
 
 /// One value of the swept parameter. Every value is empty where it does not exist, and `status`
