@@ -25,6 +25,7 @@ void bind_critical(py::module_& m);
 void bind_simulation(py::module_& m);
 void bind_studies(py::module_& m);
 void bind_vectorised(py::module_& m);
+void bind_sampling(py::module_& m);
 void bind_crane(py::module_& crane);
 
 /// The integrator keyword arguments of simulate() and a_cr_time(): integrator "rk45" | "cvode" |
@@ -64,6 +65,14 @@ py::dict field_dict(const T& result) {
   for (const Field<T>& field : field_table<T>()) d[field.name] = field_object(field.get(result));
   return d;
 }
+
+/// The library's progress callback (numerics/progress.hpp) for a call that runs without the GIL. Every
+/// 20 ms at most it takes the GIL and runs the Python signal handlers (PyErr_CheckSignals: Ctrl-C
+/// raises KeyboardInterrupt); unless `callback` is None it then calls callback(done, total), at the
+/// start, at most every 0.1 s and at the end (done == total). What either raises stops the work and is
+/// raised by the call. `callback` must outlive the call (it is not copied: no reference counting
+/// without the GIL).
+numerics::Progress python_progress(const py::object& callback);
 
 /// repr() of a double as Python writes it (shortest round-trip form).
 std::string float_repr(double value);

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/numerics/progress.hpp"
 
 namespace liftdyn::numerics {
 
@@ -61,8 +62,10 @@ struct SobolBlockSums {
   void add(const SobolBlockSums& o);
 };
 
-/// The sums of block b (N (k + 2) model calls over all blocks).
-SobolBlockSums sobol_block(const SobolPlan& plan, const SobolModel& model, std::uint64_t block);
+/// The sums of block b (N (k + 2) model calls over all blocks). Each row is counted by
+/// progress->advance(1) once its model calls are made, when `progress` is given (progress.hpp).
+SobolBlockSums sobol_block(const SobolPlan& plan, const SobolModel& model, std::uint64_t block,
+                           ProgressReporter* progress = nullptr);
 
 struct SobolIndex {
   double estimate = 0.0;               ///< Point estimate.
