@@ -189,7 +189,8 @@ class UncertaintyResult:
     def to_dict(self) -> Dict[str, Any]: ...
 
 class SobolResult:
-    """Sobol indices of a_cr (liftdyn sobol): S1, ST and their 95 % intervals, one entry per parameter."""
+    """Sobol indices of a_cr (liftdyn sobol): S1, ST and their 95 % intervals, one entry per parameter
+    (NaN where the index's status says why it has no interval)."""
     lift: str
     criterion: str
     inputs: Dict[str, str]
@@ -207,9 +208,11 @@ class SobolResult:
     S1: FloatArray
     S1_ci95_lower: FloatArray
     S1_ci95_upper: FloatArray
+    S1_status: List[str]
     ST: FloatArray
     ST_ci95_lower: FloatArray
     ST_ci95_upper: FloatArray
+    ST_status: List[str]
     def to_dict(self) -> Dict[str, Any]: ...
 
 def uncertainty(p: LiftParameters, spec: Spec, *, samples: int, seed: int, criterion: Literal["static", "eigen", "eq18"] = ..., n_required: float = ..., model: Model = ..., threads: int = ..., max_samples: int = ..., progress: Progress = ...) -> UncertaintyResult:

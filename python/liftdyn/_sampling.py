@@ -71,7 +71,8 @@ class UncertaintyResult(_Result):
 
 class SobolResult(_Result):
     """Sobol indices of a_cr: parameters, S1 and ST with their 95 % bootstrap intervals (arrays in the
-    order of parameters; empty when ok is False, with the reason in status)."""
+    order of parameters; empty when ok is False, with the reason in status). An interval is NaN where
+    S1_status / ST_status says why it is left out (too few rows for the tails)."""
 
     def __repr__(self):
         indices = ", ".join(f"{name} S1 {s1:.3g} ST {st:.3g}" for name, s1, st in zip(self.parameters, self.S1, self.ST))

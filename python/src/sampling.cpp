@@ -3,6 +3,7 @@
 /// with Ctrl-C and a progress callable (python_progress()). python/liftdyn/_sampling.py wraps the
 /// dicts returned here in result objects.
 
+#include <limits>
 #include <sstream>
 
 #include "bindings.hpp"
@@ -27,7 +28,7 @@ UncertaintyProblem sampling_problem(const LiftParameters& p, const std::string& 
   } else {
     inputs = read_uncertainty_spec(spec);
   }
-  return make_uncertainty_problem(p, std::move(inputs), parse_uncertainty_criterion(criterion),
+  return make_uncertainty_problem(p, std::move(inputs), parse_enum<UncertaintyCriterion>(criterion),
                                   parse_enum<ModelVariant>(model), samples, seed, n_required);
 }
 
@@ -51,7 +52,7 @@ py::dict inputs_of(const UncertaintyProblem& problem) {
 py::dict uncertainty_dict(const UncertaintyProblem& problem, const UncertaintySummary& s) {
   py::dict d;
   d["lift"] = problem.nominal.name;
-  d["criterion"] = uncertainty_criterion_name(problem.criterion);
+  d["criterion"] = enum_name(problem.criterion);
   d["inputs"] = inputs_of(problem);
   d["samples"] = s.samples;
   d["seed"] = problem.seed;
@@ -94,32 +95,44 @@ py::dict sobol_dict(const UncertaintyProblem& problem, const numerics::SobolPlan
                     const numerics::SobolResult& r) {
   py::dict d;
   d["lift"] = problem.nominal.name;
-  d["criterion"] = uncertainty_criterion_name(problem.criterion);
+  d["criterion"] = enum_name(problem.criterion);
   d["inputs"] = inputs_of(problem);
   d["samples"] = problem.samples;
   d["seed"] = problem.seed;
   d["bootstrap"] = plan.bootstrap;
-  d["model_evaluations"] = problem.samples * (problem.inputs.size() + 2);
+  d["model_evaluations"] = sobol_model_evaluations(problem);
   d["rows"] = r.rows;
   d["excluded_rows"] = r.excluded;
-  d["ok"] = r.ok;
-  d["status"] = r.status;
-  d["mean"] = r.ok ? py::object(py::float_(r.mean)) : py::object(py::none());
-  d["variance"] = r.ok ? py::object(py::float_(r.variance)) : py::object(py::none());
+  d["ok"] = r.ok();
+  d["status"] = r.message;
+  d["mean"] = r.ok() ? py::object(py::float_(r.mean)) : py::object(py::none());
+  d["variance"] = r.ok() ? py::object(py::float_(r.variance)) : py::object(py::none());
   py::list names;
   for (const UncertainInput& in : problem.inputs) names.append(model_input_name(in.input));
   d["parameters"] = names;
-  const auto column = [&](const std::vector<numerics::SobolIndex>& v, double numerics::SobolIndex::*member) {
+  const auto column = [&](const std::vector<numerics::SobolIndex>& v, auto member) {
     py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
-    for (std::size_t i = 0; i < v.size(); ++i) out.mutable_at(static_cast<py::ssize_t>(i)) = v[i].*member;
+    for (std::size_t i = 0; i < v.size(); ++i) out.mutable_at(static_cast<py::ssize_t>(i)) = member(v[i]);
     return out;
   };
-  d["S1"] = column(r.first, &numerics::SobolIndex::estimate);
-  d["S1_ci95_lower"] = column(r.first, &numerics::SobolIndex::lower);
-  d["S1_ci95_upper"] = column(r.first, &numerics::SobolIndex::upper);
-  d["ST"] = column(r.total, &numerics::SobolIndex::estimate);
-  d["ST_ci95_lower"] = column(r.total, &numerics::SobolIndex::lower);
-  d["ST_ci95_upper"] = column(r.total, &numerics::SobolIndex::upper);
+  const auto statuses = [&](const std::vector<numerics::SobolIndex>& v) {
+    py::list out;
+    for (const numerics::SobolIndex& index : v) out.append(index.status);
+    return out;
+  };
+  // An interval the library leaves empty (its status says why) is NaN here, as pandas marks a missing value.
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  const auto estimate = [](const numerics::SobolIndex& i) { return i.estimate; };
+  const auto lower = [none](const numerics::SobolIndex& i) { return i.lower.value_or(none); };
+  const auto upper = [none](const numerics::SobolIndex& i) { return i.upper.value_or(none); };
+  d["S1"] = column(r.first, estimate);
+  d["S1_ci95_lower"] = column(r.first, lower);
+  d["S1_ci95_upper"] = column(r.first, upper);
+  d["S1_status"] = statuses(r.first);
+  d["ST"] = column(r.total, estimate);
+  d["ST_ci95_lower"] = column(r.total, lower);
+  d["ST_ci95_upper"] = column(r.total, upper);
+  d["ST_status"] = statuses(r.total);
   return d;
 }
 

@@ -130,12 +130,14 @@ namespace liftdyn {
 namespace {
 
 struct Rk45Kind {
+  static constexpr const char* kName = "Rk45";
   static IntegratorOptions options() { return IntegratorOptions{}.with_kind(IntegratorKind::kRk45); }
   static constexpr bool kAdaptive = true;
   static constexpr double kClosedFormError = 1e-6;  // dense output of order 4 at rtol 1e-9
 };
 template <CvodeMethod kMethod>
 struct CvodeKind {
+  static constexpr const char* kName = kMethod == CvodeMethod::kAdams ? "CvodeAdams" : "CvodeBdf";
   static IntegratorOptions options() {
     IntegratorOptions o = IntegratorOptions{}.with_kind(IntegratorKind::kCvode);
     o.cvode.method = kMethod;
@@ -145,6 +147,7 @@ struct CvodeKind {
   static constexpr double kClosedFormError = 1e-5;  // multistep: a few thousand rtol over 20 s
 };
 struct ExactKind {
+  static constexpr const char* kName = "Exact";
   static IntegratorOptions options() { return IntegratorOptions{}.with_kind(IntegratorKind::kExact); }
   static constexpr bool kAdaptive = false;           // fixed steps exp(A h): no tolerance, no step limit
   static constexpr double kClosedFormError = 1e-10;  // rounding only
@@ -172,15 +175,24 @@ double closed_form_error(const LtiProblem& problem, const IntegratorOptions& opt
   return worst;
 }
 
+// The kinds' names in the test names (IntegratorConformance/Rk45.*); clang's -Wpedantic also asks
+// for this third argument of TYPED_TEST_SUITE.
+struct KindName {
+  template <class Kind>
+  static std::string GetName(int) {
+    return Kind::kName;
+  }
+};
+
 template <class Kind>
 class IntegratorConformance : public ::testing::Test {};
 using Kinds = ::testing::Types<Rk45Kind, CvodeAdamsKind, CvodeBdfKind, ExactKind>;
-TYPED_TEST_SUITE(IntegratorConformance, Kinds);
+TYPED_TEST_SUITE(IntegratorConformance, Kinds, KindName);
 // What only the adaptive kinds have: a step limit and a tolerance.
 template <class Kind>
 class AdaptiveIntegratorConformance : public ::testing::Test {};
 using AdaptiveKinds = ::testing::Types<Rk45Kind, CvodeAdamsKind, CvodeBdfKind>;
-TYPED_TEST_SUITE(AdaptiveIntegratorConformance, AdaptiveKinds);
+TYPED_TEST_SUITE(AdaptiveIntegratorConformance, AdaptiveKinds, KindName);
 
 TYPED_TEST(IntegratorConformance, ObserverDecliningASampleStopsTheRunThere) {
   long calls = 0;

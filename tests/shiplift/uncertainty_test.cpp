@@ -153,7 +153,7 @@ TEST(Uncertainty, ProgressCountsTheSamplesAndChangesNoBitWhateverTheCriterion) {
                                   {model_input_index("gamma3"), numerics::Distribution::uniform(1e4, 1e6)}};
   for (const auto criterion :
        {UncertaintyCriterion::kStatic, UncertaintyCriterion::kEigen, UncertaintyCriterion::kEq18}) {
-    SCOPED_TRACE(uncertainty_criterion_name(criterion));
+    SCOPED_TRACE(enum_name(criterion));
     const UncertaintyProblem problem =
         make_uncertainty_problem(test::goupitan(), inputs, criterion, ModelVariant::kEq12, 3000, 4, 1.5);
     const std::uint64_t first = 100, end = uncertainty_chunk_count(problem);
