@@ -60,6 +60,15 @@ if(LIFTDYN_PYTHON3)
   endforeach()
 endif()
 
+# `lifts check` on 1e5 rows stays below 5.6 kB of peak memory per row in every format (Release only: the
+# sanitizers' shadow memory is no measure of the program's).
+if(LIFTDYN_PYTHON3 AND NOT LIFTDYN_SANITIZE)
+  add_test(NAME cli.lifts_check_memory_per_row
+    COMMAND ${LIFTDYN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/lifts_check_memory.py $<TARGET_FILE:liftdyn_cli>
+            ${PROJECT_SOURCE_DIR}/data)
+  set_tests_properties(cli.lifts_check_memory_per_row PROPERTIES TIMEOUT 300)
+endif()
+
 # Golden CLI outputs: every case of tests/cli/golden/commands.txt prints its committed file, the text
 # exactly and each number within the tolerance of its column (tests/cli/golden/tolerances.txt).
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden/commands.txt golden_lines REGEX "^[^#].*\\|")

@@ -35,20 +35,22 @@ Numbers without_negative_zero(Numbers v) {
 }  // namespace
 
 Value::Value(double v) {
-  if (std::isfinite(v)) {
-    kind_ = Kind::kNumber;
-    number_ = v + 0.0;
-  }
+  if (std::isfinite(v)) data_ = v + 0.0;
 }
-Value::Value(Numbers v)
-    : kind_(Kind::kNumbers), numbers_(std::make_shared<Numbers>(without_negative_zero(std::move(v)))) {}
-Value::Value(NumberRows v) : kind_(Kind::kNumberRows) {
+Value::Value(Numbers v) : data_(std::make_shared<Numbers>(without_negative_zero(std::move(v)))) {}
+Value::Value(NumberRows v) {
   for (Numbers& row : v) row = without_negative_zero(std::move(row));
-  number_rows_ = std::make_shared<NumberRows>(std::move(v));
+  data_ = std::make_shared<NumberRows>(std::move(v));
 }
-Value::Value(Texts v) : kind_(Kind::kTexts), texts_(std::make_shared<Texts>(std::move(v))) {}
-Value::Value(Group v) : kind_(Kind::kGroup), group_(std::make_shared<Group>(std::move(v))) {}
-Value::Value(Table v) : kind_(Kind::kTable), table_(std::make_shared<Table>(std::move(v))) {}
+Value::Value(Texts v) : data_(std::make_shared<Texts>(std::move(v))) {}
+Value::Value(Group v) : data_(std::make_shared<Group>(std::move(v))) {}
+Value::Value(Table v) : data_(std::make_shared<Table>(std::move(v))) {}
+
+const std::string& Value::text() const {
+  static const std::string empty;
+  const std::string* held = std::get_if<std::string>(&data_);
+  return held ? *held : empty;
+}
 
 Value number(double value) { return Value(value); }
 Value number(const std::optional<double>& value) { return value ? number(*value) : Value(nullptr); }

@@ -13,6 +13,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "liftdyn/field_table.hpp"
@@ -44,9 +45,9 @@ class Value {
   Value() = default;
   Value(std::nullptr_t) {}
   Value(double v);
-  Value(std::int64_t v) : kind_(Kind::kInteger), integer_(v) {}
-  Value(bool v) : kind_(Kind::kFlag), flag_(v) {}
-  Value(std::string v) : kind_(Kind::kText), text_(std::move(v)) {}
+  Value(std::int64_t v) : data_(v) {}
+  Value(bool v) : data_(v) {}
+  Value(std::string v) : data_(std::move(v)) {}
   Value(const char* v) : Value(std::string(v)) {}
   Value(Numbers v);
   Value(NumberRows v);
@@ -54,29 +55,31 @@ class Value {
   Value(Group v);
   Value(Table v);
 
-  Kind kind() const { return kind_; }
-  double number() const { return number_; }
-  std::int64_t integer() const { return integer_; }
-  bool flag() const { return flag_; }
-  const std::string& text() const { return text_; }
-  const Numbers& numbers() const { return *numbers_; }
-  const NumberRows& number_rows() const { return *number_rows_; }
-  const Texts& texts() const { return *texts_; }
-  const Group& group() const { return *group_; }
-  const Table& table() const { return *table_; }
-  Table& table() { return *table_; }
+  Kind kind() const { return static_cast<Kind>(data_.index()); }
+  double number() const { return scalar<double>(); }
+  std::int64_t integer() const { return scalar<std::int64_t>(); }
+  bool flag() const { return scalar<bool>(); }
+  const std::string& text() const;
+  const Numbers& numbers() const { return *std::get<std::shared_ptr<Numbers>>(data_); }
+  const NumberRows& number_rows() const { return *std::get<std::shared_ptr<NumberRows>>(data_); }
+  const Texts& texts() const { return *std::get<std::shared_ptr<Texts>>(data_); }
+  const Group& group() const { return *std::get<std::shared_ptr<Group>>(data_); }
+  const Table& table() const { return *std::get<std::shared_ptr<Table>>(data_); }
+  Table& table() { return *std::get<std::shared_ptr<Table>>(data_); }
 
  private:
-  Kind kind_ = Kind::kNull;
-  double number_ = 0.0;
-  std::int64_t integer_ = 0;
-  bool flag_ = false;
-  std::string text_;
-  std::shared_ptr<Numbers> numbers_;
-  std::shared_ptr<NumberRows> number_rows_;
-  std::shared_ptr<Texts> texts_;
-  std::shared_ptr<Group> group_;
-  std::shared_ptr<Table> table_;
+  /// The scalar of that kind, or its zero for a value of another kind.
+  template <class T>
+  T scalar() const {
+    const T* held = std::get_if<T>(&data_);
+    return held ? *held : T{};
+  }
+  /// In the order of Kind (kind() is the index). 40 bytes: a table of 1e5 rows x 30 columns holds
+  /// 120 MB of values, where a value with a member per kind (144 bytes) took 430 MB.
+  std::variant<std::monostate, double, std::int64_t, bool, std::string, std::shared_ptr<Numbers>,
+               std::shared_ptr<NumberRows>, std::shared_ptr<Texts>, std::shared_ptr<Group>,
+               std::shared_ptr<Table>>
+      data_;
 };
 
 /// A number, or null when it is empty or not finite.
