@@ -16,6 +16,7 @@
 #include "liftdyn/numerics/schur_conditions.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "liftdyn/shiplift/verdict_screen.hpp"
+#include "spectral_bounds.hpp"
 
 namespace liftdyn {
 
@@ -100,6 +101,34 @@ void refine_undecided(const StateMatrix& B, BoundedSpectrum& s) {
 
 }  // namespace
 
+namespace detail {
+
+double schur_backward_error(const StateMatrix& B) { return kNumStates * kUnitRoundoff * B.norm(); }
+
+StateVector second_order_bounds(const ComplexStateVector& lambda, const StateVector& conditions,
+                                double backward_error, double coupling_limit) {
+  const StateVector first_order = backward_error * conditions;
+  StateVector bounds;
+  for (int i = 0; i < kNumStates; ++i) {
+    double coupling = 0.0;
+    for (int j = 0; j < kNumStates; ++j) {
+      // A defective neighbour (b_j infinite) has no such term: its own bound says it is unresolved.
+      if (j == i || !std::isfinite(first_order(j))) continue;
+      // sqrt(norm()) rather than abs(), whose hypot is slow; abs() where the square overflows.
+      const std::complex<double> gap = lambda(i) - lambda(j);
+      double distance = std::sqrt(std::norm(gap));
+      if (!std::isfinite(distance)) distance = std::abs(gap);
+      coupling += first_order(j) / distance;
+    }
+    bounds(i) = std::isfinite(first_order(i)) && coupling < coupling_limit
+                    ? first_order(i) * (1.0 + coupling)
+                    : std::numeric_limits<double>::infinity();
+  }
+  return bounds;
+}
+
+}  // namespace detail
+
 BoundedSpectrum bounded_spectrum(const StateMatrix& A) {
   if (!A.allFinite())
     throw std::invalid_argument("eigenvalue error bounds: the state matrix has non-finite entries");
@@ -113,34 +142,18 @@ BoundedSpectrum bounded_spectrum(const StateMatrix& A) {
     out.error_bounds.setConstant(std::numeric_limits<double>::infinity());
     return out;
   }
-  constexpr double u = 0.5 * std::numeric_limits<double>::epsilon();
-  const double backward_error = kNumStates * u * B.norm();
   std::array<int, kNumStates> order;
   for (int i = 0; i < kNumStates; ++i) order[i] = i;
   std::sort(order.begin(), order.end(),
             [&](int i, int j) { return detail::descending(schur.eigenvalues(i), schur.eigenvalues(j)); });
-  StateVector first_order;
+  StateVector conditions;
   for (int i = 0; i < kNumStates; ++i) {
     out.eigenvalues(i) = schur.eigenvalues(order[i]);
-    first_order(i) = backward_error * schur.conditions(order[i]);  // infinite for an infinite condition
+    conditions(i) = schur.conditions(order[i]);  // infinite for a defective eigenvalue
   }
-  // Second order: |dlambda_i| <= b_i (1 + sum_j b_j / |lambda_i - lambda_j|) while that sum is below 1/2;
-  // beyond it the discs of a cluster touch and the expansion says nothing. A defective neighbour (b_j
-  // infinite) has no such term: its own bound already says it is unresolved.
-  for (int i = 0; i < kNumStates; ++i) {
-    double coupling = 0.0;
-    for (int j = 0; j < kNumStates; ++j) {
-      if (j == i || !std::isfinite(first_order(j))) continue;
-      // sqrt(norm()) rather than abs(), whose hypot is slow; abs() where the square overflows.
-      const std::complex<double> gap = out.eigenvalues(i) - out.eigenvalues(j);
-      double distance = std::sqrt(std::norm(gap));
-      if (!std::isfinite(distance)) distance = std::abs(gap);
-      coupling += first_order(j) / distance;
-    }
-    out.error_bounds(i) = std::isfinite(first_order(i)) && coupling < 0.5
-                              ? first_order(i) * (1.0 + coupling)
-                              : std::numeric_limits<double>::infinity();
-  }
+  // Second order while the coupling is below 1/2; beyond it the bound is infinite (unresolved).
+  out.error_bounds =
+      detail::second_order_bounds(out.eigenvalues, conditions, detail::schur_backward_error(B), 0.5);
   refine_undecided(B, out);
   return out;
 }

@@ -1,38 +1,29 @@
 #include "liftdyn/shiplift/verdict_screen.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "liftdyn/numerics/fixed_schur.hpp"
 #include "liftdyn/numerics/schur_conditions.hpp"
+#include "spectral_bounds.hpp"
 
 namespace liftdyn {
 
 std::optional<Verdict> screened_verdict(const StateMatrix& A) {
   if (!A.allFinite()) return std::nullopt;
   StateMatrix T = balance(A);
-  constexpr double u = 0.5 * std::numeric_limits<double>::epsilon();
-  const double backward_error = kNumStates * u * T.norm();  // as bounded_spectrum(): 14 u ||B||_F
+  const double backward_error = detail::schur_backward_error(T);  // of B, before T becomes its Schur form
   if (!numerics::real_schur_form<kNumStates>(T)) return std::nullopt;
   const numerics::SchurConditions<kNumStates> schur =
       numerics::schur_conditions<kNumStates>(T, /*pairs_once=*/true);
-  StateVector first_order;
-  for (int i = 0; i < kNumStates; ++i) {
-    first_order(i) = backward_error * schur.conditions(i);
-    if (!std::isfinite(first_order(i))) return std::nullopt;
-  }
+  if (!schur.conditions.allFinite()) return std::nullopt;  // a defective eigenvalue: left to the full path
+  const StateVector bounds =
+      detail::second_order_bounds(schur.eigenvalues, schur.conditions, backward_error, kScreenCoupling);
   bool stable = true;
   for (int i = 0; i < kNumStates; ++i) {
-    double coupling = 0.0;
-    for (int j = 0; j < kNumStates; ++j) {
-      if (j == i) continue;
-      coupling += first_order(j) / std::sqrt(std::norm(schur.eigenvalues(i) - schur.eigenvalues(j)));
-    }
-    if (!(coupling < kScreenCoupling)) return std::nullopt;
-    const double margin = kScreenMargin * first_order(i) * (1.0 + coupling);
+    if (!std::isfinite(bounds(i))) return std::nullopt;
     const double re = schur.eigenvalues(i).real();
-    if (re > margin) return Verdict::kUnstable;
-    stable = stable && re < -margin;
+    if (re > kScreenMargin * bounds(i)) return Verdict::kUnstable;
+    stable = stable && re < -kScreenMargin * bounds(i);
   }
   if (stable) return Verdict::kStable;
   return std::nullopt;
