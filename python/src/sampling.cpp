@@ -43,19 +43,22 @@ py::dict estimate(const Estimate& e) {
   return d;
 }
 
-py::dict inputs_of(const UncertaintyProblem& problem) {
+/// The entries both results start with, as the program's outputs do: lift, criterion, inputs, seed.
+py::dict problem_dict(const UncertaintyProblem& problem) {
+  py::dict inputs;
+  for (const UncertainInput& in : problem.inputs)
+    inputs[model_input_name(in.input)] = in.distribution.describe();
   py::dict d;
-  for (const UncertainInput& in : problem.inputs) d[model_input_name(in.input)] = in.distribution.describe();
+  d["lift"] = problem.nominal.name;
+  d["criterion"] = enum_name(problem.criterion);
+  d["inputs"] = inputs;
+  d["seed"] = problem.seed;
   return d;
 }
 
 py::dict uncertainty_dict(const UncertaintyProblem& problem, const UncertaintySummary& s) {
-  py::dict d;
-  d["lift"] = problem.nominal.name;
-  d["criterion"] = enum_name(problem.criterion);
-  d["inputs"] = inputs_of(problem);
+  py::dict d = problem_dict(problem);
   d["samples"] = s.samples;
-  d["seed"] = problem.seed;
   d["n_required"] = problem.n_required;
   d["found"] = s.found;
   d["no_crossing"] = s.no_crossing;
@@ -93,20 +96,16 @@ py::dict uncertainty_dict(const UncertaintyProblem& problem, const UncertaintySu
 
 py::dict sobol_dict(const UncertaintyProblem& problem, const numerics::SobolPlan& plan,
                     const numerics::SobolResult& r) {
-  py::dict d;
-  d["lift"] = problem.nominal.name;
-  d["criterion"] = enum_name(problem.criterion);
-  d["inputs"] = inputs_of(problem);
+  py::dict d = problem_dict(problem);
   d["samples"] = problem.samples;
-  d["seed"] = problem.seed;
   d["bootstrap"] = plan.bootstrap;
   d["model_evaluations"] = sobol_model_evaluations(problem);
   d["rows"] = r.rows;
   d["excluded_rows"] = r.excluded;
   d["ok"] = r.ok();
   d["status"] = r.message;
-  d["mean"] = r.ok() ? py::object(py::float_(r.mean)) : py::object(py::none());
-  d["variance"] = r.ok() ? py::object(py::float_(r.variance)) : py::object(py::none());
+  d["mean"] = r.ok() ? optional(r.mean) : py::none();
+  d["variance"] = r.ok() ? optional(r.variance) : py::none();
   py::list names;
   for (const UncertainInput& in : problem.inputs) names.append(model_input_name(in.input));
   d["parameters"] = names;
