@@ -54,7 +54,8 @@ double pareto_tail_shape(std::vector<double> values) {
   const std::size_t n = values.size();
   const std::size_t tail = pareto_tail_length(n);
   if (tail < kMinimumParetoTail || tail >= n) {
-    throw std::invalid_argument("pareto_tail_shape needs >= 21 values (a tail of 5), got " +
+    throw std::invalid_argument("pareto_tail_shape needs >= " + std::to_string(kMinimumParetoValues) +
+                                " values (a tail of " + std::to_string(kMinimumParetoTail) + "), got " +
                                 std::to_string(n));
   }
   std::sort(values.begin(), values.end());

@@ -81,8 +81,9 @@ SobolIndex interval(double estimate, double se, const std::vector<double>& influ
     r.lower = r.upper = estimate;
     return r;
   }
-  if (pareto_tail_length(influence.size()) < kMinimumParetoTail) {
-    r.status = fmt::format("too few rows for an interval: needs >= 21, got {}", influence.size());
+  if (influence.size() < kMinimumParetoValues) {
+    r.status = fmt::format("too few rows for an interval: needs >= {}, got {}", kMinimumParetoValues,
+                           influence.size());
     return r;
   }
   r.tail_shape = pareto_tail_shape_both(influence);

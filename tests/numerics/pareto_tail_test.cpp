@@ -43,7 +43,10 @@ TEST(ParetoTail, BothTailsTakeTheHeavierOne) {
 TEST(ParetoTail, TailLengthThresholdAndTheSmallestSample) {
   EXPECT_EQ(pareto_tail_length(200), 40u);   // min(40, 42.4)
   EXPECT_EQ(pareto_tail_length(1000), 95u);  // ceil(min(200, 94.9))
-  EXPECT_EQ(pareto_tail_length(21), 5u);
+  // kMinimumParetoValues is the first n whose tail is long enough for a fit.
+  EXPECT_EQ(pareto_tail_length(kMinimumParetoValues), kMinimumParetoTail);
+  EXPECT_LT(pareto_tail_length(kMinimumParetoValues - 1), kMinimumParetoTail);
+  EXPECT_EQ(kMinimumParetoValues, 21u);
   EXPECT_NEAR(pareto_shape_threshold(200), 1.0 - 1.0 / std::log10(200.0), 1e-15);
   EXPECT_NEAR(pareto_shape_threshold(100), 0.5, 1e-15);
   EXPECT_THROW(pareto_tail_shape(std::vector<double>(20, 1.0)), std::invalid_argument);

@@ -15,15 +15,18 @@
 
 namespace liftdyn::numerics {
 
-/// Fewest tail values a fit takes (from n >= 21 values).
+/// Fewest tail values a fit takes.
 inline constexpr std::size_t kMinimumParetoTail = 5;
+/// Fewest values with pareto_tail_length(n) >= kMinimumParetoTail: ceil(0.2 n) >= 5 from n = 21.
+inline constexpr std::size_t kMinimumParetoValues = 21;
 
 /// M = ceil(min(0.2 n, 3 sqrt n)): the tail length of n values.
 std::size_t pareto_tail_length(std::size_t n);
 
 /// The shape k of the right tail of `values` (any order) with pareto_tail_length(n) >=
-/// kMinimumParetoTail (n >= 21; throws std::invalid_argument otherwise). -infinity when fewer than
-/// kMinimumParetoTail of the M tail values exceed the cut (a tail of ties: a point mass, not heavy).
+/// kMinimumParetoTail (n >= kMinimumParetoValues; throws std::invalid_argument otherwise). -infinity when
+/// fewer than kMinimumParetoTail of the M tail values exceed the cut (a tail of ties: a point mass, not
+/// heavy).
 double pareto_tail_shape(std::vector<double> values);
 
 /// max(k of the right tail, k of the left tail) of `values`: the heavier tail of the two.
