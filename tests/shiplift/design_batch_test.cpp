@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "liftdyn/shiplift/stability.hpp"
+#include "support/progress_recorder.hpp"
 #include "support/test_utils.hpp"
 
 namespace liftdyn {
@@ -295,17 +296,10 @@ TEST(DesignBatch, ProgressCountsTheDesignsToTheTotalAndChangesNothing) {
   DesignBatchOptions batch;
   batch.threads = 2;
   a_cr_eigen_batch(designs.columns(), {}, batch, plain.columns());
-  std::vector<std::uint64_t> done;
-  batch.progress.interval = std::chrono::nanoseconds(0);
-  batch.progress.report = [&](std::uint64_t d, std::uint64_t total) {
-    EXPECT_EQ(total, designs.size());
-    done.push_back(d);
-  };
+  test::ProgressRecorder recorder(designs.size());
+  batch.progress = recorder.progress();
   a_cr_eigen_batch(designs.columns(), {}, batch, reported.columns());
-  ASSERT_GE(done.size(), 2u);
-  EXPECT_EQ(done.front(), 0u);
-  EXPECT_EQ(done.back(), designs.size());
-  EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
+  recorder.expect_complete_run();
   // Bit for bit (NaN where not found).
   EXPECT_EQ(std::memcmp(plain.a_cr.data(), reported.a_cr.data(), designs.size() * sizeof(double)), 0);
   EXPECT_EQ(plain.status, reported.status);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "support/progress_recorder.hpp"
 #include "support/test_utils.hpp"
 
 namespace liftdyn {
@@ -75,30 +76,12 @@ TEST(GlobalSensitivity, ProgressCountsTheRowsAndChangesNoBit) {
   const std::uint64_t first = 10, end = numerics::sobol_block_count(plan.samples);
   const std::uint64_t rows = plan.samples - plan.samples * first / end;  // block b starts at row b N / B
   const auto plain = run_sobol_blocks(problem, plan, first, end, 2);
-  numerics::Progress progress;
-  progress.interval = std::chrono::nanoseconds(0);
-  std::vector<std::uint64_t> done;
-  progress.report = [&](std::uint64_t d, std::uint64_t total) {
-    EXPECT_EQ(total, rows);
-    done.push_back(d);
-  };
+  test::ProgressRecorder recorder(rows);
+  numerics::Progress progress = recorder.progress();
   const auto reported = run_sobol_blocks(problem, plan, first, end, 2, progress);
-  ASSERT_GE(done.size(), 2u);
-  EXPECT_EQ(done.front(), 0u);
-  EXPECT_EQ(done.back(), rows);
-  EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
-  ASSERT_EQ(plain.size(), reported.size());
-  for (std::size_t b = 0; b < plain.size(); ++b) {
-    SCOPED_TRACE(b);
-    EXPECT_EQ(plain[b].rows, reported[b].rows);
-    EXPECT_EQ(plain[b].excluded, reported[b].excluded);
-    EXPECT_EQ(plain[b].sum_a, reported[b].sum_a);
-    EXPECT_EQ(plain[b].sum_a2, reported[b].sum_a2);
-    EXPECT_EQ(plain[b].sum_b, reported[b].sum_b);
-    EXPECT_EQ(plain[b].sum_b2, reported[b].sum_b2);
-    EXPECT_EQ(plain[b].first, reported[b].first);
-    EXPECT_EQ(plain[b].total, reported[b].total);
-  }
+  recorder.expect_complete_run();
+  // Every sum of every block, as the numbers the blocks travel between processes as.
+  EXPECT_EQ(numerics::sobol_block_numbers(plain), numerics::sobol_block_numbers(reported));
   // A callback that throws stops the run with its exception.
   progress.report = [](std::uint64_t d, std::uint64_t) {
     if (d > 0) throw std::runtime_error("stop");

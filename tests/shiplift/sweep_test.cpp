@@ -13,6 +13,7 @@
 
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/design_formulas.hpp"
+#include "support/progress_recorder.hpp"
 #include "support/test_utils.hpp"
 
 namespace liftdyn {
@@ -169,17 +170,10 @@ TEST(Sweep, ProgressCountsThePointsToTheTotalAndChangesNoRow) {
   o.steps = 9;
   o.threads = 3;
   const std::vector<SweepRow> plain = run_sweep(test::goupitan(), o);
-  std::vector<std::uint64_t> seen;
-  o.progress.interval = std::chrono::nanoseconds(0);
-  o.progress.report = [&](std::uint64_t done, std::uint64_t total) {
-    EXPECT_EQ(total, 9u);
-    seen.push_back(done);  // on the calling thread: no lock needed here
-  };
+  test::ProgressRecorder recorder(9);
+  o.progress = recorder.progress();
   const std::vector<SweepRow> reported = run_sweep(test::goupitan(), o);
-  ASSERT_GE(seen.size(), 2u);
-  EXPECT_EQ(seen.front(), 0u);
-  EXPECT_EQ(seen.back(), 9u);
-  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  recorder.expect_complete_run();
   expect_same_rows(plain, reported);
   o.progress.report = [](std::uint64_t done, std::uint64_t) {
     if (done > 0) throw std::runtime_error("stop");

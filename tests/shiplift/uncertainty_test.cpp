@@ -10,6 +10,7 @@
 
 #include "liftdyn/numerics/distributions.hpp"
 #include "liftdyn/shiplift/static_criterion.hpp"
+#include "support/progress_recorder.hpp"
 #include "support/test_utils.hpp"
 
 namespace liftdyn {
@@ -158,18 +159,9 @@ TEST(Uncertainty, ProgressCountsTheSamplesAndChangesNoBitWhateverTheCriterion) {
         make_uncertainty_problem(test::goupitan(), inputs, criterion, ModelVariant::kEq12, 3000, 4, 1.5);
     const std::uint64_t first = 100, end = uncertainty_chunk_count(problem);
     const UncertaintyPartial plain = run_uncertainty_chunks(problem, first, end, 2);
-    numerics::Progress progress;
-    progress.interval = std::chrono::nanoseconds(0);
-    std::vector<std::uint64_t> done;
-    progress.report = [&](std::uint64_t d, std::uint64_t total) {
-      EXPECT_EQ(total, problem.samples - uncertainty_chunk_samples(problem, first).first);
-      done.push_back(d);
-    };
-    const UncertaintyPartial reported = run_uncertainty_chunks(problem, first, end, 2, progress);
-    ASSERT_GE(done.size(), 2u);
-    EXPECT_EQ(done.front(), 0u);
-    EXPECT_EQ(done.back(), problem.samples - uncertainty_chunk_samples(problem, first).first);
-    EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
+    test::ProgressRecorder recorder(problem.samples - uncertainty_chunk_samples(problem, first).first);
+    const UncertaintyPartial reported = run_uncertainty_chunks(problem, first, end, 2, recorder.progress());
+    recorder.expect_complete_run();
     EXPECT_EQ(plain.histogram, reported.histogram);
     ASSERT_EQ(plain.chunks.size(), reported.chunks.size());
     for (std::size_t c = 0; c < plain.chunks.size(); ++c) {
