@@ -124,16 +124,7 @@ void require_planned(const Manoeuvre& m) {
     case PlanStatus::kPlanned:
       return;
     case PlanStatus::kIllConditioned:
-      if (!std::isfinite(m.optimal.condition_number))
-        throw std::invalid_argument(
-            fmt::format("the optimal boundary-value problem overflows for L = {} m and T = {} s (L too small "
-                        "or T too long)",
-                        q.pendulum.L, T));
-      throw std::invalid_argument(fmt::format(
-          "T = {} s is too {} for L = {} m: the optimal boundary-value problem is ill-conditioned (condition "
-          "number {:.3g} > {:.0e})",
-          T, q.T && *q.T < q.pendulum.period() ? "short" : "long", q.pendulum.L, m.optimal.condition_number,
-          kMaxBoundaryConditionNumber));
+      throw std::invalid_argument(m.optimal.message);
     case PlanStatus::kInfeasible:
       if (q.method == Method::kTimeOptimal)
         throw std::invalid_argument(

@@ -56,16 +56,25 @@ void check_task(double V, double T) {
   detail::require_positive("T", T);
 }
 
-/// conditioning and message from condition_number.
+/// conditioning and message from condition_number (the message is what the program prints).
 void set_conditioning(OptimalSolution& solution) {
   if (solution.condition_number <= kMaxBoundaryConditionNumber) {
     solution.conditioning = BoundaryConditioning::kWellConditioned;
     return;
   }
   solution.conditioning = BoundaryConditioning::kIllConditioned;
+  const double L = solution.pendulum.L;
+  if (!std::isfinite(solution.condition_number)) {
+    solution.message = fmt::format(
+        "the optimal boundary-value problem overflows for L = {} m and T = {} s (L too small or T too long)",
+        L, solution.T);
+    return;
+  }
   solution.message = fmt::format(
-      "the boundary-value problem is ill-conditioned at T = {} s: cond(Phi_y_lambda(T)) = {:.3g} > {:.3g}",
-      solution.T, solution.condition_number, kMaxBoundaryConditionNumber);
+      "T = {} s is too {} for L = {} m: the optimal boundary-value problem is ill-conditioned (condition "
+      "number {:.3g} > {:.0e})",
+      solution.T, solution.T < solution.pendulum.period() ? "short" : "long", L, solution.condition_number,
+      kMaxBoundaryConditionNumber);
 }
 
 }  // namespace

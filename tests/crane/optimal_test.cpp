@@ -128,7 +128,8 @@ TEST(OptimalExact, IllConditionedShortAndLongTimes) {
   EXPECT_FALSE(s.well_conditioned());
   EXPECT_GT(s.condition_number, kMaxBoundaryConditionNumber);
   EXPECT_EQ(s.conditioning, BoundaryConditioning::kIllConditioned);
-  EXPECT_NE(s.message.find("ill-conditioned at T = 0.05 s"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("T = 0.05 s is too short for L = 7 m"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("ill-conditioned"), std::string::npos) << s.message;
   EXPECT_EQ(solve_optimal_exact(p, Task::kBrake, 1.0, 0.5).message, "");
   EXPECT_TRUE(solve_optimal_exact(p, Task::kBrake, 1.0, 200.0).well_conditioned());
   EXPECT_FALSE(solve_optimal_exact(p, Task::kBrake, 1.0, 300.0).well_conditioned());  // exp(2 a T) growth

@@ -55,8 +55,9 @@ struct OptimalSolution {
   CostateVector initial;          ///< X0 = [y(0), lambda(0)].
   double condition_number = 0.0;  ///< 2-norm condition number of Phi_{y lambda}(T) [-].
   BoundaryConditioning conditioning = BoundaryConditioning::kIllConditioned;
-  /// Empty when well conditioned, else e.g. "the boundary-value problem is ill-conditioned at T = 0.05 s:
-  /// cond(Phi_y_lambda(T)) = 3.1e9 > 1e8".
+  /// Empty when well conditioned, else what the program prints, e.g. "T = 0.05 s is too short for L = 7 m:
+  /// the optimal boundary-value problem is ill-conditioned (condition number 3.1e+09 > 1e+08)", or that
+  /// it overflows (L too small or T too long).
   std::string message;
   bool well_conditioned() const { return conditioning == BoundaryConditioning::kWellConditioned; }
 };
