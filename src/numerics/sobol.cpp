@@ -108,6 +108,10 @@ SobolIndex interval(double estimate, double se, const std::vector<double>& influ
 
 std::uint64_t sobol_block_count(std::uint64_t samples) { return std::min(samples, kMaxBlocks); }
 
+std::uint64_t sobol_block_first_row(std::uint64_t samples, std::uint64_t block) {
+  return samples * block / sobol_block_count(samples);
+}
+
 void SobolBlockSums::add(const SobolBlockSums& o) {
   rows += o.rows;
   excluded += o.excluded;
@@ -137,7 +141,8 @@ SobolBlockSums sobol_block(const SobolPlan& plan, const SobolModel& model, std::
   s.first.assign(k, 0.0);
   s.total.assign(k, 0.0);
   std::vector<double> ua(k), ub(k), uab(k), fab(k);
-  const std::uint64_t begin = plan.samples * block / blocks, end = plan.samples * (block + 1) / blocks;
+  const std::uint64_t begin = sobol_block_first_row(plan.samples, block),
+                      end = sobol_block_first_row(plan.samples, block + 1);
   for (std::uint64_t j = begin; j < end; ++j) {
     for (std::size_t i = 0; i < k; ++i) {
       ua[i] = rng.uniform(j, static_cast<std::uint32_t>(i));

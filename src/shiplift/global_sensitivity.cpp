@@ -45,9 +45,8 @@ std::vector<numerics::SobolBlockSums> run_sobol_blocks(const UncertaintyProblem&
   const auto count = static_cast<std::size_t>(end - first);
   std::vector<numerics::SobolBlockSums> blocks(count);
   const int workers = numerics::resolve_threads(threads, count, "sobol");
-  const std::uint64_t blocks_in_all = numerics::sobol_block_count(plan.samples);
-  const auto row = [&](std::uint64_t b) { return plan.samples * b / blocks_in_all; };  // first row of block b
-  numerics::ProgressReporter reporter(progress, row(end) - row(first));
+  numerics::ProgressReporter reporter(progress, numerics::sobol_block_first_row(plan.samples, end) -
+                                                    numerics::sobol_block_first_row(plan.samples, first));
   numerics::parallel_for(
       count, workers,
       [&](std::size_t b) { blocks[b] = numerics::sobol_block(plan, model, first + b, &reporter); }, reporter);

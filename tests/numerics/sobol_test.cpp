@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -182,6 +183,24 @@ TEST(Sobol, WithoutIndicesTheStatusSaysWhyAndTheMessageExplains) {
   EXPECT_EQ(good.status, SobolStatus::kOk);
   EXPECT_EQ(good.message, "ok");
   EXPECT_EQ(good.first.size(), 2u);
+}
+
+// The blocks cut the N rows into contiguous ranges whose sizes differ by at most one row.
+TEST(Sobol, BlocksCoverEveryRowOnceInRangesOfNearlyEqualSize) {
+  for (const std::uint64_t n : {2ull, 21ull, 255ull, 256ull, 257ull, 1000ull, 123457ull}) {
+    SCOPED_TRACE(n);
+    const std::uint64_t blocks = sobol_block_count(n);
+    EXPECT_EQ(sobol_block_first_row(n, 0), 0u);
+    EXPECT_EQ(sobol_block_first_row(n, blocks), n);
+    std::uint64_t smallest = n, largest = 0;
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      const std::uint64_t size = sobol_block_first_row(n, b + 1) - sobol_block_first_row(n, b);
+      smallest = std::min(smallest, size);
+      largest = std::max(largest, size);
+    }
+    EXPECT_GE(smallest, 1u);
+    EXPECT_LE(largest - smallest, 1u);
+  }
 }
 
 // The blocks travel between processes as numbers: the round trip keeps every sum bit for bit, so the

@@ -19,8 +19,8 @@
 /// the replicates' 2.5 % and 97.5 % points of t = (theta* - theta) / se*. The central-limit behaviour
 /// this rests on needs rows enough for the tails of the L_b: an index whose L_b have a Pareto tail
 /// shape above 1 - 1/log10(blocks) (pareto_tail.hpp, Vehtari et al. 2024) gets no interval and a
-/// status that says so, as does one from fewer than 21 blocks (too few for the tail fit). Coverage
-/// measured in tests/shiplift/uncertainty_coverage_test.cpp and docs/uncertainty.md.
+/// status that says so, as does one from fewer than kMinimumParetoValues (21) blocks (too few for the tail
+/// fit). Coverage measured in tests/shiplift/uncertainty_coverage_test.cpp and docs/uncertainty.md.
 
 #include <cmath>
 #include <cstdint>
@@ -51,6 +51,8 @@ struct SobolPlan {
 
 /// Blocks of a plan with N rows: min(N, 256); block b holds rows [b N / B, (b + 1) N / B).
 std::uint64_t sobol_block_count(std::uint64_t samples);
+/// The first row of block b, b N / B (b = B: N, the end of the last block).
+std::uint64_t sobol_block_first_row(std::uint64_t samples, std::uint64_t block);
 
 /// The sums of one block (all over its rows with a value, f shifted by the reference).
 struct SobolBlockSums {
