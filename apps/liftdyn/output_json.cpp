@@ -15,6 +15,14 @@ Json json_entries(const std::vector<Entry>& entries) {
   return out;
 }
 
+/// Row r of a table as one object, column name -> value.
+Json json_row(const Table& table, std::size_t r) {
+  Json object = Json::object();
+  for (std::size_t c = 0; c < table.columns.size(); ++c)
+    object[table.columns[c].name] = json_value(table.rows[r][c]);
+  return object;
+}
+
 Json json_numbers(const Numbers& v) {
   Json out = Json::array();
   for (const double x : v) out.push_back(std::isfinite(x) ? Json(x) : Json(nullptr));
@@ -47,11 +55,7 @@ Json json_value(const Value& value) {
     case Value::Kind::kTable: {
       const Table& table = value.table();
       Json out = Json::array();
-      for (const auto& row : table.rows) {
-        Json object = Json::object();
-        for (std::size_t c = 0; c < row.size(); ++c) object[table.columns[c].name] = json_value(row[c]);
-        out.push_back(object);
-      }
+      for (std::size_t r = 0; r < table.rows.size(); ++r) out.push_back(json_row(table, r));
       return out;
     }
   }
@@ -70,10 +74,10 @@ std::string nested(const std::string& text, int depth) {
   return out;
 }
 
-/// The document as Json::dump(2) writes it, each top-level table dumped a row at a time (no JSON tree
-/// of the whole table: for 1e5 rows of 30 columns that tree alone is about 170 MB).
 }  // namespace
 
+/// The document as Json::dump(2) writes it, each top-level table dumped a row at a time (no JSON tree
+/// of the whole table: for 1e5 rows of 30 columns that tree alone is about 170 MB).
 std::string render_json(const Document& document, const Json& units) {
   std::string out = "{";
   auto member = [&out](const std::string& name) {
@@ -91,12 +95,8 @@ std::string render_json(const Document& document, const Json& units) {
     }
     const Table& table = e.value.table();
     out += table.rows.empty() ? "[]" : "[";
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-      Json object = Json::object();
-      for (std::size_t c = 0; c < table.columns.size(); ++c)
-        object[table.columns[c].name] = json_value(table.rows[r][c]);
-      out += (r ? ",\n    " : "\n    ") + nested(object.dump(2), 2);
-    }
+    for (std::size_t r = 0; r < table.rows.size(); ++r)
+      out += (r ? ",\n    " : "\n    ") + nested(json_row(table, r).dump(2), 2);
     if (!table.rows.empty()) out += "\n  ]";
   }
   member("units");
