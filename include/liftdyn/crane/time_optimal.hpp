@@ -91,10 +91,6 @@ struct EnumNames<crane::DualStatus> {
                                        std::pair{crane::DualStatus::kMaxIterations, "max-iterations"}};
 };
 
-}  // namespace liftdyn
-
-namespace liftdyn {
-
 /// Names of crane::TimeOptimalStatus (enum_names.hpp).
 template <>
 struct EnumNames<crane::TimeOptimalStatus> {
