@@ -20,5 +20,6 @@
 #include "liftdyn/shiplift/root_locus.hpp"
 #include "liftdyn/shiplift/simulation.hpp"
 #include "liftdyn/shiplift/stability.hpp"
+#include "liftdyn/shiplift/state_space.hpp"
 #include "liftdyn/shiplift/sweep.hpp"
 #include "liftdyn/shiplift/types.hpp"

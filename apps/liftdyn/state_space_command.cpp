@@ -1,0 +1,91 @@
+#include <fmt/format.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "commands.hpp"
+#include "liftdyn/shiplift/state_space.hpp"
+#include "options.hpp"
+
+namespace liftdyn::cli {
+namespace {
+
+struct StateSpaceCommand {
+  LiftOptions lift;
+  double a = 0.0;
+  std::vector<std::string> inputs = enum_name_list<LoadInput>();
+  std::vector<std::string> outputs = enum_name_list<ResponseOutput>();
+  std::string format;
+};
+
+template <class E>
+std::vector<E> parse_names(const std::vector<std::string>& names) {
+  std::vector<E> values;
+  for (const std::string& name : names) values.push_back(parse_enum<E>(name));
+  return values;
+}
+
+template <class Matrix>
+NumberRows rows_of(const Matrix& m) {
+  NumberRows rows(static_cast<std::size_t>(m.rows()));
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) rows[static_cast<std::size_t>(i)].push_back(m(i, j));
+  }
+  return rows;
+}
+
+void run(const StateSpaceCommand& command) {
+  ChosenLift lift = command.lift.load_lift();
+  const LiftParameters& p = lift.record.parameters;
+  const StateSpaceModel model =
+      state_space(p, command.a, parse_names<LoadInput>(command.inputs),
+                  parse_names<ResponseOutput>(command.outputs), command.lift.variant());
+  Texts states, state_units, input_units, output_units;
+  for (int i = 0; i < kNumStates; ++i) {
+    states.push_back(state_name(i));
+    state_units.emplace_back(state_unit(i));
+  }
+  for (LoadInput input : model.inputs) input_units.emplace_back(unit_of(input));
+  for (ResponseOutput output : model.outputs) output_units.emplace_back(unit_of(output));
+
+  Document d = std::move(lift.document);
+  d.title =
+      fmt::format("state-space form of {} at a = {} m: X' = A X + B u, y = C X + D u", p.name, command.a);
+  d.add("lift", "", p.name);
+  d.add("a", "m", command.a);
+  d.add("states", "", states);
+  d.add("state_units", "", state_units);
+  d.add("inputs", "", command.inputs);
+  d.add("input_units", "", input_units);
+  d.add("outputs", "", command.outputs);
+  d.add("output_units", "", output_units);
+  d.add("A", "SI", rows_of(model.A));
+  d.add("B", "SI", rows_of(model.B));
+  d.add("C", "SI", rows_of(model.C));
+  d.add("D", "SI", rows_of(model.D));
+  d.notes = {
+      "A, B, C, D row by row; the unit of entry (i, j) is the unit of row i's quantity over the unit of "
+      "column j's (the *_units lists); docs/model.md derives every column of B and row of C"};
+  emit(d, parse_format(command.format));
+}
+
+}  // namespace
+
+void register_state_space_command(CLI::App& app) {
+  auto [sub, command] = add_command<StateSpaceCommand>(
+      app, "state-space", "the forced model (A, B, C, D) with named loads and responses at one a", run);
+  add_lift_options(sub, command->lift);
+  sub->add_option("--a", command->a, "distance of the lifting points a [m], > 0")
+      ->required()
+      ->check(positive_finite());
+  sub->add_option("--inputs", command->inputs, "comma-separated loads (default: all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(enum_name_list<LoadInput>()));
+  sub->add_option("--outputs", command->outputs, "comma-separated responses (default: all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(enum_name_list<ResponseOutput>()));
+  add_format_option(sub, command->format, {"json", "table"});
+}
+
+}  // namespace liftdyn::cli
