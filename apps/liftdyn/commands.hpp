@@ -41,6 +41,7 @@ void register_uncertainty_command(CLI::App& app);
 void register_sobol_command(CLI::App& app);
 void register_sensitivity_command(CLI::App& app);
 void register_state_space_command(CLI::App& app);
+void register_frequency_response_command(CLI::App& app);
 /// `pendulum time-optimal` (registered by register_pendulum_command under `pendulum`).
 void register_pendulum_time_optimal(CLI::App* pendulum);
 
@@ -62,6 +63,7 @@ inline void register_commands(CLI::App& app) {
   register_sobol_command(app);
   register_sensitivity_command(app);
   register_state_space_command(app);
+  register_frequency_response_command(app);
 }
 
 }  // namespace liftdyn::cli

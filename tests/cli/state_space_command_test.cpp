@@ -1,10 +1,13 @@
-// Tests of `liftdyn state-space` (apps/liftdyn/state_space_command.cpp): the contract's JSON keys, the
+// Tests of `liftdyn state-space` and `liftdyn frequency-response` (apps/liftdyn/state_space_command.cpp,
+// frequency_response_command.cpp): the contract's JSON keys, the
 // matrices of the library call to the last bit, the order of --inputs/--outputs, and clean errors.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "liftdyn/shiplift/frequency_response.hpp"
 #include "liftdyn/shiplift/state_space.hpp"
 #include "support/test_utils.hpp"
 
@@ -68,6 +71,66 @@ TEST(StateSpaceCommand, BadInputsGetCleanErrors) {
   test::expect_clean_error(run_cli("state-space --lift GouPitan2 --a -1"), "--a");
   test::expect_clean_error(run_cli("state-space --lift GouPitan2 --a 20 --format csv"), "--format");
   test::expect_clean_error(run_cli("state-space --lift Nowhere --a 20"), "Nowhere");
+}
+
+TEST(FrequencyResponseCommand, CsvIsTheLibraryResponseAndJsonCarriesTheNorm) {
+  const auto csv = run_cli(
+      "frequency-response --lift GouPitan2 --a 36.2 --input ground-acceleration --output chamber-pitch "
+      "--from 0 --to 1 --steps 11 --format csv");
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  const auto lines = test::split_lines(csv.out);
+  ASSERT_EQ(lines.size(), 12u) << csv.out;
+  EXPECT_EQ(lines[0], "omega,magnitude,phase");
+  const LiftParameters p = test::goupitan();
+  const StateSpaceModel model =
+      state_space(p, 36.2, {LoadInput::kGroundAcceleration}, {ResponseOutput::kChamberPitch});
+  const FrequencyResponse expected = frequency_response(model, 0, 0, 0.0, 1.0, 11);
+  for (std::size_t k = 0; k < 11; ++k) {
+    double omega = 0.0, magnitude = 0.0, phase = 0.0;
+    ASSERT_EQ(std::sscanf(lines[k + 1].c_str(), "%lf,%lf,%lf", &omega, &magnitude, &phase), 3)
+        << lines[k + 1];
+    EXPECT_EQ(omega, expected.omega[k]);
+    EXPECT_EQ(magnitude, expected.magnitude[k]);
+    EXPECT_EQ(phase, expected.phase[k]);
+  }
+  const auto json = run_cli(
+      "frequency-response --lift GouPitan2 --a 36.2 --input ground-acceleration --output chamber-pitch "
+      "--from 0 --to 1 --steps 11 --format json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["hinf_status"], "ok");
+  EXPECT_EQ(j["hinf_norm"].get<double>(), expected.hinf.norm);
+  EXPECT_EQ(j["units"]["magnitude"], "rad/(m/s^2)");
+  EXPECT_GE(j["hinf_norm"].get<double>(), j["peak_magnitude"].get<double>());
+}
+
+TEST(FrequencyResponseCommand, UnstableLiftHasANullNormWithItsStatus) {
+  const auto r = run_cli(
+      "frequency-response --lift GouPitan2 --a 5 --input chamber-moment --output chamber-pitch --from 0 --to "
+      "1 "
+      "--steps 3 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["hinf_status"], "unstable");
+  EXPECT_TRUE(j["hinf_norm"].is_null());
+  EXPECT_TRUE(j["hinf_omega"].is_null());
+}
+
+TEST(FrequencyResponseCommand, BadArgumentsGetCleanErrors) {
+  const std::string base = "frequency-response --lift GouPitan2 --a 30 ";
+  test::expect_clean_error(run_cli(base + "--input wind --output chamber-pitch --from 0 --to 1 --steps 3"),
+                           "--input: wind");
+  test::expect_clean_error(run_cli(base + "--input chamber-moment --output x --from 0 --to 1 --steps 3"),
+                           "--output: x");
+  test::expect_clean_error(
+      run_cli(base + "--input chamber-moment --output chamber-pitch --from 2 --to 1 --steps 3"),
+      "to must be");
+  test::expect_clean_error(
+      run_cli(base + "--input chamber-moment --output chamber-pitch --from -1 --to 1 --steps 3"), "--from");
+  test::expect_clean_error(
+      run_cli(base + "--input chamber-moment --output chamber-pitch --from 0 --to 1 --steps 1"), "--steps");
+  test::expect_clean_error(run_cli(base + "--input chamber-moment --output chamber-pitch --from 0 --to 1"),
+                           "--steps");
 }
 
 }  // namespace
