@@ -10,6 +10,7 @@
 #include "liftdyn/shiplift/design_batch.hpp"
 #include "liftdyn/shiplift/design_formulas.hpp"
 #include "liftdyn/shiplift/divergence.hpp"
+#include "liftdyn/shiplift/energy_verdict.hpp"
 #include "liftdyn/shiplift/exact_propagator.hpp"
 #include "liftdyn/shiplift/hd_design.hpp"
 #include "liftdyn/shiplift/integrator.hpp"

@@ -40,7 +40,7 @@ double design_spectral_abscissa(const LiftParameters& p, double a, ModelVariant 
 std::int8_t tri_state_code(TriState v) { return v == TriState::kTrue ? 1 : v == TriState::kFalse ? 0 : -1; }
 
 std::int8_t design_stable(const LiftParameters& p, double a, ModelVariant variant) {
-  return tri_state_code(is_stable(spectral_verdict(state_matrix(p, a, variant))));
+  return tri_state_code(is_stable(model_verdict(p, a, variant)));
 }
 
 void bind_stability(py::module_& m) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "liftdyn/shiplift/design_formulas.hpp"
+#include "liftdyn/shiplift/energy_verdict.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 
 namespace liftdyn {
@@ -66,7 +67,7 @@ BatchRow evaluate_batch_row(const LiftRecord& record, const BatchOptions& option
     note_failed_run(row, row.a_cr_eigen, "eigen");
   });
   attempt(row, "verdict at a0", [&] {
-    row.stable_at_a0 = is_stable(spectral_verdict(state_matrix(p, p.a0, options.variant)));
+    row.stable_at_a0 = is_stable(model_verdict(p, p.a0, options.variant));
     if (row.stable_at_a0 == TriState::kUnresolved && row.status == BatchRowStatus::kOk)
       row.message = "verdict at a0: " + unresolved_verdict_cause(p);
   });

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "liftdyn/shiplift/design_formulas.hpp"
+#include "liftdyn/shiplift/energy_verdict.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "liftdyn/shiplift/static_criterion.hpp"
 
@@ -119,16 +120,20 @@ CriticalDistance a_cr_eigen(const LiftParameters& p, const CriticalDistanceOptio
   options.validate();
   const double a_max = options.search.a_max;
   if (s.status != CriticalStatus::kFound) return a_cr_eigen_search(p, options);
-  // Stable at every probe above a_s: the spectral abscissa < 0 at the inner probes, the verdict (with
-  // the eigenvalues' error bounds) stable at a_max, the last. Otherwise a flutter crossing or a model
-  // that is only marginally stable (a mode left undamped): the whole search.
+  // Stable at every probe above a_s: at the inner probes the energy verdict (energy_verdict.hpp) proves
+  // it or the spectral abscissa is < 0, at a_max, the last, the certified verdict is stable. Otherwise a
+  // flutter crossing or a model that is only marginally stable (a mode left undamped): the whole search.
+  // (Where the energy verdict proves stability at one a > a_s it proves it on all of (a_s, infinity),
+  // docs/model.md; the probes stay the criterion for the models it does not decide.)
+  const ModelInputs<double> x = model_inputs(p);
   const double ratio = std::pow(a_max / s.a_cr, 1.0 / options.eigen_probes);
   for (int k = 1; k < options.eigen_probes; ++k) {
     const double a = s.a_cr * std::pow(ratio, k);
-    if (!(spectral_abscissa(state_matrix(p, a, options.variant)) < 0.0)) return a_cr_eigen_search(p, options);
+    const bool stable = energy_verdict(x, a, options.variant) == Verdict::kStable ||
+                        spectral_abscissa(state_matrix(p, a, options.variant)) < 0.0;
+    if (!stable) return a_cr_eigen_search(p, options);
   }
-  if (spectral_verdict(state_matrix(p, a_max, options.variant)) != Verdict::kStable)
-    return a_cr_eigen_search(p, options);
+  if (model_verdict(p, a_max, options.variant) != Verdict::kStable) return a_cr_eigen_search(p, options);
   CriticalDistance c;
   c.status = CriticalStatus::kFound;
   c.a_cr = s.a_cr;
@@ -144,13 +149,13 @@ CriticalDistance a_cr_eigen_search(const LiftParameters& p, const CriticalDistan
   p.validate();
   options.validate();
   numerics::RootSearchOptions search = options.search;
-  bool marginal = spectral_verdict(state_matrix(p, search.a_max, options.variant)) == Verdict::kMarginal;
+  bool marginal = model_verdict(p, search.a_max, options.variant) == Verdict::kMarginal;
   // Certified stable at a0 but not at a_max (a mode whose damping fades as a grows): the stable
   // criterion on (a_min, a0], so that a_cr agrees with the verdict at a0 and with stable_at_a0.
   int extra = 0;
   if (marginal && p.a0 > search.a_min && p.a0 < search.a_max) {
     ++extra;
-    if (spectral_verdict(state_matrix(p, p.a0, options.variant)) == Verdict::kStable) {
+    if (model_verdict(p, p.a0, options.variant) == Verdict::kStable) {
       search.a_max = p.a0;
       marginal = false;
     }

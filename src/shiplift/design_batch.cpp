@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "liftdyn/numerics/parallel_for.hpp"
+#include "liftdyn/shiplift/energy_verdict.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "liftdyn/shiplift/static_criterion.hpp"
 
@@ -189,7 +190,7 @@ void stable_batch(const DesignColumns& designs, const ColumnView& a, ModelVarian
                   const DesignBatchOptions& batch, TriState* out) {
   require_one_a_per_design(designs, a, "stable");
   for_each_design(designs, batch, "stable", [&](std::size_t i, const ModelInputs<double>&) {
-    out[i] = is_stable(spectral_verdict(state_matrix(evaluated_design(designs, i, batch), a[i], variant)));
+    out[i] = is_stable(model_verdict(evaluated_design(designs, i, batch), a[i], variant));
   });
 }
 
