@@ -7,6 +7,7 @@
 #include "liftdyn/io/lift_data.hpp"
 #include "liftdyn/numerics/fixed_schur.hpp"
 #include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/energy_verdict.hpp"
 #include "liftdyn/shiplift/model.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "liftdyn/shiplift/verdict_screen.hpp"
@@ -28,6 +29,23 @@ void BM_AssembleAndDecide(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AssembleAndDecide);
+
+// The certified verdict of a design from its parameters as the many-design paths ask it: model_verdict()
+// (validation, the energy verdict of energy_verdict.hpp, the spectral path only where that does not decide).
+void BM_ModelVerdict(benchmark::State& state) {
+  const liftdyn::LiftParameters& p = goupitan();
+  for (auto _ : state) benchmark::DoNotOptimize(liftdyn::model_verdict(p, p.a0));
+}
+BENCHMARK(BM_ModelVerdict);
+
+// The energy verdict alone: the assembly in BoundedReal arithmetic, the symmetric form, the certified
+// Cholesky of S' and the pervasiveness test.
+void BM_EnergyVerdict(benchmark::State& state) {
+  const liftdyn::ModelInputs<double> x = liftdyn::model_inputs(goupitan());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(liftdyn::energy_verdict(x, x.a0, liftdyn::ModelVariant::kEq12));
+}
+BENCHMARK(BM_EnergyVerdict);
 
 // The same verdict without the screen of verdict_screen.hpp: bounded_spectrum() (Eigen's RealSchur).
 void BM_AssembleAndDecideWithoutScreen(benchmark::State& state) {

@@ -84,7 +84,11 @@ TEST(Batch, RowWhoseDataOverflowsTheModelGetsItsStatusNotAnException) {
 // which and why instead of `ok` with an empty message.
 TEST(Batch, RowWhoseStaticOrEigenCriterionFailsCarriesThatStatus) {
   LiftRecord heavy = test::bundled_lifts().find("GouPitan2");
-  heavy.parameters.m2 = 1e308;  // the eigen search meets non-finite values
+  // The eigen search meets non-finite values. (With every gamma > 0 the energy verdict proves this
+  // design stable above a_s without eigenvalues, docs/model.md; with gamma3 = 0 it cannot prove the
+  // damping pervasive, so the eigenvalues decide.)
+  heavy.parameters.m2 = 1e308;
+  heavy.parameters.gamma3 = 0.0;
   const BatchRow eigen = evaluate_batch_row(heavy);
   ASSERT_EQ(eigen.a_cr_eigen.status, CriticalStatus::kFailed);
   EXPECT_EQ(eigen.status, BatchRowStatus::kNumericalFailure);
