@@ -9,10 +9,12 @@ Designs: GouPitan2 with K, C, t2, Cs, gamma1..3 scattered by 0.8-1.25 (seeded). 
   3. a_cr_eigen(designs, threads=1): designs per CPU second (target >= 1e5).
   4. `liftdyn uncertainty --spec data/uncertainty_example.csv --criterion eigen --samples 1000000`: wall time (target <= 10 s on 2 cores).
 Each of 1 and 3 alternates ROUNDS times with the NumPy side; medians are printed. The machine may be
-shared: CPU times are the comparable figures, wall times are printed with the load average.
+shared: CPU times are the comparable figures (CPU time / 2 is the wall time of an idle 2-core machine
+at best), wall times are printed with the load average.
 Run: /usr/bin/python3 bench/python_many_designs.py BUILD (a build with -DLIFTDYN_PYTHON=ON).
 """
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -69,18 +71,19 @@ def main():
           f"{n / s:.1f}x (verdicts agree where certified: {agree})")
     print(f"a_cr_eigen(designs, threads=1)                       {a:8.0f} designs/s (target >= 1e5)")
     big = designs(p, N_WALL, seed=7)
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.process_time()
     v = liftdyn.stable(big, 30.0, threads=2)
-    wall = time.perf_counter() - start
-    print(f"stable() over {N_WALL} designs, threads=2            {wall:8.2f} s wall (target <= 3 s), "
-          f"{sum(x is None for x in v)} unresolved, load average {os.getloadavg()[0]:.1f}")
-    start = time.perf_counter()
+    wall, used = time.perf_counter() - start, time.process_time() - start_cpu
+    print(f"stable() over {N_WALL} designs, threads=2            {wall:8.2f} s wall, {used:.2f} s CPU (target <= 3 s "
+          f"wall), {sum(x is None for x in v)} unresolved, load average {os.getloadavg()[0]:.1f}")
+    start, start_cpu = time.perf_counter(), resource.getrusage(resource.RUSAGE_CHILDREN)
     subprocess.run([f"{BUILD}/apps/liftdyn/liftdyn", "uncertainty", "--lift", "GouPitan2", "--spec",
                     "data/uncertainty_example.csv", "--seed", "1", "--criterion", "eigen", "--samples", "1000000",
                     "--threads", "2"], check=True, stdout=subprocess.DEVNULL)
-    wall = time.perf_counter() - start
-    print(f"uncertainty --criterion eigen --samples 1000000      {wall:8.2f} s wall (target <= 10 s), "
-          f"load average {os.getloadavg()[0]:.1f}")
+    wall, end_cpu = time.perf_counter() - start, resource.getrusage(resource.RUSAGE_CHILDREN)
+    used = end_cpu.ru_utime + end_cpu.ru_stime - start_cpu.ru_utime - start_cpu.ru_stime
+    print(f"uncertainty --criterion eigen --samples 1000000      {wall:8.2f} s wall, {used:.2f} s CPU (target <= 10 s "
+          f"wall), load average {os.getloadavg()[0]:.1f}")
 
 
 if __name__ == "__main__":
