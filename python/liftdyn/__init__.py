@@ -29,6 +29,8 @@ from ._liftdyn import (  # noqa: F401  (re-exported)
     LiftDataError,
     LiftParameters,
     LiftRecord,
+    LiftTable,
+    BUNDLED_DAMPING_RATIO,
     Mode,
     RootLocus,
     RootLocusCrossing,
@@ -44,10 +46,10 @@ from ._liftdyn import (  # noqa: F401  (re-exported)
     a_dprime_eq29,
     a_prime_eq23,
     balance,
+    bundled_lift_table,
     batch_row,
-    bundled_lift_records,
-    bundled_lifts,
     characteristic_polynomial,
+    coeff_curve,
     coeff_min,
     coefficient_scales,
     coefficients_at,
@@ -61,10 +63,10 @@ from ._liftdyn import (  # noqa: F401  (re-exported)
     hd_critical_distance,
     initial_state,
     optimize_hd,
+    parse_lift_table,
+    read_lift_table,
+    report,
     paper_initial_state,
-    parse_lifts,
-    read_lift_records,
-    read_lifts,
     root_locus,
     rope_stiffness_eq32,
     safety_factor,
@@ -75,6 +77,7 @@ from ._liftdyn import (  # noqa: F401  (re-exported)
     sweep,
     t2_extrema_eq26_printed,
     t2_extrema_of_eta,
+    with_modal_damping,
     with_parameter,
     xi_eq30,
 )
@@ -87,6 +90,9 @@ from ._vectorised import (  # noqa: F401
 )
 from ._sampling import SobolResult, UncertaintyResult, sobol, uncertainty  # noqa: F401
 from ._frames import to_dataframe  # noqa: F401
+from ._lifts import (  # noqa: F401
+    Lifts, LiftsCheck, bundled_lift_records, bundled_lifts, lifts_check, parse_lifts, read_lift_records, read_lifts)
+from ._reports import BatchTable, Sensitivity, batch, sensitivity  # noqa: F401
 from . import crane  # noqa: F401
 
 

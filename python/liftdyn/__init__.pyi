@@ -73,11 +73,45 @@ class LiftRecord:
     source: str
     line: int
 
-def read_lifts(path: str) -> Dict[str, LiftParameters]: ...
-def parse_lifts(text: str, label: str = ...) -> Dict[str, LiftParameters]: ...
-def bundled_lifts() -> Dict[str, LiftParameters]: ...
-def read_lift_records(path: str) -> List[LiftRecord]: ...
-def bundled_lift_records() -> List[LiftRecord]: ...
+class LiftTable:
+    """The rows of one lifts file and its path (or label)."""
+    file: str
+    lifts: List[LiftRecord]
+    def find(self, name: str) -> LiftRecord:
+        """The record of lift `name`, case-insensitively as --lift; ValueError naming the known lifts."""
+    def __len__(self) -> int: ...
+
+class Lifts(Dict[str, LiftParameters]):
+    """dict name -> LiftParameters; lookups, get and `in` match names case-insensitively."""
+    table: LiftTable
+    def __init__(self, table: LiftTable) -> None: ...
+
+BUNDLED_DAMPING_RATIO: float  # 0.02, the modal damping ratio of data/ship_lifts.csv [-]
+
+def read_lift_table(path: str, *, damping_ratio: Optional[float] = ...) -> LiftTable: ...
+def parse_lift_table(text: str, label: str = ..., *, damping_ratio: Optional[float] = ...) -> LiftTable: ...
+def bundled_lift_table(*, damping_ratio: Optional[float] = ...) -> LiftTable: ...
+def read_lifts(path: Union[str, os.PathLike[str]], *, damping_ratio: Optional[float] = ...) -> Lifts:
+    """dict name -> LiftParameters of a lifts file; damping_ratio [-] as --damping-ratio."""
+def parse_lifts(text: str, label: str = ..., *, damping_ratio: Optional[float] = ...) -> Lifts: ...
+def bundled_lifts(*, damping_ratio: Optional[float] = ...) -> Lifts: ...
+def read_lift_records(path: Union[str, os.PathLike[str]], *, damping_ratio: Optional[float] = ...) -> List[LiftRecord]: ...
+def bundled_lift_records(*, damping_ratio: Optional[float] = ...) -> List[LiftRecord]: ...
+def with_modal_damping(p: LiftParameters, zeta: float) -> LiftParameters:
+    """gamma = 2 zeta sqrt(k m) of each motion at a0 [N m s/rad, N s/m] (shiplift/modal_damping.hpp)."""
+
+class LiftsCheck:
+    """liftdyn lifts check: the columns the engine reads (table), their units, the warnings."""
+    lifts_file: str
+    lift_count: int
+    damping_ratio: float
+    table: Dict[str, Any]
+    units: Dict[str, str]
+    warnings: List[str]
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def lifts_check(path: Union[str, os.PathLike[str]], *, damping_ratio: Optional[float] = ...) -> LiftsCheck: ...
 
 class SecondOrderSystem:
     M: FloatArray  # (7, 7) [kg, kg m^2]
@@ -366,3 +400,39 @@ class BatchRow:
     def to_dict(self) -> Dict[str, Any]: ...
 
 def batch_row(record: LiftRecord, *, time_domain: bool = ..., model: Model = ...) -> BatchRow: ...
+
+class BatchTable:
+    """liftdyn batch: the program's columns (table) and the BatchRow of every lift (rows)."""
+    lifts_file: str
+    lifts: int
+    time_domain: bool
+    table: Dict[str, Any]
+    rows: List[BatchRow]
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def batch(lifts: Union[None, str, os.PathLike[str], Lifts] = ..., *, time_domain: bool = ..., model: Model = ..., integrator: Integrator = ..., damping_ratio: Optional[float] = ...) -> BatchTable:
+    """Every critical distance [m] of every lift of a lifts file, as liftdyn batch."""
+
+class Sensitivity:
+    """liftdyn sensitivity: d a_cr / dp and the elasticities d ln a / d ln p [-] of every parameter (rows)."""
+    lift: str
+    a: float  # [m]
+    a_cr_static: Optional[float]  # [m]
+    a_cr_eq18: Optional[float]  # [m]
+    a_prime_eq23: Optional[float]  # [m]
+    a_dprime_eq29: Optional[float]  # [m]
+    spectral_abscissa: float  # [1/s]
+    status: str
+    rows: Dict[str, Any]
+    units: Dict[str, str]
+    def elasticities(self, criterion: Literal["static", "static_eigen", "eq18", "eq23", "eq29"] = ...) -> Dict[str, float]: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def sensitivity(p: LiftParameters, a: Optional[float] = ..., *, model: Model = ...) -> Sensitivity:
+    """Exact local sensitivities of a_cr [m] to every parameter (forward AD), as liftdyn sensitivity."""
+def coeff_curve(p: LiftParameters, *, a_min: float = ..., a_max: float = ..., steps: int = ..., model: Model = ..., threads: int = ...) -> Dict[str, FloatArray]:
+    """b10..b14 [1/s^i] against a [m] (paper 1, Fig. 3), as liftdyn coeff-curve."""
+def report() -> str:
+    """docs/reproduction.md, as liftdyn report."""

@@ -1,12 +1,14 @@
 """Type stubs of liftdyn.crane (paper 2: trolley with a constant-length pendulum). SI units."""
 
-from typing import Dict, List, Literal, Optional, Tuple
+import os
+from typing import Any, Dict, List, Literal, Optional, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
 
 Task = Literal["brake", "accelerate"]
-Method = Literal["adaptive", "digital", "optimal", "zv", "zvd", "ei"]
+Method = Literal["adaptive", "digital", "optimal", "zv", "zvd", "ei", "time-optimal"]
+Path = Union[str, os.PathLike[str]]
 FloatArray = npt.NDArray[np.float64]
 
 STANDARD_GRAVITY: float
@@ -78,8 +80,64 @@ class Manoeuvre:
     def summary(self, trolley: TrolleyData = ...) -> ManoeuvreSummary: ...
     def residual_sway(self, length_error: float) -> float: ...
     def terminal_state(self, L_actual: float) -> FloatArray: ...
+    status: str
+    def model_response(self) -> Optional[Dict[str, Any]]:
+        """The plan's plant (nonlinear, hoist_speed, length_profile) driven by u(t); None for paper 2's."""
 
-def plan(task: Task, method: Method, *, L: float, V: float, T: Optional[float] = ..., u_max: Optional[float] = ..., g: float = ...) -> Manoeuvre: ...
+def plan(task: Task, method: Method, *, L: float, V: float, T: Optional[float] = ..., u_max: Optional[float] = ..., g: float = ..., nonlinear: bool = ..., hoist_speed: Optional[float] = ..., length_profile: Optional[Path] = ...) -> Manoeuvre: ...
+
+class TimeOptimal:
+    """liftdyn pendulum time-optimal: T_min [s], the bang-bang command and the summary."""
+    task: str
+    L: float
+    V: float
+    u_max: float
+    m1: float
+    m2: float
+    T_min: float  # [s]
+    T_min_dual: float  # [s]
+    pulses: int
+    pulse_width: float  # [s]
+    switching: FloatArray  # [s]
+    T: float
+    cost: float
+    psi_max: float
+    u_peak: float
+    residual_psi: float
+    residual_psi_dot: float
+    F_max: float
+    stages: Dict[str, FloatArray]
+    T_fixed_methods: Dict[str, Optional[float]]
+    manoeuvre: Manoeuvre
+    def to_dict(self) -> Dict[str, Any]: ...
+
+def time_optimal(L: float, V: float, u_max: float, *, task: Task = ..., trolley: Optional[TrolleyData] = ..., g: float = ...) -> TimeOptimal: ...
+
+class Robustness:
+    """liftdyn pendulum robustness: residual sway [rad] of every method against the length error (rows)."""
+    task: str
+    L: float
+    V: float
+    T_optimal: float
+    rows: Dict[str, FloatArray]
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def robustness(L: float, V: float, *, task: Task = ..., T: Optional[float] = ..., u_max: Optional[float] = ..., error_max: float = ..., steps: int = ..., g: float = ..., nonlinear: bool = ..., hoist_speed: Optional[float] = ..., length_profile: Optional[Path] = ...) -> Robustness: ...
+
+class Comparison:
+    """liftdyn pendulum compare: every method side by side (methods), with status and message."""
+    task: str
+    L: float
+    V: float
+    methods: Dict[str, Any]
+    numerical_failure: Optional[str]
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def compare(L: float, V: float, *, task: Task = ..., T: Optional[float] = ..., u_max: Optional[float] = ..., trolley: Optional[TrolleyData] = ..., g: float = ..., nonlinear: bool = ..., hoist_speed: Optional[float] = ..., length_profile: Optional[Path] = ...) -> Comparison: ...
+def cross_check_optimal(manoeuvre: Manoeuvre) -> Dict[str, Any]:
+    """An optimal plan checked by the closed form (25)-(28) and by shooting."""
 def motion_resistance(trolley: TrolleyData = ..., g: float = ...) -> float:
     """F_w [N], Eq. (1)."""
 def shaper_impulses(shaper: Literal["zv", "zvd", "ei"], L: float, g: float = ...) -> List[ShaperImpulse]: ...

@@ -9,8 +9,11 @@
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include "liftdyn/liftdyn.hpp"
 
@@ -26,7 +29,25 @@ void bind_simulation(py::module_& m);
 void bind_studies(py::module_& m);
 void bind_vectorised(py::module_& m);
 void bind_sampling(py::module_& m);
+void bind_reports(py::module_& m);
 void bind_crane(py::module_& crane);
+void bind_crane_studies(py::module_& crane);
+
+/// The keywords nonlinear, hoist_speed [m/s] and length_profile (a file of rows t,L) of the crane calls:
+/// the plant beyond paper 2's linear constant-length pendulum (crane/sway_model.hpp), as the program's
+/// --nonlinear, --hoist-speed and --length-profile.
+struct SwayModelKeywords {
+  bool nonlinear = false;
+  std::optional<double> hoist_speed;
+  std::optional<std::string> length_profile;
+  bool any() const { return nonlinear || hoist_speed || length_profile; }
+};
+/// The model for rope length L [m] at t = 0, nothing without any keyword; ValueError naming the keyword
+/// and value (and the profile file's line).
+std::optional<crane::SwayModel> sway_model(const SwayModelKeywords& keywords, double L);
+/// ValueError naming the keyword when the rope length reaches 0 within T [s] or a profile does not cover
+/// [0, T] (it is not extrapolated).
+void check_rope(const SwayModelKeywords& keywords, const std::optional<crane::SwayModel>& model, double T);
 
 /// The integrator keyword arguments of simulate() and a_cr_time(): integrator "rk45" | "cvode" |
 /// "exact", the tolerances of rk45 and cvode, CVODE's family "bdf" | "adams" and the exact
@@ -63,6 +84,36 @@ template <class T>
 py::dict field_dict(const T& result) {
   py::dict d;
   for (const Field<T>& field : field_table<T>()) d[field.name] = field_object(field.get(result));
+  return d;
+}
+
+/// Rows of a self-describing result as columns, keyed by the names of its field table (the CLI's columns):
+/// a field of numbers is a float array (NaN where a row has no value; a status field says why), any other
+/// (texts, flags, counts) a list of field_object() values (None where a row has no value).
+template <class T>
+py::dict field_columns(const std::vector<T>& rows) {
+  py::dict d;
+  for (const Field<T>& field : field_table<T>()) {
+    bool numbers = true;
+    for (const T& r : rows) {
+      const FieldValue v = field.get(r);
+      numbers = numbers && (std::holds_alternative<double>(v) || std::holds_alternative<std::monostate>(v));
+    }
+    if (!numbers) {
+      py::list values;
+      for (const T& r : rows) values.append(field_object(field.get(r)));
+      d[field.name] = values;
+      continue;
+    }
+    py::array_t<double> column(static_cast<py::ssize_t>(rows.size()));
+    auto o = column.mutable_unchecked<1>();
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const FieldValue v = field.get(rows[k]);
+      const double* x = std::get_if<double>(&v);
+      o(static_cast<py::ssize_t>(k)) = x ? *x : std::numeric_limits<double>::quiet_NaN();
+    }
+    d[field.name] = column;
+  }
   return d;
 }
 

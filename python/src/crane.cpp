@@ -3,6 +3,7 @@
 /// the input shapers and the robustness to a rope-length error.
 
 #include "bindings.hpp"
+#include "liftdyn/crane/model_response.hpp"
 
 namespace liftdyn::python {
 namespace {
@@ -158,13 +159,40 @@ void bind_crane(py::module_& m) {
             std::vector<MotionPoint> points;
             {
               py::gil_scoped_release release;
-              points = sample_manoeuvre(x, t, dt);
+              points =
+                  x.request.model ? sample_response(x, *x.request.model, t, dt) : sample_manoeuvre(x, t, dt);
             }
             return trajectory(points);
           },
           py::arg("dt") = 0.01, py::arg("trolley") = TrolleyData{},
           "Trajectory at t = 0, dt, ... and T: dict of arrays t [s], psi [rad], psi_dot [rad/s], v [m/s], u "
-          "[m/s^2], F_d [N] (the CLI's csv columns).")
+          "[m/s^2], F_d [N] (the CLI's csv columns); of the plan's model when planned with nonlinear, "
+          "hoist_speed or length_profile.")
+      .def_property_readonly(
+          "status", [](const Manoeuvre& x) { return enum_name(x.status); }, "'planned' (a plan is usable).")
+      .def(
+          "model_response",
+          [](const Manoeuvre& x) -> py::object {
+            if (!x.request.model) return py::none();
+            ModelResponse r;
+            {
+              py::gil_scoped_release release;
+              r = model_response(x, *x.request.model);
+            }
+            py::dict d;
+            d["nonlinear"] = x.request.model->nonlinear;
+            d["L_end"] = x.request.model->length.length(x.T);
+            d["status"] = enum_name(r.status);
+            d["residual"] = r.residual;
+            d["psi_max"] = r.psi_max;
+            d["terminal_psi"] = r.terminal[0];
+            d["terminal_psi_dot"] = r.terminal[1];
+            d["terminal_v"] = r.terminal[2];
+            return d;
+          },
+          "The plan's model driven by its u(t) (the `sway_model` group of `liftdyn pendulum brake ... "
+          "--nonlinear`): status, residual [rad], psi_max [rad], terminal psi, psi_dot, v, L_end [m]; None "
+          "for paper 2's model.")
       .def("summary", &summarize, py::arg("trolley") = TrolleyData{}, "T, cost (Eq. 8), peaks, residuals.")
       .def(
           "residual_sway", [](const Manoeuvre& x, double e) { return residual_sway(x, e); },
@@ -181,10 +209,16 @@ void bind_crane(py::module_& m) {
       .def_readonly("F_max", &ManoeuvreSummary::F_max, "[N]")
       .def_readonly("residual_psi", &ManoeuvreSummary::residual_psi, "[rad]")
       .def_readonly("residual_psi_dot", &ManoeuvreSummary::residual_psi_dot, "[rad/s]");
+  py::class_<SwayModelKeywords>(m, "_SwayModelKeywords")
+      .def(
+          py::init([](bool nonlinear, std::optional<double> hoist_speed, std::optional<std::string> profile) {
+            return SwayModelKeywords{nonlinear, hoist_speed, profile};
+          }),
+          py::arg("nonlinear"), py::arg("hoist_speed"), py::arg("length_profile"));
   m.def(
-      "plan",
+      "_plan",
       [](const std::string& task, const std::string& method, double L, double V, std::optional<double> T,
-         std::optional<double> u_max, double g) {
+         std::optional<double> u_max, double g, const SwayModelKeywords& keywords) {
         ManoeuvreRequest r;
         r.task = parse_enum<crane::Task>(task);
         r.method = parse_enum<crane::Method>(method);
@@ -192,18 +226,23 @@ void bind_crane(py::module_& m) {
         r.V = V;
         r.T = T;
         r.u_max = u_max;
+        const std::optional<SwayModel> model = sway_model(keywords, L);
+        const bool optimal = r.method == Method::kOptimal;
+        if (optimal && T) check_rope(keywords, model, *T);
+        // The other methods are designed for the constant rope length L; the model is what they drive.
+        if (optimal) r.model = model;
         Manoeuvre m;
         {
           py::gil_scoped_release release;
           m = plan_manoeuvre(r);
         }
         require_planned(m);
+        check_rope(keywords, model, m.T);
+        m.request.model = model;
         return m;
       },
-      py::arg("task"), py::arg("method"), py::kw_only(), py::arg("L"), py::arg("V"),
-      py::arg("T") = py::none(), py::arg("u_max") = py::none(), py::arg("g") = kStandardGravity,
-      "Plans a 'brake' or 'accelerate' manoeuvre by 'adaptive', 'digital', 'optimal' (needs T [s]), 'zv', "
-      "'zvd' or 'ei' for rope length L [m] and trolley speed V [m/s]; u_max [m/s^2] limits |u|.");
+      py::arg("task"), py::arg("method"), py::arg("L"), py::arg("V"), py::arg("T"), py::arg("u_max"),
+      py::arg("g"), py::arg("keywords"));
 }
 
 }  // namespace liftdyn::python

@@ -44,6 +44,8 @@ PYBIND11_MODULE(_liftdyn, m) {
   bind_studies(m);
   bind_vectorised(m);
   bind_sampling(m);
+  bind_reports(m);
   py::module_ crane = m.def_submodule("crane", "Crane trolley with a constant-length pendulum (paper 2)");
   bind_crane(crane);
+  bind_crane_studies(crane);
 }

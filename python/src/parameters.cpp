@@ -1,8 +1,11 @@
 /// LiftParameters (paper 1, Sec. 2) from keyword arguments and dicts, and the lifts-file reader.
 
+#include <limits>
+#include <set>
 #include <sstream>
 
 #include "bindings.hpp"
+#include "liftdyn/shiplift/modal_damping.hpp"
 
 namespace liftdyn::python {
 namespace {
@@ -98,9 +101,70 @@ bool same_parameters(const LiftParameters& a, const LiftParameters& b) {
   return to_mapping(a).equal(to_mapping(b));
 }
 
-py::dict records_by_name(const LiftTable& table) {
+/// The table with every lift's gammas replaced by the modal-damping rule of ratio `damping_ratio` when it is
+/// given, as every command's --damping-ratio (with_modal_damping() checks the ratio and names it).
+LiftTable with_damping_ratio(LiftTable table, const std::optional<double>& damping_ratio) {
+  if (damping_ratio) {
+    for (LiftRecord& record : table.lifts)
+      record.parameters = with_modal_damping(record.parameters, *damping_ratio);
+  }
+  return table;
+}
+
+/// `liftdyn lifts check`: what the engine reads from the table, as columns (name, line, every numeric
+/// field, the published values as pub_*, source; an empty cell None in lists, NaN in arrays), their
+/// units, and the warnings of the program (every mode undamped).
+py::dict lifts_check(const LiftTable& table, const std::optional<double>& damping_ratio) {
+  std::set<std::string> published;
+  for (const LiftRecord& r : table.lifts)
+    for (const auto& entry : r.published) published.insert(entry.first);
+  const auto n = static_cast<py::ssize_t>(table.lifts.size());
+  py::list names, sources;
+  py::array_t<std::int64_t> lines(n);
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const LiftRecord& r = table.lifts[static_cast<std::size_t>(k)];
+    names.append(r.parameters.name);
+    sources.append(r.source);
+    lines.mutable_at(k) = r.line;
+  }
+  const auto column = [&](auto value_of) {
+    py::array_t<double> out(n);
+    for (py::ssize_t k = 0; k < n; ++k)
+      out.mutable_at(k) = value_of(table.lifts[static_cast<std::size_t>(k)]);
+    return out;
+  };
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  py::dict columns, units;
+  columns["name"] = names;
+  columns["line"] = lines;
+  for (const std::string& name : parameter_names()) {
+    columns[name.c_str()] = column([&](const LiftRecord& r) {
+      try {
+        return parameter_value(r.parameters, name);
+      } catch (const std::invalid_argument&) {  // an optional field the row leaves empty
+        return none;
+      }
+    });
+    units[name.c_str()] = parameter_unit(name);
+  }
+  for (const std::string& key : published)
+    columns[("pub_" + key).c_str()] =
+        column([&](const LiftRecord& r) { return r.published_value(key).value_or(none); });
+  columns["source"] = sources;
+  py::list warnings;
+  for (const LiftRecord& r : table.lifts) {
+    if (!r.parameters.damped())
+      warnings.append(r.parameters.name + " (line " + std::to_string(r.line) +
+                      "): gamma1 = gamma2 = gamma3 = 0: every mode undamped, stable_at_a0 will be "
+                      "unresolved: give gamma1..gamma3 or damping_ratio");
+  }
   py::dict d;
-  for (const LiftRecord& r : table.lifts) d[r.parameters.name.c_str()] = r.parameters;
+  d["lifts_file"] = table.file;
+  if (damping_ratio) d["damping_ratio"] = *damping_ratio;
+  d["lift_count"] = table.lifts.size();
+  d["table"] = columns;
+  d["units"] = units;
+  d["warnings"] = warnings;
   return d;
 }
 
@@ -167,27 +231,54 @@ raises TypeError; a value out of range raises ValueError with the library's mess
         return "LiftRecord(" + r.parameters.name + ", line " + std::to_string(r.line) + ")";
       });
 
+  const auto ratio = py::arg("damping_ratio") = py::none();
+  const char* ratio_doc =
+      " damping_ratio [-] >= 0 replaces every lift's gammas by modal damping of that ratio (the rule of the "
+      "bundled data, which uses 0.02), as the program's --damping-ratio.";
+  py::class_<LiftTable>(m, "LiftTable", "The rows of one lifts file and the file's path (or label).")
+      .def_readonly("file", &LiftTable::file)
+      .def_readonly("lifts", &LiftTable::lifts, "LiftRecord list, file order.")
+      .def("find", &LiftTable::find, py::arg("name"),
+           "The record of lift `name`, matched case-insensitively as the program's --lift; ValueError naming "
+           "the known lifts otherwise.")
+      .def("__len__", [](const LiftTable& t) { return t.lifts.size(); })
+      .def("__repr__", [](const LiftTable& t) {
+        return "LiftTable(" + py::repr(py::str(t.file)).cast<std::string>() + ", " +
+               std::to_string(t.lifts.size()) + " lifts)";
+      });
   m.def(
-      "read_lift_records", [](const std::string& path) { return read_lift_table(path).lifts; },
-      py::arg("path"), "Every row of the lifts file at `path` (LiftRecord list, file order).");
-  m.def(
-      "bundled_lift_records", [] { return bundled_lift_table().lifts; },
-      "Every row of the bundled data/ship_lifts.csv (LiftRecord list).");
-  m.def(
-      "read_lifts", [](const std::string& path) { return records_by_name(read_lift_table(path)); },
-      py::arg("path"),
-      "dict name -> LiftParameters of the lifts file at `path` (format: docs/cli.md). A malformed file "
-      "raises LiftDataError (a ValueError) naming file, line and column.");
-  m.def(
-      "parse_lifts",
-      [](const std::string& text, const std::string& label) {
-        std::istringstream in(text);
-        return records_by_name(parse_lift_table(in, label));
+      "read_lift_table",
+      [](const std::string& path, const std::optional<double>& zeta) {
+        return with_damping_ratio(read_lift_table(path), zeta);
       },
-      py::arg("text"), py::arg("label") = "<string>", "read_lifts() of a lifts file given as text.");
+      py::arg("path"), py::kw_only(), ratio,
+      (std::string("The lifts file at `path` (format: docs/cli.md). A malformed file raises LiftDataError (a "
+                   "ValueError) naming file, line and column.") +
+       ratio_doc)
+          .c_str());
   m.def(
-      "bundled_lifts", [] { return records_by_name(bundled_lift_table()); },
-      "dict name -> LiftParameters of the seven lifts of paper 1, Table 1 (data/ship_lifts.csv).");
+      "parse_lift_table",
+      [](const std::string& text, const std::string& label, const std::optional<double>& zeta) {
+        std::istringstream in(text);
+        return with_damping_ratio(parse_lift_table(in, label), zeta);
+      },
+      py::arg("text"), py::arg("label") = "<string>", py::kw_only(), ratio,
+      "read_lift_table() of a lifts file given as text.");
+  m.def(
+      "bundled_lift_table",
+      [](const std::optional<double>& zeta) { return with_damping_ratio(bundled_lift_table(), zeta); },
+      py::kw_only(), ratio,
+      (std::string("The seven lifts of paper 1, Table 1 (data/ship_lifts.csv).") + ratio_doc).c_str());
+  m.def("with_modal_damping", &with_modal_damping, py::arg("p"), py::arg("zeta"),
+        "A copy of p whose gamma1, gamma2, gamma3 give each motion the modal damping ratio zeta [-] at a0 "
+        "(gamma = 2 zeta sqrt(k m); shiplift/modal_damping.hpp).");
+  m.attr("BUNDLED_DAMPING_RATIO") = kBundledDampingRatio;
+  m.def(
+      "_lifts_check",
+      [](const std::string& path, const std::optional<double>& zeta) {
+        return lifts_check(with_damping_ratio(read_lift_table(path), zeta), zeta);
+      },
+      py::arg("path"), py::arg("damping_ratio"));
 }
 
 }  // namespace liftdyn::python

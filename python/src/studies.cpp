@@ -1,38 +1,18 @@
 /// Parameter studies of paper 1: sweeps (Figs. 4-7), the (H, d) design (Sec. 3.4), the coefficient
 /// extrema (Sec. 3.1), the root locus in a, and the `batch` row of Table 1.
 
-#include <algorithm>
-#include <limits>
-
 #include "bindings.hpp"
 
 namespace liftdyn::python {
 namespace {
 
-/// The rows as columns, keyed by the field names of SweepRow (the CLI's columns), the swept values under
-/// the parameter's name: number fields as float arrays (NaN where a row has no value; its status says
-/// why), text fields as lists.
+/// The sweep's columns (field_columns()), the swept values under the parameter's name.
 py::dict sweep_table(const std::vector<SweepRow>& rows, const std::string& parameter) {
+  py::dict columns = field_columns(rows);
   py::dict d;
-  for (const Field<SweepRow>& field : field_table<SweepRow>()) {
-    const bool text = std::any_of(rows.begin(), rows.end(), [&](const SweepRow& r) {
-      return std::holds_alternative<std::string>(field.get(r));
-    });
-    const std::string name = std::string(field.name) == "value" ? parameter : field.name;
-    if (text) {
-      py::list texts;
-      for (const SweepRow& r : rows) texts.append(field_object(field.get(r)));
-      d[name.c_str()] = texts;
-      continue;
-    }
-    py::array_t<double> column(static_cast<py::ssize_t>(rows.size()));
-    auto o = column.mutable_unchecked<1>();
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      const FieldValue v = field.get(rows[k]);
-      const double* x = std::get_if<double>(&v);
-      o(static_cast<py::ssize_t>(k)) = x ? *x : std::numeric_limits<double>::quiet_NaN();
-    }
-    d[name.c_str()] = column;
+  for (const auto& item : columns) {
+    const std::string name = py::str(item.first);
+    d[(name == "value" ? parameter : name).c_str()] = item.second;
   }
   return d;
 }
