@@ -8,7 +8,9 @@ many designs at once (a dict of equal-length arrays or a structured array, one e
 evaluate them in one C++ call on all cores. See docs/python.md.
 """
 
-from . import _liftdyn
+import numpy as _np
+
+from . import _liftdyn, _results
 from ._liftdyn import (  # noqa: F401  (re-exported)
     DOFS,
     FIELDS,
@@ -114,4 +116,58 @@ def critical(p, method, *, undamped=False, model="eq12", integrator="rk45", **op
     raise ValueError(f"method must be 'eq18', 'static', 'eigen' or 'time', got {method!r}")
 
 
+def _damp(self):
+    """(wn, zeta, poles) like python-control's ``damp``: for every one of the 14 eigenvalues its natural
+    frequency |lambda| [rad/s], damping ratio -Re(lambda) / |lambda| [-] and the eigenvalue [1/s], arrays
+    in the order of ``modes`` (increasing natural frequency, a complex pair as lambda, conj(lambda))."""
+    wn, zeta, poles = [], [], []
+    for mode in self.modes:
+        pair = [mode.eigenvalue, mode.eigenvalue.conjugate()] if mode.eigenvalue.imag > 0 else [mode.eigenvalue]
+        for pole in pair:
+            wn.append(mode.natural_frequency)
+            zeta.append(mode.damping_ratio)
+            poles.append(pole)
+    return _np.array(wn), _np.array(zeta), _np.array(poles, dtype=complex)
+
+
+def damp(p, a, *, model="eq12", undamped=False):
+    """(wn [rad/s], zeta [-], poles [1/s]) of A(a), like python-control's ``damp``: Stability.damp()."""
+    return stability(p, a, model=model, undamped=undamped).damp()
+
+
+Stability.damp = _damp
 Simulation.to_dataframe = to_dataframe
+Simulation.y = property(lambda self: self.x.T, doc="States (14, n) in the order of Eq. (15), one column per "
+                        "sample time: the shape of scipy's solve_ivp(...).y and python-control's responses "
+                        "(a view of x, which is (n, 14) as the program's csv rows).")
+
+
+def _simulation_columns(s):
+    return {"t": s.t, **{dof: s.q[:, i] for i, dof in enumerate(DOFS)}}
+
+
+def _locus_columns(r):
+    return {"a": r.a, **{f"lambda_{j}": r.branches[:, j] for j in range(r.branches.shape[1])}}
+
+
+def _mode_columns(s):
+    return {"eigenvalue": [m.eigenvalue for m in s.modes],
+            "natural_frequency": [m.natural_frequency for m in s.modes],
+            "damping_ratio": [m.damping_ratio for m in s.modes],
+            "dominant_dof": [m.dominant_dof for m in s.modes]}
+
+
+_results.install_all([_liftdyn, _liftdyn.crane], {
+    "Simulation": {"columns": _simulation_columns},
+    "RootLocus": {"columns": _locus_columns, "key_fields": ("a", "branches", "crossings")},
+    "Stability": {"columns": _mode_columns},
+    "BatchRow": {"key_fields": ("name", "a0", "a_cr_eq18", "a_cr_static", "a_cr_eigen", "a_cr_time_damped",
+                                "n_eigen", "stable_at_a0", "status", "message")},
+    "HdDesign": {"key_fields": ("eq18.H", "eq18.d", "eq18.a_min", "exact.H", "exact.d", "exact.a_min",
+                                "a_cr_static_check")},
+    "HdOptimum": {"key_fields": ("criterion", "H", "d", "a_min", "K", "R", "summary.status")},
+    "SearchSummary": {"key_fields": ("status", "global_evaluations", "local_evaluations", "global_result",
+                                     "local_result")},
+    "Manoeuvre": {"key_fields": ("task", "method", "L", "V", "T", "status", "stages")},
+    "OptimalSolution": {"key_fields": ("T", "condition_number", "conditioning", "message")},
+})

@@ -149,6 +149,8 @@ class Stability:
     verdicts_agree: bool
     modes: List[Mode]
     state_matrix: FloatArray
+    def damp(self) -> Tuple[FloatArray, FloatArray, ComplexArray]:
+        """(wn [rad/s], zeta [-], poles [1/s]) of the 14 eigenvalues, like python-control's damp."""
 
 def stability(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ...) -> Stability: ...
 
@@ -302,6 +304,9 @@ class Simulation:
     summary: IntegrationSummary
     status: str
     message: str
+    @property
+    def y(self) -> FloatArray:
+        """States (14, n): the shape of solve_ivp(...).y."""
     def __len__(self) -> int: ...
     def to_dataframe(self) -> Any: ...
 
@@ -436,3 +441,5 @@ def coeff_curve(p: LiftParameters, *, a_min: float = ..., a_max: float = ..., st
     """b10..b14 [1/s^i] against a [m] (paper 1, Fig. 3), as liftdyn coeff-curve."""
 def report() -> str:
     """docs/reproduction.md, as liftdyn report."""
+def damp(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ...) -> Tuple[FloatArray, FloatArray, ComplexArray]:
+    """(wn [rad/s], zeta [-], poles [1/s]) of A(a), like python-control's damp."""

@@ -9,6 +9,7 @@ import os
 
 from . import _liftdyn
 from ._progress import reporting
+from ._results import Result
 
 _SPEC_COLUMNS = ("distribution", "p1", "p2", "p3", "lower", "upper")
 
@@ -42,23 +43,17 @@ def _spec(spec):
     raise TypeError(f"spec must be a path, a DataFrame or a dict, got {type(spec).__name__}")
 
 
-class _Result:
-    """A study's result: its entries as attributes and to_dict()."""
-
-    def __init__(self, entries):
-        self._entries = entries
-        for key, value in entries.items():
-            setattr(self, key, value)
-
-    def to_dict(self):
-        """The entries (arrays stay NumPy arrays)."""
-        return dict(self._entries)
-
-
-class UncertaintyResult(_Result):
+class UncertaintyResult(Result):
     """The Monte Carlo distribution of a_cr: counts of outcomes, estimates with 95 % intervals (dicts
     with value, ci95_lower, ci95_upper [m or -], status), quantiles_a_cr (probability -> estimate) and
-    the histogram as arrays (histogram_lower, histogram_upper [m], histogram_count)."""
+    the histogram as arrays (histogram_lower, histogram_upper [m], histogram_count), its table."""
+
+    @property
+    def histogram(self):
+        """The histogram's columns bin_lower, bin_upper [m], count (to_pandas() gives them)."""
+        return {"bin_lower": self.histogram_lower, "bin_upper": self.histogram_upper, "count": self.histogram_count}
+
+    _table = "histogram"
 
     def __repr__(self):
         mean = self.mean_a_cr["value"]
@@ -69,10 +64,19 @@ class UncertaintyResult(_Result):
                 f"P(n < {self.n_required:g}) {p_text}, {self.failed} failed)")
 
 
-class SobolResult(_Result):
+class SobolResult(Result):
     """Sobol indices of a_cr: parameters, S1 and ST with their 95 % bootstrap intervals (arrays in the
     order of parameters; empty when ok is False, with the reason in status). An interval is NaN where
     S1_status / ST_status says why it is left out (too few rows for the tails)."""
+
+    @property
+    def indices(self):
+        """The columns parameter, S1, S1_ci95_lower, ..., ST_status (to_pandas() gives them)."""
+        keys = ("S1", "S1_ci95_lower", "S1_ci95_upper", "S1_status", "ST", "ST_ci95_lower", "ST_ci95_upper",
+                "ST_status")
+        return {"parameter": self.parameters, **{k: getattr(self, k) for k in keys}}
+
+    _table = "indices"
 
     def __repr__(self):
         indices = ", ".join(f"{name} S1 {s1:.3g} ST {st:.3g}" for name, s1, st in zip(self.parameters, self.S1, self.ST))

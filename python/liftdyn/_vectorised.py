@@ -14,6 +14,7 @@ import numpy as np
 from . import _liftdyn
 from ._liftdyn import FIELDS, OPTIONAL_FIELDS, LiftParameters
 from ._progress import reporting
+from ._results import html_repr, to_pandas
 
 _SEARCH_DEFAULTS = {name: getattr(_liftdyn.RootSearchOptions(), name)
                     for name in ("a_min", "a_max", "step_ratio", "relative_tolerance")}
@@ -41,6 +42,16 @@ class CriticalDistances:
 
     def __repr__(self):
         return f"CriticalDistances({len(self)} designs, {int(self.found.sum())} found)"
+
+    def to_dict(self):
+        """a_cr [m], status (words), found, evaluations: one entry per design."""
+        return {"a_cr": self.a_cr, "status": self.status_names(), "found": self.found,
+                "evaluations": self.evaluations}
+
+    _table = "_columns"
+    _columns = property(to_dict)
+    _repr_html_ = html_repr
+    to_pandas = to_pandas
 
 
 def _real(what, value):
