@@ -24,8 +24,12 @@ install(TARGETS liftdyn_python LIBRARY DESTINATION liftdyn COMPONENT python EXCL
 
 if(LIFTDYN_BUILD_TESTS)
   # The pytest suite (tests/python) against the module in the build tree and the CLI beside it.
+  # mypy's stubtest (about 12 s of CPU) is a test of its own, so that ctest -j runs it beside the suite.
+  set(LIFTDYN_STUBTEST ${PROJECT_SOURCE_DIR}/tests/python/test_stubtest.py)
   add_test(NAME python.pytest
-    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
-  set_tests_properties(python.pytest PROPERTIES TIMEOUT 300
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider --ignore=${LIFTDYN_STUBTEST}
+            ${PROJECT_SOURCE_DIR}/tests/python)
+  add_test(NAME python.stubtest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${LIFTDYN_STUBTEST})
+  set_tests_properties(python.pytest python.stubtest PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LIFTDYN_CLI=$<TARGET_FILE:liftdyn_cli>;LIFTDYN_DATA_DIR=${PROJECT_SOURCE_DIR}/data;LIFTDYN_EXAMPLE_OUTPUT=${PROJECT_BINARY_DIR}/examples")
 endif()

@@ -136,7 +136,14 @@ def damp(p, a, *, model="eq12", undamped=False):
 
 
 Stability.damp = _damp
-Simulation.to_dataframe = to_dataframe
+
+
+def _simulation_dataframe(self):
+    """A pandas DataFrame: columns t, phi1, ..., y3."""
+    return to_dataframe(self)
+
+
+Simulation.to_dataframe = _simulation_dataframe
 Simulation.y = property(lambda self: self.x.T, doc="States (14, n) in the order of Eq. (15), one column per "
                         "sample time: the shape of scipy's solve_ivp(...).y and python-control's responses "
                         "(a view of x, which is (n, 14) as the program's csv rows).")

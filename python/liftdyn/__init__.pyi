@@ -9,16 +9,16 @@ import numpy.typing as npt
 from . import crane as crane
 
 __version__: str
-Model = Literal["eq12", "appendix-a"]
-Integrator = Literal["rk45", "cvode", "exact"]
-FloatArray = npt.NDArray[np.float64]
-ComplexArray = npt.NDArray[np.complex128]
+_Model = Literal["eq12", "appendix-a"]
+_Integrator = Literal["rk45", "cvode", "exact"]
+_FloatArray = npt.NDArray[np.float64]
+_ComplexArray = npt.NDArray[np.complex128]
 #: Many designs: one entry per field (FIELDS, optional OPTIONAL_FIELDS), equal lengths or scalars.
-Designs = Union[Mapping[str, Union[float, npt.ArrayLike]], np.ndarray]
+_Designs = Union[Mapping[str, Union[float, npt.ArrayLike]], np.ndarray]
 #: progress=: None or False (no reports), True (a tqdm bar, or a line on stderr), or callable(done, total).
-Progress = Union[None, bool, Callable[[int, int], object]]
+_Progress = Union[None, bool, Callable[[int, int], object]]
 #: An uncertainty spec: a file's path, a pandas DataFrame with its columns, or parameter -> row.
-Spec = Union[str, os.PathLike[str], Any, Mapping[str, Union[Sequence[Any], Mapping[str, Any]]]]
+_Spec = Union[str, os.PathLike[str], Any, Mapping[str, Union[Sequence[Any], Mapping[str, Any]]]]
 
 FIELDS: Tuple[str, ...]
 OPTIONAL_FIELDS: Tuple[str, ...]
@@ -68,23 +68,34 @@ class LiftParameters:
     def sloshing_omega_squared(self) -> float: ...
 
 class LiftRecord:
-    parameters: LiftParameters
-    published: Dict[str, float]
-    source: str
-    line: int
+    @property
+    def parameters(self) -> LiftParameters: ...
+    @property
+    def published(self) -> Dict[str, float]: ...
+    @property
+    def source(self) -> str: ...
+    @property
+    def line(self) -> int: ...
+    def to_dict(self) -> Dict[str, Any]: ...
 
 class LiftTable:
     """The rows of one lifts file and its path (or label)."""
-    file: str
-    lifts: List[LiftRecord]
+    @property
+    def file(self) -> str: ...
+    @property
+    def lifts(self) -> List[LiftRecord]: ...
     def find(self, name: str) -> LiftRecord:
         """The record of lift `name`, case-insensitively as --lift; ValueError naming the known lifts."""
     def __len__(self) -> int: ...
+    def to_dict(self) -> Dict[str, Any]: ...
 
 class Lifts(Dict[str, LiftParameters]):
     """dict name -> LiftParameters; lookups, get and `in` match names case-insensitively."""
     table: LiftTable
     def __init__(self, table: LiftTable) -> None: ...
+    def __missing__(self, name: str) -> LiftParameters: ...
+    def get(self, name: str, default: Optional[LiftParameters] = ...) -> Optional[LiftParameters]:  # type: ignore[override]
+        """The lift `name` (case-insensitively), or default."""
 
 BUNDLED_DAMPING_RATIO: float  # 0.02, the modal damping ratio of data/ship_lifts.csv [-]
 
@@ -114,88 +125,131 @@ class LiftsCheck:
 def lifts_check(path: Union[str, os.PathLike[str]], *, damping_ratio: Optional[float] = ...) -> LiftsCheck: ...
 
 class SecondOrderSystem:
-    M: FloatArray  # (7, 7) [kg, kg m^2]
-    D: FloatArray  # (7, 7) [N s/m, N m s/rad]
-    S: FloatArray  # (7, 7) [N/m, N m/rad], Eqs. (12)
+    @property
+    def M(self) -> _FloatArray: ...  # (7, 7) [kg, kg m^2]
+    @property
+    def D(self) -> _FloatArray: ...  # (7, 7) [N s/m, N m s/rad]
+    @property
+    def S(self) -> _FloatArray: ...  # (7, 7) [N/m, N m/rad], Eqs. (12)
+    def to_dict(self) -> Dict[str, Any]: ...
 
-def second_order_system(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ...) -> SecondOrderSystem: ...
-def state_matrix(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ...) -> FloatArray:
+def second_order_system(p: LiftParameters, a: float, *, model: _Model = ..., undamped: bool = ...) -> SecondOrderSystem: ...
+def state_matrix(p: LiftParameters, a: float, *, model: _Model = ..., undamped: bool = ...) -> _FloatArray:
     """The 14 x 14 state matrix A of Eq. (14) at a [m], state order of Eq. (15)."""
-def eigenvalues(A: FloatArray) -> ComplexArray: ...
-def balance(A: FloatArray) -> FloatArray: ...
-def characteristic_polynomial(eigenvalues: ComplexArray) -> FloatArray: ...
-def coefficient_scales(eigenvalues: ComplexArray) -> FloatArray: ...
-def descartes_sign_changes(b: FloatArray, scales: FloatArray = ...) -> int: ...
+def eigenvalues(A: _FloatArray) -> _ComplexArray: ...
+def balance(A: _FloatArray) -> _FloatArray: ...
+def characteristic_polynomial(eigenvalues: _ComplexArray) -> _FloatArray: ...
+def coefficient_scales(eigenvalues: _ComplexArray) -> _FloatArray: ...
+def descartes_sign_changes(b: _FloatArray, scales: _FloatArray = ...) -> int: ...
 
 class Mode:
-    eigenvalue: complex  # [1/s]
-    natural_frequency: float  # [rad/s]
-    damping_ratio: float  # [-]
-    dominant_dof: str
+    @property
+    def eigenvalue(self) -> complex: ...  # [1/s]
+    @property
+    def natural_frequency(self) -> float: ...  # [rad/s]
+    @property
+    def damping_ratio(self) -> float: ...  # [-]
+    @property
+    def dominant_dof(self) -> str: ...
+    def to_dict(self) -> Dict[str, Any]: ...
 
 class Stability:
-    eigenvalues: ComplexArray  # (14,) [1/s]
-    spectral_abscissa: float  # [1/s]
-    coefficients: FloatArray  # b0..b14, Eq. (16)
-    b14_determinant_mismatch: float
-    sign_changes: int  # Eq. (17)
-    hurwitz_positive: Optional[bool]  # Eq. (21); None: unresolved
-    hurwitz_sign: FloatArray
-    hurwitz_log10_abs: FloatArray
-    hurwitz_values: FloatArray
-    hurwitz_relative_uncertainty: FloatArray
-    verdict: str  # 'stable' | 'marginal' | 'unstable'
-    hurwitz_verdict: str
-    verdicts_agree: bool
-    modes: List[Mode]
-    state_matrix: FloatArray
-    def damp(self) -> Tuple[FloatArray, FloatArray, ComplexArray]:
+    @property
+    def eigenvalues(self) -> _ComplexArray: ...  # (14,) [1/s]
+    @property
+    def spectral_abscissa(self) -> float: ...  # [1/s]
+    @property
+    def coefficients(self) -> _FloatArray: ...  # b0..b14, Eq. (16)
+    @property
+    def b14_determinant_mismatch(self) -> float: ...
+    @property
+    def sign_changes(self) -> int: ...  # Eq. (17)
+    @property
+    def hurwitz_positive(self) -> Optional[bool]: ...  # Eq. (21); None: unresolved
+    @property
+    def hurwitz_sign(self) -> _FloatArray: ...
+    @property
+    def hurwitz_log10_abs(self) -> _FloatArray: ...
+    @property
+    def hurwitz_values(self) -> _FloatArray: ...
+    @property
+    def hurwitz_relative_uncertainty(self) -> _FloatArray: ...
+    @property
+    def verdict(self) -> str: ...  # 'stable' | 'marginal' | 'unstable'
+    @property
+    def hurwitz_verdict(self) -> str: ...
+    @property
+    def verdicts_agree(self) -> bool: ...
+    @property
+    def modes(self) -> List[Mode]: ...
+    @property
+    def state_matrix(self) -> _FloatArray: ...
+    def damp(self) -> Tuple[_FloatArray, _FloatArray, _ComplexArray]:
         """(wn [rad/s], zeta [-], poles [1/s]) of the 14 eigenvalues, like python-control's damp."""
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
 
-def stability(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ...) -> Stability: ...
+def stability(p: LiftParameters, a: float, *, model: _Model = ..., undamped: bool = ...) -> Stability: ...
 
 class CriticalStatus:
     found: CriticalStatus
     no_crossing: CriticalStatus
     unstable_at_maximum: CriticalStatus
     failed: CriticalStatus
+    __members__: Dict[str, CriticalStatus]
+    def __init__(self, value: int) -> None: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
 
 class CriticalDistance:
     """a_cr [m] (None unless status is 'found'), status, evaluations, message."""
-    a_cr: Optional[float]
-    status: str
-    evaluations: int
-    message: str
-    found: bool
+    @property
+    def a_cr(self) -> Optional[float]: ...
+    @property
+    def status(self) -> str: ...
+    @property
+    def evaluations(self) -> int: ...
+    @property
+    def message(self) -> str: ...
+    @property
+    def found(self) -> bool: ...
     def __float__(self) -> float: ...
+    def to_dict(self) -> Dict[str, Any]: ...
 
 class CriticalDistances:
     """Many designs: a_cr [m] (NaN where not found), status codes, found, evaluations."""
-    a_cr: FloatArray
+    a_cr: _FloatArray
     status: npt.NDArray[np.int8]
     found: npt.NDArray[np.bool_]
     evaluations: npt.NDArray[np.int32]
+    def __init__(self, a_cr: _FloatArray, status: npt.NDArray[np.int8], evaluations: npt.NDArray[np.int32]) -> None: ...
     def status_names(self) -> npt.NDArray[np.str_]: ...
     def __len__(self) -> int: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
 
 @overload
-def a_cr_static(p: LiftParameters, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistance:
+def a_cr_static(p: LiftParameters, *, model: _Model = ..., undamped: bool = ..., threads: int = ..., progress: _Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistance:
     """Largest root of det S(a) = 0 [m] (paper 1 Eqs. 12; b14 = 0 of Eq. 16)."""
 @overload
-def a_cr_static(p: Designs, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistances: ...
+def a_cr_static(p: _Designs, *, model: _Model = ..., undamped: bool = ..., threads: int = ..., progress: _Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistances: ...
 @overload
-def a_cr_eigen(p: LiftParameters, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistance:
+def a_cr_eigen(p: LiftParameters, *, model: _Model = ..., undamped: bool = ..., threads: int = ..., progress: _Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistance:
     """Smallest a [m] above which every eigenvalue of A(a) (Eq. 14) has Re < 0."""
 @overload
-def a_cr_eigen(p: Designs, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistances: ...
+def a_cr_eigen(p: _Designs, *, model: _Model = ..., undamped: bool = ..., threads: int = ..., progress: _Progress = ..., a_min: float = ..., a_max: float = ..., step_ratio: float = ..., relative_tolerance: float = ...) -> CriticalDistances: ...
 @overload
-def spectral_abscissa(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ...) -> float: ...
+def spectral_abscissa(p: LiftParameters, a: float, *, model: _Model = ..., undamped: bool = ..., threads: int = ..., progress: _Progress = ...) -> float: ...
 @overload
-def spectral_abscissa(p: Designs, a: npt.ArrayLike, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ...) -> FloatArray: ...
+def spectral_abscissa(p: _Designs, a: npt.ArrayLike, *, model: _Model = ..., undamped: bool = ..., threads: int = ..., progress: _Progress = ...) -> _FloatArray: ...
 @overload
-def stable(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ...) -> Optional[bool]: ...
+def stable(p: LiftParameters, a: float, *, model: _Model = ..., undamped: bool = ..., threads: int = ..., progress: _Progress = ...) -> Optional[bool]: ...
 @overload
-def stable(p: Designs, a: npt.ArrayLike, *, model: Model = ..., undamped: bool = ..., threads: int = ..., progress: Progress = ...) -> npt.NDArray[np.object_]: ...
+def stable(p: _Designs, a: npt.ArrayLike, *, model: _Model = ..., undamped: bool = ..., threads: int = ..., progress: _Progress = ...) -> npt.NDArray[np.object_]: ...
 class UncertaintyResult:
     """Monte Carlo distribution of a_cr (liftdyn uncertainty); estimates are dicts value, ci95_lower, ci95_upper, status."""
     lift: str
@@ -218,11 +272,15 @@ class UncertaintyResult:
     decided: int
     p_unstable: Dict[str, Any]
     p_below_required: Dict[str, Any]
-    histogram_lower: FloatArray  # [m]
-    histogram_upper: FloatArray  # [m]
+    histogram_lower: _FloatArray  # [m]
+    histogram_upper: _FloatArray  # [m]
     histogram_count: npt.NDArray[np.uint64]
     outside_histogram: int
+    @property
+    def histogram(self) -> Dict[str, Any]:
+        """bin_lower, bin_upper [m], count: the histogram's table."""
     def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
 
 class SobolResult:
     """Sobol indices of a_cr (liftdyn sobol): S1, ST and their 95 % intervals, one entry per parameter
@@ -241,24 +299,28 @@ class SobolResult:
     mean: Optional[float]  # [m]
     variance: Optional[float]  # [m^2]
     parameters: List[str]
-    S1: FloatArray
-    S1_ci95_lower: FloatArray
-    S1_ci95_upper: FloatArray
+    S1: _FloatArray
+    S1_ci95_lower: _FloatArray
+    S1_ci95_upper: _FloatArray
     S1_status: List[str]
-    ST: FloatArray
-    ST_ci95_lower: FloatArray
-    ST_ci95_upper: FloatArray
+    ST: _FloatArray
+    ST_ci95_lower: _FloatArray
+    ST_ci95_upper: _FloatArray
     ST_status: List[str]
+    @property
+    def indices(self) -> Dict[str, Any]:
+        """parameter, S1, ..., ST_status: the indices' table."""
     def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
 
-def uncertainty(p: LiftParameters, spec: Spec, *, samples: int, seed: int, criterion: Literal["static", "eigen", "eq18"] = ..., n_required: float = ..., model: Model = ..., threads: int = ..., max_samples: int = ..., progress: Progress = ...) -> UncertaintyResult:
+def uncertainty(p: LiftParameters, spec: _Spec, *, samples: int, seed: int, criterion: Literal["static", "eigen", "eq18"] = ..., n_required: float = ..., model: _Model = ..., threads: int = ..., max_samples: int = ..., progress: _Progress = ...) -> UncertaintyResult:
     """Monte Carlo distribution of a_cr [m] over the spec's inputs, as liftdyn uncertainty."""
-def sobol(p: LiftParameters, spec: Spec, *, samples: int, seed: int, criterion: Literal["static", "eigen", "eq18"] = ..., model: Model = ..., bootstrap: int = ..., threads: int = ..., max_samples: int = ..., progress: Progress = ...) -> SobolResult:
+def sobol(p: LiftParameters, spec: _Spec, *, samples: int, seed: int, criterion: Literal["static", "eigen", "eq18"] = ..., model: _Model = ..., bootstrap: int = ..., threads: int = ..., max_samples: int = ..., progress: _Progress = ...) -> SobolResult:
     """First-order and total Sobol indices of a_cr over the spec's inputs, as liftdyn sobol."""
-def a_cr_time(p: LiftParameters, *, integrator: Integrator = ..., undamped: bool = ..., model: Model = ..., tolerance: float = ..., t_end: float = ..., growth_factor: float = ..., rtol: float = ..., atol: float = ..., cvode_method: Literal["bdf", "adams"] = ..., step: float = ...) -> CriticalDistance:
+def a_cr_time(p: LiftParameters, *, integrator: _Integrator = ..., undamped: bool = ..., model: _Model = ..., tolerance: float = ..., t_end: float = ..., growth_factor: float = ..., rtol: float = ..., atol: float = ..., cvode_method: Literal["bdf", "adams"] = ..., step: float = ...) -> CriticalDistance:
     """Time-domain a_cr [m] of paper 1, Sec. 4 (500 s runs from alpha0, theta0), bisected to tolerance [m]."""
-def a_cr_static_closed_form(p: LiftParameters, *, model: Model = ...) -> Optional[float]: ...
-def critical(p: LiftParameters, method: Literal["eq18", "static", "eigen", "time"], *, undamped: bool = ..., model: Model = ..., integrator: Integrator = ..., **options: Any) -> CriticalDistance: ...
+def a_cr_static_closed_form(p: LiftParameters, *, model: _Model = ...) -> Optional[float]: ...
+def critical(p: LiftParameters, method: Literal["eq18", "static", "eigen", "time"], *, undamped: bool = ..., model: _Model = ..., integrator: _Integrator = ..., **options: Any) -> CriticalDistance: ...
 def a_cr_eq18_result(p: LiftParameters) -> CriticalDistance:
     """Eq. (18) as printed as a CriticalDistance [m]."""
 
@@ -280,131 +342,217 @@ def rope_stiffness_eq32(E: float, d: float, N: float, H: float) -> float:
 def safety_factor(a0: float, a: float) -> float: ...
 
 class Eq19Terms:
-    A1: float
-    A2: float
-    B1: float
-    B2: float
-    B3: float
+    @property
+    def A1(self) -> float: ...
+    @property
+    def A2(self) -> float: ...
+    @property
+    def B1(self) -> float: ...
+    @property
+    def B2(self) -> float: ...
+    @property
+    def B3(self) -> float: ...
+    def to_dict(self) -> Dict[str, Any]: ...
 
 def eq19_terms(p: LiftParameters) -> Eq19Terms: ...
 
 class IntegrationSummary:
-    status: str
-    steps: int
-    rejected_steps: int
-    rhs_evaluations: int
-    t_final: float  # [s]
-    message: str
-    failed: bool
+    @property
+    def status(self) -> str: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def rejected_steps(self) -> int: ...
+    @property
+    def rhs_evaluations(self) -> int: ...
+    @property
+    def t_final(self) -> float: ...  # [s]
+    @property
+    def message(self) -> str: ...
+    @property
+    def failed(self) -> bool: ...
+    def to_dict(self) -> Dict[str, Any]: ...
 
 class Simulation:
-    t: FloatArray  # (n,) [s]
-    x: FloatArray  # (n, 14), Eq. (15)
-    q: FloatArray  # (n, 7): phi1, phi2, alpha, theta [rad], y1, y2, y3 [m]
-    summary: IntegrationSummary
-    status: str
-    message: str
     @property
-    def y(self) -> FloatArray:
+    def t(self) -> _FloatArray: ...  # (n,) [s]
+    @property
+    def x(self) -> _FloatArray: ...  # (n, 14), Eq. (15)
+    @property
+    def q(self) -> _FloatArray: ...  # (n, 7): phi1, phi2, alpha, theta [rad], y1, y2, y3 [m]
+    @property
+    def summary(self) -> IntegrationSummary: ...
+    @property
+    def status(self) -> str: ...
+    @property
+    def message(self) -> str: ...
+    @property
+    def y(self) -> _FloatArray:
         """States (14, n): the shape of solve_ivp(...).y."""
     def __len__(self) -> int: ...
     def to_dataframe(self) -> Any: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
 
-def paper_initial_state() -> FloatArray: ...
-def initial_state(q0: npt.ArrayLike, v0: npt.ArrayLike = ...) -> FloatArray: ...
-def simulate(p: LiftParameters, a: float, *, t_end: float = ..., dt: float = ..., integrator: Integrator = ..., undamped: bool = ..., model: Model = ..., q0: Optional[npt.ArrayLike] = ..., v0: Optional[npt.ArrayLike] = ..., rtol: float = ..., atol: float = ..., cvode_method: Literal["bdf", "adams"] = ...) -> Simulation:
+def paper_initial_state() -> _FloatArray: ...
+def initial_state(q0: npt.ArrayLike, v0: npt.ArrayLike = ...) -> _FloatArray: ...
+def simulate(p: LiftParameters, a: float, *, t_end: float = ..., dt: float = ..., integrator: _Integrator = ..., undamped: bool = ..., model: _Model = ..., q0: Optional[npt.ArrayLike] = ..., v0: Optional[npt.ArrayLike] = ..., rtol: float = ..., atol: float = ..., cvode_method: Literal["bdf", "adams"] = ...) -> Simulation:
     """Response of X' = A(a) X (paper 1, Sec. 4), sampled every dt [s] up to t_end [s]."""
 def to_dataframe(result: Any) -> Any: ...
 
 def with_parameter(p: LiftParameters, name: str, value: float) -> LiftParameters: ...
-def sweep(p: LiftParameters, parameter: str, start: float, stop: float, steps: int, *, fixed: Sequence[Tuple[str, float]] = ..., model: Model = ..., threads: int = ...) -> Dict[str, Any]:
+def sweep(p: LiftParameters, parameter: str, start: float, stop: float, steps: int, *, fixed: Sequence[Tuple[str, float]] = ..., model: _Model = ..., threads: int = ...) -> Dict[str, Any]:
     """Critical distances [m] over a parameter range (paper 1, Figs. 4-7): dict of arrays + 'status'."""
 
 class SearchSummary:
-    status: str
-    global_evaluations: int
-    local_evaluations: int
-    global_result: str
-    local_result: str
+    @property
+    def status(self) -> str: ...
+    @property
+    def global_evaluations(self) -> int: ...
+    @property
+    def local_evaluations(self) -> int: ...
+    @property
+    def global_result(self) -> str: ...
+    @property
+    def local_result(self) -> str: ...
     def brief_report(self) -> str: ...
-
-class HdVariableKkt:
-    at_lower: bool
-    at_upper: bool
-    derivative: float
-    multiplier: float
-
-class HdOptimum:
-    criterion: str
-    H: float  # [m]
-    d: float  # [m]
-    a_min: float  # [m]
-    K: float  # [N/m]
-    R: float  # [m]
-    kkt: List[HdVariableKkt]
-    summary: SearchSummary
-
-class HdDesign:
-    eq18: HdOptimum
-    exact: HdOptimum
-    a_cr_static_check: float
-
-def optimize_hd(p: LiftParameters, *, H_min: float = ..., H_max: float = ..., d_min: float = ..., d_max: float = ..., N: float = ..., E: float = ..., hoist_diameter_ratio: float = ..., model: Model = ...) -> HdDesign:
-    """min a(H, d) of Eq. (33) over the box (paper 1, Sec. 3.4)."""
-def hd_critical_distance(p: LiftParameters, H: float, d: float, *, criterion: Literal["eq18", "static"] = ..., N: float = ..., E: float = ..., hoist_diameter_ratio: float = ..., model: Model = ...) -> Optional[float]: ...
-
-class CoefficientMinimum:
-    i: int
-    min: float  # [1/s^i]
-    argmin: float  # [m]
-    scale: float
-    summary: SearchSummary
-
-def coeff_min(p: LiftParameters, *, a_min: float = ..., a_max: float = ..., model: Model = ..., threads: int = ...) -> List[CoefficientMinimum]:
-    """min b_i(a), i = 10..14 (paper 1, Sec. 3.1)."""
-def coefficients_at(p: LiftParameters, a: float, *, model: Model = ...) -> FloatArray: ...
-
-class RootLocusCrossing:
-    branch: int
-    step: int
-    a: float  # [m]
-    direction: int
-    eigenvalue: complex
-    dominant_dof: str
-
-class RootLocus:
-    a: List[float]
-    branches: ComplexArray  # (steps, 14)
-    crossings: List[RootLocusCrossing]
-
-def root_locus(p: LiftParameters, start: float, stop: float, steps: int, *, model: Model = ..., threads: int = ...) -> RootLocus: ...
-
-class BatchRow:
-    name: str
-    a0: float
-    a_cr_eq18: Optional[float]
-    a_prime_eq23: Optional[float]
-    a_dprime_eq29: float
-    a_cr_static: CriticalDistance
-    a_cr_eigen: CriticalDistance
-    a_cr_time_damped: Optional[float]
-    a_cr_time_undamped: Optional[float]
-    n_eq18: Optional[float]
-    n_eigen: Optional[float]
-    stable_at_a0: Optional[bool]  # None: unresolved (see message)
-    time_domain: bool
-    pub_a_cr: Optional[float]
-    pub_a_prime: Optional[float]
-    pub_a_dprime: Optional[float]
-    pub_n: Optional[float]
-    dev_a_cr_eq18_pct: Optional[float]
-    dev_a_prime_pct: Optional[float]
-    dev_a_dprime_pct: Optional[float]
-    status: str  # "ok" | "invalid-input" | "numerical-failure"
-    message: str
     def to_dict(self) -> Dict[str, Any]: ...
 
-def batch_row(record: LiftRecord, *, time_domain: bool = ..., model: Model = ...) -> BatchRow: ...
+class HdVariableKkt:
+    @property
+    def at_lower(self) -> bool: ...
+    @property
+    def at_upper(self) -> bool: ...
+    @property
+    def derivative(self) -> float: ...
+    @property
+    def multiplier(self) -> float: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+class HdOptimum:
+    @property
+    def criterion(self) -> str: ...
+    @property
+    def H(self) -> float: ...  # [m]
+    @property
+    def d(self) -> float: ...  # [m]
+    @property
+    def a_min(self) -> float: ...  # [m]
+    @property
+    def K(self) -> float: ...  # [N/m]
+    @property
+    def R(self) -> float: ...  # [m]
+    @property
+    def kkt(self) -> List[HdVariableKkt]: ...
+    @property
+    def summary(self) -> SearchSummary: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+class HdDesign:
+    @property
+    def eq18(self) -> HdOptimum: ...
+    @property
+    def exact(self) -> HdOptimum: ...
+    @property
+    def a_cr_static_check(self) -> float: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+def optimize_hd(p: LiftParameters, *, H_min: float = ..., H_max: float = ..., d_min: float = ..., d_max: float = ..., N: float = ..., E: float = ..., hoist_diameter_ratio: float = ..., model: _Model = ...) -> HdDesign:
+    """min a(H, d) of Eq. (33) over the box (paper 1, Sec. 3.4)."""
+def hd_critical_distance(p: LiftParameters, H: float, d: float, *, criterion: Literal["eq18", "static"] = ..., N: float = ..., E: float = ..., hoist_diameter_ratio: float = ..., model: _Model = ...) -> Optional[float]: ...
+
+class CoefficientMinimum:
+    @property
+    def i(self) -> int: ...
+    @property
+    def min(self) -> float: ...  # [1/s^i]
+    @property
+    def argmin(self) -> float: ...  # [m]
+    @property
+    def scale(self) -> float: ...
+    @property
+    def summary(self) -> SearchSummary: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+def coeff_min(p: LiftParameters, *, a_min: float = ..., a_max: float = ..., model: _Model = ..., threads: int = ...) -> List[CoefficientMinimum]:
+    """min b_i(a), i = 10..14 (paper 1, Sec. 3.1)."""
+def coefficients_at(p: LiftParameters, a: float, *, model: _Model = ...) -> _FloatArray: ...
+
+class RootLocusCrossing:
+    @property
+    def branch(self) -> int: ...
+    @property
+    def step(self) -> int: ...
+    @property
+    def a(self) -> float: ...  # [m]
+    @property
+    def direction(self) -> int: ...
+    @property
+    def eigenvalue(self) -> complex: ...
+    @property
+    def dominant_dof(self) -> str: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+class RootLocus:
+    @property
+    def a(self) -> List[float]: ...
+    @property
+    def branches(self) -> _ComplexArray: ...  # (steps, 14)
+    @property
+    def crossings(self) -> List[RootLocusCrossing]: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def root_locus(p: LiftParameters, start: float, stop: float, steps: int, *, model: _Model = ..., threads: int = ...) -> RootLocus: ...
+
+class BatchRow:
+    @property
+    def name(self) -> str: ...
+    @property
+    def a0(self) -> float: ...
+    @property
+    def a_cr_eq18(self) -> Optional[float]: ...
+    @property
+    def a_prime_eq23(self) -> Optional[float]: ...
+    @property
+    def a_dprime_eq29(self) -> float: ...
+    @property
+    def a_cr_static(self) -> CriticalDistance: ...
+    @property
+    def a_cr_eigen(self) -> CriticalDistance: ...
+    @property
+    def a_cr_time_damped(self) -> Optional[float]: ...
+    @property
+    def a_cr_time_undamped(self) -> Optional[float]: ...
+    @property
+    def n_eq18(self) -> Optional[float]: ...
+    @property
+    def n_eigen(self) -> Optional[float]: ...
+    @property
+    def stable_at_a0(self) -> Optional[bool]: ...  # None: unresolved (see message)
+    @property
+    def time_domain(self) -> bool: ...
+    @property
+    def pub_a_cr(self) -> Optional[float]: ...
+    @property
+    def pub_a_prime(self) -> Optional[float]: ...
+    @property
+    def pub_a_dprime(self) -> Optional[float]: ...
+    @property
+    def pub_n(self) -> Optional[float]: ...
+    @property
+    def dev_a_cr_eq18_pct(self) -> Optional[float]: ...
+    @property
+    def dev_a_prime_pct(self) -> Optional[float]: ...
+    @property
+    def dev_a_dprime_pct(self) -> Optional[float]: ...
+    @property
+    def status(self) -> str: ...  # "ok" | "invalid-input" | "numerical-failure"
+    @property
+    def message(self) -> str: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+def batch_row(record: LiftRecord, *, time_domain: bool = ..., model: _Model = ...) -> BatchRow: ...
 
 class BatchTable:
     """liftdyn batch: the program's columns (table) and the BatchRow of every lift (rows)."""
@@ -416,7 +564,7 @@ class BatchTable:
     def to_dict(self) -> Dict[str, Any]: ...
     def to_pandas(self) -> Any: ...
 
-def batch(lifts: Union[None, str, os.PathLike[str], Lifts] = ..., *, time_domain: bool = ..., model: Model = ..., integrator: Integrator = ..., damping_ratio: Optional[float] = ...) -> BatchTable:
+def batch(lifts: Union[None, str, os.PathLike[str], Lifts] = ..., *, time_domain: bool = ..., model: _Model = ..., integrator: _Integrator = ..., damping_ratio: Optional[float] = ...) -> BatchTable:
     """Every critical distance [m] of every lift of a lifts file, as liftdyn batch."""
 
 class Sensitivity:
@@ -435,11 +583,11 @@ class Sensitivity:
     def to_dict(self) -> Dict[str, Any]: ...
     def to_pandas(self) -> Any: ...
 
-def sensitivity(p: LiftParameters, a: Optional[float] = ..., *, model: Model = ...) -> Sensitivity:
+def sensitivity(p: LiftParameters, a: Optional[float] = ..., *, model: _Model = ...) -> Sensitivity:
     """Exact local sensitivities of a_cr [m] to every parameter (forward AD), as liftdyn sensitivity."""
-def coeff_curve(p: LiftParameters, *, a_min: float = ..., a_max: float = ..., steps: int = ..., model: Model = ..., threads: int = ...) -> Dict[str, FloatArray]:
+def coeff_curve(p: LiftParameters, *, a_min: float = ..., a_max: float = ..., steps: int = ..., model: _Model = ..., threads: int = ...) -> Dict[str, _FloatArray]:
     """b10..b14 [1/s^i] against a [m] (paper 1, Fig. 3), as liftdyn coeff-curve."""
 def report() -> str:
     """docs/reproduction.md, as liftdyn report."""
-def damp(p: LiftParameters, a: float, *, model: Model = ..., undamped: bool = ...) -> Tuple[FloatArray, FloatArray, ComplexArray]:
+def damp(p: LiftParameters, a: float, *, model: _Model = ..., undamped: bool = ...) -> Tuple[_FloatArray, _FloatArray, _ComplexArray]:
     """(wn [rad/s], zeta [-], poles [1/s]) of A(a), like python-control's damp."""

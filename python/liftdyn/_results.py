@@ -12,6 +12,7 @@ names the entry that holds its columns (a dict of equal-length arrays or lists) 
 
 import html
 import numbers
+from typing import Optional, Tuple
 
 import numpy as np
 
@@ -42,13 +43,13 @@ def plain(value):
     return value
 
 
-def properties_dict(obj):
+def properties_dict(self):
     """to_dict() of a compiled result: every property of its class (and bases), in definition order."""
     entries = {}
-    for cls in reversed(type(obj).__mro__):
+    for cls in reversed(type(self).__mro__):
         for name, attribute in vars(cls).items():
             if isinstance(attribute, property) and not name.startswith("_"):
-                entries[name] = plain(getattr(obj, name))
+                entries[name] = plain(getattr(self, name))
     return entries
 
 
@@ -105,11 +106,11 @@ def _lookup(entries, key):
     return entries
 
 
-def text_repr(result):
+def text_repr(self):
     """``Name(key=value, ...)``: the scalar entries (or the class's key fields), then the sizes of the
     others, at most ten."""
-    entries = result.to_dict()
-    keys = getattr(result, "_key_fields", None) or list(entries)
+    entries = self.to_dict()
+    keys = getattr(self, "_key_fields", None) or list(entries)
     shown = []
     for key in keys:
         text = _scalar_text(_lookup(entries, key))
@@ -122,7 +123,7 @@ def text_repr(result):
                 shown.append(f"{key}={text}")
     if len(shown) > _MAX_REPR_ENTRIES:
         shown = shown[:_MAX_REPR_ENTRIES] + ["..."]
-    return f"{type(result).__name__}({', '.join(shown)})"
+    return f"{type(self).__name__}({', '.join(shown)})"
 
 
 def _cell(value):
@@ -134,11 +135,11 @@ def _cell(value):
     return html.escape(text)
 
 
-def html_repr(result):
+def html_repr(self):
     """A small HTML table with a <thead>: the first rows of the columns of a tabular result, else the
     result's fields and values."""
-    name = html.escape(type(result).__name__)
-    table = _table_of(result)
+    name = html.escape(type(self).__name__)
+    table = _table_of(self)
     if table is not None:
         columns = list(table)
         rows = len(table[columns[0]]) if columns else 0
@@ -146,20 +147,20 @@ def html_repr(result):
         body = "".join("<tr>" + "".join(f"<td>{_cell(table[c][k])}</td>" for c in columns) + "</tr>"
                        for k in range(min(rows, _HTML_ROWS)))
         more = f"<p>{rows - _HTML_ROWS} more rows</p>" if rows > _HTML_ROWS else ""
-        caption = html.escape(text_repr(result))
+        caption = html.escape(text_repr(self))
         return (f"<table><caption>{caption}</caption><thead><tr>{head}</tr></thead>"
                 f"<tbody>{body}</tbody></table>{more}")
     body = "".join(f"<tr><td>{html.escape(str(k))}</td><td>{_cell(v)}</td></tr>"
-                   for k, v in result.to_dict().items())
+                   for k, v in self.to_dict().items())
     return (f"<table><caption>{name}</caption><thead><tr><th>field</th><th>value</th></tr></thead>"
             f"<tbody>{body}</tbody></table>")
 
 
-def to_pandas(result):
+def to_pandas(self):
     """A pandas DataFrame of the result's columns (tabular results only)."""
-    table = _table_of(result)
+    table = _table_of(self)
     if table is None:
-        raise TypeError(f"{type(result).__name__} is not tabular: use to_dict()")
+        raise TypeError(f"{type(self).__name__} is not tabular: use to_dict()")
     return _pandas().DataFrame({k: (list(v) if isinstance(v, np.ndarray) and v.ndim > 1 else v)
                                 for k, v in table.items()})
 
@@ -168,8 +169,8 @@ class Result:
     """A result made in Python: its entries as attributes, to_dict(), a readable repr, an HTML table for
     notebooks and, when tabular (``_table``), to_pandas()."""
 
-    _table = None
-    _key_fields = None
+    _table: Optional[str] = None  # the entry holding the columns of a tabular result
+    _key_fields: Optional[Tuple[str, ...]] = None  # the entries repr shows (default: every scalar)
 
     def __init__(self, entries):
         self._entries = dict(entries)
@@ -183,9 +184,7 @@ class Result:
     __repr__ = text_repr
     _repr_html_ = html_repr
 
-    def to_pandas(self):
-        """A pandas DataFrame of the result's table (pandas needed)."""
-        return to_pandas(self)
+    to_pandas = to_pandas
 
 
 def install(cls, *, table=None, key_fields=None, columns=None, keep_repr=False):

@@ -49,7 +49,11 @@ class CriticalDistances:
                 "evaluations": self.evaluations}
 
     _table = "_columns"
-    _columns = property(to_dict)
+
+    @property
+    def _columns(self):
+        return self.to_dict()
+
     _repr_html_ = html_repr
     to_pandas = to_pandas
 

@@ -28,9 +28,9 @@ def public_names(module):
 
 
 def test_every_public_name_has_a_stub():
-    for module, aliases in [(liftdyn, {"Model", "Integrator", "FloatArray", "ComplexArray", "Designs",
-                                        "Progress", "Spec"}),
-                            (liftdyn.crane, {"Task", "Method", "FloatArray", "Path"})]:
+    for module, aliases in [(liftdyn, {"_Model", "_Integrator", "_FloatArray", "_ComplexArray", "_Designs",
+                                        "_Progress", "_Spec"}),
+                            (liftdyn.crane, {"_Task", "_Method", "_FloatArray", "_Path"})]:
         stubs = stub_names(module) - aliases - {"Any", "Callable", "Dict", "List", "Literal", "Mapping", "Optional",
                                                 "Sequence", "Tuple", "Union", "overload", "np", "npt", "os",
                                                 "__version__"}
