@@ -15,7 +15,8 @@ set -euo pipefail
 program=(build-essential cmake libeigen3-dev libsundials-dev libnlopt-cxx-dev libnlopt-dev libcli11-dev libfmt-dev
   nlohmann-json3-dev)
 test=("${program[@]}" pkg-config ccache clang-format libgtest-dev libopenmpi-dev openmpi-bin python3 python3-dev
-  python3-numpy python3-matplotlib python3-pandas python3-pytest python3-mypy pybind11-dev)
+  python3-numpy python3-matplotlib python3-pandas python3-pytest python3-mypy python3-nbclient
+  python3-ipykernel pybind11-dev)
 extended=("${test[@]}" clang-14 libclang-rt-14-dev libomp-14-dev)
 bench=("${test[@]}" libbenchmark-dev python3-scipy)
 

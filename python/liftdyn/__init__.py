@@ -10,7 +10,7 @@ evaluate them in one C++ call on all cores. See docs/python.md.
 
 import numpy as _np
 
-from . import _liftdyn, _results
+from . import _liftdyn, _plot, _results
 from ._liftdyn import (  # noqa: F401  (re-exported)
     DOFS,
     FIELDS,
@@ -163,6 +163,10 @@ def _mode_columns(s):
             "damping_ratio": [m.damping_ratio for m in s.modes],
             "dominant_dof": [m.dominant_dof for m in s.modes]}
 
+
+RootLocus.plot = _plot.root_locus
+Simulation.plot = _plot.simulation
+crane.Manoeuvre.plot = _plot.manoeuvre
 
 _results.install_all([_liftdyn, _liftdyn.crane], {
     "Simulation": {"columns": _simulation_columns},

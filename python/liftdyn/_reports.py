@@ -3,7 +3,7 @@
 
 import numpy as np
 
-from . import _liftdyn
+from . import _liftdyn, _plot
 from ._lifts import Lifts
 from ._results import Result
 
@@ -41,6 +41,7 @@ class Sensitivity(Result):
 
     _table = "rows"
     _key_fields = ("lift", "a", "a_cr_static", "a_cr_eq18", "spectral_abscissa", "status")
+    plot = _plot.sensitivity
 
     def elasticities(self, criterion="static"):
         """dict parameter -> elasticity [-] of the criterion 'static', 'static_eigen', 'eq18', 'eq23' or

@@ -7,7 +7,7 @@ with its messages. ``progress``: see liftdyn/_progress.py (samples for uncertain
 
 import os
 
-from . import _liftdyn
+from . import _liftdyn, _plot
 from ._progress import reporting
 from ._results import Result
 
@@ -54,6 +54,7 @@ class UncertaintyResult(Result):
         return {"bin_lower": self.histogram_lower, "bin_upper": self.histogram_upper, "count": self.histogram_count}
 
     _table = "histogram"
+    plot = _plot.uncertainty
 
     def __repr__(self):
         mean = self.mean_a_cr["value"]
@@ -77,6 +78,7 @@ class SobolResult(Result):
         return {"parameter": self.parameters, **{k: getattr(self, k) for k in keys}}
 
     _table = "indices"
+    plot = _plot.sobol
 
     def __repr__(self):
         indices = ", ".join(f"{name} S1 {s1:.3g} ST {st:.3g}" for name, s1, st in zip(self.parameters, self.S1, self.ST))

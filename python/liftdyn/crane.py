@@ -12,6 +12,7 @@ robustness | compare``. SI units: m, s, rad, m/s, m/s^2, N.
 from ._liftdyn.crane import *  # noqa: F401,F403  (the compiled crane module)
 from ._liftdyn.crane import STANDARD_GRAVITY, Pendulum, TrolleyData, integration_constants
 from ._liftdyn import crane as _crane
+from . import _plot
 from ._results import Result as _Result
 
 #: Rope lengths L [m] and trolley speeds V [m/s] of paper 2, Tables 1-2 (3, 3.78 and 4.8 km/h).
@@ -64,6 +65,7 @@ class Robustness(_Result):
 
     _table = "rows"
     _key_fields = ("task", "L", "V", "T_optimal")
+    plot = _plot.robustness
 
 
 def robustness(L, V, *, task="brake", T=None, u_max=None, error_max=0.2, steps=41, g=STANDARD_GRAVITY,

@@ -117,6 +117,8 @@ class Manoeuvre:
     def status(self) -> str: ...
     def model_response(self) -> Optional[Dict[str, Any]]:
         """The plan's plant (nonlinear, hoist_speed, length_profile) driven by u(t); None for paper 2's."""
+    def plot(self, ax: Any = ..., dt: float = ...) -> Any:
+        """u [m/s^2], v [m/s] and psi [rad] against t [s] (matplotlib)."""
     def to_dict(self) -> Dict[str, Any]: ...
 
 def plan(task: _Task, method: _Method, *, L: float, V: float, T: Optional[float] = ..., u_max: Optional[float] = ..., g: float = ..., nonlinear: bool = ..., hoist_speed: Optional[float] = ..., length_profile: Optional[_Path] = ...) -> Manoeuvre: ...
@@ -155,6 +157,8 @@ class Robustness:
     V: float
     T_optimal: float
     rows: Dict[str, _FloatArray]
+    def plot(self, ax: Any = ...) -> Any:
+        """Residual sway of every method against the length error (matplotlib)."""
     def to_dict(self) -> Dict[str, Any]: ...
     def to_pandas(self) -> Any: ...
 
