@@ -76,6 +76,7 @@ from ._liftdyn import (  # noqa: F401  (re-exported)
     simulate,
     stability,
     state_matrix,
+    state_space,
     sweep,
     t2_extrema_eq26_printed,
     t2_extrema_of_eta,

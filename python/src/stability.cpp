@@ -44,6 +44,29 @@ std::int8_t design_stable(const LiftParameters& p, double a, ModelVariant varian
 }
 
 void bind_stability(py::module_& m) {
+  m.def(
+      "state_space",
+      [](const LiftParameters& p, double a, std::optional<std::vector<std::string>> inputs,
+         std::optional<std::vector<std::string>> outputs, const std::string& model) {
+        auto parse = [](const auto& names, auto every, auto tag) {
+          using E = typename decltype(tag)::type;
+          if (!names) return every();
+          std::vector<E> values;
+          for (const std::string& name : *names) values.push_back(parse_enum<E>(name));
+          return values;
+        };
+        const StateSpaceModel s =
+            state_space(p, a, parse(inputs, every_load_input, std::common_type<LoadInput>{}),
+                        parse(outputs, every_response_output, std::common_type<ResponseOutput>{}),
+                        parse_enum<ModelVariant>(model));
+        const Eigen::MatrixXd B = s.B, C = s.C;
+        return py::make_tuple(StateMatrix(s.A), B, C, s.D);
+      },
+      py::arg("p"), py::arg("a"), py::kw_only(), py::arg("inputs") = py::none(),
+      py::arg("outputs") = py::none(), py::arg("model") = "eq12",
+      "(A, B, C, D) of the forced model X' = A X + B u, y = C X + D u at a [m] (docs/model.md, \"Loads\"), "
+      "usable by control.ss and scipy.signal.StateSpace; inputs and outputs by the names of `liftdyn "
+      "state-space` (default: all, in table order); states in the order of Eq. (15).");
   py::class_<SecondOrderSystem>(m, "SecondOrderSystem",
                                 "M q'' + D q' + S q = 0, q = [phi1, phi2, alpha, theta, y1, y2, y3].")
       .def_readonly("M", &SecondOrderSystem::M, "Mass matrix (7 x 7, diagonal) [kg, kg m^2].")

@@ -12,7 +12,7 @@ import liftdyn
 from liftdyn import crane
 
 # The command of the program -> its Python counterpart (a name in liftdyn, or crane.X), or "pending"
-# for the commands of features not built yet. A command the program adds without a line here fails
+# for the commands without a Python counterpart yet. A command the program adds without a line here fails
 # test_every_command_has_a_python_counterpart.
 COUNTERPARTS = {
     "batch": "batch",                       # and batch_row() for one LiftRecord
@@ -37,12 +37,12 @@ COUNTERPARTS = {
     "sensitivity": "sensitivity",
     "reliability": "pending",
     "reliability-design": "pending",
-    "state-space": "pending",
+    "state-space": "state_space",
     "forced-response": "pending",
     "frequency-response": "pending",
     "random-response": "pending",
 }
-PENDING_ALLOWED = {"reliability", "reliability-design", "state-space", "forced-response", "frequency-response",
+PENDING_ALLOWED = {"reliability", "reliability-design", "forced-response", "frequency-response",
                    "random-response"}
 
 
@@ -113,6 +113,20 @@ def same(value, printed):
     if isinstance(printed, float):
         return float(value) == printed
     return value == printed
+
+
+def test_state_space_is_the_program_s(cli_json, lifts):
+    printed = cli_json("state-space", "--lift", "shuikou", "--a", "10", "--model", "appendix-a", "--inputs",
+                       "hoist-torque-2,ground-acceleration", "--outputs", "sloshing-moment,rope-force-1")
+    A, B, C, D = liftdyn.state_space(lifts["ShuiKou"], 10.0, inputs=["hoist-torque-2", "ground-acceleration"],
+                                     outputs=["sloshing-moment", "rope-force-1"], model="appendix-a")
+    for name, value in zip("ABCD", (A, B, C, D)):
+        assert np.array_equal(value, np.array(printed[name])), name
+    assert np.array_equal(A, liftdyn.state_matrix(lifts["ShuiKou"], 10.0, model="appendix-a"))
+    full = liftdyn.state_space(lifts["ShuiKou"], 10.0)
+    assert [m.shape for m in full] == [(14, 14), (14, 4), (11, 14), (11, 4)]
+    with pytest.raises(ValueError, match="unknown input 'wind'"):
+        liftdyn.state_space(lifts["ShuiKou"], 10.0, inputs=["wind"])
 
 
 def test_sensitivity_is_the_program_s(cli_json, lifts):
