@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -74,6 +75,17 @@ void Table::add_row(std::vector<Value> row) {
 
 void Document::add(std::string name, std::string unit, Value value) {
   entries.push_back({std::move(name), std::move(unit), std::move(value)});
+}
+
+void Document::add_entries(std::vector<Entry> more) {
+  for (Entry& e : more) entries.push_back(std::move(e));
+}
+
+void insert_after(std::vector<Entry>& entries, const std::string& after, Entry entry) {
+  const auto at =
+      std::find_if(entries.begin(), entries.end(), [&](const Entry& e) { return e.name == after; });
+  if (at == entries.end()) throw std::logic_error("output: no entry '" + after + "' to insert after");
+  entries.insert(at + 1, std::move(entry));
 }
 
 Table& Document::add_table(std::string name) {

@@ -146,6 +146,21 @@ std::vector<Value> field_row(const T& result) {
   return row;
 }
 
+/// One entry per field of `result` (name, unit, field_value()), in table order: the entries of a
+/// document or of a group.
+template <class T>
+std::vector<Entry> field_entries(const T& result) {
+  std::vector<Entry> entries;
+  for (const Field<T>& field : field_table<T>())
+    entries.push_back({field.name, field.unit, field_value(field.get(result))});
+  return entries;
+}
+
+/// Inserts `entry` right after the entry named `after` (a list or a group that a field table, being
+/// scalar, cannot hold, at its place among the fields); throws std::logic_error when no entry has that
+/// name (a programming error).
+void insert_after(std::vector<Entry>& entries, const std::string& after, Entry entry);
+
 /// The whole result of one command.
 struct Document {
   std::string model;  ///< Model variant ("eq12", "appendix-a", "linear-pendulum"); JSON key `model`.
@@ -163,12 +178,21 @@ struct Document {
   /// add() of every field of `result` (field_table.hpp), in table order.
   template <class T>
   void add_fields(const T& result) {
-    for (const Field<T>& field : field_table<T>())
-      add(field.name, field.unit, field_value(field.get(result)));
+    add_entries(field_entries(result));
   }
+  /// add() of every entry, in order.
+  void add_entries(std::vector<Entry> entries);
   /// Adds a table under `name` (JSON array of row objects); the first table is the CSV of the document,
   /// followed by the tables marked csv_block.
   Table& add_table(std::string name);
+  /// add_table() with T's columns (field_columns()) and one row per result (field_row()).
+  template <class T>
+  Table& add_field_table(std::string name, const std::vector<T>& results) {
+    Table& table = add_table(std::move(name));
+    table.columns = field_columns<T>();
+    for (const T& result : results) table.add_row(field_row(result));
+    return table;
+  }
 };
 
 /// The program's version and the entries every JSON document starts with.

@@ -23,10 +23,8 @@ void run(const SensitivityCommand& command) {
   Document d = std::move(lift.document);
   d.title = fmt::format("local sensitivities of the critical distance of {} (forward-mode AD)", r.lift);
   d.add_fields(r);
-  Table& table = d.add_table("rows");
   // The parameters have different units: `unit` names each row's, the derivatives are per that unit.
-  table.columns = field_columns<ParameterSensitivity>();
-  for (const ParameterSensitivity& s : r.rows) table.add_row(field_row(s));
+  d.add_field_table("rows", r.rows);
   d.notes = {
       "elasticity = (p / a_cr) d a_cr / dp by forward AD: static = root of det S = 0 (implicit "
       "differentiation),",

@@ -23,7 +23,6 @@ void run(const StabilityCommand& command) {
   const SecondOrderSystem system = assemble_second_order(p, command.a, command.lift.variant());
   const StateMatrix A = state_matrix(system);
   const StabilityReport report = analyze_stability(A);
-  const std::vector<Mode> modes = modal_table(A, system.M.diagonal());
 
   Document d = std::move(lift.document);
   d.title = fmt::format("stability of {} at a = {} m", p.name, command.a);
@@ -36,34 +35,13 @@ void run(const StabilityCommand& command) {
   d.add("eigenvalues", "1/s", eigenvalues);
   d.add("eigenvalue_error_bounds", "1/s",
         Numbers(report.eigenvalue_error_bounds.data(), report.eigenvalue_error_bounds.data() + kNumStates));
-  d.add("spectral_abscissa", "1/s", report.spectral_abscissa);
-  d.add("coefficients", "1/s^i",
-        Numbers(report.coefficients.data(), report.coefficients.data() + kPolynomialDegree + 1));
-  d.add("b14_determinant_mismatch", "-", report.b14_determinant_mismatch);
-  d.add("sign_changes", "", std::int64_t{report.sign_changes});
-  d.add("hurwitz_positive", "", tri_state(report.hurwitz.positive));
-  d.add("verdict", "", enum_name(report.verdict));
-  d.add("hurwitz_verdict", "", enum_name(report.hurwitz_verdict));
-  d.add("hurwitz_resolved", "", report.hurwitz_resolved);
-  d.add("verdicts_agree", "", report.verdicts_agree);
-  Table& modes_table = d.add_table("modes");
-  modes_table.columns = {{"mode", ""},           {"re", "1/s"},
-                         {"im", "1/s"},          {"natural_frequency", "rad/s"},
-                         {"damping_ratio", "-"}, {"dominant_dof", ""}};
-  for (std::size_t i = 0; i < modes.size(); ++i) {
-    const Mode& m = modes[i];
-    modes_table.add_row({static_cast<std::int64_t>(i + 1), m.eigenvalue.real(), m.eigenvalue.imag(),
-                         m.natural_frequency, m.damping_ratio, enum_name(m.dominant_dof)});
-  }
-  Table& hurwitz = d.add_table("hurwitz_determinants");
-  hurwitz.columns = {
-      {"k", ""}, {"sign", ""}, {"log10_abs", "-"}, {"value", "SI"}, {"relative_uncertainty", "-"}};
-  for (int k = 0; k < kPolynomialDegree - 1; ++k) {
-    const ScaledValue& delta = report.hurwitz.delta[k];
-    hurwitz.add_row({std::int64_t{k + 1}, std::int64_t{delta.sign},
-                     delta.sign == 0 ? Value(nullptr) : Value(delta.log10_abs), number(delta.value()),
-                     number(report.hurwitz.relative_uncertainty[k])});
-  }
+  std::vector<Entry> scalars = field_entries(report);
+  insert_after(scalars, "spectral_abscissa",
+               {"coefficients", "1/s^i",
+                Numbers(report.coefficients.data(), report.coefficients.data() + kPolynomialDegree + 1)});
+  d.add_entries(std::move(scalars));
+  d.add_field_table("modes", modal_table(A, system.M.diagonal()));
+  d.add_field_table("hurwitz_determinants", hurwitz_rows(report.hurwitz));
   NumberRows matrix;
   for (int i = 0; i < kNumStates; ++i) {
     matrix.emplace_back();

@@ -118,7 +118,7 @@ std::vector<Mode> modal_table(const StateMatrix& A, const DofVector& mass_diagon
   for (int k = 0; k < kNumStates; ++k) {
     const std::complex<double> l = lambda(k);
     const double magnitude = std::abs(l);
-    const bool is_real = std::abs(l.imag()) <= 1e-12 * std::max(magnitude, 1e-300);
+    const bool is_real = std::abs(l.imag()) <= kRealEigenvalueTolerance * magnitude;  // lambda = 0 too
     if (!is_real && l.imag() < 0.0) continue;  // report each conjugate pair once
     Mode mode;
     mode.eigenvalue = is_real ? std::complex<double>(l.real(), 0.0) : l;
@@ -137,7 +137,22 @@ std::vector<Mode> modal_table(const StateMatrix& A, const DofVector& mass_diagon
   }
   std::sort(modes.begin(), modes.end(),
             [](const Mode& x, const Mode& y) { return x.natural_frequency < y.natural_frequency; });
+  for (std::size_t i = 0; i < modes.size(); ++i) modes[i].number = static_cast<int>(i + 1);
   return modes;
+}
+
+template <>
+const FieldTable<Mode>& field_table<Mode>() {
+  using R = const Mode&;
+  static const FieldTable<Mode> table = {
+      {"mode", "", [](R m) -> FieldValue { return std::int64_t{m.number}; }},
+      {"re", "1/s", [](R m) { return field_number(m.eigenvalue.real()); }},
+      {"im", "1/s", [](R m) { return field_number(m.eigenvalue.imag()); }},
+      {"natural_frequency", "rad/s", [](R m) { return field_number(m.natural_frequency); }},
+      {"damping_ratio", "-", [](R m) { return field_number(m.damping_ratio); }},
+      {"dominant_dof", "", [](R m) { return field_enum(m.dominant_dof); }},
+  };
+  return table;
 }
 
 PolynomialCoefficients characteristic_polynomial(const ComplexStateVector& lambda) {
@@ -226,6 +241,28 @@ HurwitzDeterminants hurwitz_determinants(const PolynomialCoefficients& b,
   return h;
 }
 
+std::vector<HurwitzDeterminant> hurwitz_rows(const HurwitzDeterminants& h) {
+  std::vector<HurwitzDeterminant> rows;
+  for (int k = 0; k < kPolynomialDegree - 1; ++k)
+    rows.push_back(
+        {k + 1, h.delta[static_cast<std::size_t>(k)], h.relative_uncertainty[static_cast<std::size_t>(k)]});
+  return rows;
+}
+
+template <>
+const FieldTable<HurwitzDeterminant>& field_table<HurwitzDeterminant>() {
+  using R = const HurwitzDeterminant&;
+  static const FieldTable<HurwitzDeterminant> table = {
+      {"k", "", [](R h) -> FieldValue { return std::int64_t{h.k}; }},
+      {"sign", "", [](R h) -> FieldValue { return std::int64_t{h.delta.sign}; }},
+      {"log10_abs", "-",
+       [](R h) { return h.delta.sign == 0 ? FieldValue() : field_number(h.delta.log10_abs); }},
+      {"value", "SI", [](R h) { return field_number(h.delta.value()); }},
+      {"relative_uncertainty", "-", [](R h) { return field_number(h.relative_uncertainty); }},
+  };
+  return table;
+}
+
 Verdict hurwitz_verdict(const PolynomialCoefficients& b, const PolynomialCoefficients& scales,
                         const HurwitzDeterminants& h) {
   bool zero_seen = false;
@@ -273,6 +310,22 @@ StabilityReport analyze_stability(const StateMatrix& A) {
       report.verdict == report.hurwitz_verdict ||
       (!report.hurwitz_resolved && report.hurwitz.all_positive == (report.verdict == Verdict::kStable));
   return report;
+}
+
+template <>
+const FieldTable<StabilityReport>& field_table<StabilityReport>() {
+  using R = const StabilityReport&;
+  static const FieldTable<StabilityReport> table = {
+      {"spectral_abscissa", "1/s", [](R r) { return field_number(r.spectral_abscissa); }},
+      {"b14_determinant_mismatch", "-", [](R r) { return field_number(r.b14_determinant_mismatch); }},
+      {"sign_changes", "", [](R r) -> FieldValue { return std::int64_t{r.sign_changes}; }},
+      {"hurwitz_positive", "", [](R r) -> FieldValue { return flag(r.hurwitz.positive); }},
+      {"verdict", "", [](R r) { return field_enum(r.verdict); }},
+      {"hurwitz_verdict", "", [](R r) { return field_enum(r.hurwitz_verdict); }},
+      {"hurwitz_resolved", "", [](R r) -> FieldValue { return Flag(r.hurwitz_resolved); }},
+      {"verdicts_agree", "", [](R r) -> FieldValue { return Flag(r.verdicts_agree); }},
+  };
+  return table;
 }
 
 std::string unresolved_verdict_cause(const LiftParameters& p) {

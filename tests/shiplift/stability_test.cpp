@@ -180,6 +180,60 @@ TEST(ModalTable, SevenOscillatingModesWithPhysicalDampingRatios) {
   EXPECT_EQ(modes.front().dominant_dof, Dof::kTheta);
 }
 
+// The modes are numbered 1.. in table order, and the modes table's fields read each mode's members.
+TEST(ModalTable, ModesAreNumberedAndTheirFieldsReadTheMode) {
+  const LiftParameters p = test::goupitan();
+  const SecondOrderSystem s = assemble_second_order(p, p.a0);
+  const std::vector<Mode> modes = modal_table(state_matrix(s), s.M.diagonal());
+  for (std::size_t i = 0; i < modes.size(); ++i) EXPECT_EQ(modes[i].number, static_cast<int>(i + 1));
+  const Mode& m = modes.back();
+  EXPECT_EQ(
+      field_values(m),
+      (std::vector<FieldValue>{std::int64_t{7}, m.eigenvalue.real(), m.eigenvalue.imag(), m.natural_frequency,
+                               m.damping_ratio, std::string(enum_name(m.dominant_dof))}));
+  EXPECT_STREQ(find_field<Mode>("natural_frequency").unit, "rad/s");
+}
+
+// The Hurwitz rows are Delta_1..Delta_13 in order; a zero determinant has no log10_abs and one that
+// overflows double no value.
+TEST(Hurwitz, RowsFollowTheDeterminantsAndTheirFieldsSayWhatIsMissing) {
+  const StabilityReport r = analyze_stability(state_matrix(test::goupitan(), 36.2));
+  const std::vector<HurwitzDeterminant> rows = hurwitz_rows(r.hurwitz);
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(kPolynomialDegree - 1));
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(rows[k].k, static_cast<int>(k + 1));
+    EXPECT_EQ(rows[k].delta.log10_abs, r.hurwitz.delta[k].log10_abs);
+    EXPECT_EQ(rows[k].relative_uncertainty, r.hurwitz.relative_uncertainty[k]);
+  }
+  HurwitzDeterminant h{3, ScaledValue{0, 0.0}, 0.5};
+  auto get = [&](const char* name) { return find_field<HurwitzDeterminant>(name).get(h); };
+  EXPECT_EQ(get("k"), FieldValue(std::int64_t{3}));
+  EXPECT_EQ(get("sign"), FieldValue(std::int64_t{0}));
+  EXPECT_EQ(get("log10_abs"), FieldValue());
+  EXPECT_EQ(get("value"), FieldValue(0.0));
+  h.delta = ScaledValue{-1, 400.0};  // -1e400: beyond double
+  EXPECT_EQ(get("log10_abs"), FieldValue(400.0));
+  EXPECT_EQ(get("value"), FieldValue());
+  EXPECT_EQ(get("relative_uncertainty"), FieldValue(0.5));
+}
+
+// The report's scalar fields: an unresolved hurwitz_positive is nothing, the verdicts their names.
+TEST(StabilityReport, FieldsReadTheReport) {
+  const LiftParameters p = test::partly_damped_designs().find("X28").parameters;
+  const StabilityReport r = analyze_stability(state_matrix(p, 14.007930970709484));
+  auto get = [&](const char* name) { return find_field<StabilityReport>(name).get(r); };
+  EXPECT_EQ(get("spectral_abscissa"), FieldValue(r.spectral_abscissa));
+  EXPECT_EQ(get("b14_determinant_mismatch"), FieldValue(r.b14_determinant_mismatch));
+  EXPECT_EQ(get("sign_changes"), FieldValue(std::int64_t{r.sign_changes}));
+  EXPECT_EQ(get("hurwitz_positive"), FieldValue(Flag()));
+  EXPECT_EQ(get("verdict"), FieldValue(std::string(enum_name(r.verdict))));
+  EXPECT_EQ(get("hurwitz_verdict"), FieldValue(std::string(enum_name(r.hurwitz_verdict))));
+  EXPECT_EQ(get("hurwitz_resolved"), FieldValue(Flag(false)));
+  EXPECT_EQ(get("verdicts_agree"), FieldValue(Flag(r.verdicts_agree)));
+  const StabilityReport stable = analyze_stability(state_matrix(test::goupitan(), 36.2));
+  EXPECT_EQ(find_field<StabilityReport>("hurwitz_positive").get(stable), FieldValue(Flag(true)));
+}
+
 // Item 6 of the certified-answers review: X28 at a = 14.007930970709484 m has every computed Delta_k > 0
 // but Delta_10..13 with relative uncertainties 5e7..5e8: hurwitz_positive was true, now unresolved.
 TEST(Hurwitz, PositiveIsUnresolvedWhereTheSignsAreNotCertified) {

@@ -30,17 +30,28 @@ double spectral_abscissa(const StateMatrix& A);
 
 /// One mode of A: a real eigenvalue or one of a complex-conjugate pair (the one with Im > 0).
 struct Mode {
+  int number = 0;                   ///< Place in the modal table: 1 for the lowest natural frequency.
   std::complex<double> eigenvalue;  ///< lambda [1/s].
   double natural_frequency = 0.0;   ///< |lambda| [rad/s].
   double damping_ratio = 0.0;       ///< -Re(lambda) / |lambda| [-]; negative for a growing mode.
   Dof dominant_dof = Dof::kPhi1;    ///< Degree of freedom with the largest scaled amplitude.
 };
 
-/// Modal table of A: one row per real eigenvalue and per complex pair, ordered by increasing
-/// natural frequency. The dominant degree of freedom is the one whose position amplitude in the
+/// Modal table of A: one row per real eigenvalue and per complex pair, ordered (and numbered from 1)
+/// by increasing natural frequency. The dominant degree of freedom is the one whose position amplitude in the
 /// eigenvector, scaled by the square root of its diagonal mass (so rad and m compare as energy), is
 /// largest.
 std::vector<Mode> modal_table(const StateMatrix& A, const DofVector& mass_diagonal);
+
+/// An eigenvalue counts as real when |Im lambda| is within this fraction of |lambda| (rounding of the
+/// eigensolver, about 1e-15 |lambda| for the balanced matrix, with room for a close pair): the modal
+/// table then reports it once, with Im = 0.
+inline constexpr double kRealEigenvalueTolerance = 1e-12;
+
+/// The columns of `stability`'s modes table: mode (its number), re, im [1/s], natural_frequency
+/// [rad/s], damping_ratio [-], dominant_dof.
+template <>
+const FieldTable<Mode>& field_table<Mode>();
 
 /// Coefficients b0 = 1, b1..b14 of det(r I - A) = sum_i b_i r^(14-i) (Eq. 16), from the expansion of
 /// prod_i (r - lambda_i) over the eigenvalues (reliable where Faddeev-LeVerrier is not).
@@ -98,6 +109,20 @@ struct HurwitzDeterminants {
 };
 HurwitzDeterminants hurwitz_determinants(
     const PolynomialCoefficients& b, const PolynomialCoefficients& scales = PolynomialCoefficients::Zero());
+
+/// One Hurwitz determinant with the bound on its relative error: a row of `stability`'s table.
+struct HurwitzDeterminant {
+  int k = 0;                          ///< 1..13.
+  ScaledValue delta;                  ///< Delta_k [SI: the b_i in 1/s^i].
+  double relative_uncertainty = 0.0;  ///< HurwitzDeterminants::relative_uncertainty of Delta_k [-].
+};
+/// Delta_1..Delta_13 of h as rows, k ascending.
+std::vector<HurwitzDeterminant> hurwitz_rows(const HurwitzDeterminants& h);
+
+/// The columns of `stability`'s hurwitz_determinants table: k, sign, log10_abs [-] (nothing for a zero
+/// determinant), value [SI] (nothing when it overflows double), relative_uncertainty [-].
+template <>
+const FieldTable<HurwitzDeterminant>& field_table<HurwitzDeterminant>();
 
 /// Relative band around Re = 0, in units of |lambda|, inside which root_locus() counts a locus branch
 /// as on the imaginary axis while it tracks crossings.
@@ -164,6 +189,13 @@ struct StabilityReport {
   bool verdicts_agree = false;
 };
 StabilityReport analyze_stability(const StateMatrix& A);
+
+/// The scalar entries of `stability` (the lists eigenvalues, eigenvalue_error_bounds and coefficients,
+/// and the Hurwitz determinants, are not fields): spectral_abscissa [1/s], b14_determinant_mismatch
+/// [-], sign_changes, hurwitz_positive (nothing where unresolved), verdict, hurwitz_verdict,
+/// hurwitz_resolved, verdicts_agree.
+template <>
+const FieldTable<StabilityReport>& field_table<StabilityReport>();
 
 struct LiftParameters;  // lift_parameters.hpp
 
