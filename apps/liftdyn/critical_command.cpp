@@ -16,8 +16,8 @@ struct CriticalCommand {
   std::string method;
   bool undamped = false;
   std::string format;
-  IntegratorFlags integrator;  // --method time
-  double tolerance = 1e-3;     // --method time: bisection tolerance [m]
+  IntegratorFlags integrator;                                 // --method time
+  double tolerance = DivergenceBisectionOptions{}.tolerance;  // --method time: the library's 1 mm [m]
 };
 
 void run(const CriticalCommand& command) {
@@ -46,13 +46,11 @@ void run(const CriticalCommand& command) {
   d.add("lift", "", p.name);
   d.add("method", "", enum_name(method));
   d.add("damped", "", p.damped());
-  d.add("a_cr", "m", number(c.value()));
-  d.add("status", "", enum_name(c.status));
-  d.add("marginal", "", c.marginal);
-  d.add("evaluations", "", std::int64_t{c.evaluations});
-  d.add("integrator", "",
-        method == CriticalMethod::kTime ? Value(command.integrator.integrator) : Value(nullptr));
-  d.add("message", "", c.message);
+  std::vector<Entry> result = field_entries(c);
+  insert_after(result, "evaluations",
+               {"integrator", "",
+                method == CriticalMethod::kTime ? Value(command.integrator.integrator) : Value(nullptr)});
+  d.add_entries(std::move(result));
   if (c.status == CriticalStatus::kFailed) d.numerical_failure = "critical distance: " + c.message;
   emit(d, parse_format(command.format));
 }

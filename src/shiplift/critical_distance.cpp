@@ -177,4 +177,17 @@ CriticalDistance a_cr_eq18_result(const LiftParameters& p) {
   return c;
 }
 
+template <>
+const FieldTable<CriticalDistance>& field_table<CriticalDistance>() {
+  using R = const CriticalDistance&;
+  static const FieldTable<CriticalDistance> table = {
+      {"a_cr", "m", [](R c) { return field_number(c.value()); }},
+      {"status", "", [](R c) { return field_enum(c.status); }},
+      {"marginal", "", [](R c) -> FieldValue { return Flag(c.marginal); }},
+      {"evaluations", "", [](R c) -> FieldValue { return std::int64_t{c.evaluations}; }},
+      {"message", "", [](R c) -> FieldValue { return c.message; }},
+  };
+  return table;
+}
+
 }  // namespace liftdyn

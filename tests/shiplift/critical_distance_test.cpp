@@ -73,6 +73,26 @@ TEST(CriticalDistance, ReportsWhenNoCrossingExists) {
   EXPECT_EQ(a_cr_static(p, options).status, CriticalStatus::kUnstableAtMaximum);
 }
 
+// The entries of `critical`: a_cr only when found, the status's name, the flags and counts as they are.
+TEST(CriticalDistance, FieldsReadTheResultAndLeaveAnUnfoundDistanceEmpty) {
+  const CriticalDistance found = a_cr_eigen(test::goupitan());
+  ASSERT_EQ(found.status, CriticalStatus::kFound);
+  auto get = [](const CriticalDistance& c, const char* name) {
+    return find_field<CriticalDistance>(name).get(c);
+  };
+  EXPECT_EQ(get(found, "a_cr"), FieldValue(found.a_cr));
+  EXPECT_EQ(get(found, "status"), FieldValue(std::string("found")));
+  EXPECT_EQ(get(found, "marginal"), FieldValue(Flag(false)));
+  EXPECT_EQ(get(found, "evaluations"), FieldValue(std::int64_t{found.evaluations}));
+  EXPECT_EQ(get(found, "message"), FieldValue(found.message));
+  CriticalDistanceOptions options;
+  options.search.a_max = 10.0;
+  const CriticalDistance unstable = a_cr_static(test::goupitan(), options);
+  EXPECT_EQ(get(unstable, "a_cr"), FieldValue());
+  EXPECT_EQ(get(unstable, "status"), FieldValue(std::string(enum_name(CriticalStatus::kUnstableAtMaximum))));
+  EXPECT_STREQ(find_field<CriticalDistance>("a_cr").unit, "m");
+}
+
 TEST(CriticalDistance, IndependentOfCounterweightRopeStiffnessUnlikeEq18) {
   // Statically the counterweights follow their ropes (y2 = -R phi1, y3 = -R phi2), so t2 K drops out
   // of det S(a) = 0, and the divergence boundary of A with it; Eq. (18) depends on t2 (docs/model.md).

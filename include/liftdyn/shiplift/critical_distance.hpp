@@ -10,6 +10,7 @@
 #include <string>
 
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/numerics/root_finding.hpp"
 #include "liftdyn/shiplift/critical_status.hpp"
 #include "liftdyn/shiplift/divergence.hpp"
@@ -36,6 +37,11 @@ struct CriticalDistance {
     return status == CriticalStatus::kFound ? std::optional<double>(a_cr) : std::nullopt;
   }
 };
+
+/// The entries of a critical distance (`critical`): a_cr [m] (nothing unless found), status, marginal,
+/// evaluations, message.
+template <>
+const FieldTable<CriticalDistance>& field_table<CriticalDistance>();
 
 /// Options shared by the matrix methods. Defaults probe (1e-3, 1000] m.
 struct CriticalDistanceOptions {
