@@ -33,17 +33,8 @@ void run(const CoeffMinCommand& command) {
   d.add("a_min", "m", options.a_min);
   d.add("a_max", "m", options.a_max);
   d.add("a_evaluated_from", "m", std::max(options.a_min, kSmallestDistance));
-  Table& table = d.add_table("minima");
-  table.columns = {{"i", ""},          {"min", "1/s^i"}, {"argmin", "m"},
-                   {"scale", "1/s^i"}, {"status", ""},   {"evaluations", ""}};
-  for (const CoefficientMinimum& m : minima) {
-    table.add_row({std::int64_t{m.i}, m.min, m.argmin, m.scale, enum_name(m.summary.status),
-                   std::int64_t{m.summary.global_evaluations + m.summary.local_evaluations}});
-  }
-  d.add("b14_root", "m", number(check.b14_zero));
-  d.add("b14_root_status", "", enum_name(check.root.status));
-  d.add("a_cr_static", "m", number(check.a_cr_static));
-  d.add("root_relative_difference", "-", number(check.relative_difference));
+  d.add_field_table("minima", minima);
+  d.add_fields(check);
   d.notes = {"b_i in SI units [1/s^i], monic (the normalisation of `stability`); paper 1's printed minima",
              "[63, 57, 22, -45, -258] are in an unstated normalisation and are not comparable."};
   emit(d, parse_format(command.format));

@@ -134,4 +134,33 @@ B14RootCheck b14_root_check(const LiftParameters& p, const CoefficientSearchOpti
   return check;
 }
 
+template <>
+const FieldTable<CoefficientMinimum>& field_table<CoefficientMinimum>() {
+  using R = const CoefficientMinimum&;
+  static const FieldTable<CoefficientMinimum> table = {
+      {"i", "", [](R m) -> FieldValue { return std::int64_t{m.i}; }},
+      {"min", "1/s^i", [](R m) { return field_number(m.min); }},
+      {"argmin", "m", [](R m) { return field_number(m.argmin); }},
+      {"scale", "1/s^i", [](R m) { return field_number(m.scale); }},
+      {"status", "", [](R m) { return field_enum(m.summary.status); }},
+      {"evaluations", "",
+       [](R m) -> FieldValue {
+         return std::int64_t{m.summary.global_evaluations + m.summary.local_evaluations};
+       }},
+  };
+  return table;
+}
+
+template <>
+const FieldTable<B14RootCheck>& field_table<B14RootCheck>() {
+  using R = const B14RootCheck&;
+  static const FieldTable<B14RootCheck> table = {
+      {"b14_root", "m", [](R c) { return field_number(c.b14_zero); }},
+      {"b14_root_status", "", [](R c) { return field_enum(c.root.status); }},
+      {"a_cr_static", "m", [](R c) { return field_number(c.a_cr_static); }},
+      {"root_relative_difference", "-", [](R c) { return field_number(c.relative_difference); }},
+  };
+  return table;
+}
+
 }  // namespace liftdyn

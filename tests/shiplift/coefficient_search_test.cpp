@@ -190,6 +190,21 @@ TEST(CoefficientSearch, B14RootCheckPairsTheRootWithTheStaticCriticalDistance) {
   const B14RootCheck none = b14_root_check(test::goupitan(), above);
   EXPECT_FALSE(none.b14_zero.has_value());
   EXPECT_FALSE(none.relative_difference.has_value());
+  // Its fields: nothing where a value does not exist, the root search's status by name.
+  EXPECT_EQ(find_field<B14RootCheck>("b14_root").get(none), FieldValue());
+  EXPECT_EQ(find_field<B14RootCheck>("root_relative_difference").get(none), FieldValue());
+  EXPECT_EQ(find_field<B14RootCheck>("b14_root_status").get(none),
+            FieldValue(std::string(enum_name(none.root.status))));
+  EXPECT_EQ(find_field<B14RootCheck>("a_cr_static").get(none), field_number(none.a_cr_static));
+}
+
+// A minimum's fields: i, the minimum, where, its scale, the search's status and every evaluation.
+TEST(CoefficientSearch, MinimumFieldsCountGlobalAndLocalEvaluations) {
+  const CoefficientMinimum m = minimize_coefficients(test::goupitan()).back();
+  EXPECT_EQ(field_values(m),
+            (std::vector<FieldValue>{
+                std::int64_t{14}, m.min, m.argmin, m.scale, std::string(enum_name(m.summary.status)),
+                std::int64_t{m.summary.global_evaluations + m.summary.local_evaluations}}));
 }
 
 }  // namespace

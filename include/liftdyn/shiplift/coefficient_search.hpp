@@ -25,6 +25,7 @@
 #include <optional>
 #include <vector>
 
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/numerics/box_search.hpp"
 #include "liftdyn/numerics/root_finding.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
@@ -68,6 +69,11 @@ struct CoefficientMinimum {
   double scale = 0.0;
   numerics::SearchSummary summary;
 };
+
+/// The columns of `coeff-min`'s minima table: i, min [1/s^i], argmin [m], scale [1/s^i], status (of the
+/// search), evaluations (global and local together).
+template <>
+const FieldTable<CoefficientMinimum>& field_table<CoefficientMinimum>();
 
 /// min b_i(a) over [a_min, a_max] for i = 10..14, in that order (paper 1, Sec. 3.1), by DIRECT-L and
 /// a COBYLA polish (box_search.hpp). Throws std::invalid_argument for invalid parameters or an
@@ -119,5 +125,9 @@ struct B14RootCheck {
   std::optional<double> relative_difference;  ///< |b14_zero - a_cr_static| / a_cr_static [-] when both exist.
 };
 B14RootCheck b14_root_check(const LiftParameters& p, const CoefficientSearchOptions& options = {});
+/// The entries of the check: b14_root [m], b14_root_status, a_cr_static [m], root_relative_difference
+/// [-]; nothing where the value does not exist.
+template <>
+const FieldTable<B14RootCheck>& field_table<B14RootCheck>();
 
 }  // namespace liftdyn
