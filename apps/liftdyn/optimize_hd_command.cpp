@@ -16,36 +16,20 @@ struct OptimizeHdCommand {
   std::string format;
 };
 
-const char* active_bound(const HdVariableKkt& k) {
-  return k.at_lower ? "lower" : (k.at_upper ? "upper" : "none");
-}
-
-Group kkt_group(const HdVariableKkt& k) {
-  return {{{"active", "", active_bound(k)},
-           {"derivative", "-", k.derivative},
-           {"multiplier", "-", k.multiplier}}};
-}
-
-/// The entries of one optimum (the eq18 one at the top level, the exact one under `exact`).
+/// The entries of one optimum (the eq18 one at the top level, the exact one under `exact`): its fields,
+/// with the names of its active bounds and (unless the search failed) its KKT data.
 std::vector<Entry> optimum_entries(const HdOptimum& o) {
   Texts active;
   for (const auto& [k, name] : {std::pair{0, "H"}, std::pair{1, "d"}}) {
     const HdVariableKkt& v = o.kkt[static_cast<std::size_t>(k)];
     if (v.at_lower || v.at_upper) active.push_back(std::string(name) + (v.at_lower ? "_min" : "_max"));
   }
-  // A failed search has no optimum: its K, R and KKT data are null.
+  std::vector<Entry> entries = field_entries(o);
+  insert_after(entries, "criterion", {"active_bounds", "", active});
   const bool found = o.summary.status != numerics::SearchStatus::kFailed;
-  return {{"criterion", "", enum_name(o.criterion)},
-          {"active_bounds", "", active},
-          {"H", "m", number(o.H)},
-          {"d", "m", number(o.d)},
-          {"a_min", "m", number(o.a_min)},
-          {"K", "N/m", found ? number(o.K) : Value()},
-          {"R", "m", found ? number(o.R) : Value()},
-          {"kkt", "",
-           found ? Value(Group{{{"H", "", kkt_group(o.kkt[0])}, {"d", "", kkt_group(o.kkt[1])}}}) : Value()},
-          {"status", "", enum_name(o.summary.status)},
-          {"evaluations", "", std::int64_t{o.summary.global_evaluations + o.summary.local_evaluations}}};
+  const Group kkt{{{"H", "", Group{field_entries(o.kkt[0])}}, {"d", "", Group{field_entries(o.kkt[1])}}}};
+  insert_after(entries, "R", {"kkt", "", found ? Value(kkt) : Value()});
+  return entries;
 }
 
 void run(const OptimizeHdCommand& command) {
@@ -59,11 +43,7 @@ void run(const OptimizeHdCommand& command) {
   Document d = std::move(lift.document);
   d.title = fmt::format("a(H, d) of {} minimised over the box (Eq. 18 and the exact criterion)", base.name);
   d.add("lift", "", base.name);
-  d.add("box", "",
-        Group{{{"H_min", "m", command.box.H_min},
-               {"H_max", "m", command.box.H_max},
-               {"d_min", "m", command.box.d_min},
-               {"d_max", "m", command.box.d_max}}});
+  d.add("box", "", Group{field_entries(command.box)});
   d.add("rope", "",
         Group{{{"N", "-", options.N},
                {"E", "Pa", options.E},

@@ -156,4 +156,51 @@ HdGrid evaluate_hd_grid(const LiftParameters& base, int nH, int nd, const HdDesi
   return g;
 }
 
+template <>
+const FieldTable<HdBox>& field_table<HdBox>() {
+  using R = const HdBox&;
+  static const FieldTable<HdBox> table = {
+      {"H_min", "m", [](R b) { return field_number(b.H_min); }},
+      {"H_max", "m", [](R b) { return field_number(b.H_max); }},
+      {"d_min", "m", [](R b) { return field_number(b.d_min); }},
+      {"d_max", "m", [](R b) { return field_number(b.d_max); }},
+  };
+  return table;
+}
+
+template <>
+const FieldTable<HdVariableKkt>& field_table<HdVariableKkt>() {
+  using R = const HdVariableKkt&;
+  static const FieldTable<HdVariableKkt> table = {
+      {"active", "",
+       [](R k) -> FieldValue { return std::string(k.at_lower ? "lower" : (k.at_upper ? "upper" : "none")); }},
+      {"derivative", "-", [](R k) { return field_number(k.derivative); }},
+      {"multiplier", "-", [](R k) { return field_number(k.multiplier); }},
+  };
+  return table;
+}
+
+namespace {
+bool found(const HdOptimum& o) { return o.summary.status != numerics::SearchStatus::kFailed; }
+}  // namespace
+
+template <>
+const FieldTable<HdOptimum>& field_table<HdOptimum>() {
+  using R = const HdOptimum&;
+  static const FieldTable<HdOptimum> table = {
+      {"criterion", "", [](R o) { return field_enum(o.criterion); }},
+      {"H", "m", [](R o) { return field_number(o.H); }},
+      {"d", "m", [](R o) { return field_number(o.d); }},
+      {"a_min", "m", [](R o) { return field_number(o.a_min); }},
+      {"K", "N/m", [](R o) { return found(o) ? field_number(o.K) : FieldValue(); }},
+      {"R", "m", [](R o) { return found(o) ? field_number(o.R) : FieldValue(); }},
+      {"status", "", [](R o) { return field_enum(o.summary.status); }},
+      {"evaluations", "",
+       [](R o) -> FieldValue {
+         return std::int64_t{o.summary.global_evaluations + o.summary.local_evaluations};
+       }},
+  };
+  return table;
+}
+
 }  // namespace liftdyn

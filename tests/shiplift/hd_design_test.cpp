@@ -109,6 +109,26 @@ TEST(HdDesign, ShuikouExactOptimumIsTheStiffestCorner) {
   EXPECT_TRUE(design.exact.kkt[1].at_upper);
   EXPECT_GT(design.exact.kkt[0].multiplier, 0.0);
   EXPECT_GT(design.exact.kkt[1].multiplier, 0.0);
+  // The fields: the active bound by name, K and R of the found optimum.
+  EXPECT_EQ(find_field<HdVariableKkt>("active").get(design.exact.kkt[0]), FieldValue(std::string("lower")));
+  EXPECT_EQ(find_field<HdVariableKkt>("active").get(design.exact.kkt[1]), FieldValue(std::string("upper")));
+  EXPECT_EQ(find_field<HdVariableKkt>("multiplier").get(design.exact.kkt[1]),
+            FieldValue(design.exact.kkt[1].multiplier));
+  EXPECT_EQ(find_field<HdOptimum>("K").get(design.exact), FieldValue(design.exact.K));
+  EXPECT_EQ(find_field<HdOptimum>("criterion").get(design.exact),
+            FieldValue(std::string(enum_name(design.exact.criterion))));
+  EXPECT_EQ(field_values(HdBox{}), (std::vector<FieldValue>{120.0, 200.0, 0.032, 0.080}));
+}
+
+// A failed search has no optimum: its K and R are nothing.
+TEST(HdDesign, AFailedOptimumHasNoStiffnessOrRadius) {
+  HdOptimum failed;
+  failed.K = 1.0;
+  failed.R = 2.0;
+  EXPECT_EQ(failed.summary.status, numerics::SearchStatus::kFailed);
+  EXPECT_EQ(find_field<HdOptimum>("K").get(failed), FieldValue());
+  EXPECT_EQ(find_field<HdOptimum>("R").get(failed), FieldValue());
+  EXPECT_EQ(find_field<HdOptimum>("H").get(failed), FieldValue(0.0));
 }
 
 TEST(HdDesign, RejectsBadBoxes) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/numerics/box_search.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
@@ -86,6 +87,19 @@ struct HdOptimum {
   std::array<HdVariableKkt, 2> kkt;  ///< [0]: H, [1]: d.
   numerics::SearchSummary summary;
 };
+
+/// The entries of the box (`optimize-hd`'s `box`): H_min, H_max, d_min, d_max [m].
+template <>
+const FieldTable<HdBox>& field_table<HdBox>();
+/// The entries of one variable's KKT data (`optimize-hd`): active ("lower", "upper" or "none"),
+/// derivative [-: m/m], multiplier [-: m/m].
+template <>
+const FieldTable<HdVariableKkt>& field_table<HdVariableKkt>();
+/// The scalar entries of an optimum (`optimize-hd`; its active bounds and KKT data are a list and a
+/// group): criterion, H, d, a_min [m], K [N/m], R [m], status, evaluations. A failed search has no
+/// optimum: its K and R are nothing.
+template <>
+const FieldTable<HdOptimum>& field_table<HdOptimum>();
 
 /// Both optima and the check of the static one against the bracketing search a_cr_static().
 struct HdDesign {
