@@ -33,8 +33,6 @@ UncertaintyPartial gather_partial(const UncertaintyProblem& problem, int threads
   return all;
 }
 
-std::string quantile_name(double p) { return fmt::format("q{:02.0f}", 100.0 * p); }
-
 /// "12 of 1000 samples failed (t1 = 0 or t2 = 0: 12; first sample 3: ...); they are excluded from
 /// every estimate", or "" when none failed.
 std::string failure_message(const UncertaintyProblem& problem, const UncertaintySummary& s) {
@@ -74,29 +72,9 @@ void print(const UncertaintyCommand& command, const LiftTable& lifts, const Unce
   d.add("outside_histogram", "", std::int64_t(s.outside_histogram));
   // The statistics (the CSV's first block): a_cr values in m, probabilities -; an interval end that
   // cannot be given honestly is empty and `status` says why.
-  Table& table = d.add_table("statistics");
-  table.columns = {{"statistic", ""},
-                   {"value", "m or -"},
-                   {"ci95_lower", "m or -"},
-                   {"ci95_upper", "m or -"},
-                   {"samples", ""},
-                   {"count", ""},
-                   {"status", ""}};
-  auto row = [&](const std::string& name, const Estimate& e, std::uint64_t n, Value count) {
-    table.add_row(
-        {name, number(e.value), number(e.lower), number(e.upper), std::int64_t(n), count, e.status});
-  };
-  row("mean_a_cr", s.mean, s.found, nullptr);
-  row("sd_a_cr", s.sd, s.found, nullptr);
-  for (const QuantileEstimate& q : s.quantiles)
-    row(quantile_name(q.probability) + "_a_cr", q.a_cr, s.found, nullptr);
-  row("p_unstable", s.p_unstable, s.decided, std::int64_t(s.unstable_at_a0));
-  row("p_below_required", s.p_below_required, s.decided, std::int64_t(s.below_required));
+  d.add_field_table("statistics", uncertainty_statistics(s));
   // The histogram of the found samples: its own table (CSV: a second block after a blank line).
-  Table& histogram = d.add_table("histogram");
-  histogram.csv_block = true;
-  histogram.columns = {{"bin_lower", "m"}, {"bin_upper", "m"}, {"count", ""}};
-  for (const HistogramBin& b : s.histogram) histogram.add_row({b.lower, b.upper, std::int64_t(b.count)});
+  d.add_field_table("histogram", s.histogram).csv_block = true;
   d.notes = {"P(a0 <= a_cr): the as-built a0 is unstable; P(a0 / a_cr < n_required): the margin falls short.",
              "Intervals 95 %: quantiles from exact order-statistic ranks, probabilities Clopper-Pearson, "
              "mean and sd "

@@ -242,4 +242,41 @@ UncertaintyPartial run_uncertainty_chunks(const UncertaintyProblem& problem, std
   return partial;
 }
 
+std::vector<UncertaintyStatistic> uncertainty_statistics(const UncertaintySummary& s) {
+  std::vector<UncertaintyStatistic> rows = {{"mean_a_cr", s.mean, s.found, {}},
+                                            {"sd_a_cr", s.sd, s.found, {}}};
+  for (const QuantileEstimate& q : s.quantiles)
+    rows.push_back({fmt::format("q{:02.0f}_a_cr", 100.0 * q.probability), q.a_cr, s.found, {}});
+  rows.push_back({"p_unstable", s.p_unstable, s.decided, s.unstable_at_a0});
+  rows.push_back({"p_below_required", s.p_below_required, s.decided, s.below_required});
+  return rows;
+}
+
+template <>
+const FieldTable<UncertaintyStatistic>& field_table<UncertaintyStatistic>() {
+  using R = const UncertaintyStatistic&;
+  static const FieldTable<UncertaintyStatistic> table = {
+      {"statistic", "", [](R r) -> FieldValue { return r.statistic; }},
+      {"value", "m or -", [](R r) { return field_number(r.estimate.value); }},
+      {"ci95_lower", "m or -", [](R r) { return field_number(r.estimate.lower); }},
+      {"ci95_upper", "m or -", [](R r) { return field_number(r.estimate.upper); }},
+      {"samples", "", [](R r) -> FieldValue { return static_cast<std::int64_t>(r.samples); }},
+      {"count", "",
+       [](R r) { return r.count ? FieldValue(static_cast<std::int64_t>(*r.count)) : FieldValue(); }},
+      {"status", "", [](R r) -> FieldValue { return r.estimate.status; }},
+  };
+  return table;
+}
+
+template <>
+const FieldTable<HistogramBin>& field_table<HistogramBin>() {
+  using R = const HistogramBin&;
+  static const FieldTable<HistogramBin> table = {
+      {"bin_lower", "m", [](R b) { return field_number(b.lower); }},
+      {"bin_upper", "m", [](R b) { return field_number(b.upper); }},
+      {"count", "", [](R b) -> FieldValue { return static_cast<std::int64_t>(b.count); }},
+  };
+  return table;
+}
+
 }  // namespace liftdyn

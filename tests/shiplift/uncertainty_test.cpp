@@ -33,6 +33,37 @@ void expect_inside(const Estimate& e, double exact) {
   EXPECT_GE(*e.upper, exact);
 }
 
+// The statistics table: mean, sd, each quantile by name, then the probabilities with their counts;
+// an a_cr statistic rests on the found samples and has no count.
+TEST(Uncertainty, StatisticsRowsNameEachEstimateAndItsSamples) {
+  const UncertaintyProblem problem =
+      problem_with({{model_input_index("Cs"), numerics::Distribution::uniform(4.0e9, 5.5e9)}}, 300);
+  const UncertaintySummary s = run_all(problem, 1);
+  const std::vector<UncertaintyStatistic> rows = uncertainty_statistics(s);
+  std::vector<std::string> names;
+  for (const UncertaintyStatistic& r : rows) names.push_back(r.statistic);
+  const std::vector<std::string> expected = {"mean_a_cr", "sd_a_cr",    "q01_a_cr",
+                                             "q05_a_cr",  "q50_a_cr",   "q95_a_cr",
+                                             "q99_a_cr",  "p_unstable", "p_below_required"};
+  ASSERT_EQ(names, expected);
+  auto get = [&](std::size_t i, const char* name) {
+    return find_field<UncertaintyStatistic>(name).get(rows[i]);
+  };
+  EXPECT_EQ(get(0, "value"), field_number(s.mean.value));
+  EXPECT_EQ(get(0, "samples"), FieldValue(static_cast<std::int64_t>(s.found)));
+  EXPECT_EQ(get(0, "count"), FieldValue());
+  EXPECT_EQ(get(2, "ci95_lower"), FieldValue());  // q01 of 300 samples: no lower end, the status says why
+  EXPECT_EQ(get(2, "status"), FieldValue(s.quantiles[0].a_cr.status));
+  EXPECT_NE(s.quantiles[0].a_cr.status, "ok");
+  EXPECT_EQ(get(8, "value"), field_number(s.p_below_required.value));
+  EXPECT_EQ(get(8, "samples"), FieldValue(static_cast<std::int64_t>(s.decided)));
+  EXPECT_EQ(get(8, "count"), FieldValue(static_cast<std::int64_t>(s.below_required)));
+  EXPECT_EQ(get(7, "count"), FieldValue(static_cast<std::int64_t>(s.unstable_at_a0)));
+  const HistogramBin& bin = s.histogram.front();
+  EXPECT_EQ(field_values(bin),
+            (std::vector<FieldValue>{bin.lower, bin.upper, static_cast<std::int64_t>(bin.count)}));
+}
+
 TEST(Uncertainty, MeanQuantilesAndProbabilitiesMatchClosedForms) {
   // Cs ~ U(lo, hi) alone: a_cr = c sqrt(Cs), so E[a_cr] = c (2/3) (hi^1.5 - lo^1.5) / (hi - lo) and the
   // q-quantile is c sqrt(lo + q (hi - lo)). a0 ~ N(mu, sd): P(a0 <= a_cr) is Phi((a_cr - mu) / sd) averaged.

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/numerics/distributions.hpp"
 #include "liftdyn/numerics/moment_bootstrap.hpp"
 #include "liftdyn/numerics/progress.hpp"
@@ -176,5 +177,25 @@ struct UncertaintySummary {
 
 /// The summary of all chunks (partial.first_chunk == 0 and every chunk present).
 UncertaintySummary summarize_uncertainty(const UncertaintyProblem& problem, const UncertaintyPartial& all);
+
+/// One row of `uncertainty`'s statistics table: an estimate with the samples behind it.
+struct UncertaintyStatistic {
+  std::string statistic;      ///< mean_a_cr, sd_a_cr, q01_a_cr .. q99_a_cr, p_unstable, p_below_required.
+  Estimate estimate;          ///< [m] for the a_cr statistics, [-] for the probabilities.
+  std::uint64_t samples = 0;  ///< Behind the estimate: found (a_cr) or decided (probabilities).
+  std::optional<std::uint64_t> count;  ///< A probability's count (unstable_at_a0, below_required).
+};
+
+/// The statistics of the summary in table order: mean, sd, the quantiles of a_cr, then the two
+/// probabilities.
+std::vector<UncertaintyStatistic> uncertainty_statistics(const UncertaintySummary& s);
+
+/// The columns of the statistics table: statistic, value, ci95_lower, ci95_upper ["m or -": the unit of
+/// the row's statistic], samples, count, status (why an interval end is missing).
+template <>
+const FieldTable<UncertaintyStatistic>& field_table<UncertaintyStatistic>();
+/// The columns of the histogram table: bin_lower, bin_upper [m], count.
+template <>
+const FieldTable<HistogramBin>& field_table<HistogramBin>();
 
 }  // namespace liftdyn
