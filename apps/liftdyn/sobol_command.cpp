@@ -30,20 +30,7 @@ void print(const SobolCommand& command, const LiftTable& lifts, const Uncertaint
   d.add("mean", "m", r.ok() ? number(r.mean) : Value());
   d.add("variance", "m^2", r.ok() ? number(r.variance) : Value());
   d.add("status", "", r.message);
-  Table& table = d.add_table("indices");
-  table.columns = {{"parameter", ""}, {"S1", "-"}, {"S1_ci95_lower", "-"}, {"S1_ci95_upper", "-"},
-                   {"S1_status", ""}, {"ST", "-"}, {"ST_ci95_lower", "-"}, {"ST_ci95_upper", "-"},
-                   {"ST_status", ""}};
-  for (std::size_t i = 0; i < problem.inputs.size(); ++i) {
-    const std::string name = model_input_name(problem.inputs[i].input);
-    if (!r.ok()) {
-      table.add_row({name, nullptr, nullptr, nullptr, r.message, nullptr, nullptr, nullptr, r.message});
-      continue;
-    }
-    const numerics::SobolIndex &s1 = r.first[i], &st = r.total[i];
-    table.add_row({name, number(s1.estimate), number(s1.lower), number(s1.upper), s1.status,
-                   number(st.estimate), number(st.lower), number(st.upper), st.status});
-  }
+  d.add_field_table("indices", sobol_index_rows(problem, r));
   d.notes = {
       "S1: first-order index (Saltelli 2010); ST: total index (Jansen); 95 % bootstrap-t block-bootstrap "
       "intervals, empty where the status says why (too few rows for the tails)."};

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include "liftdyn/numerics/parallel_for.hpp"
@@ -19,7 +20,7 @@ numerics::SobolPlan sobol_plan(const UncertaintyProblem& problem, int bootstrap)
   plan.reference = problem.reference_a_cr;
   // The criteria's accuracy: the root searches' relative tolerance (1e-13, root_finding.hpp), which
   // also bounds the closed forms' rounding.
-  plan.resolution = 1e-13 * std::max(1.0, problem.reference_a_cr);
+  plan.resolution = numerics::RootSearchOptions{}.relative_tolerance * std::max(1.0, problem.reference_a_cr);
   return plan;
 }
 
@@ -61,6 +62,37 @@ std::string sobol_failure(const UncertaintyProblem& problem, const numerics::Sob
   if (result.rows > 0) return "";
   return fmt::format("all {} rows failed: no row has an a_cr at all of its {} points", problem.samples,
                      problem.inputs.size() + 2);
+}
+
+std::vector<SobolIndexRow> sobol_index_rows(const UncertaintyProblem& problem,
+                                            const numerics::SobolResult& result) {
+  numerics::SobolIndex none;
+  none.estimate = std::numeric_limits<double>::quiet_NaN();
+  none.status = result.message;
+  std::vector<SobolIndexRow> rows;
+  for (std::size_t i = 0; i < problem.inputs.size(); ++i) {
+    const std::string name = model_input_name(problem.inputs[i].input);
+    rows.push_back(result.ok() ? SobolIndexRow{name, result.first[i], result.total[i]}
+                               : SobolIndexRow{name, none, none});
+  }
+  return rows;
+}
+
+template <>
+const FieldTable<SobolIndexRow>& field_table<SobolIndexRow>() {
+  using R = const SobolIndexRow&;
+  static const FieldTable<SobolIndexRow> table = {
+      {"parameter", "", [](R r) -> FieldValue { return r.parameter; }},
+      {"S1", "-", [](R r) { return field_number(r.first.estimate); }},
+      {"S1_ci95_lower", "-", [](R r) { return field_number(r.first.lower); }},
+      {"S1_ci95_upper", "-", [](R r) { return field_number(r.first.upper); }},
+      {"S1_status", "", [](R r) -> FieldValue { return r.first.status; }},
+      {"ST", "-", [](R r) { return field_number(r.total.estimate); }},
+      {"ST_ci95_lower", "-", [](R r) { return field_number(r.total.lower); }},
+      {"ST_ci95_upper", "-", [](R r) { return field_number(r.total.upper); }},
+      {"ST_status", "", [](R r) -> FieldValue { return r.total.status; }},
+  };
+  return table;
 }
 
 }  // namespace liftdyn

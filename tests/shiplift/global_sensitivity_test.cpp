@@ -51,6 +51,36 @@ TEST(GlobalSensitivity, ARoundingLevelVarianceIsNotResolvedAndGivesNoIndices) {
   EXPECT_TRUE(result.first.empty());
   EXPECT_EQ(result.status, numerics::SobolStatus::kVarianceNotResolved);
   EXPECT_NE(result.message.find("variance not resolved"), std::string::npos) << result.message;
+  // Its table row: the input's name, no estimates or intervals, the result's message as each status.
+  const std::vector<SobolIndexRow> rows = sobol_index_rows(problem, result);
+  ASSERT_EQ(rows.size(), 1u);
+  const std::vector<FieldValue> v = field_values(rows[0]);
+  const std::vector<FieldValue> expected = {std::string("R"), {}, {}, {}, result.message, {}, {}, {},
+                                            result.message};
+  EXPECT_EQ(v, expected);
+}
+
+// With indices, a row's fields are the input's indices and intervals as sobol_indices() gave them.
+TEST(GlobalSensitivity, IndexRowsReadTheIndicesOfEachInput) {
+  const UncertaintyProblem problem =
+      make_uncertainty_problem(test::goupitan(),
+                               {{model_input_index("Cs"), numerics::Distribution::normal(4.77e9, 2e8)},
+                                {model_input_index("K"), numerics::Distribution::uniform(2.9e7, 3.1e7)}},
+                               UncertaintyCriterion::kStatic, ModelVariant::kEq12, 1000, 5, 1.0);
+  const numerics::SobolPlan plan = sobol_plan(problem, 100);
+  const numerics::SobolResult r = numerics::sobol_indices(
+      plan, run_sobol_blocks(problem, plan, 0, numerics::sobol_block_count(plan.samples), 1));
+  ASSERT_TRUE(r.ok());
+  const std::vector<SobolIndexRow> rows = sobol_index_rows(problem, r);
+  ASSERT_EQ(rows.size(), 2u);
+  auto get = [&](std::size_t i, const char* name) { return find_field<SobolIndexRow>(name).get(rows[i]); };
+  EXPECT_EQ(get(1, "parameter"), FieldValue(std::string("K")));
+  EXPECT_EQ(get(1, "S1"), FieldValue(r.first[1].estimate));
+  EXPECT_EQ(get(1, "S1_ci95_lower"), field_number(r.first[1].lower));
+  EXPECT_EQ(get(0, "ST"), FieldValue(r.total[0].estimate));
+  EXPECT_EQ(get(0, "ST_ci95_upper"), field_number(r.total[0].upper));
+  EXPECT_EQ(get(0, "ST_status"), FieldValue(r.total[0].status));
+  EXPECT_EQ(field_table<SobolIndexRow>().size(), 9u);
 }
 
 TEST(GlobalSensitivity, EvaluationCountAndTheFailureOfAStudyWithoutRows) {

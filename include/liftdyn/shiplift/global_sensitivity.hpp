@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/numerics/progress.hpp"
 #include "liftdyn/numerics/sobol.hpp"
 #include "liftdyn/shiplift/uncertainty.hpp"
@@ -33,5 +34,23 @@ std::uint64_t sobol_model_evaluations(const UncertaintyProblem& problem);
 /// when no row has a value (result.rows == 0); empty otherwise (a result without indices says why in its
 /// status and message).
 std::string sobol_failure(const UncertaintyProblem& problem, const numerics::SobolResult& result);
+
+/// One row of `sobol`'s indices table: the first-order and total index of one input.
+struct SobolIndexRow {
+  std::string parameter;  ///< The input's name (model_input_name()).
+  /// The indices [-]; without indices (the result not ok) each estimate is NaN, its interval empty and
+  /// its status the result's message.
+  numerics::SobolIndex first, total;
+};
+
+/// The rows of the result, one per input of the problem in its order.
+std::vector<SobolIndexRow> sobol_index_rows(const UncertaintyProblem& problem,
+                                            const numerics::SobolResult& result);
+
+/// The columns of the indices table: parameter, then for S1 (first-order) and ST (total) the estimate,
+/// the 95 % interval's ends [-] (nothing when the status says why) and the status: S1, S1_ci95_lower,
+/// S1_ci95_upper, S1_status, ST, ST_ci95_lower, ST_ci95_upper, ST_status.
+template <>
+const FieldTable<SobolIndexRow>& field_table<SobolIndexRow>();
 
 }  // namespace liftdyn
