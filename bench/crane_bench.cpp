@@ -73,7 +73,7 @@ OptimalControlProblem extension_problem(double V, std::optional<double> u_max, b
 // state.range(0) = u_max in 0.01 m/s^2 (50, 45, 40: from mildly to strongly active).
 void BM_BoundedOptimal(benchmark::State& state) {
   const OptimalControlProblem p = extension_problem(kSpeed, state.range(0) * 0.01, false);
-  for (auto _ : state) benchmark::DoNotOptimize(solve_optimal_control(p));
+  for (auto _ : state) benchmark::DoNotOptimize(solve_optimal_control(p, linear_start(p)));
 }
 BENCHMARK(BM_BoundedOptimal)->Arg(50)->Arg(45)->Arg(40)->Unit(benchmark::kMicrosecond);
 
@@ -90,7 +90,7 @@ BENCHMARK(BM_ShortestFeasibleTimeDual)->Unit(benchmark::kMicrosecond);
 // V = 11 m/s: the optimal sway peaks above 30 degrees.
 void BM_NonlinearOptimal(benchmark::State& state) {
   const OptimalControlProblem p = extension_problem(11.0, {}, true);
-  for (auto _ : state) benchmark::DoNotOptimize(solve_optimal_control(p));
+  for (auto _ : state) benchmark::DoNotOptimize(solve_optimal_control(p, linear_start(p)));
 }
 BENCHMARK(BM_NonlinearOptimal)->Unit(benchmark::kMicrosecond);
 
@@ -101,7 +101,7 @@ void BM_HoistingOptimal(benchmark::State& state) {
   OptimalControlOptions options;
   options.use_cvode = state.range(0) == 1;
   state.SetLabel(options.use_cvode ? "cvode" : "rk45");
-  for (auto _ : state) benchmark::DoNotOptimize(solve_optimal_control(p, options));
+  for (auto _ : state) benchmark::DoNotOptimize(solve_optimal_control(p, linear_start(p), options));
 }
 BENCHMARK(BM_HoistingOptimal)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 

@@ -65,7 +65,10 @@ void plan_optimal(Manoeuvre& m) {
   if (paper_model && !(request.u_max && summarize(m, TrolleyData{}).u_peak > *request.u_max)) return;
   OptimalControlProblem problem{request.model ? *request.model : SwayModel::linear(request.pendulum),
                                 request.task, request.V, m.T, request.u_max};
-  OptimalControl solution = solve_optimal_control(problem);
+  // The plan's exact solution starts the shooting, unless a length profile starts at another length.
+  const Pendulum p0 = problem.model.pendulum_at(0.0);
+  const bool same_start = p0.L == request.pendulum.L && p0.g == request.pendulum.g;
+  OptimalControl solution = solve_optimal_control(problem, same_start ? m.optimal : linear_start(problem));
   if (solution.status == OptimalControlStatus::kInfeasible) {
     m.status = PlanStatus::kInfeasible;
     m.shortest_feasible_T = solution.shortest_feasible_T;

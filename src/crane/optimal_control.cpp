@@ -1,7 +1,10 @@
 #include "liftdyn/crane/optimal_control.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "internal/argument_checks.hpp"
@@ -169,19 +172,27 @@ numerics::ShootingResult<7, 3> shoot_arcs(const OptimalControlProblem& problem, 
 
 }  // namespace
 
-OptimalControl solve_optimal_control(const OptimalControlProblem& problem,
+OptimalSolution linear_start(const OptimalControlProblem& problem) {
+  return solve_optimal_exact(problem.model.pendulum_at(0.0), problem.task, problem.V, problem.T);
+}
+
+OptimalControl solve_optimal_control(const OptimalControlProblem& problem, const OptimalSolution& linear,
                                      const OptimalControlOptions& options) {
   problem.validate();
   OptimalControl out;
   out.problem = problem;
   const Pendulum p0 = problem.model.pendulum_at(0.0);
+  if (linear.pendulum.L != p0.L || linear.pendulum.g != p0.g || linear.T != problem.T)
+    throw std::invalid_argument(fmt::format(
+        "optimal control: the linear start is for L = {} m, g = {} m/s^2, T = {} s; the problem has "
+        "L(0) = {} m, g = {} m/s^2, T = {} s",
+        linear.pendulum.L, linear.pendulum.g, linear.T, p0.L, p0.g, problem.T));
   if (problem.u_max && problem.model.is_paper_model() &&
       minimum_peak_acceleration(p0, problem.V, problem.T).u_min > *problem.u_max * (1.0 + kInfeasibleSlack)) {
     out.status = OptimalControlStatus::kInfeasible;
     out.shortest_feasible_T = shortest_feasible_time(p0, problem.V, *problem.u_max);
     return out;
   }
-  const OptimalSolution linear = solve_optimal_exact(p0, problem.task, problem.V, problem.T);
   Eigen::Vector3d guess = linear.initial.tail<3>();
   if (!guess.allFinite()) guess.setZero();
   const double peak = problem.u_max && guess.allFinite() ? linear_peak(linear) : 0.0;

@@ -103,6 +103,29 @@ TEST(Manoeuvre, OptimalRobustnessMatchesIntegration) {
   EXPECT_NEAR(end[1], z[7], 1e-10);
 }
 
+// The bounded optimal plan shoots from the plan's own exact solution, and from the exact solution at
+// the model's L(0) when a hoisting model starts at another length than the plan's pendulum:
+// solve_optimal_control() refuses a start of another length, so passing the plan's one there throws.
+TEST(Manoeuvre, BoundedOptimalStartsFromTheExactSolutionOfItsInitialLength) {
+  for (const double L0 : {7.0, 7.5}) {
+    ManoeuvreRequest r = request(Method::kOptimal, 7.0, 1.05, 0.75 * pendulum(7.0).period());
+    r.u_max = 0.4;
+    SwayModel model = SwayModel::linear(pendulum(7.0));
+    model.length = LengthProfile::constant_speed(L0, -0.05);
+    r.model = model;
+    const Manoeuvre m = plan_manoeuvre(r);
+    ASSERT_EQ(m.status, PlanStatus::kPlanned) << L0;
+    ASSERT_TRUE(m.controlled.has_value());
+    const OptimalControlProblem problem{model, Task::kBrake, 1.05, m.T, 0.4};
+    const OptimalControl direct = solve_optimal_control(problem, linear_start(problem));
+    EXPECT_EQ(m.controlled->lambda0, direct.lambda0) << L0;
+    EXPECT_EQ(m.controlled->cost, direct.cost) << L0;
+    if (L0 != 7.0) {
+      EXPECT_THROW(solve_optimal_control(problem, m.optimal), std::invalid_argument);
+    }
+  }
+}
+
 TEST(Manoeuvre, BadRequestsNameTheValue) {
   expect_throws_with([] { plan_manoeuvre(request(Method::kAdaptive, -1.0, 1.0)); },
                      "L must be finite and > 0, got -1");

@@ -76,7 +76,7 @@ TEST(OptimalArcs, AgreesWithRk45OnTheSaturatedSystem) {
   for (const Case& k : {Case{0.75, 0.45, 2}, Case{0.75, 0.4, 2}, Case{2.5, 0.098, 4}}) {
     const OptimalControlProblem problem{SwayModel::linear(kPendulum), Task::kBrake, 1.05,
                                         k.T_factor * kPendulum.period(), k.u_max};
-    const OptimalControl c = solve_optimal_control(problem);
+    const OptimalControl c = solve_optimal_control(problem, linear_start(problem));
     ASSERT_EQ(c.status, OptimalControlStatus::kConverged) << k.T_factor;
     const ArcFlow flow =
         ArcPropagator(kPendulum, problem.T).flow(c.report.initial_state.head<6>(), k.u_max, true);

@@ -56,7 +56,7 @@ TEST(TimeOptimal, NoShorterFeasibleTime) {
     EXPECT_NEAR(shortest_feasible_time(p, c.V, c.u_max), T, 1e-8 * T);
     // The bounded optimal solver refuses just below T_min and names T_min.
     OptimalControlProblem problem{SwayModel::linear(p), Task::kBrake, c.V, T * (1.0 - 1e-3), c.u_max};
-    const OptimalControl below = solve_optimal_control(problem);
+    const OptimalControl below = solve_optimal_control(problem, linear_start(problem));
     EXPECT_EQ(below.status, OptimalControlStatus::kInfeasible);
     EXPECT_NEAR(below.shortest_feasible_T, T, 1e-8 * T);
   }

@@ -21,6 +21,7 @@
 #include <optional>
 #include <vector>
 
+#include "liftdyn/crane/optimal.hpp"
 #include "liftdyn/crane/sway_model.hpp"
 #include "liftdyn/enum_names.hpp"
 #include "liftdyn/numerics/cvode_ode.hpp"
@@ -111,10 +112,17 @@ struct OptimalControl {
   numerics::IntegrationStatus last_integration = numerics::IntegrationStatus::kSuccess;
 };
 
-/// Solves the problem by shooting (see the file comment); the guess is lambda(0) of the exact linear
-/// constant-length solution for L(0) (optimal.hpp). Numerical outcomes are statuses; a bad problem
-/// throws as validate() does.
-OptimalControl solve_optimal_control(const OptimalControlProblem& problem,
+/// The exact solution of the linear constant-length problem for the rope length L(0) of the problem
+/// (optimal.hpp's solve_optimal_exact() with the problem's task, V and T): the start of
+/// solve_optimal_control(). Throws like solve_optimal_exact().
+OptimalSolution linear_start(const OptimalControlProblem& problem);
+
+/// Solves the problem by shooting (see the file comment) from `linear`, which must be linear_start() of
+/// the problem: its lambda(0) is the guess and its peak |u| starts the continuation. The caller passes
+/// it because it has it (a plan computes the exact solution first, manoeuvre.hpp), so it is computed
+/// once. Numerical outcomes are statuses; a bad problem throws as validate() does, and a `linear` of
+/// another rope length, gravity or T throws std::invalid_argument.
+OptimalControl solve_optimal_control(const OptimalControlProblem& problem, const OptimalSolution& linear,
                                      const OptimalControlOptions& options = {});
 
 /// Integrates the state-costate system from [y(0), lambda0, 0] over [0, T], calling
