@@ -98,14 +98,7 @@ void run_constants(const ConstantsCommand& c) {
       pendulum_document(fmt::format("integration constants of Eqs. (25)-(28), T = {} periods", c.T_factor));
   d.add("task", "", enum_name(task));
   d.add("T_factor", "-", c.T_factor);
-  Table& table = d.add_table("rows");
-  table.columns = {{"L", "m"}, {"V", "m/s"}};
-  for (int i = 1; i <= 6; ++i) table.columns.push_back({fmt::format("C{}", i), "SI"});
-  for (const ConstantsRow& r : rows) {
-    std::vector<Value> row{r.L, r.V};
-    for (int i = 0; i < 6; ++i) row.push_back(number(r.C[i]));
-    table.add_row(std::move(row));
-  }
+  d.add_field_table("rows", rows);
   emit(d, parse_format(c.format));
 }
 
@@ -150,18 +143,10 @@ void run_manoeuvre(const ManoeuvreCommand& c) {
   d.add("u_max", "m/s^2", number(c.options.u_max));
   d.add("m1", "kg", trolley.m1);
   d.add("m2", "kg", trolley.m2);
-  add_summary(d, s);
-  Table& stages = d.add_table("stages");
-  stages.columns = {{"duration", "s"}, {"u", "m/s^2"}};
-  for (const ControlStage& stage : m.stages) stages.add_row({stage.duration, stage.u});
+  d.add_fields(s);
+  d.add_field_table("stages", m.stages);
   if (method == Method::kOptimal) d.add("optimal", "", optimal_group(m));
-  if (m.controlled)
-    d.add("bounded", "",
-          Group{{{"status", "", enum_name(m.controlled->status)},
-                 {"continuation_steps", "", std::int64_t{m.controlled->continuation_steps}},
-                 {"iterations", "", std::int64_t{m.controlled->report.iterations}},
-                 {"flow_evaluations", "", std::int64_t{m.controlled->report.flow_evaluations}},
-                 {"residual_norm", "SI", m.controlled->report.residual_norm}}});
+  if (m.controlled) d.add("bounded", "", Group{field_entries(*m.controlled)});
   if (model) d.add("sway_model", "", model_response_group(c.options.model, *model, m));
   emit(d, parse_format(c.options.format));
 }
@@ -209,6 +194,10 @@ void run_robustness(const StudyCommand& c) {
   }
   emit(d, parse_format(c.options.format));
 }
+
+/// The relative rope-length error of compare's residual columns: -10 % (residual_minus10) and +10 %
+/// (residual_plus10), as docs/cli.md states them.
+constexpr double kCompareLengthError = 0.1;
 
 /// A numerical failure (exit 3) rather than a refused request (PlanStatus).
 bool is_numerical_failure(const MethodPlan& p) {
@@ -259,8 +248,9 @@ void run_compare(const StudyCommand& c) {
       const Manoeuvre& m = *p.manoeuvre;
       const ManoeuvreSummary s = summarize(m, trolley);
       check_finite(s, m.request);
-      row.insert(row.end(), {s.T, s.u_peak, s.psi_max, s.cost, s.F_max, number(residual_sway(m, -0.1)),
-                             number(residual_sway(m, 0.1))});
+      row.insert(row.end(),
+                 {s.T, s.u_peak, s.psi_max, s.cost, s.F_max, number(residual_sway(m, -kCompareLengthError)),
+                  number(residual_sway(m, kCompareLengthError))});
       if (model) row.push_back(number(model_response(m, *model).residual));
       row.insert(row.end(), {"ok", ""});
     } else {

@@ -78,17 +78,12 @@ void check_rope_length(const SwayModelOptions& o, const SwayModel& model, double
 }
 
 Group model_response_group(const SwayModelOptions& o, const SwayModel& model, const Manoeuvre& m) {
-  const ModelResponse r = model_response(m, model);
-  return {{{"nonlinear", "", o.nonlinear},
-           {"hoist_speed", "m/s", number(o.hoist_speed)},
-           {"length_profile", "", o.length_profile ? Value(*o.length_profile) : Value()},
-           {"L_end", "m", model.length.length(m.T)},
-           {"status", "", enum_name(r.status)},
-           {"residual", "rad", r.residual},
-           {"psi_max", "rad", r.psi_max},
-           {"terminal_psi", "rad", r.terminal[0]},
-           {"terminal_psi_dot", "rad/s", r.terminal[1]},
-           {"terminal_v", "m/s", r.terminal[2]}}};
+  Group group{{{"nonlinear", "", o.nonlinear},
+               {"hoist_speed", "m/s", number(o.hoist_speed)},
+               {"length_profile", "", o.length_profile ? Value(*o.length_profile) : Value()},
+               {"L_end", "m", model.length.length(m.T)}}};
+  for (Entry& e : field_entries(model_response(m, model))) group.entries.push_back(std::move(e));
+  return group;
 }
 
 Document pendulum_document(const std::string& title) {
@@ -99,21 +94,7 @@ Document pendulum_document(const std::string& title) {
 }
 
 void add_trajectory(Document& d, const std::vector<MotionPoint>& points) {
-  Table& trajectory = d.add_table("trajectory");
-  trajectory.show_in_table = false;
-  trajectory.columns = {{"t", "s"},   {"psi", "rad"}, {"psi_dot", "rad/s"},
-                        {"v", "m/s"}, {"u", "m/s^2"}, {"F_d", "N"}};
-  for (const MotionPoint& q : points) trajectory.add_row({q.t, q.psi, q.psi_dot, q.v, q.u, q.F_d});
-}
-
-void add_summary(Document& d, const ManoeuvreSummary& s) {
-  d.add("T", "s", s.T);
-  d.add("cost", "-", s.cost);
-  d.add("psi_max", "rad", s.psi_max);
-  d.add("u_peak", "m/s^2", s.u_peak);
-  d.add("residual_psi", "rad", s.residual_psi);
-  d.add("residual_psi_dot", "rad/s", s.residual_psi_dot);
-  d.add("F_max", "N", s.F_max);
+  d.add_field_table("trajectory", points).show_in_table = false;
 }
 
 void check_finite(const ManoeuvreSummary& s, const ManoeuvreRequest& q) {

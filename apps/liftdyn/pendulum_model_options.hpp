@@ -1,9 +1,8 @@
 #pragma once
 /// \file pendulum_model_options.hpp
-/// What the pendulum commands share: --L, --V, --m1, --m2, the options beyond paper 2's model (--nonlinear,
-/// --hoist-speed S,
-/// --length-profile FILE, crane/sway_model.hpp) of `pendulum brake|accelerate|compare`, and the
-/// document pieces of a manoeuvre (trajectory table, summary entries) of `brake|accelerate` and
+/// What the pendulum commands share: --L, --V, --m1, --m2, the options beyond paper 2's model
+/// (--nonlinear, --hoist-speed S, --length-profile FILE, crane/sway_model.hpp) of
+/// `pendulum brake|accelerate|compare`, and the trajectory table of `brake|accelerate` and
 /// `time-optimal`.
 
 #include <CLI/CLI.hpp>
@@ -59,9 +58,6 @@ Document pendulum_document(const std::string& title);
 
 /// Adds the table `trajectory` (t, psi, psi_dot, v, u, F_d; CSV and JSON only) as the document's CSV.
 void add_trajectory(Document& d, const std::vector<crane::MotionPoint>& points);
-
-/// Adds the summary entries of a manoeuvre (T, cost, psi_max, u_peak, residuals, F_max; docs/cli.md).
-void add_summary(Document& d, const crane::ManoeuvreSummary& s);
 
 /// Throws std::invalid_argument naming --L and --V when a summary overflowed (extreme inputs).
 void check_finite(const crane::ManoeuvreSummary& s, const crane::ManoeuvreRequest& request);

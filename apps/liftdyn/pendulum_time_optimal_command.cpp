@@ -61,10 +61,8 @@ void run_time_optimal(const TimeOptimalCommand& c) {
   d.add("pulses", "", std::int64_t{fastest.pulses});
   d.add("pulse_width", "s", fastest.pulse_width);
   d.add("switching", "s", Numbers(fastest.switching.begin(), fastest.switching.end()));
-  add_summary(d, s);
-  Table& stages = d.add_table("stages");
-  stages.columns = {{"duration", "s"}, {"u", "m/s^2"}};
-  for (const ControlStage& stage : m.stages) stages.add_row({stage.duration, stage.u});
+  d.add_fields(s);
+  d.add_field_table("stages", m.stages);
   Group fixed;
   for (const Method method : {Method::kAdaptive, Method::kDigital, Method::kZv, Method::kZvd, Method::kEi})
     fixed.entries.push_back({enum_name(method), "s", number(duration_under_bound(c, task, method))});

@@ -191,3 +191,17 @@ DigitalStages solve_digital_stages(const Pendulum& pendulum, double K, double t1
 }
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+template <>
+const FieldTable<crane::ControlStage>& field_table<crane::ControlStage>() {
+  using R = const crane::ControlStage&;
+  static const FieldTable<crane::ControlStage> table = {
+      {"duration", "s", [](R s) { return field_number(s.duration); }},
+      {"u", "m/s^2", [](R s) { return field_number(s.u); }},
+  };
+  return table;
+}
+
+}  // namespace liftdyn

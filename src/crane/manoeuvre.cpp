@@ -268,3 +268,36 @@ ManoeuvreSummary summarize(const Manoeuvre& m, const TrolleyData& trolley) {
 }
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+template <>
+const FieldTable<crane::MotionPoint>& field_table<crane::MotionPoint>() {
+  using R = const crane::MotionPoint&;
+  static const FieldTable<crane::MotionPoint> table = {
+      {"t", "s", [](R q) { return field_number(q.t); }},
+      {"psi", "rad", [](R q) { return field_number(q.psi); }},
+      {"psi_dot", "rad/s", [](R q) { return field_number(q.psi_dot); }},
+      {"v", "m/s", [](R q) { return field_number(q.v); }},
+      {"u", "m/s^2", [](R q) { return field_number(q.u); }},
+      {"F_d", "N", [](R q) { return field_number(q.F_d); }},
+  };
+  return table;
+}
+
+template <>
+const FieldTable<crane::ManoeuvreSummary>& field_table<crane::ManoeuvreSummary>() {
+  using R = const crane::ManoeuvreSummary&;
+  static const FieldTable<crane::ManoeuvreSummary> table = {
+      {"T", "s", [](R s) { return field_number(s.T); }},
+      {"cost", "-", [](R s) { return field_number(s.cost); }},
+      {"psi_max", "rad", [](R s) { return field_number(s.psi_max); }},
+      {"u_peak", "m/s^2", [](R s) { return field_number(s.u_peak); }},
+      {"residual_psi", "rad", [](R s) { return field_number(s.residual_psi); }},
+      {"residual_psi_dot", "rad/s", [](R s) { return field_number(s.residual_psi_dot); }},
+      {"F_max", "N", [](R s) { return field_number(s.F_max); }},
+  };
+  return table;
+}
+
+}  // namespace liftdyn

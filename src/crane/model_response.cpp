@@ -135,3 +135,21 @@ std::vector<MotionPoint> sample_response(const Manoeuvre& manoeuvre, const SwayM
 }
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+template <>
+const FieldTable<crane::ModelResponse>& field_table<crane::ModelResponse>() {
+  using R = const crane::ModelResponse&;
+  static const FieldTable<crane::ModelResponse> table = {
+      {"status", "", [](R r) { return field_enum(r.status); }},
+      {"residual", "rad", [](R r) { return field_number(r.residual); }},
+      {"psi_max", "rad", [](R r) { return field_number(r.psi_max); }},
+      {"terminal_psi", "rad", [](R r) { return field_number(r.terminal[0]); }},
+      {"terminal_psi_dot", "rad/s", [](R r) { return field_number(r.terminal[1]); }},
+      {"terminal_v", "m/s", [](R r) { return field_number(r.terminal[2]); }},
+  };
+  return table;
+}
+
+}  // namespace liftdyn

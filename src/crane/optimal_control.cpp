@@ -236,3 +236,20 @@ OptimalControl solve_optimal_control(const OptimalControlProblem& problem, const
 }
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+template <>
+const FieldTable<crane::OptimalControl>& field_table<crane::OptimalControl>() {
+  using R = const crane::OptimalControl&;
+  static const FieldTable<crane::OptimalControl> table = {
+      {"status", "", [](R c) { return field_enum(c.status); }},
+      {"continuation_steps", "", [](R c) -> FieldValue { return std::int64_t{c.continuation_steps}; }},
+      {"iterations", "", [](R c) -> FieldValue { return std::int64_t{c.report.iterations}; }},
+      {"flow_evaluations", "", [](R c) -> FieldValue { return std::int64_t{c.report.flow_evaluations}; }},
+      {"residual_norm", "SI", [](R c) { return field_number(c.report.residual_norm); }},
+  };
+  return table;
+}
+
+}  // namespace liftdyn

@@ -88,3 +88,31 @@ OptimalCrossCheck cross_check_optimal(const Manoeuvre& m) {
 }
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+namespace {
+/// C_{i+1} of a row.
+template <int i>
+FieldValue constant(const crane::ConstantsRow& r) {
+  return field_number(r.C[i]);
+}
+}  // namespace
+
+template <>
+const FieldTable<crane::ConstantsRow>& field_table<crane::ConstantsRow>() {
+  using R = const crane::ConstantsRow&;
+  static const FieldTable<crane::ConstantsRow> table = {
+      {"L", "m", [](R r) { return field_number(r.L); }},
+      {"V", "m/s", [](R r) { return field_number(r.V); }},
+      {"C1", "SI", &constant<0>},
+      {"C2", "SI", &constant<1>},
+      {"C3", "SI", &constant<2>},
+      {"C4", "SI", &constant<3>},
+      {"C5", "SI", &constant<4>},
+      {"C6", "SI", &constant<5>},
+  };
+  return table;
+}
+
+}  // namespace liftdyn

@@ -71,6 +71,21 @@ TEST(Manoeuvre, TrajectorySamplesAndPeaks) {
   EXPECT_GT(s.F_max, motion_resistance(TrolleyData{}));
 }
 
+// The trajectory's, the stages' and the summary's fields read their members, in output order.
+TEST(Manoeuvre, FieldsOfPointsStagesAndSummary) {
+  const Manoeuvre m = plan_manoeuvre(request(Method::kAdaptive, 7.0, 1.05));
+  const MotionPoint q = sample_manoeuvre(m, TrolleyData{}, 0.5)[3];
+  EXPECT_EQ(field_values(q), (std::vector<FieldValue>{q.t, q.psi, q.psi_dot, q.v, q.u, q.F_d}));
+  const ControlStage& stage = m.stages.front();
+  EXPECT_EQ(field_values(stage), (std::vector<FieldValue>{stage.duration, stage.u}));
+  const ManoeuvreSummary s = summarize(m, TrolleyData{});
+  EXPECT_EQ(field_values(s), (std::vector<FieldValue>{s.T, s.cost, s.psi_max, s.u_peak, s.residual_psi,
+                                                      s.residual_psi_dot, s.F_max}));
+  EXPECT_STREQ(find_field<ManoeuvreSummary>("residual_psi_dot").unit, "rad/s");
+  EXPECT_STREQ(find_field<MotionPoint>("F_d").unit, "N");
+  EXPECT_STREQ(find_field<ControlStage>("u").unit, "m/s^2");
+}
+
 TEST(Manoeuvre, RobustnessCurveIsZeroAtTheExactLength) {
   for (const Method method :
        {Method::kAdaptive, Method::kDigital, Method::kOptimal, Method::kZv, Method::kZvd}) {

@@ -34,6 +34,13 @@ TEST(ModelResponse, PaperModelReproducesTheExactTerminalState) {
   }
 }
 
+// The response's fields: the integration status's name, then residual, psi_max and the terminal state.
+TEST(ModelResponse, FieldsReadTheResponse) {
+  const ModelResponse r = model_response(plan(Method::kZv, 1.05), SwayModel::linear(Pendulum{7.7}));
+  EXPECT_EQ(field_values(r), (std::vector<FieldValue>{std::string("success"), r.residual, r.psi_max,
+                                                      r.terminal[0], r.terminal[1], r.terminal[2]}));
+}
+
 TEST(ModelResponse, NonlinearResidualTendsToTheLinearOne) {
   // With a 10 % length error the linear residual is proportional to V; the nonlinear one agrees to
   // O(V^2) relative.

@@ -130,6 +130,16 @@ TEST(OptimalControl, VaryingLengthRk45AgreesWithCvode) {
   EXPECT_NEAR(rk.u_peak, 0.4, 1e-12);  // the bound is active
 }
 
+// The `bounded` entries: status, continuation steps and the last Newton solve's counts and residual.
+TEST(OptimalControl, FieldsReadTheSolutionAndItsLastSolve) {
+  const OptimalControl c = solve(problem(1.05, kDigitalT, 0.4));
+  ASSERT_EQ(c.status, OptimalControlStatus::kConverged);
+  EXPECT_EQ(field_values(c),
+            (std::vector<FieldValue>{std::string("converged"), std::int64_t{c.continuation_steps},
+                                     std::int64_t{c.report.iterations},
+                                     std::int64_t{c.report.flow_evaluations}, c.report.residual_norm}));
+}
+
 TEST(OptimalControl, BadProblemsThrow) {
   const OptimalSolution start = linear_start(problem(1.0, 5.0, {}));
   EXPECT_THROW(solve_optimal_control(problem(-1.0, 5.0, {}), start), std::invalid_argument);

@@ -32,6 +32,14 @@ TEST(Studies, ConstantsTableIsTables1And2) {
   }
 }
 
+// A constants row's fields: L, V, then C1..C6 (T is no column).
+TEST(Studies, ConstantsRowFieldsAreLVAndTheSixConstants) {
+  const ConstantsRow r = integration_constants_table(kTable1TimeFactor, Task::kBrake)[4];
+  EXPECT_EQ(field_values(r),
+            (std::vector<FieldValue>{r.L, r.V, r.C[0], r.C[1], r.C[2], r.C[3], r.C[4], r.C[5]}));
+  EXPECT_STREQ(field_table<ConstantsRow>()[7].name, "C6");
+}
+
 TEST(Studies, ConstantsTableRefusesBadAndIllConditionedFactors) {
   test::expect_throws_with([] { (void)integration_constants_table(0.0, Task::kBrake); }, "T factor");
   test::expect_throws_with([] { (void)integration_constants_table(std::nan(""), Task::kBrake); }, "T factor");

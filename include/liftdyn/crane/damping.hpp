@@ -15,6 +15,7 @@
 
 #include "liftdyn/crane/pendulum.hpp"
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/field_table.hpp"
 
 namespace liftdyn::crane {
 
@@ -142,5 +143,9 @@ struct EnumNames<crane::StageSolveStatus> {
       std::pair{crane::StageSolveStatus::kSingularJacobian, "singular-jacobian"},
       std::pair{crane::StageSolveStatus::kNonPositiveStage, "non-positive-stage"}};
 };
+
+/// The columns of a stages table (`pendulum brake|accelerate|time-optimal`): duration [s], u [m/s^2].
+template <>
+const FieldTable<crane::ControlStage>& field_table<crane::ControlStage>();
 
 }  // namespace liftdyn

@@ -15,6 +15,7 @@
 #include "liftdyn/crane/pendulum.hpp"
 #include "liftdyn/crane/sway_model.hpp"
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/field_table.hpp"
 
 namespace liftdyn::crane {
 
@@ -161,5 +162,14 @@ struct EnumNames<crane::PlanStatus> {
                                        std::pair{crane::PlanStatus::kInfeasible, "infeasible"},
                                        std::pair{crane::PlanStatus::kNotConverged, "not-converged"}};
 };
+
+/// The columns of a trajectory (`pendulum brake|accelerate|time-optimal`): t [s], psi [rad], psi_dot
+/// [rad/s], v [m/s], u [m/s^2], F_d [N].
+template <>
+const FieldTable<crane::MotionPoint>& field_table<crane::MotionPoint>();
+/// The summary entries of a manoeuvre: T [s], cost [-], psi_max [rad], u_peak [m/s^2], residual_psi
+/// [rad], residual_psi_dot [rad/s], F_max [N].
+template <>
+const FieldTable<crane::ManoeuvreSummary>& field_table<crane::ManoeuvreSummary>();
 
 }  // namespace liftdyn

@@ -9,6 +9,7 @@
 
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/sway_model.hpp"
+#include "liftdyn/field_table.hpp"
 
 namespace liftdyn::crane {
 
@@ -34,3 +35,13 @@ std::vector<MotionPoint> sample_response(const Manoeuvre& manoeuvre, const SwayM
                                          const TrolleyData& trolley, double dt);
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+/// The entries of a response (the `sway_model` group of the pendulum commands): status (of the
+/// integration), residual [rad], psi_max [rad], terminal_psi [rad], terminal_psi_dot [rad/s],
+/// terminal_v [m/s].
+template <>
+const FieldTable<crane::ModelResponse>& field_table<crane::ModelResponse>();
+
+}  // namespace liftdyn

@@ -24,6 +24,7 @@
 #include "liftdyn/crane/optimal.hpp"
 #include "liftdyn/crane/sway_model.hpp"
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/numerics/cvode_ode.hpp"
 #include "liftdyn/numerics/integration_summary.hpp"
 #include "liftdyn/numerics/rk45.hpp"
@@ -151,5 +152,10 @@ struct EnumNames<crane::OptimalControlStatus> {
       std::pair{crane::OptimalControlStatus::kInfeasible, "infeasible"},
       std::pair{crane::OptimalControlStatus::kNotConverged, "not-converged"}};
 };
+
+/// The entries of a bounded solution (the `bounded` group of `pendulum brake|accelerate`): status,
+/// continuation_steps, iterations and flow_evaluations (of the last Newton solve), residual_norm [SI].
+template <>
+const FieldTable<crane::OptimalControl>& field_table<crane::OptimalControl>();
 
 }  // namespace liftdyn

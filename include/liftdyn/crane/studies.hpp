@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "liftdyn/crane/manoeuvre.hpp"
+#include "liftdyn/field_table.hpp"
 
 namespace liftdyn::crane {
 
@@ -74,3 +75,12 @@ struct OptimalCrossCheck {
 OptimalCrossCheck cross_check_optimal(const Manoeuvre& manoeuvre);
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+/// The columns of `pendulum constants`: L [m], V [m/s], C1..C6 [SI] (T follows from L and the table's
+/// T_factor and is no column).
+template <>
+const FieldTable<crane::ConstantsRow>& field_table<crane::ConstantsRow>();
+
+}  // namespace liftdyn
