@@ -168,5 +168,21 @@ TEST(OptimalControl, TheLinearStartMustBeTheProblems) {
   EXPECT_EQ(solve_optimal_control(hoisting, start).status, OptimalControlStatus::kConverged);
 }
 
+// The start passed is the one the shooting uses: from the exact solution Newton has nothing left to do,
+// from zero costates it takes a step (the unbounded linear problem is linear in lambda(0)), and both end
+// at the same lambda(0).
+TEST(OptimalControl, ShootsFromTheStartItIsGiven) {
+  const OptimalControlProblem p = problem(1.05, kDigitalT, {});
+  const OptimalSolution exact = linear_start(p);
+  OptimalSolution zero = exact;
+  zero.initial.tail<3>().setZero();
+  const OptimalControl from_exact = solve_optimal_control(p, exact);
+  const OptimalControl from_zero = solve_optimal_control(p, zero);
+  ASSERT_EQ(from_exact.status, OptimalControlStatus::kConverged);
+  ASSERT_EQ(from_zero.status, OptimalControlStatus::kConverged);
+  EXPECT_LT(from_exact.report.iterations, from_zero.report.iterations);
+  EXPECT_LT((from_exact.lambda0 - from_zero.lambda0).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 }  // namespace
 }  // namespace liftdyn::crane
