@@ -9,8 +9,15 @@
 #include <set>
 #include <string>
 
+#include "liftdyn/crane/model_response.hpp"
+#include "liftdyn/crane/studies.hpp"
 #include "liftdyn/report/batch.hpp"
+#include "liftdyn/shiplift/coefficient_search.hpp"
+#include "liftdyn/shiplift/critical_distance.hpp"
+#include "liftdyn/shiplift/global_sensitivity.hpp"
+#include "liftdyn/shiplift/hd_design.hpp"
 #include "liftdyn/shiplift/sensitivity.hpp"
+#include "liftdyn/shiplift/stability.hpp"
 #include "liftdyn/shiplift/sweep.hpp"
 
 namespace liftdyn {
@@ -82,7 +89,30 @@ void expect_well_formed(const char* what) {
   }
 }
 
-TEST(FieldTable, EveryTableOfTheEngineIsWellFormed) { expect_well_formed<BatchRow>("BatchRow"); }
+TEST(FieldTable, EveryTableOfTheEngineIsWellFormed) {
+  expect_well_formed<BatchRow>("BatchRow");
+  expect_well_formed<SweepRow>("SweepRow");
+  expect_well_formed<ParameterSensitivity>("ParameterSensitivity");
+  expect_well_formed<SensitivityReport>("SensitivityReport");
+  expect_well_formed<Mode>("Mode");
+  expect_well_formed<HurwitzDeterminant>("HurwitzDeterminant");
+  expect_well_formed<StabilityReport>("StabilityReport");
+  expect_well_formed<CriticalDistance>("CriticalDistance");
+  expect_well_formed<CoefficientMinimum>("CoefficientMinimum");
+  expect_well_formed<B14RootCheck>("B14RootCheck");
+  expect_well_formed<HdBox>("HdBox");
+  expect_well_formed<HdVariableKkt>("HdVariableKkt");
+  expect_well_formed<HdOptimum>("HdOptimum");
+  expect_well_formed<UncertaintyStatistic>("UncertaintyStatistic");
+  expect_well_formed<HistogramBin>("HistogramBin");
+  expect_well_formed<SobolIndexRow>("SobolIndexRow");
+  expect_well_formed<crane::MotionPoint>("MotionPoint");
+  expect_well_formed<crane::ControlStage>("ControlStage");
+  expect_well_formed<crane::ManoeuvreSummary>("ManoeuvreSummary");
+  expect_well_formed<crane::ConstantsRow>("ConstantsRow");
+  expect_well_formed<crane::ModelResponse>("ModelResponse");
+  expect_well_formed<crane::OptimalControl>("OptimalControl");
+}
 
 }  // namespace
 }  // namespace liftdyn
