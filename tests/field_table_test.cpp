@@ -16,6 +16,7 @@
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/global_sensitivity.hpp"
 #include "liftdyn/shiplift/hd_design.hpp"
+#include "liftdyn/shiplift/root_locus.hpp"
 #include "liftdyn/shiplift/sensitivity.hpp"
 #include "liftdyn/shiplift/stability.hpp"
 #include "liftdyn/shiplift/sweep.hpp"
@@ -106,6 +107,7 @@ TEST(FieldTable, EveryTableOfTheEngineIsWellFormed) {
   expect_well_formed<UncertaintyStatistic>("UncertaintyStatistic");
   expect_well_formed<HistogramBin>("HistogramBin");
   expect_well_formed<SobolIndexRow>("SobolIndexRow");
+  expect_well_formed<RootLocusCrossing>("RootLocusCrossing");
   expect_well_formed<crane::MotionPoint>("MotionPoint");
   expect_well_formed<crane::ControlStage>("ControlStage");
   expect_well_formed<crane::ManoeuvreSummary>("ManoeuvreSummary");

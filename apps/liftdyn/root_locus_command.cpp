@@ -46,14 +46,7 @@ void run(const RootLocusCommand& command) {
                       is_crossing_branch(j)});
     }
   }
-  Table& crossings = d.add_table("crossings");
-  crossings.columns = {{"branch", ""}, {"a", "m"},           {"direction", ""},        {"re", "1/s"},
-                       {"im", "1/s"},  {"dominant_dof", ""}, {"brent_evaluations", ""}};
-  for (const auto& c : locus.crossings) {
-    crossings.add_row({std::int64_t{c.branch}, c.a, c.direction > 0 ? "destabilising" : "stabilising",
-                       c.eigenvalue.real(), c.eigenvalue.imag(), enum_name(c.dominant_dof),
-                       std::int64_t{c.refinement.evaluations}});
-  }
+  d.add_field_table("crossings", locus.crossings);
   d.add("a_cr_eigen", "m", number(eigen.value()));
   d.add("a_cr_eigen_status", "", enum_name(eigen.status));
   emit(d, parse_format(command.format));

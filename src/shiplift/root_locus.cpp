@@ -158,4 +158,20 @@ RootLocus root_locus(const LiftParameters& p, const RootLocusOptions& o) {
   return locus;
 }
 
+template <>
+const FieldTable<RootLocusCrossing>& field_table<RootLocusCrossing>() {
+  using R = const RootLocusCrossing&;
+  static const FieldTable<RootLocusCrossing> table = {
+      {"branch", "", [](R c) -> FieldValue { return std::int64_t{c.branch}; }},
+      {"a", "m", [](R c) { return field_number(c.a); }},
+      {"direction", "",
+       [](R c) -> FieldValue { return std::string(c.direction > 0 ? "destabilising" : "stabilising"); }},
+      {"re", "1/s", [](R c) { return field_number(c.eigenvalue.real()); }},
+      {"im", "1/s", [](R c) { return field_number(c.eigenvalue.imag()); }},
+      {"dominant_dof", "", [](R c) { return field_enum(c.dominant_dof); }},
+      {"brent_evaluations", "", [](R c) -> FieldValue { return std::int64_t{c.refinement.evaluations}; }},
+  };
+  return table;
+}
+
 }  // namespace liftdyn

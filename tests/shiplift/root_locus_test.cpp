@@ -69,6 +69,14 @@ TEST(RootLocus, GouPitanCrossesAtTheStaticCriticalDistance) {
   EXPECT_TRUE(RelNear(c.a, a_cr_eigen(p).a_cr, kCrossingTolerance));
   EXPECT_LE(locus.a[static_cast<std::size_t>(c.step)], c.a);
   EXPECT_GE(locus.a[static_cast<std::size_t>(c.step) + 1], c.a);
+  // Its row of the crossings table: the direction by name, the eigenvalue's parts, Brent's count.
+  EXPECT_EQ(field_values(c),
+            (std::vector<FieldValue>{std::int64_t{c.branch}, c.a, std::string("stabilising"),
+                                     c.eigenvalue.real(), c.eigenvalue.imag(), std::string("alpha"),
+                                     std::int64_t{c.refinement.evaluations}}));
+  RootLocusCrossing up = c;
+  up.direction = 1;
+  EXPECT_EQ(find_field<RootLocusCrossing>("direction").get(up), FieldValue(std::string("destabilising")));
   // Undamped, the stable modes are neutral (on the axis): no branch crosses, it only reaches the axis.
   EXPECT_TRUE(root_locus(p.undamped(), range(20.0, 30.0, 11)).crossings.empty());
 }

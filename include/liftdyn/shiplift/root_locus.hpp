@@ -7,6 +7,7 @@
 #include <complex>
 #include <vector>
 
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/numerics/root_finding.hpp"
 #include "liftdyn/shiplift/lift_parameters.hpp"
 #include "liftdyn/shiplift/model.hpp"
@@ -33,6 +34,11 @@ struct RootLocusCrossing {
   Dof dominant_dof = Dof::kPhi1;
   numerics::RootSearchResult refinement;  ///< Brent's search on Re(lambda(a)) of the branch.
 };
+
+/// The columns of `root-locus`'s crossings table: branch, a [m], direction ("destabilising" for +1,
+/// "stabilising" for -1), re, im [1/s], dominant_dof, brent_evaluations.
+template <>
+const FieldTable<RootLocusCrossing>& field_table<RootLocusCrossing>();
 
 struct RootLocus {
   std::vector<double> a;                     ///< [m], steps values.
