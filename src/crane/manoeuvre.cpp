@@ -65,7 +65,10 @@ void plan_optimal(Manoeuvre& m) {
   if (paper_model && !(request.u_max && summarize(m, TrolleyData{}).u_peak > *request.u_max)) return;
   OptimalControlProblem problem{request.model ? *request.model : SwayModel::linear(request.pendulum),
                                 request.task, request.V, m.T, request.u_max};
-  OptimalControl solution = solve_optimal_control(problem);
+  // The plan's exact solution starts the shooting, unless a length profile starts at another length.
+  const Pendulum p0 = problem.model.pendulum_at(0.0);
+  const bool same_start = p0.L == request.pendulum.L && p0.g == request.pendulum.g;
+  OptimalControl solution = solve_optimal_control(problem, same_start ? m.optimal : linear_start(problem));
   if (solution.status == OptimalControlStatus::kInfeasible) {
     m.status = PlanStatus::kInfeasible;
     m.shortest_feasible_T = solution.shortest_feasible_T;
@@ -265,3 +268,36 @@ ManoeuvreSummary summarize(const Manoeuvre& m, const TrolleyData& trolley) {
 }
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+template <>
+const FieldTable<crane::MotionPoint>& field_table<crane::MotionPoint>() {
+  using R = const crane::MotionPoint&;
+  static const FieldTable<crane::MotionPoint> table = {
+      {"t", "s", [](R q) { return field_number(q.t); }},
+      {"psi", "rad", [](R q) { return field_number(q.psi); }},
+      {"psi_dot", "rad/s", [](R q) { return field_number(q.psi_dot); }},
+      {"v", "m/s", [](R q) { return field_number(q.v); }},
+      {"u", "m/s^2", [](R q) { return field_number(q.u); }},
+      {"F_d", "N", [](R q) { return field_number(q.F_d); }},
+  };
+  return table;
+}
+
+template <>
+const FieldTable<crane::ManoeuvreSummary>& field_table<crane::ManoeuvreSummary>() {
+  using R = const crane::ManoeuvreSummary&;
+  static const FieldTable<crane::ManoeuvreSummary> table = {
+      {"T", "s", [](R s) { return field_number(s.T); }},
+      {"cost", "-", [](R s) { return field_number(s.cost); }},
+      {"psi_max", "rad", [](R s) { return field_number(s.psi_max); }},
+      {"u_peak", "m/s^2", [](R s) { return field_number(s.u_peak); }},
+      {"residual_psi", "rad", [](R s) { return field_number(s.residual_psi); }},
+      {"residual_psi_dot", "rad/s", [](R s) { return field_number(s.residual_psi_dot); }},
+      {"F_max", "N", [](R s) { return field_number(s.F_max); }},
+  };
+  return table;
+}
+
+}  // namespace liftdyn

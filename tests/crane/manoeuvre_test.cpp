@@ -71,6 +71,21 @@ TEST(Manoeuvre, TrajectorySamplesAndPeaks) {
   EXPECT_GT(s.F_max, motion_resistance(TrolleyData{}));
 }
 
+// The trajectory's, the stages' and the summary's fields read their members, in output order.
+TEST(Manoeuvre, FieldsOfPointsStagesAndSummary) {
+  const Manoeuvre m = plan_manoeuvre(request(Method::kAdaptive, 7.0, 1.05));
+  const MotionPoint q = sample_manoeuvre(m, TrolleyData{}, 0.5)[3];
+  EXPECT_EQ(field_values(q), (std::vector<FieldValue>{q.t, q.psi, q.psi_dot, q.v, q.u, q.F_d}));
+  const ControlStage& stage = m.stages.front();
+  EXPECT_EQ(field_values(stage), (std::vector<FieldValue>{stage.duration, stage.u}));
+  const ManoeuvreSummary s = summarize(m, TrolleyData{});
+  EXPECT_EQ(field_values(s), (std::vector<FieldValue>{s.T, s.cost, s.psi_max, s.u_peak, s.residual_psi,
+                                                      s.residual_psi_dot, s.F_max}));
+  EXPECT_STREQ(find_field<ManoeuvreSummary>("residual_psi_dot").unit, "rad/s");
+  EXPECT_STREQ(find_field<MotionPoint>("F_d").unit, "N");
+  EXPECT_STREQ(find_field<ControlStage>("u").unit, "m/s^2");
+}
+
 TEST(Manoeuvre, RobustnessCurveIsZeroAtTheExactLength) {
   for (const Method method :
        {Method::kAdaptive, Method::kDigital, Method::kOptimal, Method::kZv, Method::kZvd}) {
@@ -101,6 +116,29 @@ TEST(Manoeuvre, OptimalRobustnessMatchesIntegration) {
   const SwayState end = terminal_state(m, actual);
   EXPECT_NEAR(end[0], z[6], 1e-10);
   EXPECT_NEAR(end[1], z[7], 1e-10);
+}
+
+// The bounded optimal plan shoots from the plan's own exact solution, and from the exact solution at
+// the model's L(0) when a hoisting model starts at another length than the plan's pendulum:
+// solve_optimal_control() refuses a start of another length, so passing the plan's one there throws.
+TEST(Manoeuvre, BoundedOptimalStartsFromTheExactSolutionOfItsInitialLength) {
+  for (const double L0 : {7.0, 7.5}) {
+    ManoeuvreRequest r = request(Method::kOptimal, 7.0, 1.05, 0.75 * pendulum(7.0).period());
+    r.u_max = 0.4;
+    SwayModel model = SwayModel::linear(pendulum(7.0));
+    model.length = LengthProfile::constant_speed(L0, -0.05);
+    r.model = model;
+    const Manoeuvre m = plan_manoeuvre(r);
+    ASSERT_EQ(m.status, PlanStatus::kPlanned) << L0;
+    ASSERT_TRUE(m.controlled.has_value());
+    const OptimalControlProblem problem{model, Task::kBrake, 1.05, m.T, 0.4};
+    const OptimalControl direct = solve_optimal_control(problem, linear_start(problem));
+    EXPECT_EQ(m.controlled->lambda0, direct.lambda0) << L0;
+    EXPECT_EQ(m.controlled->cost, direct.cost) << L0;
+    if (L0 != 7.0) {
+      EXPECT_THROW(solve_optimal_control(problem, m.optimal), std::invalid_argument);
+    }
+  }
 }
 
 TEST(Manoeuvre, BadRequestsNameTheValue) {
