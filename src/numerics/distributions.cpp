@@ -167,6 +167,68 @@ double Distribution::cdf(double x) const {
   return 0.0;
 }
 
+double Distribution::survival(double x) const {
+  if (std::isinf(x)) return x > 0.0 ? 0.0 : 1.0;
+  switch (kind_) {
+    case DistributionKind::kNormal:
+      return normal_cdf(-(x - p1_) / p2_);
+    case DistributionKind::kLognormal:
+      return x <= 0.0 ? 1.0 : normal_cdf(-std::log(x / p1_) / p2_);
+    case DistributionKind::kUniform:
+      return std::clamp((p2_ - x) / (p2_ - p1_), 0.0, 1.0);
+    case DistributionKind::kTriangular: {
+      const double a = p1_, c = p2_, b = p3_;
+      if (x <= a) return 1.0;
+      if (x >= b) return 0.0;
+      if (x >= c) return (b - x) * (b - x) / ((b - a) * (b - c));
+      return 1.0 - (x - a) * (x - a) / ((b - a) * (c - a));
+    }
+  }
+  return 0.0;
+}
+
+double Distribution::density(double x) const {
+  constexpr double kInvSqrt2Pi = 0.39894228040143267794;
+  switch (kind_) {
+    case DistributionKind::kNormal: {
+      const double z = (x - p1_) / p2_;
+      return kInvSqrt2Pi * std::exp(-0.5 * z * z) / p2_;
+    }
+    case DistributionKind::kLognormal: {
+      if (!(x > 0.0)) return 0.0;
+      const double z = std::log(x / p1_) / p2_;
+      return kInvSqrt2Pi * std::exp(-0.5 * z * z) / (p2_ * x);
+    }
+    case DistributionKind::kUniform:
+      return x >= p1_ && x <= p2_ ? 1.0 / (p2_ - p1_) : 0.0;
+    case DistributionKind::kTriangular: {
+      const double a = p1_, c = p2_, b = p3_;
+      if (x < a || x > b) return 0.0;
+      if (x < c) return 2.0 * (x - a) / ((b - a) * (c - a));
+      if (x > c) return 2.0 * (b - x) / ((b - a) * (b - c));
+      return 2.0 / (b - a);
+    }
+  }
+  return 0.0;
+}
+
+double Distribution::upper_quantile(double q) const {
+  switch (kind_) {
+    case DistributionKind::kNormal:
+      return p1_ - p2_ * quantile_in_open_unit(q);
+    case DistributionKind::kLognormal:
+      return p1_ * std::exp(-p2_ * quantile_in_open_unit(q));
+    case DistributionKind::kUniform:
+      return p2_ - q * (p2_ - p1_);
+    case DistributionKind::kTriangular: {
+      const double a = p1_, c = p2_, b = p3_;
+      if (q < (b - c) / (b - a)) return b - std::sqrt(q * (b - a) * (b - c));
+      return a + std::sqrt((1.0 - q) * (b - a) * (c - a));
+    }
+  }
+  return 0.0;
+}
+
 double Distribution::quantile(double p) const {
   switch (kind_) {
     case DistributionKind::kNormal:

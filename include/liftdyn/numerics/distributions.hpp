@@ -39,8 +39,21 @@ class Distribution {
 
   /// The (truncated) quantile at u in (0, 1).
   double sample(double u) const;
-  /// The CDF of the untruncated distribution.
+  /// The CDF F(x) of the untruncated distribution.
   double cdf(double x) const;
+  /// The survival function S(x) = 1 - F(x) of the untruncated distribution, formed without the
+  /// cancellation of 1 - F in the upper tail (normal: Phi(-z)).
+  double survival(double x) const;
+  /// The density f(x) of the untruncated distribution [1/unit of x] (0 outside its support).
+  double density(double x) const;
+  /// The untruncated quantile F^-1(p), p in (0, 1) (unchecked: callers keep p inside).
+  double quantile(double p) const;
+  /// The untruncated upper quantile S^-1(q) = F^-1(1 - q), q in (0, 1), from q itself: accurate for q
+  /// far below the spacing of doubles near 1 (normal: mean - sd Phi^-1(q)).
+  double upper_quantile(double q) const;
+  /// F(lower) and F(upper): the untruncated probability below and above the truncation.
+  double cdf_lower() const { return cdf_lower_; }
+  double cdf_upper() const { return cdf_upper_; }
   /// Mean of the untruncated distribution.
   double untruncated_mean() const;
 
@@ -52,7 +65,6 @@ class Distribution {
 
  private:
   Distribution(DistributionKind kind, double p1, double p2, double p3);
-  double quantile(double p) const;
 
   DistributionKind kind_;
   double p1_, p2_, p3_;
