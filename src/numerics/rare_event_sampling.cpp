@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -20,6 +21,8 @@ namespace {
 constexpr std::uint64_t kBlockSamples = 256;
 /// 1.96: the two-sided 95 % normal quantile.
 constexpr double kZ95 = 1.959963984540054;
+/// g with NaN (no model value) as -infinity: a failed sample, deepest in the order of subset simulation.
+double failing_nan(double g) { return std::isnan(g) ? -std::numeric_limits<double>::infinity() : g; }
 /// Subset simulation's chain states are numbered from level << kLevelShift (level 0: the samples).
 constexpr int kLevelShift = 40;
 
@@ -90,7 +93,7 @@ SamplingEstimate monte_carlo(const StandardLimitState& g, const RareEventOptions
     parallel_for(blocks, resolve_threads(options.threads, blocks, "monte-carlo"), [&](std::size_t b) {
       const std::uint64_t j0 = b * kBlockSamples, j1 = std::min(options.samples, j0 + kBlockSamples);
       for (std::uint64_t j = j0; j < j1; ++j) {
-        if (g.value(standard_normal_point(rng, first + j, g.dimension, 0)) <= 0.0) ++counts[b];
+        if (!(g.value(standard_normal_point(rng, first + j, g.dimension, 0)) > 0.0)) ++counts[b];
       }
     });
     failures += std::accumulate(counts.begin(), counts.end(), std::uint64_t{0});
@@ -127,7 +130,7 @@ SamplingEstimate importance_sampling(const StandardLimitState& g,
             std::min(centres.size() - 1,
                      static_cast<std::size_t>(rng.uniform(first + j, static_cast<std::uint32_t>(n)) * m));
         for (std::size_t i = 0; i < n; ++i) u[i] += centres[c][i];
-        if (!(g.value(u) <= 0.0)) continue;
+        if (g.value(u) > 0.0) continue;
         // w = phi(u) / h(u), h the equal mixture, as exp of a log-sum-exp.
         std::vector<double> e(centres.size());
         for (std::size_t k = 0; k < centres.size(); ++k) {
@@ -156,7 +159,7 @@ SamplingEstimate importance_sampling(const StandardLimitState& g,
     e.evaluations = total;
     e.failures = all.hits;
     e.levels = 1;
-    if (all.hits == 0) {
+    if (all.hits == 0 || !(all.w > 0.0)) {  // no failing sample, or weights below the range of double
       e.status = SamplingStatus::kBelowResolution;
     } else {
       const double N = static_cast<double>(total), mean = all.w / N;
@@ -205,7 +208,7 @@ SamplingEstimate subset_once(const StandardLimitState& g, const RareEventOptions
   parallel_for(blocks, resolve_threads(options.threads, blocks, "subset"), [&](std::size_t b) {
     for (std::uint64_t j = b * kBlockSamples; j < std::min(N, (b + 1) * kBlockSamples); ++j) {
       states[j] = standard_normal_point(rng, j, g.dimension, 0);
-      values[j] = g.value(states[j]);
+      values[j] = failing_nan(g.value(states[j]));
     }
   });
   SamplingEstimate e;
@@ -271,7 +274,7 @@ SamplingEstimate subset_once(const StandardLimitState& g, const RareEventOptions
           moved = moved || accept;
         }
         if (moved) {
-          const double gc = g.value(candidate);
+          const double gc = failing_nan(g.value(candidate));
           ++evaluations[c];
           if (gc <= threshold) {
             u = candidate;

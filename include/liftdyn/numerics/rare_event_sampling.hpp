@@ -14,6 +14,8 @@
 ///   (1 - P_i) / (N P_i) (1 + gamma_i), gamma_i from the correlation of the chains' indicators (their
 ///   Eq. 29), and the interval Pf exp(+-1.96 s) with s^2 = ln(1 + cov^2) (the estimate is a product).
 ///
+/// A sample where g is NaN (the model has no value there) counts as failed: the conservative side.
+///
 /// Sample j's numbers are counter-based (counter_rng.hpp): a pure function of (seed, level, j), and
 /// the sums are formed in blocks of consecutive samples fixed by N alone and combined in block order,
 /// so every estimate is bit-identical for any number of threads. `target_cov` > 0 repeats Monte Carlo
