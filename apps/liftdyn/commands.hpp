@@ -40,6 +40,8 @@ void register_report_command(CLI::App& app);
 void register_uncertainty_command(CLI::App& app);
 void register_sobol_command(CLI::App& app);
 void register_sensitivity_command(CLI::App& app);
+void register_reliability_command(CLI::App& app);
+void register_reliability_design_command(CLI::App& app);
 /// `pendulum time-optimal` (registered by register_pendulum_command under `pendulum`).
 void register_pendulum_time_optimal(CLI::App* pendulum);
 
@@ -60,6 +62,8 @@ inline void register_commands(CLI::App& app) {
   register_uncertainty_command(app);
   register_sobol_command(app);
   register_sensitivity_command(app);
+  register_reliability_command(app);
+  register_reliability_design_command(app);
 }
 
 }  // namespace liftdyn::cli

@@ -20,6 +20,8 @@ double norm(const std::vector<double>& a) { return std::sqrt(dot(a, a)); }
 /// Armijo's sufficient-decrease fraction and the smallest step tried.
 constexpr double kArmijo = 1e-4;
 constexpr double kSmallestStep = 0x1p-30;
+/// |d| below this times 1 + |u|: the full step without the line search.
+constexpr double kLocalStep = 1e-6;
 
 DesignPoint make_point(const std::vector<double>& u, double g, const std::vector<double>& gradient,
                        double g_origin, int iterations) {
@@ -115,8 +117,12 @@ FormResult form_search(const StandardLimitState& limit, const std::vector<double
     double slope = dot(u, d) + c * (sign != 0.0 ? sign * dot(gradient, d) : std::abs(dot(gradient, d)));
     slope = std::min(slope, 0.0);
     double step = 1.0;
+    // Near the design point the merit's decrease (~|d|^2) drops below its rounding (~eps |u|^2): there
+    // the full HL-RF step is taken, where the iteration converges locally.
+    const bool local = norm(d) <= kLocalStep * (1.0 + r);
     for (;;) {
       for (std::size_t i = 0; i < n; ++i) trial[i] = u[i] + step * d[i];
+      if (local) break;
       const double gt = limit.value(trial);
       ++result.evaluations;
       if ((std::isfinite(gt) &&

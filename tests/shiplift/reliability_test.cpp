@@ -99,6 +99,17 @@ TEST(Reliability, AllMethodsAgreeOnTheExampleSpecAtPfOf1e3) {
   EXPECT_NEAR(p.a_cr * 1.85, p.x[0], 1e-7);           // on g = 0: a0 = n a_cr
 }
 
+TEST(Reliability, FormConvergesWhereTheMeritNoLongerResolvesItsDecrease) {
+  // The six inputs the static criterion sees, a0 near the 1e-4 design: the line search used to reject
+  // every step once |d| ~ 5e-8 (the merit's decrease below its rounding) and stop "not converged".
+  std::vector<UncertainInput> inputs = example_problem(1.85).inputs;
+  inputs.erase(inputs.begin() + 6, inputs.end());  // a0, Cs, K, C, R, t1
+  inputs[0].distribution = Distribution::normal(36.927052, 0.025);
+  const ReliabilityResult r = run_reliability(problem_of(inputs, 1.85), options(ReliabilityMethod::kForm));
+  ASSERT_EQ(r.status, ReliabilityStatus::kOk) << r.message;
+  EXPECT_NEAR(*r.beta, 3.71901680943, 1e-9);
+}
+
 TEST(Reliability, SamplingIsBitIdenticalForOneAndTwoThreads) {
   const UncertaintyProblem problem = example_problem(1.85);
   for (ReliabilityMethod m :

@@ -7,7 +7,8 @@
 /// The search is the improved HL-RF iteration (Rackwitz & Fiessler 1978; step control of Zhang & Der
 /// Kiureghian 1997): the HL-RF direction d = [(grad g . u - g) / |grad g|^2] grad g - u, a step
 /// lambda = 1, 1/2, 1/4, ... accepted by the Armijo rule on the merit m(u) = |u|^2 / 2 + c |g(u)| with
-/// c = 2 |u| / |grad g| + 2 (d is a descent direction of m when c > |u| / |grad g|). Converged when
+/// c = 2 |u| / |grad g| + 2 (d is a descent direction of m when c > |u| / |grad g|), and the full step
+/// once |d| <= 1e-6 (1 + |u|), where the merit's decrease is below its rounding. Converged when
 /// |g| <= tolerance |g(0)| and the part of u orthogonal to grad g is <= tolerance (1 + |u|).
 ///
 /// Several design points (multi-FORM): after the first one, the search restarts from its mirror image

@@ -1,0 +1,253 @@
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "liftdyn/io/uncertainty_spec.hpp"
+#include "liftdyn/numerics/work_limits.hpp"
+#include "liftdyn/shiplift/reliability.hpp"
+#include "options.hpp"
+#include "output.hpp"
+#include "threads_option.hpp"
+
+namespace liftdyn::cli {
+namespace {
+
+/// The options both commands share: the lift, the spec, the limit state and the sampling.
+struct ReliabilityInputs {
+  LiftOptions lift;
+  std::string spec;
+  std::string criterion = "static";
+  double n_required = 1.0;
+  std::optional<std::uint64_t> samples;
+  std::uint64_t max_samples = numerics::kDefaultMaxSamples;
+  std::uint64_t seed = 0;
+  std::optional<double> target_cov;
+  int threads = 0;
+  std::optional<std::string> output;
+  std::string format;
+
+  UncertaintyProblem problem(const LiftTable& lifts) const {
+    const LiftParameters nominal = lifts.find(lift.lift).parameters;
+    return make_uncertainty_problem(nominal, read_uncertainty_spec(spec),
+                                    parse_enum<UncertaintyCriterion>(criterion), lift.variant(), 1, seed,
+                                    n_required);
+  }
+  ReliabilityOptions options(ReliabilityMethod method) const {
+    ReliabilityOptions o;
+    o.method = method;
+    o.samples = samples.value_or(0);
+    o.seed = seed;
+    o.threads = threads;
+    o.target_cov = target_cov.value_or(0.0);
+    // With --target-cov the rounds stop at --max-samples evaluations.
+    o.max_samples = max_samples;
+    if (samples) numerics::require_samples(*samples, max_samples);
+    return o;
+  }
+  /// The document's first entries: the lift, the limit state and the spec's inputs.
+  Document document(const LiftTable& lifts, const UncertaintyProblem& problem) const {
+    Document d = lift.document(lifts);
+    d.add("lift", "", problem.nominal.name);
+    d.add("criterion", "", enum_name(problem.criterion));
+    d.add("n_required", "-", problem.n_required);
+    d.add("spec", "", spec);
+    Group inputs;
+    for (const UncertainInput& in : problem.inputs)
+      inputs.entries.push_back({model_input_name(in.input), "", in.distribution.describe()});
+    d.add("inputs", "", inputs);
+    return d;
+  }
+};
+
+void add_inputs_options(CLI::App* sub, ReliabilityInputs& in) {
+  add_lift_options(sub, in.lift);
+  sub->add_option("--spec", in.spec, "uncertainty spec CSV (the format of `uncertainty`, docs/cli.md)")
+      ->required();
+  sub->add_option("--criterion", in.criterion,
+                  "a_cr of the limit state: static (det S = 0, default), eigen or eq18")
+      ->check(CLI::IsMember(enum_name_list<UncertaintyCriterion>()));
+  sub->add_option("--n-required", in.n_required,
+                  "required safety factor: failure where a0 <= n_required a_cr (default 1: instability)")
+      ->check(positive_finite());
+  sub->add_option("--max-samples", in.max_samples,
+                  "most limit-state evaluations of a sampling run (default 1e10)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
+  sub->add_option("--seed", in.seed, "seed of the counter-based generator (0 .. 2^64 - 1, default 0)")
+      ->check(unsigned_64_integer());
+  sub->add_option("--target-cov", in.target_cov,
+                  "sampling: add rounds of --samples (subset: double them) until the c.o.v. is <= C")
+      ->check(positive_finite());
+  add_threads_option(sub, in.threads);
+  add_output_option(sub, in.output);
+  add_format_option(sub, in.format, {"table", "json", "csv"});
+}
+
+struct ReliabilityCommand {
+  ReliabilityInputs in;
+  std::string method;
+  int design_points = 4;
+};
+
+bool is_sampling(ReliabilityMethod m) {
+  return m == ReliabilityMethod::kImportance || m == ReliabilityMethod::kSubset ||
+         m == ReliabilityMethod::kMonteCarlo;
+}
+
+/// parameter -> value of each uncertain input, with its unit (or none: the importance factors, [-], share
+/// their names with the design point, and one name has one unit in a document).
+Group per_parameter(const std::vector<std::string>& names, const std::vector<double>& values, bool units) {
+  Group g;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    g.entries.push_back({names[i], units ? parameter_unit(names[i]) : "", values[i]});
+  return g;
+}
+
+void run(const ReliabilityCommand& command) {
+  const ReliabilityMethod method = parse_enum<ReliabilityMethod>(command.method);
+  const ReliabilityInputs& in = command.in;
+  if (is_sampling(method) && !in.samples)
+    throw std::invalid_argument(fmt::format("--samples is required for --method {}", command.method));
+  if (!is_sampling(method) && (in.samples || in.target_cov))
+    throw std::invalid_argument(fmt::format("--{} applies to the sampling methods, not to --method {}",
+                                            in.samples ? "samples" : "target-cov", command.method));
+  const LiftTable lifts = in.lift.load();
+  const UncertaintyProblem problem = in.problem(lifts);
+  ReliabilityOptions options = in.options(method);
+  options.max_design_points = command.design_points;
+  const ReliabilityResult r = run_reliability(problem, options);
+  Document d = in.document(lifts, problem);
+  d.title = fmt::format("probability that a0 <= {} a_cr ({}) for {}", problem.n_required,
+                        enum_name(problem.criterion), problem.nominal.name);
+  d.add("method", "", enum_name(r.method));
+  if (is_sampling(method)) {
+    d.add("samples", "", std::int64_t(options.samples));
+    d.add("seed", "", std::to_string(options.seed));
+  }
+  d.add("beta", "-", number(r.beta));
+  d.add("pf", "-", number(r.pf));
+  d.add("pf_ci95_lower", "-", number(r.pf_lower));
+  d.add("pf_ci95_upper", "-", number(r.pf_upper));
+  d.add("cov", "-", number(r.cov));
+  if (!r.design_points.empty()) {
+    d.add("design_point", "", per_parameter(r.parameters, r.design_points[0].x, true));
+    d.add("importance", "", per_parameter(r.parameters, r.design_points[0].importance, false));
+    d.add("a_cr_at_design_point", "m", r.design_points[0].a_cr);
+  } else {
+    d.add("design_point", "", nullptr);
+    d.add("importance", "", nullptr);
+    d.add("a_cr_at_design_point", "m", nullptr);
+  }
+  if (method == ReliabilityMethod::kForm || method == ReliabilityMethod::kSorm ||
+      method == ReliabilityMethod::kImportance)
+    d.add("form_status", "", enum_name(r.form_status));
+  if (method != ReliabilityMethod::kForm && method != ReliabilityMethod::kSubset &&
+      method != ReliabilityMethod::kMonteCarlo)
+    d.add("pf_form", "-", number(r.pf_form));
+  if (method == ReliabilityMethod::kSorm) {
+    d.add("pf_breitung", "-", number(r.pf_breitung));
+    d.add("pf_hohenbichler", "-", number(r.pf_hohenbichler));
+    d.add("pf_tvedt", "-", number(r.pf_tvedt));
+    d.add("curvatures", "-", Numbers(r.curvatures));
+  }
+  if (method == ReliabilityMethod::kSubset) d.add("levels", "", std::int64_t(r.levels));
+  if (is_sampling(method)) d.add("failing_samples", "", std::int64_t(r.failing_samples));
+  d.add("model_evaluations", "", std::int64_t(r.model_evaluations));
+  d.add("model_failures", "", std::int64_t(r.model_failures));
+  d.add("status", "", enum_name(r.status));
+  d.add("message", "", r.message);
+  if (r.design_points.size() > 1) {  // multi-FORM found more than the first (design_point above)
+    Table& points = d.add_table("design_points");
+    points.columns = {{"beta", "-"}};
+    for (const std::string& name : r.parameters) points.columns.push_back({name, parameter_unit(name)});
+    for (const std::string& name : r.parameters) points.columns.push_back({"alpha2_" + name, "-"});
+    for (const ReliabilityDesignPoint& p : r.design_points) {
+      std::vector<Value> row = {p.beta};
+      for (double x : p.x) row.emplace_back(x);
+      for (double a : p.importance) row.emplace_back(a);
+      points.add_row(std::move(row));
+    }
+  }
+  d.notes = {
+      "Pf = P(a0 <= n_required a_cr) with the spec's inputs mapped to standard normal space; FORM/SORM have "
+      "no interval (asymptotic),",
+      "the sampling methods a 95 % interval; an empty pf is never 0: the message says what bounds it "
+      "(docs/reliability-analysis.md)."};
+  if (r.status == ReliabilityStatus::kNotConverged || r.status == ReliabilityStatus::kDegenerate ||
+      r.status == ReliabilityStatus::kSormInvalid)
+    d.numerical_failure = "reliability: " + r.message;
+  emit(d, parse_format(in.format), in.output);
+}
+
+struct DesignCommand {
+  ReliabilityInputs in;
+  double pf_target = 0.0;
+  std::string vary;
+};
+
+void run_design(const DesignCommand& command) {
+  const ReliabilityInputs& in = command.in;
+  if (command.vary != "a0")
+    throw std::invalid_argument(
+        fmt::format("--vary {}: only a0 is supported (H,d is not implemented yet)", command.vary));
+  const LiftTable lifts = in.lift.load();
+  const UncertaintyProblem problem = in.problem(lifts);
+  ReliabilityOptions check = in.options(ReliabilityMethod::kImportance);
+  if (!in.samples) check.samples = 4000;
+  const ReliabilityDesign r = reliability_design_a0(problem, command.pf_target, check);
+  Document d = in.document(lifts, problem);
+  d.title = fmt::format("smallest mean a0 of {} with P(a0 <= {} a_cr) <= {}", problem.nominal.name,
+                        problem.n_required, command.pf_target);
+  d.add("vary", "", command.vary);
+  d.add("pf_target", "-", command.pf_target);
+  d.add("beta_target", "-", -numerics::normal_quantile(command.pf_target));
+  d.add("a0", "m", number(r.a0));
+  d.add("delta_a0", "m", r.delta);
+  d.add("beta_form", "-", number(r.beta_form));
+  d.add("pf_form", "-", number(r.pf_form));
+  d.add("check_method", "", "importance");
+  d.add("check_samples", "", std::int64_t(check.samples));
+  d.add("seed", "", std::to_string(check.seed));
+  d.add("pf_check", "-", number(r.check.pf));
+  d.add("pf_check_ci95_lower", "-", number(r.check.pf_lower));
+  d.add("pf_check_ci95_upper", "-", number(r.check.pf_upper));
+  d.add("cov_check", "-", number(r.check.cov));
+  d.add("model_evaluations", "", std::int64_t(r.model_evaluations));
+  d.add("status", "", enum_name(r.status));
+  d.add("message", "", r.message);
+  if (r.status == ReliabilityStatus::kNotConverged) d.numerical_failure = "reliability-design: " + r.message;
+  emit(d, parse_format(in.format), in.output);
+}
+
+}  // namespace
+
+void register_reliability_command(CLI::App& app) {
+  auto [sub, command] = add_command<ReliabilityCommand>(
+      app, "reliability",
+      "probability that a0 <= n_required a_cr by FORM, SORM, importance or subset sampling, or Monte Carlo",
+      run);
+  sub->add_option("--method", command->method, "form, sorm, importance, subset or monte-carlo")
+      ->required()
+      ->check(CLI::IsMember(enum_name_list<ReliabilityMethod>()));
+  sub->add_option("--samples", command->in.samples,
+                  "sampling methods: samples N >= 1 (subset: a level, a multiple of 10)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
+  sub->add_option("--design-points", command->design_points,
+                  "most design points of the multi-FORM search (default 4; 1: plain FORM)")
+      ->check(integer_at_least(1));
+  add_inputs_options(sub, command->in);
+}
+
+void register_reliability_design_command(CLI::App& app) {
+  auto [sub, command] = add_command<DesignCommand>(
+      app, "reliability-design",
+      "smallest mean a0 with Pf <= P (inverse FORM), checked by importance sampling", run_design);
+  sub->add_option("--pf-target", command->pf_target, "target probability P in (0, 0.5)")
+      ->required()
+      ->check(positive_finite());
+  sub->add_option("--vary", command->vary, "the design variable: a0 (H,d is not implemented yet)")
+      ->required();
+  sub->add_option("--samples", command->in.samples, "samples of the importance-sampling check (default 4000)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
+  add_inputs_options(sub, command->in);
+}
+
+}  // namespace liftdyn::cli
