@@ -1,4 +1,5 @@
-# The sampling commands and sweep print the same bytes for 1, 2 and 4 MPI ranks and 1 or 2 threads,
+# The sampling commands, sweep and the reliability commands (every rank computes the whole analysis; rank
+# 0 prints) print the same bytes for 1, 2 and 4 MPI ranks and 1 or 2 threads,
 # and the same as a plain run without mpirun (docs/scaling.md). Few samples: this checks the
 # sharding and the fixed reduction order, not statistics.
 # Usage: cmake -DCLI=liftdyn -DMPIEXEC=mpirun -DSPEC=data/uncertainty_example.csv -P mpi_identical_outputs.cmake
@@ -6,7 +7,9 @@ set(cases
   "uncertainty --lift GouPitan2 --spec ${SPEC} --samples 140000 --seed 7 --n-required 1.9 --format json"
   "uncertainty --lift GouPitan2 --spec ${SPEC} --samples 3000 --seed 7 --criterion eq18 --format csv"
   "sobol --lift GouPitan2 --spec ${SPEC} --samples 600 --seed 3 --bootstrap 50 --format csv"
-  "sweep --lift GouPitan2 --param C --from 5e8 --to 5e9 --steps 7 --format csv")
+  "sweep --lift GouPitan2 --param C --from 5e8 --to 5e9 --steps 7 --format csv"
+  "reliability --lift GouPitan2 --spec ${SPEC} --method subset --samples 1000 --seed 3 --n-required 1.85 --format json"
+  "reliability-design --lift GouPitan2 --spec ${SPEC} --pf-target 1e-4 --vary a0 --samples 1000 --n-required 1.85 --format json")
 foreach(case IN LISTS cases)
   separate_arguments(args UNIX_COMMAND "${case}")
   execute_process(COMMAND ${CLI} ${args} --threads 2 OUTPUT_VARIABLE reference RESULT_VARIABLE rc)

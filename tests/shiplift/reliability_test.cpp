@@ -99,6 +99,22 @@ TEST(Reliability, AllMethodsAgreeOnTheExampleSpecAtPfOf1e3) {
   EXPECT_NEAR(p.a_cr * 1.85, p.x[0], 1e-7);           // on g = 0: a0 = n a_cr
 }
 
+TEST(Reliability, MethodsAgreeAtPfOf1e6WithinTheirStatedUncertainty) {
+  const UncertaintyProblem problem = example_problem(1.765);
+  const ReliabilityResult sorm = run_reliability(problem, options(ReliabilityMethod::kSorm));
+  const ReliabilityResult is = run_reliability(problem, options(ReliabilityMethod::kImportance, 20000, 2));
+  const ReliabilityResult ss = run_reliability(problem, options(ReliabilityMethod::kSubset, 10000, 2));
+  std::printf("Pf ~ 1e-6: FORM %.5g SORM %.5g importance %.5g [%.5g, %.5g] subset %.5g [%.5g, %.5g] (%llu evaluations)\n",
+              *sorm.pf_form, *sorm.pf, *is.pf, *is.pf_lower, *is.pf_upper, *ss.pf, *ss.pf_lower, *ss.pf_upper,
+              static_cast<unsigned long long>(ss.model_evaluations));
+  EXPECT_GT(*sorm.pf, 5e-7);
+  EXPECT_LT(*sorm.pf, 2e-6);
+  EXPECT_TRUE(inside(is, *sorm.pf));
+  EXPECT_TRUE(inside(ss, *is.pf));
+  EXPECT_LT(*ss.cov, 0.2);
+  EXPECT_LT(ss.model_evaluations, 100000u);
+}
+
 TEST(Reliability, FormConvergesWhereTheMeritNoLongerResolvesItsDecrease) {
   // The six inputs the static criterion sees, a0 near the 1e-4 design: the line search used to reject
   // every step once |d| ~ 5e-8 (the merit's decrease below its rounding) and stop "not converged".
