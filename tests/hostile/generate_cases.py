@@ -334,6 +334,16 @@ SPECS = {
 for label, (text, expect, field) in SPECS.items():
     case(f"spec.{label}", UNCERTAINTY, expect, field, spec=text)
 case("spec.sobol-hex", SOBOL, "error", r"hexadecimal", spec=SPECS["hex"][0])
+RELIABILITY = ["reliability", "--lift", "GouPitan2", "--spec", "{spec}", "--method", "subset", "--samples", "20",
+               "--seed", "1", "--n-required", "1.9", "--format", "csv"]
+case("spec.reliability-hex", RELIABILITY, "error", r"hexadecimal", spec=SPECS["hex"][0])
+case("spec.reliability-nul-in-number", RELIABILITY, "error", r"cannot parse '3e7\\x00'", spec=SPECS["nul-in-number"][0])
+case("flag.reliability-method-esc", RELIABILITY[:6] + ["gau\x1b[2J"] + RELIABILITY[7:], "error",
+     r"--method: gau\\x1B\[2J not in", spec=ONE)
+case("flag.reliability-n-required-nan", RELIABILITY + ["--n-required", "nan"], "error", r"--n-required", spec=ONE)
+case("flag.reliability-samples-huge", RELIABILITY[:8] + ["1e400"] + RELIABILITY[9:], "error", r"--samples", spec=ONE)
+case("flag.reliability-design-pf-inf", ["reliability-design", "--lift", "GouPitan2", "--spec", "{spec}",
+                                        "--vary", "a0", "--pf-target", "inf"], "error", r"--pf-target", spec=ONE)
 for label, path, field in [("dev-zero", "/dev/zero", r"/dev/zero:1: the line is longer than the limit"),
                            ("dev-full", "/dev/full", r"/dev/full:1: the line is longer than the limit"),
                            ("dev-null", "/dev/null", r"/dev/null: no header row"),
@@ -399,7 +409,7 @@ for label, argv in [("sweep", ["sweep", "--lift", "GouPitan2", "--param", "t2", 
 
 SWEEP = ["sweep", "--lift", "GouPitan2", "--param", "K", "--from", "1e7", "--to", "5e7", "--steps", "3",
          "--format", "csv"]
-for label, argv in [("sweep", SWEEP), ("uncertainty", UNCERTAINTY), ("sobol", SOBOL)]:
+for label, argv in [("sweep", SWEEP), ("uncertainty", UNCERTAINTY), ("sobol", SOBOL), ("reliability", RELIABILITY)]:
     case(f"output.{label}-file", argv + ["--output", "{tmp}/out"], "result", io="output-file", spec=ONE)
     case(f"output.{label}-dev-full", argv + ["--output", "/dev/full"], "error",
          r"--output: cannot write '/dev/full': No space left on device", spec=ONE)
