@@ -18,7 +18,7 @@ struct ReliabilityInputs {
   std::string criterion = "static";
   double n_required = 1.0;
   std::optional<std::uint64_t> samples;
-  std::uint64_t max_samples = numerics::kDefaultMaxSamples;
+  std::optional<std::uint64_t> max_samples;  ///< Not given: 1000 --samples with --target-cov.
   std::uint64_t seed = 0;
   std::optional<double> target_cov;
   int threads = 0;
@@ -38,9 +38,9 @@ struct ReliabilityInputs {
     o.seed = seed;
     o.threads = threads;
     o.target_cov = target_cov.value_or(0.0);
-    // With --target-cov the rounds stop at --max-samples evaluations.
-    o.max_samples = max_samples;
-    if (samples) numerics::require_samples(*samples, max_samples);
+    // With --target-cov the rounds stop at --max-samples evaluations (default 1000 N: the library's).
+    o.max_samples = max_samples.value_or(0);
+    if (samples) numerics::require_samples(*samples, max_samples.value_or(numerics::kDefaultMaxSamples));
     return o;
   }
   /// The document's first entries: the lift, the limit state and the spec's inputs.
@@ -68,8 +68,10 @@ void add_inputs_options(CLI::App* sub, ReliabilityInputs& in) {
   sub->add_option("--n-required", in.n_required,
                   "required safety factor: failure where a0 <= n_required a_cr (default 1: instability)")
       ->check(positive_finite());
-  sub->add_option("--max-samples", in.max_samples,
-                  "most limit-state evaluations of a sampling run (default 1e10)")
+  sub->add_option(
+         "--max-samples", in.max_samples,
+         "most samples of a run: --samples above it is refused, --target-cov stops there (default 1e10 and "
+         "1000 --samples)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   sub->add_option("--seed", in.seed, "seed of the counter-based generator (0 .. 2^64 - 1, default 0)")
       ->check(unsigned_64_integer());

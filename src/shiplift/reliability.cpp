@@ -232,6 +232,10 @@ ReliabilityResult run_reliability(const UncertaintyProblem& problem, const Relia
   }
   r.model_evaluations = ls.evaluations();
   r.model_failures = ls.model_failures();
+  if (sampling && options.target_cov > 0.0 && r.cov && *r.cov > options.target_cov) {
+    r.message += fmt::format("; the target c.o.v. {} was not met within {} evaluations (--max-samples)",
+                             options.target_cov, r.model_evaluations);
+  }
   if (r.model_failures > 0) {
     r.message += fmt::format("; {} of {} evaluations had no a_cr from the {} criterion (counted as failed)",
                              r.model_failures, r.model_evaluations, enum_name(problem.criterion));

@@ -104,9 +104,11 @@ TEST(Reliability, MethodsAgreeAtPfOf1e6WithinTheirStatedUncertainty) {
   const ReliabilityResult sorm = run_reliability(problem, options(ReliabilityMethod::kSorm));
   const ReliabilityResult is = run_reliability(problem, options(ReliabilityMethod::kImportance, 20000, 2));
   const ReliabilityResult ss = run_reliability(problem, options(ReliabilityMethod::kSubset, 10000, 2));
-  std::printf("Pf ~ 1e-6: FORM %.5g SORM %.5g importance %.5g [%.5g, %.5g] subset %.5g [%.5g, %.5g] (%llu evaluations)\n",
-              *sorm.pf_form, *sorm.pf, *is.pf, *is.pf_lower, *is.pf_upper, *ss.pf, *ss.pf_lower, *ss.pf_upper,
-              static_cast<unsigned long long>(ss.model_evaluations));
+  std::printf(
+      "Pf ~ 1e-6: FORM %.5g SORM %.5g importance %.5g [%.5g, %.5g] subset %.5g [%.5g, %.5g] (%llu "
+      "evaluations)\n",
+      *sorm.pf_form, *sorm.pf, *is.pf, *is.pf_lower, *is.pf_upper, *ss.pf, *ss.pf_lower, *ss.pf_upper,
+      static_cast<unsigned long long>(ss.model_evaluations));
   EXPECT_GT(*sorm.pf, 5e-7);
   EXPECT_LT(*sorm.pf, 2e-6);
   EXPECT_TRUE(inside(is, *sorm.pf));
@@ -187,6 +189,23 @@ TEST(Reliability, DesignOfA0MeetsTheTargetAndIsCheckedByImportanceSampling) {
   EXPECT_NEAR(*moved.pf / 1e-5, 1.0, 1e-5);
   // A smaller target needs a larger a0.
   EXPECT_GT(*reliability_design_a0(problem, 1e-7, options(ReliabilityMethod::kImportance, 1000)).a0, *d.a0);
+}
+
+TEST(Reliability, TargetCovIsMetOrTheMessageSaysSo) {
+  const UncertaintyProblem problem = example_problem(1.9);
+  ReliabilityOptions o = options(ReliabilityMethod::kImportance, 200);
+  o.target_cov = 0.02;
+  const ReliabilityResult met = run_reliability(problem, o);
+  EXPECT_LE(*met.cov, 0.02);
+  EXPECT_EQ(met.message.find("not met"), std::string::npos) << met.message;
+  o.method = ReliabilityMethod::kMonteCarlo;
+  o.target_cov = 1e-6;
+  o.max_samples = 1000;
+  const ReliabilityResult short_of = run_reliability(problem, o);
+  EXPECT_GT(*short_of.cov, 1e-6);
+  EXPECT_NE(short_of.message.find("the target c.o.v. 1e-06 was not met within 1000 evaluations"),
+            std::string::npos)
+      << short_of.message;
 }
 
 TEST(Reliability, BadOptionsNameTheField) {
