@@ -147,8 +147,10 @@ void run_form_method(const LiftLimitState& ls, const numerics::StandardLimitStat
   r.pf_form = f.pf();
   r.beta = f.points.size() == 1 ? f.points[0].beta : f.beta();
   r.pf = r.pf_form;
-  r.message = fmt::format("FORM: {} (multi-FORM searched up to {}), beta = {:.6g}", points_text(f),
-                          o.max_design_points, *r.beta);
+  r.message = o.max_design_points == 1
+                  ? fmt::format("FORM: 1 design point (no multi-FORM search), beta = {:.6g}", *r.beta)
+                  : fmt::format("FORM: {} (multi-FORM: restarts for up to {}), beta = {:.6g}", points_text(f),
+                                o.max_design_points, *r.beta);
   if (o.method != ReliabilityMethod::kSorm) return;
   // SORM at each point; the union as the sum of each formula.
   double breitung = 0.0, hohenbichler = 0.0, tvedt = 0.0;
