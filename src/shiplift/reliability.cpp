@@ -23,16 +23,6 @@ std::optional<double> generalised_beta(std::optional<double> pf) {
   return -numerics::normal_quantile(*pf);
 }
 
-numerics::RareEventOptions sampling_options(const ReliabilityOptions& o) {
-  numerics::RareEventOptions r;
-  r.samples = o.samples;
-  r.seed = o.seed;
-  r.threads = o.threads;
-  r.target_cov = o.target_cov;
-  r.max_samples = o.max_samples;
-  return r;
-}
-
 void add_design_points(const LiftLimitState& ls, const numerics::FormResult& f, ReliabilityResult& r) {
   const UncertaintyProblem& problem = ls.problem();
   for (const numerics::DesignPoint& p : f.points) {
@@ -130,7 +120,7 @@ void run_form_method(const LiftLimitState& ls, const numerics::StandardLimitStat
     std::vector<std::vector<double>> centres;
     for (const numerics::DesignPoint& p : f.points) centres.push_back(p.u);
     if (f.status == FormStatus::kConverged) r.pf_form = f.pf();
-    const numerics::SamplingEstimate e = numerics::importance_sampling(g, centres, sampling_options(o));
+    const numerics::SamplingEstimate e = numerics::importance_sampling(g, centres, o.rare_event_options());
     const std::string form_note =
         usable ? fmt::format("FORM gives {:.3g}", f.pf()) : fmt::format("FORM: {}", enum_name(f.status));
     r.status = ReliabilityStatus::kOk;
@@ -191,11 +181,21 @@ void run_form_method(const LiftLimitState& ls, const numerics::StandardLimitStat
 
 }  // namespace
 
+numerics::RareEventOptions ReliabilityOptions::rare_event_options() const {
+  numerics::RareEventOptions r;
+  r.samples = samples;
+  r.seed = seed;
+  r.threads = threads;
+  r.target_cov = target_cov;
+  r.max_samples = max_samples;
+  return r;
+}
+
 ReliabilityResult run_reliability(const UncertaintyProblem& problem, const ReliabilityOptions& options) {
   const bool sampling = options.method == ReliabilityMethod::kImportance ||
                         options.method == ReliabilityMethod::kSubset ||
                         options.method == ReliabilityMethod::kMonteCarlo;
-  if (sampling) sampling_options(options).validate(options.method == ReliabilityMethod::kSubset);
+  if (sampling) options.rare_event_options().validate(options.method == ReliabilityMethod::kSubset);
   if (options.max_design_points < 1)
     throw std::invalid_argument(fmt::format("design-points must be >= 1, got {}", options.max_design_points));
   const LiftLimitState ls(problem);
@@ -203,7 +203,7 @@ ReliabilityResult run_reliability(const UncertaintyProblem& problem, const Relia
   ReliabilityResult r;
   r.method = options.method;
   for (const UncertainInput& in : problem.inputs) r.parameters.emplace_back(model_input_name(in.input));
-  const numerics::RareEventOptions so = sampling_options(options);
+  const numerics::RareEventOptions so = options.rare_event_options();
   switch (options.method) {
     case ReliabilityMethod::kForm:
     case ReliabilityMethod::kSorm:

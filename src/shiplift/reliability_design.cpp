@@ -59,12 +59,7 @@ ReliabilityDesign reliability_design_a0(const UncertaintyProblem& problem, doubl
                                         const ReliabilityOptions& check) {
   if (!(pf_target > 0.0 && pf_target < 0.5))
     throw std::invalid_argument(fmt::format("pf-target must be in (0, 0.5), got {}", pf_target));
-  numerics::RareEventOptions so;
-  so.samples = check.samples;
-  so.seed = check.seed;
-  so.threads = check.threads;
-  so.target_cov = check.target_cov;
-  so.max_samples = check.max_samples;
+  const numerics::RareEventOptions so = check.rare_event_options();
   so.validate(false);
   const double beta_t = -numerics::normal_quantile(pf_target);
   const LiftLimitState ls(problem);

@@ -13,6 +13,7 @@
 
 #include "liftdyn/enum_names.hpp"
 #include "liftdyn/numerics/form.hpp"
+#include "liftdyn/numerics/rare_event_sampling.hpp"
 #include "liftdyn/shiplift/model_inputs.hpp"
 #include "liftdyn/shiplift/uncertainty.hpp"
 
@@ -60,6 +61,8 @@ struct ReliabilityOptions {
   double target_cov = 0.0;        ///< rare_event_sampling.hpp.
   std::uint64_t max_samples = 0;  ///< Most evaluations with target_cov (0: 1000 N).
   int max_design_points = 4;      ///< Multi-FORM (1: plain FORM).
+  /// The sampling methods' options (rare_event_sampling.hpp) of these.
+  numerics::RareEventOptions rare_event_options() const;
 };
 
 /// A design point in physical units.
