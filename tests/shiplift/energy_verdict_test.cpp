@@ -237,7 +237,7 @@ TEST(EnergyVerdict, TheBoundaryOfStability) {
   // stable above), in agreement with the spectral verdict where that decides; at the root itself (det S =
   // 0 to rounding) it does not decide.
   std::mt19937_64 rng(77);
-  Tally boundary, near;
+  Tally near;
   for (int k = 0; k < 40; ++k) {
     const LiftParameters p = random_design(rng);
     const std::string label = "random " + std::to_string(k);
@@ -246,10 +246,10 @@ TEST(EnergyVerdict, TheBoundaryOfStability) {
     EXPECT_EQ(energy_verdict(model_inputs(p), c.a_cr, ModelVariant::kEq12), std::nullopt) << label;
     for (double d : {-1e-6, -1e-9, -1e-12, 1e-12, 1e-9, 1e-6})
       compare(p, c.a_cr * (1.0 + d), ModelVariant::kEq12, near, label, false);
-    const Verdict below = *energy_verdict(model_inputs(p), c.a_cr * (1.0 - 1e-9), ModelVariant::kEq12);
-    const Verdict above = *energy_verdict(model_inputs(p), c.a_cr * (1.0 + 1e-9), ModelVariant::kEq12);
-    EXPECT_EQ(below, Verdict::kUnstable) << label;
-    EXPECT_EQ(above, Verdict::kStable) << label;
+    EXPECT_EQ(energy_verdict(model_inputs(p), c.a_cr * (1.0 - 1e-9), ModelVariant::kEq12), Verdict::kUnstable)
+        << label;
+    EXPECT_EQ(energy_verdict(model_inputs(p), c.a_cr * (1.0 + 1e-9), ModelVariant::kEq12), Verdict::kStable)
+        << label;
   }
   EXPECT_EQ(near.decided, near.total);
   RecordProperty("near_spectral_decided", near.spectral_decided);
