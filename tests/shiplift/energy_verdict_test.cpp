@@ -17,6 +17,7 @@
 
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/modal_damping.hpp"
+#include "support/random_designs.hpp"
 #include "support/test_utils.hpp"
 
 namespace liftdyn {
@@ -67,17 +68,7 @@ void compare(const LiftParameters& p, double a, ModelVariant variant, Tally& t, 
   }
 }
 
-const std::vector<std::string> kScaledFields{"L", "h", "m1", "m2", "J1", "J2",     "J3",     "Js",    "Cs",
-                                             "K", "C", "R",  "t1", "t2", "gamma1", "gamma2", "gamma3"};
-
-/// GouPitan2 with every field times a factor log-uniform in [0.3, 3].
-LiftParameters random_design(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> log_factor(std::log(0.3), std::log(3.0));
-  LiftParameters p = test::goupitan();
-  for (const std::string& field : kScaledFields)
-    set_parameter_value(p, field, parameter_value(p, field) * std::exp(log_factor(rng)));
-  return p;
-}
+using test::random_design;
 
 /// The eigenvalues of the 14 x 14 companion matrix of lambda^2 M' + lambda D' + S'.
 ComplexStateVector pencil_eigenvalues(const SymmetricSecondOrder& s) {
@@ -176,11 +167,7 @@ TEST(EnergyVerdict, AgreesWithTheSpectralVerdictOnRandomDesigns) {
   Tally damped, partly, undamped;
   for (int k = 0; k < 300; ++k) {
     const LiftParameters p = random_design(rng);
-    LiftParameters q = p;  // a non-empty proper subset of the gammas set to 0
-    const int zeros = 1 + k % 6;
-    if (zeros & 1) q.gamma1 = 0.0;
-    if (zeros & 2) q.gamma2 = 0.0;
-    if (zeros & 4) q.gamma3 = 0.0;
+    const LiftParameters q = test::partly_damped(p, k);
     const std::string label = "random " + std::to_string(k);
     const ModelVariant variant = k % 2 == 0 ? ModelVariant::kEq12 : ModelVariant::kAppendixA;
     const double a_s = a_cr_static(p).a_cr;

@@ -14,6 +14,7 @@
 
 #include "liftdyn/shiplift/critical_distance.hpp"
 #include "liftdyn/shiplift/model.hpp"
+#include "support/random_designs.hpp"
 #include "support/test_utils.hpp"
 
 namespace liftdyn {
@@ -43,28 +44,14 @@ void expect_same_verdict(const LiftParameters& p, double a, Tally& tally, const 
   EXPECT_EQ(spectral_verdict(A), full) << label << " at a = " << a;
 }
 
-const std::vector<std::string> kScaledFields{"L", "h", "m1", "m2", "J1", "J2",     "J3",     "Js",    "Cs",
-                                             "K", "C", "R",  "t1", "t2", "gamma1", "gamma2", "gamma3"};
-
-/// GouPitan2 with every field times a factor log-uniform in [0.3, 3].
-LiftParameters random_design(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> log_factor(std::log(0.3), std::log(3.0));
-  LiftParameters p = test::goupitan();
-  for (const std::string& field : kScaledFields)
-    set_parameter_value(p, field, parameter_value(p, field) * std::exp(log_factor(rng)));
-  return p;
-}
+using test::random_design;
 
 TEST(VerdictScreen, AgreesWithTheFullVerdictOnRandomDesignsAtManyDistances) {
   std::mt19937_64 rng(2024);
   Tally damped, partly, undamped;
   for (int k = 0; k < 400; ++k) {
     const LiftParameters p = random_design(rng);
-    LiftParameters q = p;  // a non-empty proper subset of the gammas set to 0
-    const int zeros = 1 + k % 6;
-    if (zeros & 1) q.gamma1 = 0.0;
-    if (zeros & 2) q.gamma2 = 0.0;
-    if (zeros & 4) q.gamma3 = 0.0;
+    const LiftParameters q = test::partly_damped(p, k);
     const std::string label = "random " + std::to_string(k);
     for (double a : {p.a0, 0.2 * p.a0, 0.5 * p.a0, 2.0 * p.a0}) {
       expect_same_verdict(p, a, damped, label);
