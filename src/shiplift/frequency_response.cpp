@@ -45,11 +45,17 @@ ScaledPair scaled_pair(const StateSpaceModel& m, Eigen::Index output, Eigen::Ind
   return s;
 }
 
-double scaled_gain(const ScaledPair& s, double omega) {
+/// x = (i omega I - A)^-1 b, the state amplitude of a unit harmonic load.
+Eigen::Matrix<Complex, kNumStates, 1> harmonic_state(const StateMatrix& A, const StateVector& b,
+                                                     double omega) {
   const Eigen::Matrix<Complex, kNumStates, kNumStates> shifted =
-      Complex(0.0, omega) * StateMatrix::Identity().cast<Complex>() - s.A.cast<Complex>();
-  const Eigen::Matrix<Complex, kNumStates, 1> x = shifted.partialPivLu().solve(s.b.cast<Complex>());
-  return std::abs(s.c.cast<Complex>().dot(x) + s.d);  // dot() conjugates its first factor: c is real
+      Complex(0.0, omega) * StateMatrix::Identity().cast<Complex>() - A.cast<Complex>();
+  return shifted.partialPivLu().solve(b.cast<Complex>());
+}
+
+double scaled_gain(const ScaledPair& s, double omega) {
+  // dot() conjugates its first factor: c is real
+  return std::abs(s.c.cast<Complex>().dot(harmonic_state(s.A, s.b, omega)) + s.d);
 }
 
 /// Frequencies omega > 0 where gamma is a singular value of H(i omega): the imaginary eigenvalues of the
@@ -111,10 +117,7 @@ void require_pair(const StateSpaceModel& m, Eigen::Index output, Eigen::Index in
 std::complex<double> transfer_gain(const StateSpaceModel& model, Eigen::Index output, Eigen::Index input,
                                    double omega) {
   require_pair(model, output, input);
-  const Eigen::Matrix<Complex, kNumStates, kNumStates> shifted =
-      Complex(0.0, omega) * StateMatrix::Identity().cast<Complex>() - model.A.cast<Complex>();
-  const Eigen::Matrix<Complex, kNumStates, 1> x =
-      shifted.partialPivLu().solve(model.B.col(input).cast<Complex>());
+  const Eigen::Matrix<Complex, kNumStates, 1> x = harmonic_state(model.A, model.B.col(input), omega);
   const Complex gain = (model.C.row(output).cast<Complex>() * x)(0, 0) + model.D(output, input);
   if (!std::isfinite(gain.real()) || !std::isfinite(gain.imag()))
     return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
