@@ -1,10 +1,7 @@
 #include "liftdyn/shiplift/design_batch.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 
 #include "liftdyn/numerics/parallel_for.hpp"
@@ -57,39 +54,10 @@ void DesignColumns::read(std::size_t begin, std::size_t m, ModelInputs<double>* 
 
 namespace {
 
-/// The lowest design whose check or evaluation failed, with its exception (none: out of range).
-class FirstFailure {
- public:
-  explicit FirstFailure(std::size_t n) : index_(n), n_(n) {}
-  std::size_t index() const { return index_.load(); }
-  void record(std::size_t i, std::exception_ptr error) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (i < index_.load()) {
-      index_.store(i);
-      error_ = std::move(error);
-    }
-  }
-  /// Throws the failure, if any: the evaluation's exception, or the problem of the design out of range.
-  void rethrow(const DesignColumns& designs) const {
-    if (index_ == n_) return;
-    if (error_) std::rethrow_exception(error_);
-    // read() and LiftParameters::first_problem() apply range_violation() to the same values, so the
-    // design read() refused has a problem.
-    throw std::invalid_argument("design " + std::to_string(index_) + ": lift <unnamed>: " +
-                                designs.design(index_).first_problem().value().describe());
-  }
-
- private:
-  std::atomic<std::size_t> index_;
-  std::size_t n_;
-  std::mutex mutex_;
-  std::exception_ptr error_;
-};
-
 /// Calls body(i, model inputs of design i) for every design i in range, kDesignBlock designs at a time
-/// on `batch.threads` workers (the calling thread is worker 0 and reports the progress); the workers stop
-/// when the progress callback throws or past the lowest failure, then its exception or the failure is
-/// thrown.
+/// on `batch.threads` threads (the calling thread reports the progress); the threads stop when the
+/// progress callback throws or past the lowest failure, then its exception or the failure is thrown:
+/// the evaluation's exception, or the problem of the design out of range.
 template <class Body>
 void for_each_design(const DesignColumns& designs, const DesignBatchOptions& batch, const char* caller,
                      const Body& body) {
@@ -97,41 +65,31 @@ void for_each_design(const DesignColumns& designs, const DesignBatchOptions& bat
   const std::size_t n = designs.size();
   const std::size_t blocks = (n + kDesignBlock - 1) / kDesignBlock;
   const int threads = numerics::resolve_threads(batch.threads, blocks, caller);
-  std::atomic<std::size_t> next_block{0};
-  FirstFailure failure(n);
   numerics::ProgressReporter progress(batch.progress, n);
-  numerics::parallel_for(
-      static_cast<std::size_t>(threads), threads,
-      [&](std::size_t) {
+  numerics::parallel_for_chunks(
+      n, kDesignBlock, threads,
+      [&](std::size_t begin, std::size_t end) {
         ModelInputs<double> x[kDesignBlock];
         bool valid[kDesignBlock];
-        for (;;) {
-          const std::size_t begin = next_block.fetch_add(1) * kDesignBlock;
-          if (begin >= n || begin > failure.index()) return;  // blocks are taken in increasing order
-          const std::size_t m = std::min(kDesignBlock, n - begin);
-          designs.read(begin, m, x, valid);
-          for (std::size_t j = 0; j < m; ++j) {
-            const std::size_t i = begin + j;
-            if (!valid[j]) {
-              failure.record(i, nullptr);
-              break;
-            }
-            try {
-              body(i, x[j]);
-            } catch (const std::invalid_argument& e) {
-              failure.record(i, std::make_exception_ptr(
-                                    std::invalid_argument("design " + std::to_string(i) + ": " + e.what())));
-              break;
-            } catch (...) {
-              failure.record(i, std::current_exception());
-              break;
-            }
+        const std::size_t m = end - begin;
+        designs.read(begin, m, x, valid);
+        for (std::size_t j = 0; j < m; ++j) {
+          const std::size_t i = begin + j;
+          // read() and LiftParameters::first_problem() apply range_violation() to the same values, so
+          // the design read() refused has a problem.
+          if (!valid[j]) {
+            throw std::invalid_argument("design " + std::to_string(i) + ": lift <unnamed>: " +
+                                        designs.design(i).first_problem().value().describe());
           }
-          progress.advance(m);
+          try {
+            body(i, x[j]);
+          } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument("design " + std::to_string(i) + ": " + e.what());
+          }
         }
+        progress.advance(m);
       },
       progress);
-  failure.rethrow(designs);
 }
 
 /// Design i as the batch evaluates it: undamped when asked.

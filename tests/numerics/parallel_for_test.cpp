@@ -6,11 +6,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace liftdyn::numerics {
@@ -24,26 +27,70 @@ TEST(ParallelFor, EveryIndexOnceWhateverTheThreadCount) {
   }
 }
 
-TEST(ParallelFor, BlocksAreContiguousAndFixed) {
-  // Block k of 3 over 10 items is [10 k / 3, 10 (k + 1) / 3): the thread that runs an index is fixed.
-  std::vector<std::thread::id> owner(10);
-  parallel_for(owner.size(), 3, [&](std::size_t i) { owner[i] = std::this_thread::get_id(); });
-  EXPECT_EQ(owner[0], owner[2]);
-  EXPECT_NE(owner[2], owner[3]);
-  EXPECT_EQ(owner[3], owner[5]);
-  EXPECT_NE(owner[5], owner[6]);
-  EXPECT_EQ(owner[6], owner[9]);
-  EXPECT_EQ(owner[0], std::this_thread::get_id());  // the caller runs block 0
+TEST(ParallelFor, AFreeThreadTakesTheNextItemsWhileAnotherIsBusy) {
+  // Item 0 waits until every other item has run: under a fixed split into halves, items 1..49 would
+  // wait behind it on its thread and the loop would stall; handed out dynamically, the other thread
+  // takes them all. (The wait gives up after 10 s so that a regression fails instead of hanging.)
+  constexpr std::size_t kItems = 100;
+  std::atomic<std::size_t> others_done{0};
+  std::atomic<bool> gave_up{false};
+  parallel_for(kItems, 2, [&](std::size_t i) {
+    if (i != 0) {
+      ++others_done;
+      return;
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (others_done.load() < kItems - 1) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        gave_up = true;
+        return;
+      }
+      std::this_thread::yield();
+    }
+  });
+  EXPECT_FALSE(gave_up.load());
+  EXPECT_EQ(others_done.load(), kItems - 1);
 }
 
-TEST(ParallelFor, ExceptionOfTheLowestBlockIsRethrown) {
-  try {
-    parallel_for(100, 4, [](std::size_t i) {
-      if (i == 10 || i == 90) throw std::runtime_error("failed at " + std::to_string(i));
+TEST(ParallelForChunks, ConsecutiveChunksOfTheGivenSizeCoverTheRangeOnce) {
+  for (const int threads : {1, 2, 5}) {
+    std::vector<int> hits(103, 0);
+    std::vector<std::pair<std::size_t, std::size_t>> chunks;
+    std::mutex chunks_mutex;
+    parallel_for_chunks(hits.size(), 10, threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) ++hits[i];
+      const std::lock_guard<std::mutex> lock(chunks_mutex);
+      chunks.emplace_back(begin, end);
     });
-    FAIL() << "expected an exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "failed at 10");
+    for (const int h : hits) ASSERT_EQ(h, 1) << threads << " threads";
+    std::sort(chunks.begin(), chunks.end());
+    ASSERT_EQ(chunks.size(), 11u);
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+      EXPECT_EQ(chunks[k].first, 10 * k);
+      EXPECT_EQ(chunks[k].second, std::min<std::size_t>(hits.size(), 10 * (k + 1)));
+    }
+  }
+  EXPECT_THROW(parallel_for_chunks(10, 0, 1, [](std::size_t, std::size_t) {}), std::invalid_argument);
+}
+
+TEST(ParallelFor, TheLowestFailingIndexIsRethrownAndEveryIndexBelowItRan) {
+  for (const int threads : {1, 2, 4}) {
+    for (int repeat = 0; repeat < 20; ++repeat) {
+      const int first = 10 * repeat + 300;
+      std::vector<std::atomic<bool>> ran(1000);
+      try {
+        parallel_for(ran.size(), threads, [&](std::size_t i) {
+          ran[i] = true;
+          if (i == static_cast<std::size_t>(first) || i == 700) {
+            throw std::runtime_error("failed at " + std::to_string(i));
+          }
+        });
+        FAIL() << "expected an exception";
+      } catch (const std::runtime_error& e) {
+        EXPECT_EQ(e.what(), "failed at " + std::to_string(first)) << threads << " threads";
+      }
+      for (int i = 0; i < first; ++i) ASSERT_TRUE(ran[static_cast<std::size_t>(i)]) << i;
+    }
   }
 }
 

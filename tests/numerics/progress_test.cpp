@@ -105,22 +105,27 @@ TEST(Progress, ACallbackThatThrowsStopsEveryWorkerAndItsExceptionArrives) {
   }
 }
 
-TEST(Progress, TheCallerReportsAndCancelsWhileItWaitsForTheOtherBlocks) {
-  // Block 0 (the caller's) is one quick item; block 1 runs until it is stopped. Only the caller's
-  // waiting loop can report, so the stop proves it reports while it waits.
+TEST(Progress, TheCallerReportsAndCancelsWhileItWaitsForTheOtherThreads) {
+  // The caller's items take 1 ms each and do not advance; an item on the other thread runs until it
+  // is stopped. Only the caller's waiting loop can report, so the stop proves it reports while it
+  // waits.
   Progress p;
   p.interval = std::chrono::milliseconds(5);
   int calls = 0;
   p.report = [&](std::uint64_t, std::uint64_t) {
     if (++calls == 4) throw std::runtime_error("stop");
   };
-  ProgressReporter reporter(p, 2);
+  ProgressReporter reporter(p, 100);
+  const std::thread::id caller = std::this_thread::get_id();
   const auto start = std::chrono::steady_clock::now();
   try {
     parallel_for(
-        2, 2,
-        [&](std::size_t i) {
-          if (i == 0) return;
+        100, 2,
+        [&](std::size_t) {
+          if (std::this_thread::get_id() == caller) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            return;
+          }
           for (;;) {
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
             reporter.advance(0);
