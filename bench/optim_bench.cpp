@@ -1,5 +1,6 @@
-// Benchmarks of the optimisation and study layer: a 1000 x 1000 (H, d) grid of Eq. (18) and
-// the static criterion on 1 and 2 threads, optimize-hd, and the coefficient search b10..b14.
+// Benchmarks of the optimisation and study layer: the bracketing static criterion over a grid,
+// optimize-hd, and the coefficient search b10..b14 (the 1000 x 1000 (H, d) grid on 1 and 2 threads is in
+// thread_scaling_bench.cpp).
 // Run: build/bench/optim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -11,21 +12,6 @@
 namespace {
 
 liftdyn::LiftParameters lift(const char* name) { return liftdyn::bundled_lift_table().find(name).parameters; }
-
-void BM_HdGrid1000x1000(benchmark::State& state) {
-  const liftdyn::LiftParameters p = lift("ShuiKou");
-  for (auto _ : state) {
-    const liftdyn::HdGrid grid =
-        liftdyn::evaluate_hd_grid(p, 1000, 1000, {}, static_cast<int>(state.range(0)));
-    benchmark::DoNotOptimize(grid.exact.data());
-  }
-}
-BENCHMARK(BM_HdGrid1000x1000)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
 
 // For comparison: the bracketing search a_cr_static() on a 100 x 100 grid (1e4 designs; x 100 for 1e6).
 void BM_BracketingStatic100x100(benchmark::State& state) {
