@@ -11,6 +11,9 @@ cd "$(dirname "$0")/.."
 dir="${LIFTDYN_BUILD_DIR:-build}"
 # ccache hashes paths relative to the checkout, so another clone of the same tree reuses its objects.
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+# The test programs share a precompiled header (tests/CMakeLists.txt); ccache caches such compiles only
+# with this sloppiness.
+export CCACHE_SLOPPINESS="${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}"
 configure=(-DCMAKE_BUILD_TYPE=Release -DLIFTDYN_BUILD_TESTS=ON -DLIFTDYN_PYTHON=ON -DPython_EXECUTABLE=/usr/bin/python3)
 targets=()
 if [ "${1:-}" = --program ]; then

@@ -19,8 +19,19 @@ function(liftdyn_add_test source)
 endfunction()
 
 file(GLOB_RECURSE LIFTDYN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# GoogleTest's header costs each test file about 1.7 s of CPU to parse: it is compiled once, as a
+# precompiled header of the first test program, and every other test program (all are compiled with the
+# same flags and definitions) reuses it. scripts/build.sh sets the ccache sloppiness this needs.
+set(pch_owner "")
 foreach(source ${LIFTDYN_TEST_SOURCES})
   liftdyn_add_test(${source})
+  get_filename_component(name ${source} NAME_WE)
+  if(pch_owner)
+    target_precompile_headers(${name} REUSE_FROM ${pch_owner})
+  else()
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+    set(pch_owner ${name})
+  endif()
 endforeach()
 
 # The installed CMake package works for a consumer project (install + find_package + link + run).
