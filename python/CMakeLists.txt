@@ -10,6 +10,9 @@ set(LIFTDYN_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/liftdyn)
 file(GLOB LIFTDYN_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(liftdyn_python ${LIFTDYN_BINDING_SOURCES})
 target_link_libraries(liftdyn_python PRIVATE liftdyn::liftdyn liftdyn_warnings)
+# Every binding file starts from bindings.hpp (pybind11 and the engine's umbrella header: about half of a
+# binding file's compile time): it is compiled once, as the module's precompiled header.
+target_precompile_headers(liftdyn_python PRIVATE src/bindings.hpp)
 set_target_properties(liftdyn_python PROPERTIES OUTPUT_NAME _liftdyn
   LIBRARY_OUTPUT_DIRECTORY ${LIFTDYN_PYTHON_PACKAGE_DIR})
 
