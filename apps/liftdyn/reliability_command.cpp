@@ -1,9 +1,12 @@
 #include <fmt/format.h>
 
+#include <tuple>
+
 #include "commands.hpp"
 #include "liftdyn/io/uncertainty_spec.hpp"
 #include "liftdyn/numerics/work_limits.hpp"
 #include "liftdyn/shiplift/reliability.hpp"
+#include "liftdyn/shiplift/reliability_hd_design.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "threads_option.hpp"
@@ -183,13 +186,90 @@ struct DesignCommand {
   ReliabilityInputs in;
   double pf_target = 0.0;
   std::string vary;
+  HdBox box;
+  bool box_given = false;
+  std::optional<std::string> cost;
 };
+
+/// The importance-sampling check of a design's document.
+void add_check(Document& d, const ReliabilityOptions& check, const ReliabilityResult& c) {
+  d.add("check_method", "", "importance");
+  d.add("check_samples", "", std::int64_t(check.samples));
+  d.add("seed", "", std::to_string(check.seed));
+  d.add("pf_check", "-", number(c.pf));
+  d.add("pf_check_ci95_lower", "-", number(c.pf_lower));
+  d.add("pf_check_ci95_upper", "-", number(c.pf_upper));
+  d.add("cov_check", "-", number(c.cov));
+}
+
+void run_design_hd(const DesignCommand& command) {
+  const ReliabilityInputs& in = command.in;
+  const LiftTable lifts = in.lift.load();
+  const UncertaintyProblem problem = in.problem(lifts);
+  ReliabilityOptions check = in.options(ReliabilityMethod::kImportance);
+  if (!in.samples) check.samples = 4000;
+  HdDesignOptions hd;
+  hd.box = command.box;
+  hd.variant = problem.variant;
+  const HdCost cost = parse_enum<HdCost>(command.cost.value_or("a-cr"));
+  const ReliabilityHdDesign r = reliability_design_hd(problem, command.pf_target, hd, check, cost);
+  if (r.status == ReliabilityStatus::kInfeasible) throw std::invalid_argument(r.message);
+  Document d = in.document(lifts, problem);
+  d.title = fmt::format("(H, d) of least {} for {} with P(a0 <= {} a_cr) <= {}",
+                        cost == HdCost::kRopeVolume ? "rope volume" : "a(H, d)", problem.nominal.name,
+                        problem.n_required, command.pf_target);
+  d.add("vary", "", command.vary);
+  d.add("pf_target", "-", command.pf_target);
+  d.add("beta_target", "-", -numerics::normal_quantile(command.pf_target));
+  d.add("box", "", Group{field_entries(hd.box)});
+  d.add("rope", "",
+        Group{{{"N", "-", hd.N}, {"E", "Pa", hd.E}, {"hoist_diameter_ratio", "-", hd.hoist_diameter_ratio}}});
+  d.add("cost", "", enum_name(cost));
+  d.add("H", "m", number(r.H));
+  d.add("d", "m", number(r.d));
+  d.add("cost_value", cost == HdCost::kRopeVolume ? "m^3" : "m", number(r.cost));
+  d.add("a_cr", "m", number(r.a_cr));
+  d.add("K", "N/m", number(r.K));
+  d.add("R", "m", number(r.R));
+  d.add("performance_measure", "m", number(r.performance));
+  d.add("constraint_active", "", r.constraint_active);
+  d.add("unconstrained", "",
+        Group{{{"H", "m", r.H_unconstrained},
+               {"d", "m", r.d_unconstrained},
+               {"cost_value", cost == HdCost::kRopeVolume ? "m^3" : "m", r.cost_unconstrained},
+               {"performance_measure", "m", number(r.performance_unconstrained)}}});
+  const ReliabilityResult& c = r.check;
+  d.add("beta_form", "-", c.design_points.empty() ? Value() : Value(c.design_points[0].beta));
+  d.add("pf_form", "-", number(c.pf_form));
+  if (!c.design_points.empty()) {
+    d.add("design_point", "", per_parameter(c.parameters, c.design_points[0].x, true));
+    d.add("importance", "", per_parameter(c.parameters, c.design_points[0].importance, false));
+  } else {
+    d.add("design_point", "", nullptr);
+    d.add("importance", "", nullptr);
+  }
+  add_check(d, check, c);
+  d.add("model_evaluations", "", std::int64_t(r.model_evaluations));
+  d.add("status", "", enum_name(r.status));
+  d.add("message", "", r.message);
+  d.notes = {
+      "a(H, d): the criterion's a_cr of the nominal lift with K by Eq. (32) and R = hoist_diameter_ratio d / "
+      "2 "
+      "(optimize-hd); the spec's K and R keep their relative scatter",
+      "constraint: the performance measure min g over |u| = beta_target is >= 0 (inverse FORM; "
+      "docs/reliability-analysis.md)"};
+  if (r.status == ReliabilityStatus::kNotConverged) d.numerical_failure = "reliability-design: " + r.message;
+  emit(d, parse_format(in.format), in.output);
+}
 
 void run_design(const DesignCommand& command) {
   const ReliabilityInputs& in = command.in;
-  if (command.vary != "a0")
+  if (command.vary != "a0" && command.vary != "H,d")
+    throw std::invalid_argument(fmt::format("--vary {}: must be a0 or H,d", command.vary));
+  if (command.vary == "H,d") return run_design_hd(command);
+  if (command.box_given || command.cost)
     throw std::invalid_argument(
-        fmt::format("--vary {}: only a0 is supported (H,d is not implemented yet)", command.vary));
+        "--H-min, --H-max, --d-min, --d-max and --cost apply to --vary H,d, not to --vary a0");
   const LiftTable lifts = in.lift.load();
   const UncertaintyProblem problem = in.problem(lifts);
   ReliabilityOptions check = in.options(ReliabilityMethod::kImportance);
@@ -205,13 +285,7 @@ void run_design(const DesignCommand& command) {
   d.add("delta_a0", "m", r.delta);
   d.add("beta_form", "-", number(r.beta_form));
   d.add("pf_form", "-", number(r.pf_form));
-  d.add("check_method", "", "importance");
-  d.add("check_samples", "", std::int64_t(check.samples));
-  d.add("seed", "", std::to_string(check.seed));
-  d.add("pf_check", "-", number(r.check.pf));
-  d.add("pf_check_ci95_lower", "-", number(r.check.pf_lower));
-  d.add("pf_check_ci95_upper", "-", number(r.check.pf_upper));
-  d.add("cov_check", "-", number(r.check.cov));
+  add_check(d, check, r.check);
   d.add("model_evaluations", "", std::int64_t(r.model_evaluations));
   d.add("status", "", enum_name(r.status));
   d.add("message", "", r.message);
@@ -241,12 +315,35 @@ void register_reliability_command(CLI::App& app) {
 void register_reliability_design_command(CLI::App& app) {
   auto [sub, command] = add_command<DesignCommand>(
       app, "reliability-design",
-      "smallest mean a0 with Pf <= P (inverse FORM), checked by importance sampling", run_design);
+      "smallest mean a0, or (H, d) of least a(H, d), with Pf <= P (inverse FORM), checked by importance "
+      "sampling",
+      run_design);
   sub->add_option("--pf-target", command->pf_target, "target probability P in (0, 0.5)")
       ->required()
       ->check(positive_finite());
-  sub->add_option("--vary", command->vary, "the design variable: a0 (H,d is not implemented yet)")
+  sub->add_option(
+         "--vary", command->vary,
+         "the design variables: a0 (its mean) or H,d (lifting height and rope diameter, as optimize-hd)")
       ->required();
+  for (auto [flag, value, text] :
+       {std::tuple{"--H-min", &command->box.H_min, "--vary H,d: smallest lifting height [m] (default 120)"},
+        std::tuple{"--H-max", &command->box.H_max, "--vary H,d: largest lifting height [m] (default 200)"},
+        std::tuple{"--d-min", &command->box.d_min, "--vary H,d: smallest rope diameter [m] (default 0.032)"},
+        std::tuple{"--d-max", &command->box.d_max,
+                   "--vary H,d: largest rope diameter [m] (default 0.080)"}}) {
+    sub->add_option_function<double>(
+           flag,
+           [value = value, given = &command->box_given](double v) {
+             *value = v;
+             *given = true;
+           },
+           text)
+        ->check(positive_finite());
+  }
+  sub->add_option("--cost", command->cost,
+                  "--vary H,d: the cost minimised, a-cr (a(H, d), optimize-hd's objective; default) or rope "
+                  "(rope volume N pi d^2 / 4 H)")
+      ->check(CLI::IsMember(enum_name_list<HdCost>()));
   sub->add_option("--samples", command->in.samples, "samples of the importance-sampling check (default 4000)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   add_inputs_options(sub, command->in);

@@ -147,6 +147,17 @@ Distribution Distribution::truncated(double lower, double upper) const {
   return d;
 }
 
+Distribution Distribution::scaled(double factor) const {
+  require(finite(factor) && factor > 0.0, fmt::format("scale factor must be finite and > 0, got {}", factor));
+  Distribution d = *this;
+  d.p1_ *= factor;
+  if (kind_ != DistributionKind::kLognormal) d.p2_ *= factor;  // lognormal p2 is sigma, of ln x
+  d.p3_ *= factor;
+  d.lower_ *= factor;
+  d.upper_ *= factor;
+  return d;
+}
+
 double Distribution::cdf(double x) const {
   if (std::isinf(x)) return x > 0.0 ? 1.0 : 0.0;
   switch (kind_) {

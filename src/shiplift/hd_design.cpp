@@ -29,30 +29,6 @@ std::optional<double> criterion_value(const LiftParameters& p, HdCriterion crite
   return criterion == HdCriterion::kEq18 ? a_cr_eq18(p) : a_cr_static_closed_form(p, variant);
 }
 
-void check_box(const LiftParameters& base, const HdDesignOptions& o) {
-  const HdBox& b = o.box;
-  auto check_range = [](const char* name, double lo, double hi) {
-    if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo > 0.0)) {
-      throw std::invalid_argument(
-          fmt::format("{} bounds must be finite and > 0, got [{}, {}]", name, lo, hi));
-    }
-    if (!(lo < hi)) {
-      throw std::invalid_argument(fmt::format("the {} range [{}, {}] is empty or inverted", name, lo, hi));
-    }
-  };
-  check_range("H", b.H_min, b.H_max);
-  check_range("d", b.d_min, b.d_max);
-  base.validate();
-  const LiftParameters stiffest = hd_lift(base, b.H_min, b.d_max, o);
-  stiffest.validate();
-  if (!xi_eq30(stiffest)) {
-    throw std::invalid_argument(fmt::format(
-        "at H = {} m, d = {} m the box has K R^2 = {:.6g} N m >= (1 + t1) C = {:.6g} N m, where "
-        "Eq. (23) has no real value; lower d_max or raise H_min",
-        b.H_min, b.d_max, stiffest.K * stiffest.R * stiffest.R, (1.0 + stiffest.t1) * stiffest.C));
-  }
-}
-
 /// a(H, d) or NaN (numerics::minimize_on_box() treats NaN as +infinity).
 double objective_value(const LiftParameters& base, double H, double d, HdCriterion criterion,
                        const HdDesignOptions& o) {
@@ -109,13 +85,37 @@ LiftParameters hd_lift(const LiftParameters& base, double H, double d, const HdD
   return p;
 }
 
+void check_hd_box(const LiftParameters& base, const HdDesignOptions& o) {
+  const HdBox& b = o.box;
+  auto check_range = [](const char* name, double lo, double hi) {
+    if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo > 0.0)) {
+      throw std::invalid_argument(
+          fmt::format("{} bounds must be finite and > 0, got [{}, {}]", name, lo, hi));
+    }
+    if (!(lo < hi)) {
+      throw std::invalid_argument(fmt::format("the {} range [{}, {}] is empty or inverted", name, lo, hi));
+    }
+  };
+  check_range("H", b.H_min, b.H_max);
+  check_range("d", b.d_min, b.d_max);
+  base.validate();
+  const LiftParameters stiffest = hd_lift(base, b.H_min, b.d_max, o);
+  stiffest.validate();
+  if (!xi_eq30(stiffest)) {
+    throw std::invalid_argument(fmt::format(
+        "at H = {} m, d = {} m the box has K R^2 = {:.6g} N m >= (1 + t1) C = {:.6g} N m, where "
+        "Eq. (23) has no real value; lower d_max or raise H_min",
+        b.H_min, b.d_max, stiffest.K * stiffest.R * stiffest.R, (1.0 + stiffest.t1) * stiffest.C));
+  }
+}
+
 std::optional<double> hd_critical_distance(const LiftParameters& base, double H, double d,
                                            HdCriterion criterion, const HdDesignOptions& options) {
   return criterion_value(hd_lift(base, H, d, options), criterion, options.variant);
 }
 
 HdDesign optimize_hd(const LiftParameters& base, const HdDesignOptions& options) {
-  check_box(base, options);
+  check_hd_box(base, options);
   HdDesign design;
   design.eq18 = minimize(base, HdCriterion::kEq18, options);
   design.exact = minimize(base, HdCriterion::kStatic, options);
@@ -130,7 +130,7 @@ HdDesign optimize_hd(const LiftParameters& base, const HdDesignOptions& options)
 
 HdGrid evaluate_hd_grid(const LiftParameters& base, int nH, int nd, const HdDesignOptions& options,
                         int threads) {
-  check_box(base, options);
+  check_hd_box(base, options);
   if (nH < 2 || nd < 2) {
     throw std::invalid_argument(fmt::format("need >= 2 points per axis, got {} x {}", nH, nd));
   }

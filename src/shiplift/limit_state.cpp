@@ -60,19 +60,23 @@ std::vector<double> LiftLimitState::standard(const ModelInputs<double>& x) const
   return u;
 }
 
-double LiftLimitState::value(const ModelInputs<double>& x) const {
-  ++counters_->evaluations;
-  double g = kNaN;
+double LiftLimitState::critical_distance(const ModelInputs<double>& x) const {
   if (problem_.criterion == UncertaintyCriterion::kEigen) {
     const CriterionValue c = evaluate_criterion(problem_, x);
-    const double a_cr = c.status == CriticalStatus::kFound               ? c.a_cr
-                        : c.status == CriticalStatus::kNoCrossing        ? kEigenFloor
-                        : c.status == CriticalStatus::kUnstableAtMaximum ? kEigenCeiling
-                                                                         : kNaN;
-    g = x.a0 - problem_.n_required * a_cr;
-  } else if (!ad_limit_state(problem_, x, g)) {
-    g = kNaN;
+    return c.status == CriticalStatus::kFound               ? c.a_cr
+           : c.status == CriticalStatus::kNoCrossing        ? kEigenFloor
+           : c.status == CriticalStatus::kUnstableAtMaximum ? kEigenCeiling
+                                                            : kNaN;
   }
+  if (problem_.criterion == UncertaintyCriterion::kStatic && !(x.t1 > 0.0 && x.t2 > 0.0)) return kNaN;
+  const double a2 = squared_distance(problem_.criterion, x);
+  return std::isfinite(a2) && a2 > 0.0 ? std::sqrt(a2) : kNaN;
+}
+
+double LiftLimitState::value(const ModelInputs<double>& x) const {
+  ++counters_->evaluations;
+  double g = x.a0 - problem_.n_required * critical_distance(x);
+  if (!std::isfinite(g)) g = kNaN;
   if (std::isnan(g)) ++counters_->failures;
   return g;
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "liftdyn/numerics/distributions.hpp"
+#include "liftdyn/numerics/inverse_form.hpp"
 #include "liftdyn/numerics/rare_event_sampling.hpp"
 #include "liftdyn/shiplift/limit_state.hpp"
 #include "liftdyn/shiplift/reliability.hpp"
@@ -12,7 +13,7 @@
 namespace liftdyn {
 namespace {
 
-/// Iterations of the advanced-mean-value search and of the refinement of delta.
+/// Iterations of the refinement of delta.
 constexpr int kMaxDesignIterations = 50;
 /// |beta(delta) - beta_t| accepted at the design.
 constexpr double kBetaTolerance = 1e-7;
@@ -29,28 +30,6 @@ numerics::StandardLimitState shifted(const numerics::StandardLimitState& g, doub
     return g.value_and_gradient(u, d) + delta;
   };
   return s;
-}
-
-/// Performance-measure approach: min g on |u| = beta_t by u <- -beta_t grad g / |grad g| (advanced
-/// mean value; Wu, Millwater & Cruse 1990, Tu, Choi & Park 1999). Returns -min g, or nothing when the
-/// iteration does not settle.
-std::optional<double> performance_measure_shift(const numerics::StandardLimitState& g, double beta_t) {
-  std::vector<double> u(static_cast<std::size_t>(g.dimension), 0.0), d(u.size()), next(u.size());
-  for (int it = 0; it < kMaxDesignIterations; ++it) {
-    const double value = g.value_and_gradient(u, d);
-    const double gn = norm(d);
-    if (!(std::isfinite(value) && gn > 0.0 && std::isfinite(gn))) return std::nullopt;
-    for (std::size_t i = 0; i < u.size(); ++i) next[i] = -beta_t * d[i] / gn;
-    double change = 0.0;
-    for (std::size_t i = 0; i < u.size(); ++i) change = std::max(change, std::abs(next[i] - u[i]));
-    u = next;
-    if (change < 1e-10 * (1.0 + beta_t)) {
-      const double at = g.value(u);
-      if (std::isfinite(at)) return -at;
-      return std::nullopt;
-    }
-  }
-  return std::nullopt;
 }
 
 }  // namespace
@@ -70,8 +49,9 @@ ReliabilityDesign reliability_design_a0(const UncertaintyProblem& problem, doubl
   for (const UncertainInput& in : problem.inputs)
     if (model_input_name(in.input) == std::string("a0")) a0_mean = in.distribution.untruncated_mean();
 
-  const std::optional<double> start = performance_measure_shift(g, beta_t);
-  double delta = start.value_or(0.0);
+  // The performance measure G_p: a shift of -G_p puts min g on |u| = beta_t at 0 (Newton's start).
+  const numerics::PerformanceMeasure start = numerics::performance_measure(g, beta_t);
+  double delta = start.usable() ? -start.g : 0.0;
   numerics::FormOptions fo;
   fo.max_design_points = 1;
   numerics::FormResult f;

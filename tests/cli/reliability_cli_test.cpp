@@ -146,11 +146,57 @@ TEST(ReliabilityCli, DesignOfA0HasTheContractKeysAndMeetsTheTarget) {
        {std::pair<std::string, std::string>{"--pf-target 0.7 --vary a0",
                                             "pf-target must be in (0, 0.5), got 0.7"},
         {"--pf-target 0 --vary a0", "--pf-target"},
-        {"--pf-target 1e-3 --vary H,d", "--vary H,d: only a0"},
+        {"--pf-target 1e-3 --vary H", "--vary H: must be a0 or H,d"},
+        {"--pf-target 1e-3 --vary a0 --H-min 130", "apply to --vary H,d, not to --vary a0"},
+        {"--pf-target 1e-3 --vary a0 --cost rope", "apply to --vary H,d, not to --vary a0"},
         {"--pf-target 1e-3", "--vary is required"}}) {
     const auto e = run_cli("reliability-design --lift GouPitan2 --spec " + kSpec + " " + bad.first);
     EXPECT_EQ(e.exit_code, 2) << bad.first;
     EXPECT_TRUE(e.out.empty());
+    EXPECT_NE(e.err.find(bad.second), std::string::npos) << e.err;
+  }
+}
+
+TEST(ReliabilityCli, DesignOfHdHasTheContractKeysAndLiesOnTheTarget) {
+  const auto r =
+      run_cli("reliability-design --lift GouPitan2 --spec " + kSpec +
+              " --n-required 1.85 --pf-target 1e-4 --vary H,d --cost rope --samples 2000 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"H", "d", "pf_form", "pf_check", "pf_check_ci95_lower", "pf_check_ci95_upper",
+                        "status", "message", "constraint_active", "performance_measure", "importance"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["units"]["H"], "m");
+  EXPECT_EQ(j["units"]["cost_value"], "m^3");
+  EXPECT_TRUE(j["constraint_active"].get<bool>());
+  EXPECT_NEAR(j["pf_form"].get<double>() / 1e-4, 1.0, 1e-6);
+  EXPECT_NEAR(j["H"].get<double>(), 120.0, 1e-9);
+  EXPECT_LT(j["pf_check_ci95_lower"].get<double>(), 1.25e-4);
+  EXPECT_GT(j["pf_check_ci95_upper"].get<double>(), 0.8e-4);
+  // The default cost, a(H, d), is optimize-hd's: its optimum (120 m, 80 mm) meets the target.
+  const auto a = nlohmann::json::parse(run_cli("reliability-design --lift GouPitan2 --spec " + kSpec +
+                                               " --n-required 1.85 --pf-target 1e-4 --vary H,d --samples 500 "
+                                               "--format json")
+                                           .out);
+  EXPECT_EQ(a["cost"], "a-cr");
+  EXPECT_FALSE(a["constraint_active"].get<bool>());
+  EXPECT_NEAR(a["d"].get<double>(), 0.08, 1e-9);
+  for (const std::pair<std::string, std::string>& bad :
+       {std::pair<std::string, std::string>{
+            "--n-required 3.3 --pf-target 1e-4",
+            "no (H, d) in the box H = [120, 200] m, d = [0.032, 0.08] m meets Pf <= "
+            "0.0001 (beta >= 3.71902): the most reliable design found, H = 120 m, "
+            "d = 0.08 m, has FORM Pf = "},
+        {"--pf-target 0.7", "pf-target must be in (0, 0.5), got 0.7"},
+        {"--pf-target 1e-4 --H-min 200 --H-max 120", "the H range [200, 120] is empty or inverted"},
+        {"--pf-target 1e-4 --d-max 0.2", "Eq. (23) has no real value"},
+        {"--pf-target 1e-4 --d-min -1", "--d-min"},
+        {"--pf-target 1e-4 --cost gold", "--cost: gold not in {a-cr,rope}"}}) {
+    const auto e =
+        run_cli("reliability-design --lift GouPitan2 --vary H,d --spec " + kSpec + " " + bad.first);
+    EXPECT_EQ(e.exit_code, 2) << bad.first;
+    EXPECT_TRUE(e.out.empty()) << bad.first;
     EXPECT_NE(e.err.find(bad.second), std::string::npos) << e.err;
   }
 }

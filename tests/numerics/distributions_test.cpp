@@ -55,6 +55,29 @@ TEST(Distribution, TriangularQuantileInvertsItsCdf) {
   for (double u : {0.01, 0.2, 0.25, 0.5, 0.9}) EXPECT_NEAR(t.cdf(t.sample(u)), u, 1e-14);
 }
 
+TEST(Distribution, ScaledIsTheDistributionOfTheScaledVariable) {
+  // P(f X <= f x) = P(X <= x): every quantile scales, the CDF at the scaled point is unchanged.
+  const double f = 0.37;
+  for (const Distribution& d :
+       {Distribution::normal(3.0, 0.5).truncated(2.2, 4.1), Distribution::lognormal(3e7, 0.05),
+        Distribution::uniform(2.0, 2.1), Distribution::triangular(1.6, 2.0, 2.4)}) {
+    const Distribution s = d.scaled(f);
+    EXPECT_EQ(s.kind(), d.kind());
+    EXPECT_NEAR(s.lower(), f * d.lower(), 1e-15 * std::abs(f * d.lower()));
+    EXPECT_NEAR(s.untruncated_mean(), f * d.untruncated_mean(), 1e-14 * f * d.untruncated_mean());
+    for (double u : {1e-9, 0.01, 0.3, 0.5, 0.8, 1.0 - 1e-9}) {
+      EXPECT_NEAR(s.sample(u) / (f * d.sample(u)), 1.0, 1e-13) << d.describe() << " " << u;
+      EXPECT_NEAR(s.cdf(f * d.sample(u)), d.cdf(d.sample(u)), 1e-14) << d.describe();
+      // The density where the tails do not amplify the rounding of x (d ln f / d ln x ~ 100 at u = 1e-9).
+      if (u > 1e-3 && u < 1.0 - 1e-3) {
+        EXPECT_NEAR(s.density(f * d.sample(u)) * f, d.density(d.sample(u)), 1e-12 * d.density(d.sample(u)));
+      }
+    }
+  }
+  EXPECT_THROW(Distribution::normal(1.0, 1.0).scaled(0.0), std::invalid_argument);
+  EXPECT_THROW(Distribution::normal(1.0, 1.0).scaled(-1.0), std::invalid_argument);
+}
+
 TEST(Distribution, RejectsBadParametersNamingThem) {
   try {
     Distribution::normal(1.0, -2.0);

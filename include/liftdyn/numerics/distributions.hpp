@@ -36,6 +36,10 @@ class Distribution {
   /// The same distribution conditioned on [lower, upper] (intersected with its support). Throws
   /// std::invalid_argument when the interval has zero probability.
   Distribution truncated(double lower, double upper) const;
+  /// The distribution of factor X, factor > 0 (finite), truncation included: every location and scale
+  /// parameter and both truncation ends times factor; lognormal sigma, F(lower) and F(upper) unchanged.
+  /// Throws std::invalid_argument for a factor not finite > 0.
+  Distribution scaled(double factor) const;
 
   /// The (truncated) quantile at u in (0, 1).
   double sample(double u) const;

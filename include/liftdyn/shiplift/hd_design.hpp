@@ -55,6 +55,10 @@ enum class HdCriterion {
 /// R = options.hoist_diameter_ratio * d / 2. Throws std::invalid_argument when H or d is not > 0.
 LiftParameters hd_lift(const LiftParameters& base, double H, double d, const HdDesignOptions& options = {});
 
+/// Checks a box of designs as optimize_hd() does: bounds finite, > 0 and not inverted (std::invalid_argument
+/// naming H or d), the base lift valid, and Eq. (23) real over the box (K R^2 < (1 + t1) C at H_min, d_max).
+void check_hd_box(const LiftParameters& base, const HdDesignOptions& options);
+
 /// a(H, d) [m] by the criterion (Eq. 33); empty where it has no value (Eq. 18 with a negative radicand,
 /// det S without a positive root). The static criterion uses a_cr_static_closed_form().
 std::optional<double> hd_critical_distance(const LiftParameters& base, double H, double d,

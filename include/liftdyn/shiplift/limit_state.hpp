@@ -43,8 +43,11 @@ class LiftLimitState {
   ModelInputs<double> physical(const std::vector<double>& u) const;
   /// u of the inputs x (each uncertain input's to_standard_normal()).
   std::vector<double> standard(const ModelInputs<double>& x) const;
-  /// g(x) [m]; NaN where the criterion has no value.
+  /// g(x) = x.a0 - n_required critical_distance(x) [m]; NaN where the criterion has no value.
   double value(const ModelInputs<double>& x) const;
+  /// The criterion's a_cr(x) [m] as the limit state sees it (eigen: 1e-3 m without a crossing, 1000 m
+  /// unstable on the whole range); NaN where it has no value. Not counted as an evaluation.
+  double critical_distance(const ModelInputs<double>& x) const;
 
   /// The limit state in u for the FORM and sampling routines (numerics/form.hpp). It counts its
   /// calls and failures in this object, which must outlive it.

@@ -40,8 +40,9 @@ enum class ReliabilityStatus {
   kNotConverged,     ///< FORM did not converge: beta and pf are empty, the last iterate is reported.
   kDegenerate,       ///< FORM found no direction (grad g = 0 or g without value at the start).
   kSormInvalid,      ///< A curvature with 1 + beta kappa <= 0: no second-order formula applies.
+  kInfeasible,       ///< reliability-design: no design of the box meets the target.
 };
-/// "ok", "below-resolution", "all-fail", "not-converged", "degenerate", "sorm-invalid".
+/// "ok", "below-resolution", "all-fail", "not-converged", "degenerate", "sorm-invalid", "infeasible".
 template <>
 struct EnumNames<ReliabilityStatus> {
   static constexpr const char* kWhat = "reliability status";
@@ -50,7 +51,8 @@ struct EnumNames<ReliabilityStatus> {
                                        std::pair{ReliabilityStatus::kAllFail, "all-fail"},
                                        std::pair{ReliabilityStatus::kNotConverged, "not-converged"},
                                        std::pair{ReliabilityStatus::kDegenerate, "degenerate"},
-                                       std::pair{ReliabilityStatus::kSormInvalid, "sorm-invalid"}};
+                                       std::pair{ReliabilityStatus::kSormInvalid, "sorm-invalid"},
+                                       std::pair{ReliabilityStatus::kInfeasible, "infeasible"}};
 };
 
 struct ReliabilityOptions {
