@@ -52,6 +52,26 @@ std::vector<char> gather_bytes(const std::vector<char>& mine) {
   return all;
 }
 
+std::vector<double> all_gather_numbers(const std::vector<double>& mine) {
+  if (!g_active || g_size == 1) return mine;
+  if (mine.size() > static_cast<std::size_t>(INT32_MAX))
+    throw std::length_error("all-gather: more than 2^31 numbers per rank");
+  const int count = static_cast<int>(mine.size());
+  std::vector<int> counts(static_cast<std::size_t>(g_size)), offsets(static_cast<std::size_t>(g_size));
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  std::size_t total = 0;
+  for (int r = 0; r < g_size; ++r) {
+    if (total > static_cast<std::size_t>(INT32_MAX))
+      throw std::length_error("all-gather: more than 2^31 numbers");
+    offsets[static_cast<std::size_t>(r)] = static_cast<int>(total);
+    total += static_cast<std::size_t>(counts[static_cast<std::size_t>(r)]);
+  }
+  std::vector<double> all(total);
+  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+                 MPI_COMM_WORLD);
+  return all;
+}
+
 std::vector<std::uint64_t> sum_counts(const std::vector<std::uint64_t>& mine) {
   if (!g_active || g_size == 1) return mine;
   std::vector<std::uint64_t> total(g_rank == 0 ? mine.size() : 0);
@@ -66,6 +86,7 @@ DistributedSession::DistributedSession(int&, char**&) {}
 DistributedSession::~DistributedSession() = default;
 std::vector<char> gather_bytes(const std::vector<char>& mine) { return mine; }
 std::vector<std::uint64_t> sum_counts(const std::vector<std::uint64_t>& mine) { return mine; }
+std::vector<double> all_gather_numbers(const std::vector<double>& mine) { return mine; }
 
 #endif
 

@@ -34,6 +34,9 @@ std::pair<std::uint64_t, std::uint64_t> rank_range(std::uint64_t count);
 
 /// Every rank's bytes concatenated in rank order, on rank 0 (empty elsewhere). One MPI_Gatherv.
 std::vector<char> gather_bytes(const std::vector<char>& mine);
+/// Every rank's numbers concatenated in rank order, on every rank. One MPI_Allgather of the counts,
+/// one MPI_Allgatherv.
+std::vector<double> all_gather_numbers(const std::vector<double>& mine);
 /// Element-wise sum over the ranks, on rank 0 (empty elsewhere). One MPI_Reduce.
 std::vector<std::uint64_t> sum_counts(const std::vector<std::uint64_t>& mine);
 

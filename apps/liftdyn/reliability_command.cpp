@@ -3,6 +3,7 @@
 #include <tuple>
 
 #include "commands.hpp"
+#include "distributed.hpp"
 #include "liftdyn/io/uncertainty_spec.hpp"
 #include "liftdyn/numerics/work_limits.hpp"
 #include "liftdyn/shiplift/reliability.hpp"
@@ -37,6 +38,12 @@ struct ReliabilityInputs {
   ReliabilityOptions options(ReliabilityMethod method) const {
     ReliabilityOptions o;
     o.method = method;
+    // Under mpirun the sampling is split over the ranks (each gets every block before the sums, so
+    // every rank holds the same estimate and rank 0 prints it).
+    if (process_count() > 1) {
+      o.sharing.range = [](std::uint64_t count) { return rank_range(count); };
+      o.sharing.all_gather = [](const std::vector<double>& mine) { return all_gather_numbers(mine); };
+    }
     o.samples = samples.value_or(0);
     o.seed = seed;
     o.threads = threads;

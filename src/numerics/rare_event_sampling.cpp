@@ -28,6 +28,30 @@ constexpr int kLevelShift = 40;
 
 std::uint64_t block_count(std::uint64_t n) { return (n + kBlockSamples - 1) / kBlockSamples; }
 
+/// Records of `width` numbers for units [0, count), unit k's written by fill(k, record): this process's
+/// range (options.sharing) on options.threads threads, the other processes' gathered, in unit order.
+template <class Fill>
+std::vector<double> unit_records(const RareEventOptions& o, std::uint64_t count, std::size_t width,
+                                 const char* what, const Fill& fill) {
+  const auto [first, end] =
+      o.sharing.range ? o.sharing.range(count) : std::pair<std::uint64_t, std::uint64_t>{0, count};
+  std::vector<double> mine((end - first) * width, 0.0);
+  parallel_for(end - first, resolve_threads(o.threads, end - first, what),
+               [&](std::size_t i) { fill(first + i, mine.data() + i * width); });
+  if (!o.sharing.all_gather) return mine;
+  std::vector<double> all = o.sharing.all_gather(mine);
+  if (all.size() != count * width)
+    throw std::logic_error(fmt::format("{}: the processes' ranges do not cover the {} units", what, count));
+  return all;
+}
+
+/// g(u) with NaN counted in `nan`.
+double counted(const StandardLimitState& g, const std::vector<double>& u, double& nan) {
+  const double v = g.value(u);
+  if (std::isnan(v)) nan += 1.0;
+  return v;
+}
+
 std::vector<double> standard_normal_point(const CounterRng& rng, std::uint64_t index, int n,
                                           std::uint32_t first) {
   std::vector<double> u(static_cast<std::size_t>(n));
@@ -86,19 +110,25 @@ void RareEventOptions::validate(bool subset) const {
 SamplingEstimate monte_carlo(const StandardLimitState& g, const RareEventOptions& options) {
   options.validate(false);
   const CounterRng rng(options.seed);
-  std::uint64_t failures = 0, total = 0;
+  std::uint64_t failures = 0, total = 0, nan = 0;
   for (;;) {
-    const std::uint64_t first = total, blocks = block_count(options.samples);
-    std::vector<std::uint64_t> counts(blocks, 0);
-    parallel_for(blocks, resolve_threads(options.threads, blocks, "monte-carlo"), [&](std::size_t b) {
-      const std::uint64_t j0 = b * kBlockSamples, j1 = std::min(options.samples, j0 + kBlockSamples);
-      for (std::uint64_t j = j0; j < j1; ++j) {
-        if (!(g.value(standard_normal_point(rng, first + j, g.dimension, 0)) > 0.0)) ++counts[b];
-      }
-    });
-    failures += std::accumulate(counts.begin(), counts.end(), std::uint64_t{0});
+    const std::uint64_t first = total;
+    // Per block: failing samples, NaN values.
+    const std::vector<double> counts = unit_records(
+        options, block_count(options.samples), 2, "monte-carlo", [&](std::uint64_t b, double* out) {
+          const std::uint64_t j0 = b * kBlockSamples, j1 = std::min(options.samples, j0 + kBlockSamples);
+          for (std::uint64_t j = j0; j < j1; ++j) {
+            if (!(counted(g, standard_normal_point(rng, first + j, g.dimension, 0), out[1]) > 0.0))
+              out[0] += 1.0;
+          }
+        });
+    for (std::size_t b = 0; b < counts.size(); b += 2) {
+      failures += static_cast<std::uint64_t>(counts[b]);
+      nan += static_cast<std::uint64_t>(counts[b + 1]);
+    }
     total += options.samples;
-    const SamplingEstimate e = binomial_estimate(failures, total);
+    SamplingEstimate e = binomial_estimate(failures, total);
+    e.model_failures = nan;
     if (cov_met(e, options) || total + options.samples > evaluation_budget(options)) return e;
   }
 }
@@ -115,49 +145,52 @@ SamplingEstimate importance_sampling(const StandardLimitState& g,
   const double m = static_cast<double>(centres.size());
   struct Sums {
     double w = 0.0, w2 = 0.0;
-    std::uint64_t hits = 0;
+    std::uint64_t hits = 0, nan = 0;
   };
   Sums all;
   std::uint64_t total = 0;
   for (;;) {
-    const std::uint64_t first = total, blocks = block_count(options.samples);
-    std::vector<Sums> sums(blocks);
-    parallel_for(blocks, resolve_threads(options.threads, blocks, "importance"), [&](std::size_t b) {
-      const std::uint64_t j0 = b * kBlockSamples, j1 = std::min(options.samples, j0 + kBlockSamples);
-      for (std::uint64_t j = j0; j < j1; ++j) {
-        std::vector<double> u = standard_normal_point(rng, first + j, g.dimension, 0);
-        const auto c =
-            std::min(centres.size() - 1,
-                     static_cast<std::size_t>(rng.uniform(first + j, static_cast<std::uint32_t>(n)) * m));
-        for (std::size_t i = 0; i < n; ++i) u[i] += centres[c][i];
-        if (g.value(u) > 0.0) continue;
-        // w = phi(u) / h(u), h the equal mixture, as exp of a log-sum-exp.
-        std::vector<double> e(centres.size());
-        for (std::size_t k = 0; k < centres.size(); ++k) {
-          double d2 = 0.0;
-          for (std::size_t i = 0; i < n; ++i) d2 += (u[i] - centres[k][i]) * (u[i] - centres[k][i]);
-          e[k] = -0.5 * d2;
-        }
-        const double top = *std::max_element(e.begin(), e.end());
-        double s = 0.0;
-        for (double x : e) s += std::exp(x - top);
-        double u2 = 0.0;
-        for (double x : u) u2 += x * x;
-        const double w = std::exp(-0.5 * u2 - top - std::log(s / m));
-        sums[b].w += w;
-        sums[b].w2 += w * w;
-        ++sums[b].hits;
-      }
-    });
-    for (const Sums& s : sums) {
-      all.w += s.w;
-      all.w2 += s.w2;
-      all.hits += s.hits;
+    const std::uint64_t first = total;
+    // Per block: sum of w, of w^2, failing samples, NaN values.
+    const std::vector<double> sums = unit_records(
+        options, block_count(options.samples), 4, "importance", [&](std::uint64_t b, double* out) {
+          const std::uint64_t j0 = b * kBlockSamples, j1 = std::min(options.samples, j0 + kBlockSamples);
+          for (std::uint64_t j = j0; j < j1; ++j) {
+            std::vector<double> u = standard_normal_point(rng, first + j, g.dimension, 0);
+            const auto c =
+                std::min(centres.size() - 1,
+                         static_cast<std::size_t>(rng.uniform(first + j, static_cast<std::uint32_t>(n)) * m));
+            for (std::size_t i = 0; i < n; ++i) u[i] += centres[c][i];
+            if (counted(g, u, out[3]) > 0.0) continue;
+            // w = phi(u) / h(u), h the equal mixture, as exp of a log-sum-exp.
+            std::vector<double> e(centres.size());
+            for (std::size_t k = 0; k < centres.size(); ++k) {
+              double d2 = 0.0;
+              for (std::size_t i = 0; i < n; ++i) d2 += (u[i] - centres[k][i]) * (u[i] - centres[k][i]);
+              e[k] = -0.5 * d2;
+            }
+            const double top = *std::max_element(e.begin(), e.end());
+            double s = 0.0;
+            for (double x : e) s += std::exp(x - top);
+            double u2 = 0.0;
+            for (double x : u) u2 += x * x;
+            const double w = std::exp(-0.5 * u2 - top - std::log(s / m));
+            out[0] += w;
+            out[1] += w * w;
+            out[2] += 1.0;
+          }
+        });
+    for (std::size_t b = 0; b < sums.size(); b += 4) {
+      all.w += sums[b];
+      all.w2 += sums[b + 1];
+      all.hits += static_cast<std::uint64_t>(sums[b + 2]);
+      all.nan += static_cast<std::uint64_t>(sums[b + 3]);
     }
     total += options.samples;
     SamplingEstimate e;
     e.evaluations = total;
     e.failures = all.hits;
+    e.model_failures = all.nan;
     e.levels = 1;
     if (all.hits == 0 || !(all.w > 0.0)) {  // no failing sample, or weights below the range of double
       e.status = SamplingStatus::kBelowResolution;
@@ -201,18 +234,25 @@ SamplingEstimate subset_once(const StandardLimitState& g, const RareEventOptions
   const std::uint64_t chains = N / length;
   const auto n = static_cast<std::size_t>(g.dimension);
   const CounterRng rng(options.seed);
-  std::vector<std::vector<double>> states(N);
-  std::vector<double> values(N);
-  std::vector<std::uint64_t> evaluations(N, 0);
-  const std::uint64_t blocks = block_count(N);
-  parallel_for(blocks, resolve_threads(options.threads, blocks, "subset"), [&](std::size_t b) {
-    for (std::uint64_t j = b * kBlockSamples; j < std::min(N, (b + 1) * kBlockSamples); ++j) {
-      states[j] = standard_normal_point(rng, j, g.dimension, 0);
-      values[j] = failing_nan(g.value(states[j]));
-    }
-  });
+  // A sample's record: u, g(u) (NaN as -infinity), 1 where g was NaN.
+  const std::size_t width = n + 2;
+  std::vector<double> states(N * n), values(N);  // state j at states[j n ..]
+  const std::vector<double> first =
+      unit_records(options, N, width, "subset", [&](std::uint64_t j, double* out) {
+        const std::vector<double> u = standard_normal_point(rng, j, g.dimension, 0);
+        std::copy(u.begin(), u.end(), out);
+        out[n] = failing_nan(counted(g, u, out[n + 1]));
+      });
+  std::uint64_t nan = 0;
+  for (std::uint64_t j = 0; j < N; ++j) {
+    const double* r = first.data() + j * width;
+    std::copy(r, r + n, states.begin() + static_cast<std::ptrdiff_t>(j * n));
+    values[j] = r[n];
+    nan += static_cast<std::uint64_t>(r[n + 1]);
+  }
   SamplingEstimate e;
   e.evaluations = N;
+  e.model_failures = nan;
   double product = 1.0, cov2 = 0.0;
   std::vector<std::uint64_t> order(N);
   for (int level = 0;; ++level) {
@@ -229,6 +269,7 @@ SamplingEstimate subset_once(const StandardLimitState& g, const RareEventOptions
     e.levels = level + 1;
     if (last && level == 0) {
       SamplingEstimate mc = binomial_estimate(hits, N);
+      mc.model_failures = nan;
       return mc;
     }
     const double p = static_cast<double>(hits) / static_cast<double>(N);
@@ -256,39 +297,49 @@ SamplingEstimate subset_once(const StandardLimitState& g, const RareEventOptions
     product *= p;
     cov2 += (1.0 - p) / (static_cast<double>(N) * p) * (1.0 + gamma);
     // The seeds (the `chains` smallest values), each grown into a chain by modified Metropolis.
-    std::vector<std::vector<double>> next(N);
-    std::vector<double> next_values(N);
-    parallel_for(chains, resolve_threads(options.threads, chains, "subset"), [&](std::size_t c) {
-      std::vector<double> u = states[order[c]], candidate(n);
-      double gu = values[order[c]];
-      next[c * length] = u;
-      next_values[c * length] = gu;
-      for (std::uint64_t t = 1; t < length; ++t) {
-        const std::uint64_t index = (static_cast<std::uint64_t>(level + 1) << kLevelShift) + c * length + t;
-        bool moved = false;
-        for (std::size_t k = 0; k < n; ++k) {
-          const double xi = u[k] + normal_quantile(rng.uniform(index, static_cast<std::uint32_t>(k)));
-          const double ratio = std::exp(-0.5 * (xi * xi - u[k] * u[k]));
-          const bool accept = rng.uniform(index, static_cast<std::uint32_t>(n + k)) < ratio;
-          candidate[k] = accept ? xi : u[k];
-          moved = moved || accept;
-        }
-        if (moved) {
-          const double gc = failing_nan(g.value(candidate));
-          ++evaluations[c];
-          if (gc <= threshold) {
-            u = candidate;
-            gu = gc;
+    // A chain's record: its `length` states and values, then its evaluations and NaN values.
+    const std::size_t chain_width = length * (n + 1) + 2;
+    const std::vector<double> grown =
+        unit_records(options, chains, chain_width, "subset", [&](std::uint64_t c, double* out) {
+          const auto seed = states.begin() + static_cast<std::ptrdiff_t>(order[c] * n);
+          std::vector<double> u(seed, seed + static_cast<std::ptrdiff_t>(n)), candidate(n);
+          double gu = values[order[c]];
+          for (std::uint64_t t = 0; t < length; ++t) {
+            if (t > 0) {
+              const std::uint64_t index =
+                  (static_cast<std::uint64_t>(level + 1) << kLevelShift) + c * length + t;
+              bool moved = false;
+              for (std::size_t k = 0; k < n; ++k) {
+                const double xi = u[k] + normal_quantile(rng.uniform(index, static_cast<std::uint32_t>(k)));
+                const double ratio = std::exp(-0.5 * (xi * xi - u[k] * u[k]));
+                const bool accept = rng.uniform(index, static_cast<std::uint32_t>(n + k)) < ratio;
+                candidate[k] = accept ? xi : u[k];
+                moved = moved || accept;
+              }
+              if (moved) {
+                const double gc = failing_nan(counted(g, candidate, out[chain_width - 1]));
+                out[chain_width - 2] += 1.0;
+                if (gc <= threshold) {
+                  u = candidate;
+                  gu = gc;
+                }
+              }
+            }
+            double* state = out + t * (n + 1);
+            std::copy(u.begin(), u.end(), state);
+            state[n] = gu;
           }
-        }
-        next[c * length + t] = u;
-        next_values[c * length + t] = gu;
+        });
+    for (std::uint64_t c = 0; c < chains; ++c) {
+      const double* r = grown.data() + c * chain_width;
+      for (std::uint64_t t = 0; t < length; ++t) {
+        const double* state = r + t * (n + 1);
+        std::copy(state, state + n, states.begin() + static_cast<std::ptrdiff_t>((c * length + t) * n));
+        values[c * length + t] = state[n];
       }
-    });
-    e.evaluations += std::accumulate(evaluations.begin(), evaluations.end(), std::uint64_t{0});
-    std::fill(evaluations.begin(), evaluations.end(), 0);
-    states.swap(next);
-    values.swap(next_values);
+      e.evaluations += static_cast<std::uint64_t>(r[chain_width - 2]);
+      e.model_failures += static_cast<std::uint64_t>(r[chain_width - 1]);
+    }
   }
 }
 
@@ -297,11 +348,13 @@ SamplingEstimate subset_once(const StandardLimitState& g, const RareEventOptions
 SamplingEstimate subset_simulation(const StandardLimitState& g, const RareEventOptions& options) {
   options.validate(true);
   RareEventOptions run = options;
-  std::uint64_t spent = 0;
+  std::uint64_t spent = 0, nan = 0;
   for (;;) {
     SamplingEstimate e = subset_once(g, run);
     spent += e.evaluations;
+    nan += e.model_failures;
     e.evaluations = spent;
+    e.model_failures = nan;
     if (cov_met(e, options) ||
         spent + 2 * run.samples * static_cast<std::uint64_t>(e.levels) > evaluation_budget(options))
       return e;

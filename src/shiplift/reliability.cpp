@@ -84,7 +84,17 @@ std::string points_text(const numerics::FormResult& f) {
   return f.points.size() == 1 ? "1 design point" : fmt::format("{} design points", f.points.size());
 }
 
-void take_sampling(const numerics::SamplingEstimate& e, ReliabilityResult& r, const std::string& resolution) {
+/// The estimate into r; the evaluations are those of the limit state before the sampling (FORM, the
+/// same on every process) plus the sampling's over all processes.
+struct Calls {
+  std::uint64_t evaluations = 0, failures = 0;
+};
+Calls calls(const LiftLimitState& ls) { return {ls.evaluations(), ls.model_failures()}; }
+
+void take_sampling(const numerics::SamplingEstimate& e, Calls before, ReliabilityResult& r,
+                   const std::string& resolution) {
+  r.model_evaluations = before.evaluations + e.evaluations;
+  r.model_failures = before.failures + e.model_failures;
   r.pf = e.pf;
   r.pf_lower = e.lower;
   r.pf_upper = e.upper;
@@ -120,6 +130,7 @@ void run_form_method(const LiftLimitState& ls, const numerics::StandardLimitStat
     std::vector<std::vector<double>> centres;
     for (const numerics::DesignPoint& p : f.points) centres.push_back(p.u);
     if (f.status == FormStatus::kConverged) r.pf_form = f.pf();
+    const Calls before = calls(ls);
     const numerics::SamplingEstimate e = numerics::importance_sampling(g, centres, o.rare_event_options());
     const std::string form_note =
         usable ? fmt::format("FORM gives {:.3g}", f.pf()) : fmt::format("FORM: {}", enum_name(f.status));
@@ -127,7 +138,7 @@ void run_form_method(const LiftLimitState& ls, const numerics::StandardLimitStat
     r.message = fmt::format("importance sampling around {} of FORM: {} samples, {} failing ({})",
                             points_text(f), e.evaluations, e.failures, form_note);
     take_sampling(
-        e, r,
+        e, before, r,
         fmt::format("no failing sample of {} around {} (or their weights underflow): Pf is below what "
                     "importance sampling resolved ({})",
                     e.evaluations, points_text(f), form_note));
@@ -188,6 +199,7 @@ numerics::RareEventOptions ReliabilityOptions::rare_event_options() const {
   r.threads = threads;
   r.target_cov = target_cov;
   r.max_samples = max_samples;
+  r.sharing = sharing;
   return r;
 }
 
@@ -211,29 +223,33 @@ ReliabilityResult run_reliability(const UncertaintyProblem& problem, const Relia
       run_form_method(ls, g, options, r);
       break;
     case ReliabilityMethod::kSubset: {
+      const Calls before = calls(ls);
       const numerics::SamplingEstimate e = numerics::subset_simulation(g, so);
       r.message = fmt::format("subset simulation: {} levels of {} samples (p0 = {}), {} evaluations",
                               e.levels, options.samples, so.p0, e.evaluations);
       take_sampling(
-          e, r,
+          e, before, r,
           fmt::format("g = 0 not reached in {} levels of p0 = {}: Pf is below about {:.0e}, what subset "
                       "simulation resolves with these levels",
                       so.max_levels, so.p0, std::pow(so.p0, so.max_levels)));
       break;
     }
     case ReliabilityMethod::kMonteCarlo: {
+      const Calls before = calls(ls);
       const numerics::SamplingEstimate e = numerics::monte_carlo(g, so);
       r.message = fmt::format("plain Monte Carlo: {} samples, {} failing", e.evaluations, e.failures);
       take_sampling(
-          e, r,
+          e, before, r,
           fmt::format("no failing sample in {}: Pf < {:.3g} (Clopper-Pearson upper end, 97.5 %); plain "
                       "Monte Carlo resolves Pf down to about 3 / N",
                       e.evaluations, e.upper.value_or(1.0)));
       break;
     }
   }
-  r.model_evaluations = ls.evaluations();
-  r.model_failures = ls.model_failures();
+  if (!sampling) {
+    r.model_evaluations = ls.evaluations();
+    r.model_failures = ls.model_failures();
+  }
   if (sampling && options.target_cov > 0.0 && r.cov && *r.cov > options.target_cov) {
     r.message += fmt::format("; the target c.o.v. {} was not met within {} evaluations (--max-samples)",
                              options.target_cov, r.model_evaluations);

@@ -80,6 +80,7 @@ ReliabilityDesign reliability_design_a0(const UncertaintyProblem& problem, doubl
   design.beta_form = f.points[0].beta;
   design.pf_form = numerics::normal_cdf(-f.points[0].beta);
   // The check: importance sampling of the final design around its design point.
+  const std::uint64_t before = ls.evaluations();  // the same on every process; the sampling's are summed
   const numerics::SamplingEstimate e = numerics::importance_sampling(shifted(g, delta), {f.points[0].u}, so);
   ReliabilityResult& c = design.check;
   c.method = ReliabilityMethod::kImportance;
@@ -88,9 +89,11 @@ ReliabilityDesign reliability_design_a0(const UncertaintyProblem& problem, doubl
   c.pf_upper = e.upper;
   c.cov = e.cov;
   c.failing_samples = e.failures;
+  c.model_evaluations = e.evaluations;
+  c.model_failures = e.model_failures;
   c.status = e.status == numerics::SamplingStatus::kOk ? ReliabilityStatus::kOk
                                                        : ReliabilityStatus::kBelowResolution;
-  design.model_evaluations = ls.evaluations();
+  design.model_evaluations = before + e.evaluations;
   const bool inside = e.lower && e.upper && *e.lower <= pf_target && pf_target <= *e.upper;
   design.message = fmt::format(
       "a0 shifted by {:+.6g} m to mean {:.6g} m: FORM Pf = {:.4g} (beta {:.6g}); importance sampling of the "

@@ -1,5 +1,6 @@
-# The sampling commands, sweep and the reliability commands (every rank computes the whole analysis; rank
-# 0 prints) print the same bytes for 1, 2 and 4 MPI ranks and 1 or 2 threads,
+# The sampling commands, sweep and the reliability commands (their sampling split over the ranks, each
+# getting every block before the sums; rank 0 prints) print the same bytes for 1, 2 and 4 MPI ranks and
+# 1 or 2 threads,
 # and the same as a plain run without mpirun (docs/scaling.md). Few samples: this checks the
 # sharding and the fixed reduction order, not statistics.
 # Usage: cmake -DCLI=liftdyn -DMPIEXEC=mpirun -DSPEC=data/uncertainty_example.csv -P mpi_identical_outputs.cmake
@@ -9,7 +10,11 @@ set(cases
   "sobol --lift GouPitan2 --spec ${SPEC} --samples 600 --seed 3 --bootstrap 50 --format csv"
   "sweep --lift GouPitan2 --param C --from 5e8 --to 5e9 --steps 7 --format csv"
   "reliability --lift GouPitan2 --spec ${SPEC} --method subset --samples 1000 --seed 3 --n-required 1.85 --format json"
-  "reliability-design --lift GouPitan2 --spec ${SPEC} --pf-target 1e-4 --vary a0 --samples 1000 --n-required 1.85 --format json")
+  "reliability --lift GouPitan2 --spec ${SPEC} --method importance --samples 1100 --seed 3 --n-required 1.85 --format json"
+  "reliability --lift GouPitan2 --spec ${SPEC} --method monte-carlo --samples 5000 --seed 3 --n-required 1.9 --target-cov 0.2 --format csv"
+  "reliability --lift GouPitan2 --spec ${SPEC} --method subset --samples 300 --seed 3 --n-required 1.85 --criterion eigen --format json"
+  "reliability-design --lift GouPitan2 --spec ${SPEC} --pf-target 1e-4 --vary a0 --samples 1000 --n-required 1.85 --format json"
+  "reliability-design --lift GouPitan2 --spec ${SPEC} --pf-target 1e-4 --vary H,d --cost rope --samples 1000 --n-required 1.85 --format json")
 foreach(case IN LISTS cases)
   separate_arguments(args UNIX_COMMAND "${case}")
   execute_process(COMMAND ${CLI} ${args} --threads 2 OUTPUT_VARIABLE reference RESULT_VARIABLE rc)

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 
 #include "liftdyn/numerics/binomial.hpp"
 #include "liftdyn/numerics/distributions.hpp"
@@ -97,6 +101,97 @@ TEST(RareEventSampling, ResultsAreBitIdenticalForAnyThreadCount) {
     EXPECT_EQ(*e.pf, *f.pf);
     EXPECT_EQ(*e.cov, *f.cov);
     EXPECT_EQ(e.evaluations, f.evaluations);
+  }
+}
+
+/// `size` processes played by threads: a rendezvous all-gather, each process's range its share of the
+/// units (as the program's MPI ranks split them).
+class FakeWorld {
+ public:
+  explicit FakeWorld(int size) : size_(size), parts_(static_cast<std::size_t>(size)) {}
+  WorkSharing sharing(int rank) {
+    WorkSharing w;
+    w.range = [this, rank](std::uint64_t count) {
+      const auto r = static_cast<std::uint64_t>(rank), n = static_cast<std::uint64_t>(size_);
+      return std::pair<std::uint64_t, std::uint64_t>{count * r / n, count * (r + 1) / n};
+    };
+    w.all_gather = [this, rank](const std::vector<double>& mine) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      const std::uint64_t round = round_;
+      parts_[static_cast<std::size_t>(rank)] = mine;
+      if (++arrived_ == size_) {
+        result_.clear();
+        for (const auto& p : parts_) result_.insert(result_.end(), p.begin(), p.end());
+        arrived_ = 0;
+        ++round_;
+        ready_.notify_all();
+      } else {
+        ready_.wait(lock, [&] { return round_ != round; });
+      }
+      return result_;  // copied under the lock, before the next round can start
+    };
+    return w;
+  }
+
+ private:
+  int size_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::vector<std::vector<double>> parts_;
+  std::vector<double> result_;
+  int arrived_ = 0;
+  std::uint64_t round_ = 0;
+};
+
+TEST(RareEventSampling, SharedOverProcessesEachComputesItsPartAndAllHoldTheSameBits) {
+  // Counting g's calls per process: each of two processes evaluates about half the samples, and both
+  // return the one-process estimate bit for bit (for the rounds of --target-cov too).
+  std::atomic<std::uint64_t> calls[2] = {{0}, {0}};
+  auto counted_g = [&](int rank) {
+    StandardLimitState g = linear_limit_state(2.7, {1.0, 2.0, -0.5});
+    StandardLimitState c = g;
+    c.value = [g, &calls, rank](const std::vector<double>& u) {
+      ++calls[rank];
+      return g.value(u);
+    };
+    return c;
+  };
+  const StandardLimitState g = linear_limit_state(2.7, {1.0, 2.0, -0.5});
+  const auto point = form(g).points[0].u;
+  RareEventOptions mc = options(4000, 3, 1), is = options(3000, 3, 2), ss = options(1000, 3, 1);
+  mc.target_cov = 0.1;
+  const SamplingEstimate mc1 = monte_carlo(g, mc), is1 = importance_sampling(g, {point}, is),
+                         ss1 = subset_simulation(g, ss);
+  FakeWorld world(2);
+  SamplingEstimate mc2[2], is2[2], ss2[2];
+  std::thread processes[2];
+  for (int rank = 0; rank < 2; ++rank) {
+    processes[rank] = std::thread([&, rank] {
+      const StandardLimitState mine = counted_g(rank);
+      RareEventOptions m = mc, i = is, s = ss;
+      m.sharing = i.sharing = s.sharing = world.sharing(rank);
+      mc2[rank] = monte_carlo(mine, m);
+      is2[rank] = importance_sampling(mine, {point}, i);
+      ss2[rank] = subset_simulation(mine, s);
+    });
+  }
+  for (std::thread& p : processes) p.join();
+  for (int rank = 0; rank < 2; ++rank) {
+    EXPECT_EQ(*mc2[rank].pf, *mc1.pf);
+    EXPECT_EQ(*mc2[rank].cov, *mc1.cov);
+    EXPECT_EQ(mc2[rank].evaluations, mc1.evaluations);
+    EXPECT_EQ(*is2[rank].pf, *is1.pf);
+    EXPECT_EQ(*is2[rank].cov, *is1.cov);
+    EXPECT_EQ(*ss2[rank].pf, *ss1.pf);
+    EXPECT_EQ(*ss2[rank].cov, *ss1.cov);
+    EXPECT_EQ(ss2[rank].evaluations, ss1.evaluations);
+    EXPECT_EQ(ss2[rank].thresholds, ss1.thresholds);
+  }
+  const std::uint64_t total = mc1.evaluations + is1.evaluations + ss1.evaluations;
+  EXPECT_EQ(calls[0] + calls[1], total);
+  for (int rank = 0; rank < 2; ++rank) {
+    EXPECT_GT(calls[rank], 0.4 * static_cast<double>(total)) << rank;
+    EXPECT_LT(calls[rank], 0.6 * static_cast<double>(total)) << rank;
   }
 }
 

@@ -18,19 +18,34 @@
 ///
 /// Sample j's numbers are counter-based (counter_rng.hpp): a pure function of (seed, level, j), and
 /// the sums are formed in blocks of consecutive samples fixed by N alone and combined in block order,
-/// so every estimate is bit-identical for any number of threads. `target_cov` > 0 repeats Monte Carlo
+/// so every estimate is bit-identical for any number of threads. The same holds over processes
+/// (WorkSharing, e.g. MPI ranks): each computes a contiguous range of the blocks (subset simulation:
+/// of the level's samples and of its chains) and every process gets all of them in order before the
+/// sums, so each process holds the same estimate, bit for bit. `target_cov` > 0 repeats Monte Carlo
 /// and importance sampling in rounds of N further samples (subset simulation: doubles N) until the
 /// cov is met or max_samples evaluations are spent.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "liftdyn/enum_names.hpp"
 #include "liftdyn/numerics/form.hpp"
 
 namespace liftdyn::numerics {
+
+/// How the work units of a run (blocks of samples, subset simulation's samples and chains) are spread
+/// over processes: this process computes units range(count) = [first, end) (contiguous, in process
+/// order, covering [0, count) over the processes), and all_gather(mine) returns every process's values
+/// concatenated in process order, on every process (a collective: every process calls it the same
+/// number of times). Empty functions: this process does all the work.
+struct WorkSharing {
+  std::function<std::pair<std::uint64_t, std::uint64_t>(std::uint64_t count)> range;
+  std::function<std::vector<double>(const std::vector<double>& mine)> all_gather;
+};
 
 struct RareEventOptions {
   std::uint64_t samples = 0;      ///< N (Monte Carlo, importance) or samples a level (subset), >= 1.
@@ -40,6 +55,7 @@ struct RareEventOptions {
   std::uint64_t max_samples = 0;  ///< Most evaluations with target_cov (0: 1000 N).
   double p0 = 0.1;                ///< Subset simulation's conditional probability, 1 / p0 an integer.
   int max_levels = 20;            ///< Subset simulation: Pf below p0^max_levels is not resolved.
+  WorkSharing sharing;            ///< Processes sharing the work; the results do not depend on it.
   /// Throws std::invalid_argument naming the field (samples < 1, target_cov < 0 or not finite,
   /// p0 not 1 / integer in (0, 0.5], max_levels < 1, subset samples not a multiple of 1 / p0).
   void validate(bool subset) const;
@@ -52,10 +68,11 @@ enum class SamplingStatus { kOk, kBelowResolution, kAllFail };
 struct SamplingEstimate {
   std::optional<double> pf, cov, lower, upper;  ///< Empty where the method cannot give them.
   SamplingStatus status = SamplingStatus::kOk;
-  std::uint64_t evaluations = 0;   ///< Calls of g.
-  std::uint64_t failures = 0;      ///< Failing samples (subset: at the last level).
-  int levels = 0;                  ///< Subset simulation's levels (1 = plain Monte Carlo).
-  std::vector<double> thresholds;  ///< Subset simulation's intermediate thresholds b_1 > b_2 > ... > 0.
+  std::uint64_t evaluations = 0;     ///< Calls of g (over all processes).
+  std::uint64_t model_failures = 0;  ///< Calls where g was NaN (over all processes).
+  std::uint64_t failures = 0;        ///< Failing samples (subset: at the last level).
+  int levels = 0;                    ///< Subset simulation's levels (1 = plain Monte Carlo).
+  std::vector<double> thresholds;    ///< Subset simulation's intermediate thresholds b_1 > b_2 > ... > 0.
 };
 
 SamplingEstimate monte_carlo(const StandardLimitState& g, const RareEventOptions& options);

@@ -63,6 +63,7 @@ struct ReliabilityOptions {
   double target_cov = 0.0;        ///< rare_event_sampling.hpp.
   std::uint64_t max_samples = 0;  ///< Most evaluations with target_cov (0: 1000 N).
   int max_design_points = 4;      ///< Multi-FORM (1: plain FORM).
+  numerics::WorkSharing sharing;  ///< Processes sharing the sampling (rare_event_sampling.hpp).
   /// The sampling methods' options (rare_event_sampling.hpp) of these.
   numerics::RareEventOptions rare_event_options() const;
 };
