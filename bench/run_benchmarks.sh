@@ -12,7 +12,7 @@ for b in build-bench/bench/*_bench; do
   echo "== $b"
   "$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 done
-for script in bench/compare_*.py bench/scipy_*.py bench/python_overhead.py; do
+for script in bench/compare_*.py bench/scipy_*.py bench/python_overhead.py bench/openturns_*.py; do
   echo "== $script"
   /usr/bin/python3 "$script" build-bench
 done
