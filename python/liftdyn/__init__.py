@@ -92,6 +92,7 @@ from ._vectorised import (  # noqa: F401
     stable,
 )
 from ._sampling import SobolResult, UncertaintyResult, sobol, uncertainty  # noqa: F401
+from ._reliability import ReliabilityDesignResult, ReliabilityResult, reliability, reliability_design  # noqa: F401
 from ._frames import to_dataframe  # noqa: F401
 from ._lifts import (  # noqa: F401
     Lifts, LiftsCheck, bundled_lift_records, bundled_lifts, lifts_check, parse_lifts, read_lift_records, read_lifts)

@@ -320,6 +320,88 @@ class SobolResult:
     def to_dict(self) -> Dict[str, Any]: ...
     def to_pandas(self) -> Any: ...
 
+class ReliabilityResult:
+    """Pf = P(a0 <= n_required a_cr) by one method (liftdyn reliability): beta, pf, its 95 % interval
+    and cov (sampling methods), the design point [units of each input] and the importance factors
+    alpha^2 (None without a design point), the evaluations, status and message."""
+    lift: str
+    criterion: str
+    n_required: float
+    inputs: Dict[str, str]
+    parameters: List[str]
+    method: str
+    samples: int
+    seed: int
+    beta: Optional[float]
+    pf: Optional[float]
+    pf_ci95_lower: Optional[float]
+    pf_ci95_upper: Optional[float]
+    cov: Optional[float]
+    design_point: Optional[Dict[str, float]]
+    importance: Optional[Dict[str, float]]
+    a_cr_at_design_point: Optional[float]  # [m]
+    form_status: str
+    pf_form: Optional[float]
+    pf_breitung: Optional[float]
+    pf_hohenbichler: Optional[float]
+    pf_tvedt: Optional[float]
+    curvatures: List[float]
+    levels: int
+    failing_samples: int
+    model_evaluations: int
+    model_failures: int
+    design_points: int
+    status: str
+    message: str
+    def plot(self, ax: Any = ...) -> Any:
+        """Importance factors alpha^2 at the design point (matplotlib)."""
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+class ReliabilityDesignResult:
+    """The design for a target Pf (liftdyn reliability-design): a0 (vary 'a0') or H, d [m] (vary 'H,d'),
+    FORM's pf_form and the importance-sampling check pf_check with its interval; the entries of the
+    other design variable are absent."""
+    lift: str
+    criterion: str
+    n_required: float
+    inputs: Dict[str, str]
+    vary: str
+    pf_target: float
+    a0: Optional[float]  # [m]
+    delta_a0: float  # [m]
+    H: Optional[float]  # [m]
+    d: Optional[float]  # [m]
+    cost: str
+    cost_value: Optional[float]  # [m] or [m^3]
+    a_cr: Optional[float]  # [m]
+    K: Optional[float]  # [N/m]
+    R: Optional[float]  # [m]
+    performance_measure: Optional[float]  # [m]
+    constraint_active: bool
+    unconstrained: Dict[str, float]
+    beta_form: Optional[float]
+    pf_form: Optional[float]
+    design_point: Optional[Dict[str, float]]
+    importance: Optional[Dict[str, float]]
+    check_method: str
+    check_samples: int
+    pf_check: Optional[float]
+    pf_check_ci95_lower: Optional[float]
+    pf_check_ci95_upper: Optional[float]
+    cov_check: Optional[float]
+    model_evaluations: int
+    status: str
+    message: str
+    def plot(self, ax: Any = ...) -> Any:
+        """Importance factors alpha^2 at the design's design point (vary 'H,d'; matplotlib)."""
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def reliability(p: LiftParameters, spec: _Spec, *, method: Literal["form", "sorm", "importance", "subset", "monte-carlo"], samples: int = ..., seed: int = ..., criterion: Literal["static", "eigen", "eq18"] = ..., n_required: float = ..., model: _Model = ..., threads: int = ..., target_cov: float = ..., design_points: int = ...) -> ReliabilityResult:
+    """Pf = P(a0 <= n_required a_cr) over the spec's inputs, as liftdyn reliability."""
+def reliability_design(p: LiftParameters, spec: _Spec, *, pf_target: float, vary: Literal["a0", "H,d"], samples: int = ..., seed: int = ..., criterion: Literal["static", "eigen", "eq18"] = ..., n_required: float = ..., model: _Model = ..., threads: int = ..., H_min: float = ..., H_max: float = ..., d_min: float = ..., d_max: float = ..., cost: Literal["a-cr", "rope"] = ...) -> ReliabilityDesignResult:
+    """The smallest mean a0 or the (H, d) of least cost with Pf <= pf_target, as liftdyn reliability-design."""
 def uncertainty(p: LiftParameters, spec: _Spec, *, samples: int, seed: int, criterion: Literal["static", "eigen", "eq18"] = ..., n_required: float = ..., model: _Model = ..., threads: int = ..., max_samples: int = ..., progress: _Progress = ...) -> UncertaintyResult:
     """Monte Carlo distribution of a_cr [m] over the spec's inputs, as liftdyn uncertainty."""
 def sobol(p: LiftParameters, spec: _Spec, *, samples: int, seed: int, criterion: Literal["static", "eigen", "eq18"] = ..., model: _Model = ..., bootstrap: int = ..., threads: int = ..., max_samples: int = ..., progress: _Progress = ...) -> SobolResult:

@@ -117,6 +117,21 @@ def sobol(self, ax=None):
     return Plot(figure, [axis], artists)
 
 
+def reliability(self, ax=None):
+    """The importance factors alpha^2 at the design point, one bar per uncertain input (a reliability
+    result or design; ValueError without a design point: subset simulation and Monte Carlo have none)."""
+    if not self.importance:
+        raise ValueError(f"{type(self).__name__} has no design point ({self.status}): no importance factors")
+    figure, (axis,) = _axes(ax)
+    names = list(self.importance)
+    bars = axis.bar(np.arange(len(names)), [self.importance[n] for n in names], color="tab:blue")
+    axis.set_xticks(np.arange(len(names)), names)
+    axis.set_ylabel("importance factor alpha^2 [-]")
+    axis.set_ylim(0.0, 1.0)
+    axis.set_title(f"{self.lift}: importance factors at the design point (n_required {self.n_required:g})")
+    return Plot(figure, [axis], {"importance": bars})
+
+
 def manoeuvre(self, ax=None, dt=0.01):
     """The plan: trolley acceleration u [m/s^2], velocity v [m/s] and sway psi [rad] against t [s]."""
     figure, axes = _axes(ax, 3)

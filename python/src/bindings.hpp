@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "liftdyn/liftdyn.hpp"
+#include "liftdyn/shiplift/uncertainty.hpp"
 
 namespace liftdyn::python {
 
@@ -30,6 +31,7 @@ void bind_studies(py::module_& m);
 void bind_vectorised(py::module_& m);
 void bind_sampling(py::module_& m);
 void bind_reports(py::module_& m);
+void bind_reliability(py::module_& m);
 void bind_crane(py::module_& crane);
 void bind_crane_studies(py::module_& crane);
 
@@ -73,6 +75,13 @@ std::int8_t tri_state_code(TriState v);
 /// library's calls validate them: CriticalDistanceOptions::validate()).
 CriticalDistanceOptions critical_options(const std::string& model, double a_min, double a_max,
                                          double step_ratio, double relative_tolerance);
+
+/// The problem of the program's --spec, --samples, --max-samples, --seed, --criterion and --n-required
+/// (sampling.cpp): `spec` a file's path, or the text of a spec when `spec_is_text`.
+UncertaintyProblem sampling_problem(const LiftParameters& p, const std::string& spec, bool spec_is_text,
+                                    std::uint64_t samples, std::uint64_t max_samples, std::uint64_t seed,
+                                    const std::string& criterion, double n_required,
+                                    const std::string& model);
 
 /// A field value (field_table.hpp) as a Python object: None (not computed), float, int, True / False /
 /// None (an unresolved flag), str.

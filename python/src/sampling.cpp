@@ -14,24 +14,6 @@
 namespace liftdyn::python {
 namespace {
 
-/// The problem of the program's --spec, --samples, --max-samples, --seed, --criterion and --n-required:
-/// `spec` a file's path, or the text of a spec when `spec_is_text`.
-UncertaintyProblem sampling_problem(const LiftParameters& p, const std::string& spec, bool spec_is_text,
-                                    std::uint64_t samples, std::uint64_t max_samples, std::uint64_t seed,
-                                    const std::string& criterion, double n_required,
-                                    const std::string& model) {
-  numerics::require_samples(samples, max_samples);
-  std::vector<UncertainInput> inputs;
-  if (spec_is_text) {
-    std::istringstream in(spec);
-    inputs = parse_uncertainty_spec(in, "<spec>");
-  } else {
-    inputs = read_uncertainty_spec(spec);
-  }
-  return make_uncertainty_problem(p, std::move(inputs), parse_enum<UncertaintyCriterion>(criterion),
-                                  parse_enum<ModelVariant>(model), samples, seed, n_required);
-}
-
 py::object optional(const std::optional<double>& v) { return v ? py::object(py::float_(*v)) : py::none(); }
 
 py::dict estimate(const Estimate& e) {
@@ -136,6 +118,22 @@ py::dict sobol_dict(const UncertaintyProblem& problem, const numerics::SobolPlan
 }
 
 }  // namespace
+
+UncertaintyProblem sampling_problem(const LiftParameters& p, const std::string& spec, bool spec_is_text,
+                                    std::uint64_t samples, std::uint64_t max_samples, std::uint64_t seed,
+                                    const std::string& criterion, double n_required,
+                                    const std::string& model) {
+  numerics::require_samples(samples, max_samples);
+  std::vector<UncertainInput> inputs;
+  if (spec_is_text) {
+    std::istringstream in(spec);
+    inputs = parse_uncertainty_spec(in, "<spec>");
+  } else {
+    inputs = read_uncertainty_spec(spec);
+  }
+  return make_uncertainty_problem(p, std::move(inputs), parse_enum<UncertaintyCriterion>(criterion),
+                                  parse_enum<ModelVariant>(model), samples, seed, n_required);
+}
 
 void bind_sampling(py::module_& m) {
   // A malformed spec is bad input: ValueError with the reader's message ("<spec>:2: column 'p2' ...").

@@ -35,15 +35,14 @@ COUNTERPARTS = {
     "uncertainty": "uncertainty",
     "sobol": "sobol",
     "sensitivity": "sensitivity",
-    "reliability": "pending",
-    "reliability-design": "pending",
+    "reliability": "reliability",
+    "reliability-design": "reliability_design",
     "state-space": "state_space",
     "forced-response": "pending",
     "frequency-response": "pending",
     "random-response": "pending",
 }
-PENDING_ALLOWED = {"reliability", "reliability-design", "forced-response", "frequency-response",
-                   "random-response"}
+PENDING_ALLOWED = {"forced-response", "frequency-response", "random-response"}
 
 
 def subcommands(cli, *words):

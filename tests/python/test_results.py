@@ -28,6 +28,8 @@ def instances(lifts):
         liftdyn.coeff_min(p)[0], locus, locus.crossings[0], liftdyn.batch_row(liftdyn.bundled_lift_records()[0]),
         liftdyn.a_cr_static(designs), liftdyn.uncertainty(p, spec, samples=200, seed=1),
         liftdyn.sobol(p, spec, samples=64, seed=1, bootstrap=20),
+        liftdyn.reliability(p, spec, method="form", n_required=1.85),
+        liftdyn.reliability_design(p, spec, pf_target=1e-4, vary="a0", n_required=1.85, samples=100),
         liftdyn.sensitivity(p), liftdyn.batch(time_domain=False),
         crane.Pendulum(7.0), crane.TrolleyData(), crane.adaptive_damping(7, 1)[0],
         crane.shaper_impulses("zvd", 7.0)[0], m.optimal, m, m.summary(), crane.time_optimal(7, 1.05, 0.3),
