@@ -47,10 +47,12 @@ def marginal(ot, row):
     else:
         raise ValueError(f"unknown distribution {kind}")
     lower, upper = row["lower"].strip(), row["upper"].strip()
-    if lower or upper:
-        lo = float(lower) if lower else -1e300
-        hi = float(upper) if upper else 1e300
-        d = ot.TruncatedDistribution(d, lo, hi)
+    if lower and upper:
+        d = ot.TruncatedDistribution(d, ot.Interval(float(lower), float(upper)))
+    elif lower:
+        d = ot.TruncatedDistribution(d, float(lower), ot.TruncatedDistribution.LOWER)
+    elif upper:
+        d = ot.TruncatedDistribution(d, float(upper), ot.TruncatedDistribution.UPPER)
     return d
 
 
@@ -74,14 +76,21 @@ def main():
     cli = os.path.join(build, "apps", "liftdyn", "liftdyn")
     rows = read_spec(SPEC)
     names = [r["parameter"] for r in rows]
-    distribution = ot.ComposedDistribution([marginal(ot, r) for r in rows])
+    joint = getattr(ot, "JointDistribution", None) or ot.ComposedDistribution  # renamed in OpenTURNS 1.24
+    distribution = joint([marginal(ot, r) for r in rows])
 
     def g(x):
         v = dict(zip(names, x))
         a2 = 2.0 * v["Cs"] / v["K"] + 2.0 * v["Cs"] * v["R"] ** 2 / ((2.0 + v["t1"]) * v["C"])
         return [v["a0"] - n_required * math.sqrt(a2)]
 
-    model = ot.MemoizeFunction(ot.PythonFunction(len(names), 1, g))
+    function = ot.PythonFunction(len(names), 1, g)
+    # Finite-difference steps scaled to each input's spread: OpenTURNS' defaults (relative to 1) make the
+    # Hessian of an input of 5e9 N m/rad meaningless (SORM then reports curvatures of 1e9).
+    sd = [distribution.getMarginal(i).getStandardDeviation()[0] for i in range(len(names))]
+    function.setGradient(ot.CenteredFiniteDifferenceGradient([1e-5 * s for s in sd], function.getEvaluation()))
+    function.setHessian(ot.CenteredFiniteDifferenceHessian([1e-3 * s for s in sd], function.getEvaluation()))
+    model = ot.MemoizeFunction(function)
     vector = ot.CompositeRandomVector(model, ot.RandomVector(distribution))
     event = ot.ThresholdEvent(vector, ot.LessOrEqual(), 0.0)
     print(f"GouPitan2, {SPEC}, n_required = {n_required}, static criterion; OpenTURNS {ot.__version__}")
@@ -96,7 +105,11 @@ def main():
         start = time.perf_counter()
         solver = ot.AbdoRackwitz()
         solver.setMaximumIterationNumber(1000)
-        run = algorithm(solver, event, distribution.getMean())
+        solver.setStartingPoint(distribution.getMean())
+        try:
+            run = algorithm(solver, event)  # OpenTURNS >= 1.23: the start is the solver's
+        except TypeError:
+            run = algorithm(solver, event, distribution.getMean())
         run.run()
         seconds = time.perf_counter() - start
         result = run.getResult()
@@ -104,10 +117,13 @@ def main():
         if label == "FORM":
             show("OpenTURNS FORM", result.getEventProbability(), None, None, evaluations, seconds)
         else:
-            show("OpenTURNS SORM (Breitung)", result.getEventProbabilityBreitung(), None, None, evaluations, seconds)
-            show("OpenTURNS SORM (Hohenbichler)", result.getEventProbabilityHohenbichler(), None, None, evaluations,
-                 seconds)
-            show("OpenTURNS SORM (Tvedt)", result.getEventProbabilityTvedt(), None, None, evaluations, seconds)
+            for formula in ("Breitung", "Hohenbichler", "Tvedt"):
+                try:
+                    pf = getattr(result, f"getEventProbability{formula}")()
+                except RuntimeError as error:
+                    print(f"OpenTURNS SORM ({formula}): not defined ({str(error).splitlines()[0][:80]})")
+                    continue
+                show(f"OpenTURNS SORM ({formula})", pf, None, None, evaluations, seconds)
     model.clearHistory()
     ot.RandomGenerator.SetSeed(1)
     start = time.perf_counter()
@@ -118,7 +134,7 @@ def main():
     seconds = time.perf_counter() - start
     result = subset.getResult()
     pf = result.getProbabilityEstimate()
-    half = result.getConfidenceLength(0.95) / 2.0
+    half = 1.959963984540054 * pf * result.getCoefficientOfVariation()  # OpenTURNS' normal interval
     show("OpenTURNS subset (N = 2000)", pf, pf - half, pf + half, model.getInputHistory().getSize(), seconds)
 
     for label, method, extra in (("liftdyn FORM", "form", ["--design-points", "1"]),
