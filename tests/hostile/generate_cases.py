@@ -344,6 +344,18 @@ case("flag.reliability-n-required-nan", RELIABILITY + ["--n-required", "nan"], "
 case("flag.reliability-samples-huge", RELIABILITY[:8] + ["1e400"] + RELIABILITY[9:], "error", r"--samples", spec=ONE)
 case("flag.reliability-design-pf-inf", ["reliability-design", "--lift", "GouPitan2", "--spec", "{spec}",
                                         "--vary", "a0", "--pf-target", "inf"], "error", r"--pf-target", spec=ONE)
+HD_DESIGN = ["reliability-design", "--lift", "GouPitan2", "--spec", "{spec}", "--vary", "H,d", "--samples", "20"]
+for label, extra, field in [("pf-one", ["--pf-target", "1"], r"pf-target must be in \(0, 0\.5\), got 1"),
+                            ("h-min-nan", ["--pf-target", "1e-3", "--H-min", "nan"], r"--H-min"),
+                            ("d-max-huge", ["--pf-target", "1e-3", "--d-max", "1e300"], r"K must be finite, got inf"),
+                            ("d-max-stiff", ["--pf-target", "1e-3", "--d-max", "0.2"], r"Eq\. \(23\) has no real value"),
+                            ("box-inverted", ["--pf-target", "1e-3", "--d-min", "0.09"],
+                             r"the d range \[0\.09, 0\.08\] is empty or inverted"),
+                            ("cost-esc", ["--pf-target", "1e-3", "--cost", "r\x1b[2J"], r"--cost: r\\x1B\[2J not in")]:
+    case(f"flag.reliability-design-hd-{label}", HD_DESIGN + extra, "error", field, spec=ONE)
+case("flag.reliability-design-vary-other", [a if a != "H,d" else "K" for a in HD_DESIGN] + ["--pf-target", "1e-3"],
+     "error", r"--vary K: must be a0 or H,d", spec=ONE)
+
 for label, path, field in [("dev-zero", "/dev/zero", r"/dev/zero:1: the line is longer than the limit"),
                            ("dev-full", "/dev/full", r"/dev/full:1: the line is longer than the limit"),
                            ("dev-null", "/dev/null", r"/dev/null: no header row"),
