@@ -13,7 +13,7 @@ for b in build-bench/bench/*_bench; do
   "$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 done
 for script in bench/compare_*.py bench/scipy_*.py bench/python_overhead.py bench/python_many_designs.py \
-  bench/thread_scaling.py; do
+  bench/thread_scaling.py bench/openturns_*.py; do
   echo "== $script"
   /usr/bin/python3 "$script" build-bench
 done
