@@ -106,5 +106,13 @@ TEST(EnumNames, NameListsAndTheSpellingsOfOptionsAndFiles) {
   EXPECT_STREQ(enum_name(numerics::DistributionKind::kLognormal), "lognormal");
 }
 
+TEST(EnumNames, OptionNamesAsEachFrontEndSpellsThem) {
+  EXPECT_EQ(option_name("hoist_speed", OptionSpelling::kKeyword), "hoist_speed");
+  EXPECT_EQ(option_name("hoist_speed", OptionSpelling::kFlag), "--hoist-speed");
+  EXPECT_EQ(option_name("u_max", OptionSpelling::kFlag), "--u-max");
+  EXPECT_EQ(option_name("T", OptionSpelling::kFlag), "--T");
+  EXPECT_EQ(option_name("error_max", OptionSpelling::kKeyword), "error_max");
+}
+
 }  // namespace
 }  // namespace liftdyn

@@ -13,9 +13,9 @@ namespace {
 
 struct CoeffCurveCommand {
   LiftOptions lift;
-  double a_min = 0.0;
-  double a_max = 30.0;
-  int steps = 301;
+  double a_min = kCurveFrom;
+  double a_max = kCurveTo;
+  int steps = kCurveSteps;
   int threads = 0;
   std::string format;
 };

@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -18,10 +17,9 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "liftdyn/crane/comparison.hpp"
 #include "liftdyn/crane/model_response.hpp"
 #include "liftdyn/crane/studies.hpp"
-#include "liftdyn/numerics/grid.hpp"
-#include "liftdyn/numerics/work_limits.hpp"
 #include "options.hpp"
 #include "output.hpp"
 #include "pendulum_model_options.hpp"
@@ -50,10 +48,7 @@ void add_manoeuvre_options(CLI::App* sub, ManoeuvreOptions& o, const std::string
 
 /// The plant of --nonlinear, --hoist-speed or --length-profile, built (its file read) once per command;
 /// empty without those flags.
-std::optional<SwayModel> sway_model(const ManoeuvreOptions& o) {
-  if (!o.model.any()) return std::nullopt;
-  return make_sway_model(o.model, o.L);
-}
+std::optional<SwayModel> sway_model(const ManoeuvreOptions& o) { return o.model.model(o.L); }
 
 /// The request for `method`; `model` is the plant of an optimal plan (plan_every_method() keeps it for
 /// the optimal plans only).
@@ -67,7 +62,7 @@ ManoeuvreRequest make_request(const ManoeuvreOptions& o, const std::optional<Swa
 
 /// The rope of a hoisting model must stay longer than 0 for T [s] (an error naming the flag).
 void check_rope(const ManoeuvreOptions& o, const std::optional<SwayModel>& model, double T) {
-  if (model) check_rope_length(o.model, *model, T);
+  o.model.check_rope(model, T);
 }
 
 /// Plans and checks the plan (require_planned(), the rope length; before an optimal plan too, which
@@ -108,7 +103,7 @@ struct ManoeuvreCommand {
   Task task = Task::kBrake;
   ManoeuvreOptions options;
   std::string method;
-  double dt = 0.01;
+  double dt = kDefaultSampleStep;
 };
 
 Group optimal_group(const Manoeuvre& m) {
@@ -131,8 +126,7 @@ void run_manoeuvre(const ManoeuvreCommand& c) {
   const std::optional<SwayModel> model = sway_model(c.options);
   const Manoeuvre m = plan_checked(c.options, model, c.task, method);
   const TrolleyData& trolley = c.options.trolley;
-  const ManoeuvreSummary s = summarize(m, trolley);
-  check_finite(s, m.request);
+  const ManoeuvreSummary s = checked_summary(m, trolley, OptionSpelling::kFlag);
   Document d = pendulum_document(fmt::format("pendulum {} by {} damping, L = {} m, V = {} m/s",
                                              enum_name(c.task), enum_name(method), c.options.L, c.options.V));
   add_trajectory(d, model ? sample_response(m, *model, trolley, c.dt) : sample_manoeuvre(m, trolley, c.dt));
@@ -156,8 +150,7 @@ void run_manoeuvre(const ManoeuvreCommand& c) {
 struct StudyCommand {
   ManoeuvreOptions options;
   std::string task = "brake";
-  double error_max = 0.2;
-  int steps = 41;
+  RobustnessOptions robustness;  ///< --error-max, --steps (spelled as flags in messages).
 };
 
 /// Every method (optimal at both paper times when `comparison`, and time-optimal under --u-max).
@@ -172,10 +165,9 @@ std::vector<Manoeuvre> plan_all(const StudyCommand& c, const std::optional<SwayM
 }
 
 void run_robustness(const StudyCommand& c) {
-  if (!(std::isfinite(c.error_max) && c.error_max > 0.0 && c.error_max < 1.0))
-    throw std::invalid_argument(fmt::format("--error-max must be in (0, 1), got {}", c.error_max));
-  numerics::require_grid_points("--steps", c.steps);
+  c.robustness.validate();
   const std::vector<Manoeuvre> plans = plan_all(c, sway_model(c.options), false);
+  const RobustnessTable t = robustness_table(plans, c.robustness);
   Document d = pendulum_document(
       fmt::format("residual sway amplitude [rad] against the rope-length error, L = {} m, V = {} m/s",
                   c.options.L, c.options.V));
@@ -185,53 +177,31 @@ void run_robustness(const StudyCommand& c) {
   d.add("T_optimal", "s", plans[static_cast<std::size_t>(Method::kOptimal)].T);
   Table& table = d.add_table("rows");
   table.columns = {{"length_error", "-"}, {"L_true", "m"}};
-  for (const Method method : kAllMethods) table.columns.push_back({enum_name(method), "rad"});
-  for (int i = 0; i < c.steps; ++i) {
-    const double e = numerics::grid_point(-c.error_max, c.error_max, i, c.steps);
-    std::vector<Value> row{e, c.options.L * (1.0 + e)};
-    for (const Manoeuvre& m : plans) row.push_back(number(residual_sway(m, e)));
+  for (const Manoeuvre& m : plans) table.columns.push_back({enum_name(m.request.method), "rad"});
+  for (std::size_t k = 0; k < t.length_error.size(); ++k) {
+    std::vector<Value> row{t.length_error[k], t.L_true[k]};
+    for (const std::vector<double>& residual : t.residual) row.push_back(number(residual[k]));
     table.add_row(std::move(row));
   }
   emit(d, parse_format(c.options.format));
-}
-
-/// The relative rope-length error of compare's residual columns: -10 % (residual_minus10) and +10 %
-/// (residual_plus10), as docs/cli.md states them.
-constexpr double kCompareLengthError = 0.1;
-
-/// A numerical failure (exit 3) rather than a refused request (PlanStatus).
-bool is_numerical_failure(const MethodPlan& p) {
-  return p.manoeuvre && (p.manoeuvre->status == PlanStatus::kIllConditioned ||
-                         p.manoeuvre->status == PlanStatus::kNotConverged);
 }
 
 /// Every method's row with its status and message: a method that is refused or fails leaves the
 /// others' rows (exit 3 after the table when one failed numerically; an error when none is usable).
 void run_compare(const StudyCommand& c) {
   const ManoeuvreOptions& o = c.options;
-  // What every row shares is checked first: a bad --T or --u-max is an error, not a refused row.
-  for (const auto& [flag, value] : {std::pair{"--T", o.T}, std::pair{"--u-max", o.u_max}}) {
-    if (value && !(std::isfinite(*value) && *value > 0.0))
-      throw std::invalid_argument(fmt::format("{} must be finite and > 0, got {}", flag, *value));
-  }
+  const ManoeuvreRequest request =
+      make_request(o, std::nullopt, parse_enum<crane::Task>(c.task), Method::kOptimal);
+  require_shared_bounds(request, OptionSpelling::kFlag);
   const std::optional<SwayModel> model = sway_model(o);
   if (o.T) check_rope(o, model, *o.T);  // before the optimal plans integrate that rope
-  std::vector<MethodPlan> plans =
-      plan_each_method(make_request(o, model, parse_enum<crane::Task>(c.task), Method::kOptimal), true, true);
-  for (MethodPlan& p : plans) {
-    if (!p.usable()) continue;
-    try {
-      check_rope(o, model, p.manoeuvre->T);
-    } catch (const std::invalid_argument& e) {
-      p.problem = e.what();
-    }
-  }
-  const auto usable =
-      std::find_if(plans.begin(), plans.end(), [](const MethodPlan& p) { return p.usable(); });
-  if (usable == plans.end())
-    throw CommandFailure(plans.front().problem,
-                         is_numerical_failure(plans.front()) ? kExitNumerical : kExitUsage);
-  const TrolleyData& trolley = o.trolley;
+  ManoeuvreRequest planned = request;
+  planned.model = model;
+  const std::vector<MethodComparison> rows = compare_methods(
+      plan_each_method(planned, true, true), o.trolley, model, [&](double T) { check_rope(o, model, T); },
+      OptionSpelling::kFlag);
+  if (std::none_of(rows.begin(), rows.end(), [](const MethodComparison& r) { return r.ok(); }))
+    throw CommandFailure(rows.front().message, rows.front().numerical_failure ? kExitNumerical : kExitUsage);
   Document d = pendulum_document(fmt::format("every method side by side, L = {} m, V = {} m/s", o.L, o.V));
   d.add("task", "", c.task);
   d.add("L", "m", o.L);
@@ -242,27 +212,19 @@ void run_compare(const StudyCommand& c) {
   if (model) table.columns.push_back({"residual_model", "rad"});
   table.columns.push_back({"status", ""});
   table.columns.push_back({"message", ""});
-  for (const MethodPlan& p : plans) {
-    std::vector<Value> row{enum_name(p.request.method)};
-    if (p.usable()) {
-      const Manoeuvre& m = *p.manoeuvre;
-      const ManoeuvreSummary s = summarize(m, trolley);
-      check_finite(s, m.request);
-      row.insert(row.end(),
-                 {s.T, s.u_peak, s.psi_max, s.cost, s.F_max, number(residual_sway(m, -kCompareLengthError)),
-                  number(residual_sway(m, kCompareLengthError))});
-      if (model) row.push_back(number(model_response(m, *model).residual));
-      row.insert(row.end(), {"ok", ""});
+  for (const MethodComparison& r : rows) {
+    std::vector<Value> row{enum_name(r.method), number(r.T)};
+    if (r.ok()) {
+      const ManoeuvreSummary& s = *r.summary;
+      row.insert(row.end(), {s.u_peak, s.psi_max, s.cost, s.F_max, number(r.residual_minus10),
+                             number(r.residual_plus10)});
+      if (model) row.push_back(number(r.residual_model));
     } else {
-      // The optimal rows keep their T (the two paper times tell them apart); the others choose theirs.
-      row.push_back(p.request.method == Method::kOptimal ? number(p.request.T) : Value());
       row.insert(row.end(), table.columns.size() - 4, nullptr);
-      const bool refused = !p.manoeuvre || p.manoeuvre->status == PlanStatus::kPlanned;  // or the rope check
-      row.push_back(refused ? "refused" : enum_name(p.manoeuvre->status));
-      row.push_back(p.problem);
-      if (is_numerical_failure(p) && !d.numerical_failure)
-        d.numerical_failure = fmt::format("{}: {}", enum_name(p.request.method), p.problem);
+      if (r.numerical_failure && !d.numerical_failure)
+        d.numerical_failure = fmt::format("{}: {}", enum_name(r.method), r.message);
     }
+    row.insert(row.end(), {r.status, r.message});
     table.add_row(std::move(row));
   }
   emit(d, parse_format(o.format));
@@ -308,11 +270,14 @@ void register_pendulum_command(CLI::App& app) {
       *pendulum, "robustness", "residual sway amplitude [rad] of every method vs rope-length error",
       run_robustness);
   add_study_options(robustness_sub, *robustness);
-  robustness_sub->add_option("--error-max", robustness->error_max,
-                             "largest relative length error (default 0.2)");
+  robustness->robustness.spelling = OptionSpelling::kFlag;
+  robustness_sub->add_option(
+      "--error-max", robustness->robustness.error_max,
+      fmt::format("largest relative length error (default {})", RobustnessOptions{}.error_max));
   robustness_sub
-      ->add_option("--steps", robustness->steps,
-                   "number of errors from -error-max to +error-max, >= 2 (default 41)")
+      ->add_option("--steps", robustness->robustness.steps,
+                   fmt::format("number of errors from -error-max to +error-max, >= 2 (default {})",
+                               RobustnessOptions{}.steps))
       ->check(integer_at_least(2));
   add_format_option(robustness_sub, robustness->options.format, {"table", "csv", "json"});
 

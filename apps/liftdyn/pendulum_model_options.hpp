@@ -12,6 +12,7 @@
 
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/sway_model.hpp"
+#include "liftdyn/io/sway_model_options.hpp"
 #include "output.hpp"
 
 namespace liftdyn::cli {
@@ -29,25 +30,9 @@ struct TrolleyOptions {
 
 void add_trolley_options(CLI::App* sub, TrolleyOptions& options);
 
-struct SwayModelOptions {
-  bool nonlinear = false;
-  std::optional<double> hoist_speed;
-  std::optional<std::string> length_profile;  ///< Given: the path (an empty one is refused).
-
-  /// True when any of the three flags is given.
-  bool any() const { return nonlinear || hoist_speed || length_profile; }
-};
-
+/// The flags of SwayModelOptions (io/sway_model_options.hpp, which checks them and builds the model);
+/// the options' messages then name the flags.
 void add_sway_model_options(CLI::App* sub, SwayModelOptions& options);
-
-/// The model for rope length L [m] at t = 0 (--L); the profile file is read here. Throws
-/// std::invalid_argument naming the flag and value (and the file's line).
-crane::SwayModel make_sway_model(const SwayModelOptions& options, double L);
-
-/// Throws std::invalid_argument naming the flags when the rope length reaches 0 within the
-/// manoeuvre's duration T [s], or when a --length-profile does not cover [0, T] (it is not
-/// extrapolated).
-void check_rope_length(const SwayModelOptions& options, const crane::SwayModel& model, double T);
 
 /// The model and the response of `m` on it (the `sway_model` group of the pendulum documents).
 Group model_response_group(const SwayModelOptions& options, const crane::SwayModel& model,
@@ -58,8 +43,5 @@ Document pendulum_document(const std::string& title);
 
 /// Adds the table `trajectory` (t, psi, psi_dot, v, u, F_d; CSV and JSON only) as the document's CSV.
 void add_trajectory(Document& d, const std::vector<crane::MotionPoint>& points);
-
-/// Throws std::invalid_argument naming --L and --V when a summary overflowed (extreme inputs).
-void check_finite(const crane::ManoeuvreSummary& s, const crane::ManoeuvreRequest& request);
 
 }  // namespace liftdyn::cli

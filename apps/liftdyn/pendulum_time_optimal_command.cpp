@@ -11,6 +11,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "liftdyn/crane/comparison.hpp"
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/time_optimal.hpp"
 #include "options.hpp"
@@ -25,26 +26,16 @@ using namespace liftdyn::crane;
 struct TimeOptimalCommand : TrolleyOptions {
   double u_max = 0.0;
   std::string task = "brake";
-  double dt = 0.01;
+  double dt = kDefaultSampleStep;
   std::string format;
 };
-
-/// T of `method` under the bound, or nothing when the method refuses it.
-std::optional<double> duration_under_bound(const TimeOptimalCommand& c, Task task, Method method) {
-  try {
-    return plan_manoeuvre(c.request(task, method, c.u_max)).T;
-  } catch (const std::invalid_argument&) {
-    return std::nullopt;  // digital damping: the bound needs a first stage beyond T_n / 2
-  }
-}
 
 void run_time_optimal(const TimeOptimalCommand& c) {
   const Task task = parse_enum<Task>(c.task);
   const ManoeuvreRequest request = c.request(task, Method::kTimeOptimal, c.u_max);
   const Manoeuvre m = plan_manoeuvre(request);
   require_planned(m);
-  const ManoeuvreSummary s = summarize(m, c.trolley);
-  check_finite(s, request);
+  const ManoeuvreSummary s = checked_summary(m, c.trolley, OptionSpelling::kFlag);
   const TimeOptimal fastest = time_optimal(request.pendulum, task, c.V, c.u_max);
   Document d =
       pendulum_document(fmt::format("pendulum time-optimal {}, L = {} m, V = {} m/s, u_max = {} m/s^2",
@@ -64,8 +55,8 @@ void run_time_optimal(const TimeOptimalCommand& c) {
   d.add_fields(s);
   d.add_field_table("stages", m.stages);
   Group fixed;
-  for (const Method method : {Method::kAdaptive, Method::kDigital, Method::kZv, Method::kZvd, Method::kEi})
-    fixed.entries.push_back({enum_name(method), "s", number(duration_under_bound(c, task, method))});
+  for (const auto& [method, T] : fixed_method_durations(request))
+    fixed.entries.push_back({enum_name(method), "s", number(T)});
   d.add("T_fixed_methods", "", fixed);
   emit(d, parse_format(c.format));
 }

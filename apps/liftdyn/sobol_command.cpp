@@ -12,7 +12,7 @@ namespace {
 
 struct SobolCommand {
   SamplingOptions sampling;
-  int bootstrap = 1000;
+  int bootstrap = numerics::SobolPlan{}.bootstrap;
   std::string format;
 };
 

@@ -2,6 +2,7 @@
 /// \file crane.hpp
 /// Umbrella header of the crane module (paper 2: trolley and constant-length pendulum).
 
+#include "liftdyn/crane/comparison.hpp"
 #include "liftdyn/crane/damping.hpp"
 #include "liftdyn/crane/manoeuvre.hpp"
 #include "liftdyn/crane/optimal.hpp"

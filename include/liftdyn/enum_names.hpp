@@ -65,4 +65,18 @@ E parse_enum(std::string_view text) {
                               "': expected " + enum_choices<E>());
 }
 
+/// How an error message names an option of a front end: as the program's flag ("--hoist-speed") or
+/// as the Python module's keyword ("hoist_speed"). The library's checks that both front ends share
+/// (e.g. SwayModelOptions::validate()) take the spelling, so each front end speaks its own words.
+enum class OptionSpelling { kKeyword, kFlag };
+
+/// `keyword` (words joined by '_', as the Python keyword) as `spelling` writes it: unchanged, or
+/// "--" followed by the words joined by '-' ("u_max" -> "--u-max", "T" -> "--T").
+inline std::string option_name(std::string_view keyword, OptionSpelling spelling) {
+  if (spelling == OptionSpelling::kKeyword) return std::string(keyword);
+  std::string flag = "--";
+  for (const char c : keyword) flag += c == '_' ? '-' : c;
+  return flag;
+}
+
 }  // namespace liftdyn

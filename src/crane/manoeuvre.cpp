@@ -267,6 +267,15 @@ ManoeuvreSummary summarize(const Manoeuvre& m, const TrolleyData& trolley) {
   return s;
 }
 
+ManoeuvreSummary checked_summary(const Manoeuvre& m, const TrolleyData& trolley, OptionSpelling spelling) {
+  const ManoeuvreSummary s = summarize(m, trolley);
+  if (!s.finite())
+    throw std::invalid_argument(fmt::format(
+        "{} {} m with {} {} m/s is out of range: the manoeuvre's cost or peaks overflow",
+        option_name("L", spelling), m.request.pendulum.L, option_name("V", spelling), m.request.V));
+  return s;
+}
+
 }  // namespace liftdyn::crane
 
 namespace liftdyn {

@@ -196,5 +196,15 @@ TEST(Manoeuvre, OverflowIsNeverUninitialised) {
   EXPECT_TRUE(summarize(plan_manoeuvre(request(Method::kAdaptive, 7.0, 1.05)), TrolleyData{}).finite());
 }
 
+TEST(Manoeuvre, CheckedSummaryNamesLAndVInEachSpelling) {
+  const Manoeuvre extreme = plan_manoeuvre(request(Method::kAdaptive, 7.0, 1e300));
+  test::expect_throws_with([&] { (void)checked_summary(extreme, TrolleyData{}, OptionSpelling::kKeyword); },
+                           "L 7 m with V 1e+300 m/s is out of range: the manoeuvre's cost or peaks overflow");
+  test::expect_throws_with([&] { (void)checked_summary(extreme, TrolleyData{}, OptionSpelling::kFlag); },
+                           "--L 7 m with --V 1e+300 m/s is out of range");
+  const Manoeuvre m = plan_manoeuvre(request(Method::kAdaptive, 7.0, 1.05));
+  EXPECT_EQ(checked_summary(m, TrolleyData{}, OptionSpelling::kFlag).cost, summarize(m, TrolleyData{}).cost);
+}
+
 }  // namespace
 }  // namespace liftdyn::crane

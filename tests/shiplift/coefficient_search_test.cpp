@@ -132,6 +132,15 @@ TEST(CoefficientSearch, CurveStartsAtZeroAndMatchesPointEvaluations) {
   for (std::size_t k = 0; k < c.a.size(); ++k) EXPECT_EQ(c.b[k], serial.b[k]);
 }
 
+// The default grid of `coeff-curve` and Python's coeff_curve() is Fig. 3's: a = 0 .. 30 m every 0.1 m.
+TEST(CoefficientSearch, DefaultCurveGridIsFigure3s) {
+  const CoefficientCurve c = coefficient_curve(test::goupitan(), kCurveFrom, kCurveTo, kCurveSteps);
+  ASSERT_EQ(c.a.size(), 301u);
+  EXPECT_EQ(c.a.front(), 0.0);
+  EXPECT_EQ(c.a.back(), 30.0);
+  EXPECT_NEAR(c.a[1], 0.1, 1e-15);
+}
+
 TEST(CoefficientSearch, ResultDoesNotDependOnThreads) {
   const LiftParameters p = test::goupitan();
   CoefficientSearchOptions one, many;

@@ -103,6 +103,10 @@ MotionPoint motion_at(const Manoeuvre& manoeuvre, const TrolleyData& trolley, do
 /// more than kMaxSamples points.
 std::vector<MotionPoint> sample_manoeuvre(const Manoeuvre& manoeuvre, const TrolleyData& trolley, double dt);
 
+/// The sampling step [s] of a trajectory unless the caller chooses one (`pendulum brake --dt`, Python's
+/// Manoeuvre.sample(dt)): 0.01 s, some 500 points per period of a 7 m rope.
+inline constexpr double kDefaultSampleStep = 0.01;
+
 /// Largest number of points sample_manoeuvre() returns.
 inline constexpr long kMaxSamples = 10'000'000;
 
@@ -135,6 +139,11 @@ struct ManoeuvreSummary {
 inline constexpr int kSummaryPointsPerPeriod = 512;
 
 ManoeuvreSummary summarize(const Manoeuvre& manoeuvre, const TrolleyData& trolley);
+
+/// summarize(), throwing std::invalid_argument("L 1e+300 m with V 1 m/s is out of range: the manoeuvre's
+/// cost or peaks overflow") when a value is not finite (extreme L or V; the names in `spelling`).
+ManoeuvreSummary checked_summary(const Manoeuvre& manoeuvre, const TrolleyData& trolley,
+                                 OptionSpelling spelling);
 
 }  // namespace liftdyn::crane
 

@@ -90,6 +90,12 @@ struct CoefficientCurve {
 CoefficientCurve coefficient_curve(const LiftParameters& p, double a_from, double a_to, int steps,
                                    ModelVariant variant = ModelVariant::kEq12, int threads = 0);
 
+/// The grid of coefficient_curve() unless the caller chooses one (`coeff-curve`, Python's coeff_curve()):
+/// paper 1, Fig. 3's a = 0 .. 30 m, every 0.1 m.
+inline constexpr double kCurveFrom = 0.0;
+inline constexpr double kCurveTo = 30.0;
+inline constexpr int kCurveSteps = 301;
+
 /// A polynomial c0 + c2 a^2 in the distance of the lifting points a [m]: the form of det S(a) and of
 /// every b_i(a) (file comment). Units those of the represented quantity.
 struct EvenQuadratic {
