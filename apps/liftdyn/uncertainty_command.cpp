@@ -14,7 +14,7 @@ namespace {
 
 struct UncertaintyCommand {
   SamplingOptions sampling;
-  double n_required = 1.0;
+  double n_required = UncertaintyProblem{}.n_required;
   std::string format;
 };
 
@@ -70,6 +70,8 @@ void print(const UncertaintyCommand& command, const LiftTable& lifts, const Unce
   d.add("failures", "", failures);
   d.add("failure_message", "", failure_message(problem, s));
   d.add("outside_histogram", "", std::int64_t(s.outside_histogram));
+  d.add("below_histogram", "", std::int64_t(s.below_histogram));
+  d.add("above_histogram", "", std::int64_t(s.above_histogram));
   // The statistics (the CSV's first block): a_cr values in m, probabilities -; an interval end that
   // cannot be given honestly is empty and `status` says why.
   d.add_field_table("statistics", uncertainty_statistics(s));

@@ -156,18 +156,21 @@ UncertaintySummary summarize_uncertainty(const UncertaintyProblem& problem, cons
       s.histogram.push_back(
           {*lo + (*hi - *lo) * d / kDisplayBins, *lo + (*hi - *lo) * (d + 1) / kDisplayBins, 0});
     }
-    std::uint64_t inside = 0;
+    s.below_histogram = all.histogram.front();  // below the quantile histogram's range
+    s.above_histogram = all.histogram.back();
     for (std::size_t b = 1; b <= static_cast<std::size_t>(kHistogramBins); ++b) {
       if (all.histogram[b] == 0) continue;
       const double centre = std::sqrt(histogram_bin_edge(b, problem.reference_a_cr) *
                                       histogram_bin_edge(b + 1, problem.reference_a_cr));
       const double t = (centre - *lo) / (*hi - *lo) * kDisplayBins;
-      if (t >= 0.0 && t < kDisplayBins) {
+      if (t < 0.0)
+        s.below_histogram += all.histogram[b];
+      else if (t < kDisplayBins)
         s.histogram[static_cast<std::size_t>(t)].count += all.histogram[b];
-        inside += all.histogram[b];
-      }
+      else
+        s.above_histogram += all.histogram[b];
     }
-    s.outside_histogram = s.found - inside;
+    s.outside_histogram = s.below_histogram + s.above_histogram;
   } else {
     s.outside_histogram = s.found;
   }

@@ -88,6 +88,17 @@ TEST(Uncertainty, MeanQuantilesAndProbabilitiesMatchClosedForms) {
   for (const HistogramBin& b : s.histogram) in_bins += b.count;
   EXPECT_EQ(in_bins, s.found);
   EXPECT_EQ(s.histogram.size(), 40u);
+  // The tails: P(a_cr < edge) = ((edge / c)^2 - lo) / (hi - lo) for the uniform Cs, about 0.5 % each
+  // (the bins span the 0.5 % and 99.5 % quantiles), within 5 binomial standard deviations.
+  EXPECT_EQ(s.below_histogram + s.above_histogram, s.outside_histogram);
+  const auto expect_tail = [&](std::uint64_t count, double p) {
+    const double n = static_cast<double>(s.found), sd = std::sqrt(n * p * (1.0 - p));
+    EXPECT_NEAR(static_cast<double>(count), n * p, 5.0 * sd + 1.0) << p;
+  };
+  expect_tail(s.below_histogram, (std::pow(s.histogram.front().lower / c, 2) - lo) / (hi - lo));
+  expect_tail(s.above_histogram, (hi - std::pow(s.histogram.back().upper / c, 2)) / (hi - lo));
+  EXPECT_GT(s.below_histogram, 0u);
+  EXPECT_GT(s.above_histogram, 0u);
 }
 
 TEST(Uncertainty, ProbabilityOfInstabilityForAnUncertainA0) {

@@ -173,6 +173,9 @@ struct UncertaintySummary {
   Estimate p_below_required;            ///< P(a0 / a_cr < n_required), Clopper-Pearson interval.
   std::vector<HistogramBin> histogram;  ///< 40 bins from the 0.5 % to the 99.5 % quantile.
   std::uint64_t outside_histogram = 0;  ///< Found samples outside those 40 bins.
+  /// The tails of outside_histogram: found samples below the first bin and above the last (filled
+  /// as the bins are, from the quantile histogram); both 0 when there are no bins.
+  std::uint64_t below_histogram = 0, above_histogram = 0;
 };
 
 /// The summary of all chunks (partial.first_chunk == 0 and every chunk present).
