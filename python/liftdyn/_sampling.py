@@ -85,7 +85,7 @@ class SobolResult(Result):
         return f"SobolResult({self.lift}, {self.criterion}, {self.samples} rows, {self.status}: {indices})"
 
 
-def uncertainty(p, spec, *, samples, seed, criterion="static", n_required=1.0, model="eq12", threads=0,
+def uncertainty(p, spec, *, samples, seed, criterion="static", n_required=_liftdyn.DEFAULT_N_REQUIRED, model="eq12", threads=0,
                 max_samples=_liftdyn.DEFAULT_MAX_SAMPLES, progress=None):
     """The Monte Carlo distribution of the critical distance of lift p over the spec's inputs, as
     ``liftdyn uncertainty``: the same numbers for any ``threads``. criterion 'static' | 'eigen' |
@@ -96,7 +96,7 @@ def uncertainty(p, spec, *, samples, seed, criterion="static", n_required=1.0, m
                                                        model, threads, max_samples, callback))
 
 
-def sobol(p, spec, *, samples, seed, criterion="static", model="eq12", bootstrap=1000, threads=0,
+def sobol(p, spec, *, samples, seed, criterion="static", model="eq12", bootstrap=_liftdyn.DEFAULT_BOOTSTRAP, threads=0,
           max_samples=_liftdyn.DEFAULT_MAX_SAMPLES, progress=None):
     """First-order and total Sobol indices of the critical distance over the spec's inputs, as
     ``liftdyn sobol`` (samples base rows, each k + 2 model evaluations; bootstrap >= 10 replicates of

@@ -68,13 +68,16 @@ class Robustness(_Result):
     plot = _plot.robustness
 
 
-def robustness(L, V, *, task="brake", T=None, u_max=None, error_max=0.2, steps=41, g=STANDARD_GRAVITY,
-               nonlinear=False, hoist_speed=None, length_profile=None):
+def robustness(L, V, *, task="brake", T=None, u_max=None, error_max=_crane._RobustnessOptions().error_max,
+               steps=_crane._RobustnessOptions().steps, g=STANDARD_GRAVITY, nonlinear=False, hoist_speed=None,
+               length_profile=None):
     """Residual sway amplitude [rad] of every method against the relative rope-length error from
     -error_max to +error_max (steps values), as ``liftdyn pendulum robustness``; T [s] of the optimal
     plan (default one period). A Robustness."""
-    return Robustness(_crane._robustness(L, V, task, T, u_max, error_max, steps,
-                                         _model(nonlinear, hoist_speed, length_profile), g))
+    options = _crane._RobustnessOptions()
+    options.error_max, options.steps = error_max, steps
+    return Robustness(_crane._robustness(L, V, task, T, u_max, options, _model(nonlinear, hoist_speed, length_profile),
+                                         g))
 
 
 class Comparison(_Result):

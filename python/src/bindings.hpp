@@ -33,22 +33,6 @@ void bind_reports(py::module_& m);
 void bind_crane(py::module_& crane);
 void bind_crane_studies(py::module_& crane);
 
-/// The keywords nonlinear, hoist_speed [m/s] and length_profile (a file of rows t,L) of the crane calls:
-/// the plant beyond paper 2's linear constant-length pendulum (crane/sway_model.hpp), as the program's
-/// --nonlinear, --hoist-speed and --length-profile.
-struct SwayModelKeywords {
-  bool nonlinear = false;
-  std::optional<double> hoist_speed;
-  std::optional<std::string> length_profile;
-  bool any() const { return nonlinear || hoist_speed || length_profile; }
-};
-/// The model for rope length L [m] at t = 0, nothing without any keyword; ValueError naming the keyword
-/// and value (and the profile file's line).
-std::optional<crane::SwayModel> sway_model(const SwayModelKeywords& keywords, double L);
-/// ValueError naming the keyword when the rope length reaches 0 within T [s] or a profile does not cover
-/// [0, T] (it is not extrapolated).
-void check_rope(const SwayModelKeywords& keywords, const std::optional<crane::SwayModel>& model, double T);
-
 /// The integrator keyword arguments of simulate() and a_cr_time(): integrator "rk45" | "cvode" |
 /// "exact", the tolerances of rk45 and cvode, CVODE's family "bdf" | "adams" and the exact
 /// propagator's step [s] (used without an output grid). Invalid names throw std::invalid_argument.

@@ -4,6 +4,7 @@
 
 #include "bindings.hpp"
 #include "liftdyn/crane/model_response.hpp"
+#include "liftdyn/io/sway_model_options.hpp"
 
 namespace liftdyn::python {
 namespace {
@@ -31,12 +32,8 @@ py::dict trajectory(const std::vector<MotionPoint>& points) {
   return d;
 }
 
-Shaper parse_shaper(const std::string& text) {
-  if (text == "zv") return Shaper::kZv;
-  if (text == "zvd") return Shaper::kZvd;
-  if (text == "ei") return Shaper::kEi;
-  throw py::value_error("shaper must be 'zv', 'zvd' or 'ei', got '" + text + "'");
-}
+/// The attribute of a Manoeuvre made by plan() that keeps its SwayModelOptions (model_response()).
+constexpr const char* kPlantAttribute = "_sway_model_options";
 
 }  // namespace
 
@@ -93,14 +90,14 @@ void bind_crane(py::module_& m) {
   m.def(
       "shaper_impulses",
       [](const std::string& shaper, double L, double g) {
-        return shaper_impulses(parse_shaper(shaper), pendulum(L, g));
+        return shaper_impulses(parse_enum<Shaper>(shaper), pendulum(L, g));
       },
       py::arg("shaper"), py::arg("L"), py::arg("g") = kStandardGravity,
       "Impulses of the ZV, ZVD or EI shaper (Singer & Seering 1990) for the pendulum's period.");
   m.def(
       "shaped_command",
       [](const std::string& shaper, double L, double dv, std::optional<double> u_max, double g) {
-        return shaped_command(parse_shaper(shaper), pendulum(L, g), dv, u_max);
+        return shaped_command(parse_enum<Shaper>(shaper), pendulum(L, g), dv, u_max);
       },
       py::arg("shaper"), py::arg("L"), py::arg("dv"), py::arg("u_max") = py::none(),
       py::arg("g") = kStandardGravity, "Input-shaped ramp changing the velocity by dv [m/s] (stages).");
@@ -144,7 +141,8 @@ void bind_crane(py::module_& m) {
       py::arg("L"), py::arg("task"), py::arg("V"), py::arg("T"), py::arg("g") = kStandardGravity,
       "The optimal manoeuvre by one 3x3 solve of the BVP (13) with (6) or (7).");
 
-  py::class_<Manoeuvre>(m, "Manoeuvre", "A planned braking or acceleration manoeuvre of the trolley.")
+  py::class_<Manoeuvre>(m, "Manoeuvre", "A planned braking or acceleration manoeuvre of the trolley.",
+                        py::dynamic_attr())
       .def_readonly("T", &Manoeuvre::T, "Duration [s].")
       .def_property_readonly("task", [](const Manoeuvre& x) { return enum_name(x.request.task); })
       .def_property_readonly("method", [](const Manoeuvre& x) { return enum_name(x.request.method); })
@@ -164,7 +162,7 @@ void bind_crane(py::module_& m) {
             }
             return trajectory(points);
           },
-          py::arg("dt") = 0.01, py::arg("trolley") = TrolleyData{},
+          py::arg("dt") = kDefaultSampleStep, py::arg("trolley") = TrolleyData{},
           "Trajectory at t = 0, dt, ... and T: dict of arrays t [s], psi [rad], psi_dot [rad/s], v [m/s], u "
           "[m/s^2], F_d [N] (the CLI's csv columns); of the plan's model when planned with nonlinear, "
           "hoist_speed or length_profile.")
@@ -172,27 +170,31 @@ void bind_crane(py::module_& m) {
           "status", [](const Manoeuvre& x) { return enum_name(x.status); }, "'planned' (a plan is usable).")
       .def(
           "model_response",
-          [](const Manoeuvre& x) -> py::object {
+          [](const py::object& self) -> py::object {
+            const Manoeuvre& x = self.cast<const Manoeuvre&>();
             if (!x.request.model) return py::none();
             ModelResponse r;
             {
               py::gil_scoped_release release;
               r = model_response(x, *x.request.model);
             }
+            // The `sway_model` group of the program: the options, L at T, then the response's fields.
+            SwayModelOptions options;  // a plan of plan() keeps the options it was given
+            options.nonlinear = x.request.model->nonlinear;
+            if (py::hasattr(self, kPlantAttribute))
+              options = self.attr(kPlantAttribute).cast<SwayModelOptions>();
             py::dict d;
-            d["nonlinear"] = x.request.model->nonlinear;
+            d["nonlinear"] = options.nonlinear;
+            d["hoist_speed"] = options.hoist_speed;
+            d["length_profile"] = options.length_profile;
             d["L_end"] = x.request.model->length.length(x.T);
-            d["status"] = enum_name(r.status);
-            d["residual"] = r.residual;
-            d["psi_max"] = r.psi_max;
-            d["terminal_psi"] = r.terminal[0];
-            d["terminal_psi_dot"] = r.terminal[1];
-            d["terminal_v"] = r.terminal[2];
+            for (const auto& item : field_dict(r)) d[item.first] = item.second;
             return d;
           },
-          "The plan's model driven by its u(t) (the `sway_model` group of `liftdyn pendulum brake ... "
-          "--nonlinear`): status, residual [rad], psi_max [rad], terminal psi, psi_dot, v, L_end [m]; None "
-          "for paper 2's model.")
+          "The plan's model driven by its u(t), as the `sway_model` group of `liftdyn pendulum brake ... "
+          "--nonlinear | --hoist-speed S | --length-profile FILE`: nonlinear, hoist_speed [m/s], "
+          "length_profile, L_end [m], status, residual [rad], psi_max [rad], terminal_psi [rad], "
+          "terminal_psi_dot [rad/s], terminal_v [m/s]; None for paper 2's model.")
       .def("summary", &summarize, py::arg("trolley") = TrolleyData{}, "T, cost (Eq. 8), peaks, residuals.")
       .def(
           "residual_sway", [](const Manoeuvre& x, double e) { return residual_sway(x, e); },
@@ -209,16 +211,20 @@ void bind_crane(py::module_& m) {
       .def_readonly("F_max", &ManoeuvreSummary::F_max, "[N]")
       .def_readonly("residual_psi", &ManoeuvreSummary::residual_psi, "[rad]")
       .def_readonly("residual_psi_dot", &ManoeuvreSummary::residual_psi_dot, "[rad/s]");
-  py::class_<SwayModelKeywords>(m, "_SwayModelKeywords")
+  py::class_<SwayModelOptions>(m, "_SwayModelKeywords")
       .def(
           py::init([](bool nonlinear, std::optional<double> hoist_speed, std::optional<std::string> profile) {
-            return SwayModelKeywords{nonlinear, hoist_speed, profile};
+            SwayModelOptions o;
+            o.nonlinear = nonlinear;
+            o.hoist_speed = hoist_speed;
+            o.length_profile = profile;
+            return o;
           }),
           py::arg("nonlinear"), py::arg("hoist_speed"), py::arg("length_profile"));
   m.def(
       "_plan",
       [](const std::string& task, const std::string& method, double L, double V, std::optional<double> T,
-         std::optional<double> u_max, double g, const SwayModelKeywords& keywords) {
+         std::optional<double> u_max, double g, const SwayModelOptions& keywords) {
         ManoeuvreRequest r;
         r.task = parse_enum<crane::Task>(task);
         r.method = parse_enum<crane::Method>(method);
@@ -226,9 +232,9 @@ void bind_crane(py::module_& m) {
         r.V = V;
         r.T = T;
         r.u_max = u_max;
-        const std::optional<SwayModel> model = sway_model(keywords, L);
+        const std::optional<SwayModel> model = keywords.model(L);
         const bool optimal = r.method == Method::kOptimal;
-        if (optimal && T) check_rope(keywords, model, *T);
+        if (optimal && T) keywords.check_rope(model, *T);
         // The other methods are designed for the constant rope length L; the model is what they drive.
         if (optimal) r.model = model;
         Manoeuvre m;
@@ -237,9 +243,11 @@ void bind_crane(py::module_& m) {
           m = plan_manoeuvre(r);
         }
         require_planned(m);
-        check_rope(keywords, model, m.T);
+        keywords.check_rope(model, m.T);
         m.request.model = model;
-        return m;
+        py::object plan = py::cast(std::move(m));
+        plan.attr(kPlantAttribute) = keywords;  // for model_response(): the options as given
+        return plan;
       },
       py::arg("task"), py::arg("method"), py::arg("L"), py::arg("V"), py::arg("T"), py::arg("u_max"),
       py::arg("g"), py::arg("keywords"));

@@ -4,55 +4,18 @@
 /// package (liftdyn/crane.py) wraps the dicts returned here in result objects.
 
 #include <algorithm>
-#include <cmath>
 #include <iterator>
-#include <map>
+#include <limits>
 
 #include "bindings.hpp"
-#include "liftdyn/crane/model_response.hpp"
+#include "liftdyn/crane/comparison.hpp"
 #include "liftdyn/crane/studies.hpp"
 #include "liftdyn/crane/time_optimal.hpp"
-#include "liftdyn/io/length_profile_file.hpp"
-#include "liftdyn/numerics/grid.hpp"
-#include "liftdyn/numerics/work_limits.hpp"
+#include "liftdyn/io/sway_model_options.hpp"
 
 namespace liftdyn::python {
 
 using namespace liftdyn::crane;
-
-std::optional<SwayModel> sway_model(const SwayModelKeywords& k, double L) {
-  if (!k.any()) return std::nullopt;
-  SwayModel model = SwayModel::linear(Pendulum{L});
-  model.nonlinear = k.nonlinear;
-  if (k.hoist_speed && k.length_profile)
-    throw py::value_error("hoist_speed and length_profile exclude each other");
-  if (k.hoist_speed) {
-    if (!std::isfinite(*k.hoist_speed) || std::abs(*k.hoist_speed) > 100.0)
-      throw py::value_error("hoist_speed must be a finite speed of at most 100 m/s, got " +
-                            float_repr(*k.hoist_speed));
-    model.length = LengthProfile::constant_speed(L, *k.hoist_speed);
-  } else if (k.length_profile) {
-    if (k.length_profile->empty()) throw py::value_error("length_profile: the file name is empty");
-    model.length = read_length_profile(*k.length_profile);
-  }
-  return model;
-}
-
-void check_rope(const SwayModelKeywords& k, const std::optional<SwayModel>& model, double T) {
-  if (!model) return;
-  if (!model->length.covers(T))
-    throw py::value_error("length_profile " + *k.length_profile +
-                          " covers t = " + float_repr(model->length.first_time()) + " .. " +
-                          float_repr(model->length.last_time()) + " s, not the whole manoeuvre t = 0 .. " +
-                          float_repr(T) + " s (a profile is not extrapolated)");
-  const double L_min = model->length.min_length(T);
-  if (L_min > 0.0) return;
-  if (k.hoist_speed)
-    throw py::value_error("hoist_speed " + float_repr(*k.hoist_speed) + " m/s shortens the rope to " +
-                          float_repr(L_min) + " m within T = " + float_repr(T) + " s");
-  throw py::value_error("length_profile " + *k.length_profile + ": the rope length reaches " +
-                        float_repr(L_min) + " m within T = " + float_repr(T) + " s");
-}
 
 namespace {
 
@@ -69,81 +32,40 @@ ManoeuvreRequest study_request(const std::string& task, double L, double V, std:
   return r;
 }
 
-py::dict summary_dict(const ManoeuvreSummary& s) {
-  py::dict d;
-  d["T"] = s.T;
-  d["cost"] = s.cost;
-  d["psi_max"] = s.psi_max;
-  d["u_peak"] = s.u_peak;
-  d["residual_psi"] = s.residual_psi;
-  d["residual_psi_dot"] = s.residual_psi_dot;
-  d["F_max"] = s.F_max;
-  return d;
-}
-
-/// summarize() with the program's check that nothing overflowed (extreme L or V).
-ManoeuvreSummary checked_summary(const Manoeuvre& m, const TrolleyData& trolley) {
-  const ManoeuvreSummary s = summarize(m, trolley);
-  if (!s.finite())
-    throw py::value_error("L " + float_repr(m.request.pendulum.L) + " m with V " + float_repr(m.request.V) +
-                          " m/s is out of range: the manoeuvre's cost or peaks overflow");
-  return s;
-}
-
 py::array_t<double> array(const std::vector<double>& v) {
   return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
-}
-
-/// The columns of a plan's stages: duration [s], u [m/s^2].
-py::dict stages_dict(const PiecewiseControl& stages) {
-  std::vector<double> duration, u;
-  for (const ControlStage& s : stages) {
-    duration.push_back(s.duration);
-    u.push_back(s.u);
-  }
-  py::dict d;
-  d["duration"] = array(duration);
-  d["u"] = array(u);
-  return d;
-}
-
-bool is_numerical_failure(const MethodPlan& p) {
-  return p.manoeuvre && (p.manoeuvre->status == PlanStatus::kIllConditioned ||
-                         p.manoeuvre->status == PlanStatus::kNotConverged);
 }
 
 }  // namespace
 
 void bind_crane_studies(py::module_& m) {
+  py::class_<RobustnessOptions>(
+      m, "_RobustnessOptions",
+      "The rope-length errors of robustness(): error_max [-] in (0, 1) and steps >= 2 "
+      "(the defaults of `liftdyn pendulum robustness`).")
+      .def(py::init<>())
+      .def_readwrite("error_max", &RobustnessOptions::error_max)
+      .def_readwrite("steps", &RobustnessOptions::steps)
+      .def("validate", &RobustnessOptions::validate);
   m.def(
       "_time_optimal",
       [](double L, double V, double u_max, const std::string& task, const TrolleyData& trolley, double g) {
         trolley.validate();
         ManoeuvreRequest request = study_request(task, L, V, std::nullopt, u_max, std::nullopt, g);
         request.method = Method::kTimeOptimal;
-        const Method fixed_methods[] = {Method::kAdaptive, Method::kDigital, Method::kZv, Method::kZvd,
-                                        Method::kEi};
         Manoeuvre plan;
         ManoeuvreSummary s;
         TimeOptimal fastest;
         double dual = 0.0;
-        std::vector<std::optional<double>> fixed_T;
+        std::vector<std::pair<Method, std::optional<double>>> fixed_T;
         {
           py::gil_scoped_release release;
           plan = plan_manoeuvre(request);
           require_planned(plan);
-          s = checked_summary(plan, trolley);
+          s = checked_summary(plan, trolley, OptionSpelling::kKeyword);
           fastest = time_optimal(request.pendulum, request.task, V, u_max);
           dual = shortest_feasible_time(request.pendulum, V, u_max);
-          for (const Method method : fixed_methods) {
-            ManoeuvreRequest r = request;
-            r.method = method;
-            try {
-              fixed_T.push_back(plan_manoeuvre(r).T);
-            } catch (const std::invalid_argument&) {
-              fixed_T.push_back(std::nullopt);  // the method cannot meet the bound
-            }
-          }
+          fixed_T = fixed_method_durations(request);
         }
         py::dict d;
         d["task"] = task;
@@ -157,10 +79,10 @@ void bind_crane_studies(py::module_& m) {
         d["pulses"] = fastest.pulses;
         d["pulse_width"] = fastest.pulse_width;
         d["switching"] = array(fastest.switching);
-        for (const auto& item : summary_dict(s)) d[item.first] = item.second;
-        d["stages"] = stages_dict(plan.stages);
+        for (const auto& item : field_dict(s)) d[item.first] = item.second;
+        d["stages"] = field_columns(plan.stages);
         py::dict fixed;
-        for (std::size_t k = 0; k < fixed_T.size(); ++k) fixed[enum_name(fixed_methods[k])] = fixed_T[k];
+        for (const auto& [method, T] : fixed_T) fixed[enum_name(method)] = T;
         d["T_fixed_methods"] = fixed;
         d["manoeuvre"] = plan;
         return d;
@@ -169,32 +91,23 @@ void bind_crane_studies(py::module_& m) {
   m.def(
       "_robustness",
       [](double L, double V, const std::string& task, std::optional<double> T, std::optional<double> u_max,
-         double error_max, int steps, const SwayModelKeywords& keywords, double g) {
-        if (!(std::isfinite(error_max) && error_max > 0.0 && error_max < 1.0))
-          throw py::value_error("error_max must be in (0, 1), got " + float_repr(error_max));
-        numerics::require_grid_points("steps", steps);
-        const std::optional<SwayModel> model = sway_model(keywords, L);
-        if (T) check_rope(keywords, model, *T);
+         const RobustnessOptions& options, const SwayModelOptions& keywords, double g) {
+        options.validate();
+        const std::optional<SwayModel> model = keywords.model(L);
+        if (T) keywords.check_rope(model, *T);
         std::vector<Manoeuvre> plans;
+        RobustnessTable t;
         {
           py::gil_scoped_release release;
           plans = plan_every_method(study_request(task, L, V, T, u_max, model, g), false);
-        }
-        for (const Manoeuvre& plan : plans) check_rope(keywords, model, plan.T);
-        std::vector<double> error, L_true;
-        for (int i = 0; i < steps; ++i) {
-          error.push_back(numerics::grid_point(-error_max, error_max, static_cast<std::size_t>(i),
-                                               static_cast<std::size_t>(steps)));
-          L_true.push_back(L * (1.0 + error.back()));
+          for (const Manoeuvre& plan : plans) keywords.check_rope(model, plan.T);
+          t = robustness_table(plans, options);
         }
         py::dict table;
-        table["length_error"] = array(error);
-        table["L_true"] = array(L_true);
-        for (const Manoeuvre& plan : plans) {
-          std::vector<double> residual;
-          for (const double e : error) residual.push_back(residual_sway(plan, e));
-          table[enum_name(plan.request.method)] = array(residual);
-        }
+        table["length_error"] = array(t.length_error);
+        table["L_true"] = array(t.L_true);
+        for (std::size_t i = 0; i < plans.size(); ++i)
+          table[enum_name(plans[i].request.method)] = array(t.residual[i]);
         py::dict d;
         d["task"] = task;
         d["L"] = L;
@@ -203,83 +116,64 @@ void bind_crane_studies(py::module_& m) {
         d["rows"] = table;
         return d;
       },
-      py::arg("L"), py::arg("V"), py::arg("task"), py::arg("T"), py::arg("u_max"), py::arg("error_max"),
-      py::arg("steps"), py::arg("keywords"), py::arg("g"));
+      py::arg("L"), py::arg("V"), py::arg("task"), py::arg("T"), py::arg("u_max"), py::arg("options"),
+      py::arg("keywords"), py::arg("g"));
   m.def(
       "_compare",
       [](double L, double V, const std::string& task, std::optional<double> T, std::optional<double> u_max,
-         const TrolleyData& trolley, const SwayModelKeywords& keywords, double g) {
-        // What every row shares is checked first: a bad T or u_max is an error, not a refused row.
-        for (const auto& [name, value] : {std::pair{"T", T}, std::pair{"u_max", u_max}}) {
-          if (value && !(std::isfinite(*value) && *value > 0.0))
-            throw py::value_error(std::string(name) + " must be finite and > 0, got " + float_repr(*value));
-        }
+         const TrolleyData& trolley, const SwayModelOptions& keywords, double g) {
+        ManoeuvreRequest request = study_request(task, L, V, T, u_max, std::nullopt, g);
+        require_shared_bounds(request, OptionSpelling::kKeyword);
         trolley.validate();
-        const std::optional<SwayModel> model = sway_model(keywords, L);
-        if (T) check_rope(keywords, model, *T);
-        std::vector<MethodPlan> plans;
+        const std::optional<SwayModel> model = keywords.model(L);
+        if (T) keywords.check_rope(model, *T);
+        request.model = model;
+        std::vector<MethodComparison> rows;
         {
           py::gil_scoped_release release;
-          plans = plan_each_method(study_request(task, L, V, T, u_max, model, g), true, true);
+          rows = compare_methods(
+              plan_each_method(request, true, true), trolley, model,
+              [&](double t) { keywords.check_rope(model, t); }, OptionSpelling::kKeyword);
         }
-        for (MethodPlan& p : plans) {
-          if (!p.usable()) continue;
-          try {
-            check_rope(keywords, model, p.manoeuvre->T);
-          } catch (const py::value_error& e) {
-            p.problem = e.what();
-          }
-        }
-        const double none = std::numeric_limits<double>::quiet_NaN();
+        if (std::none_of(rows.begin(), rows.end(), [](const MethodComparison& r) { return r.ok(); }))
+          throw py::value_error(rows.front().message);
         const char* numbers[] = {"T",     "u_peak",           "psi_max",         "cost",
                                  "F_max", "residual_minus10", "residual_plus10", "residual_model"};
-        std::map<std::string, std::vector<double>> columns;
+        const double none = std::numeric_limits<double>::quiet_NaN();
+        std::vector<std::vector<double>> columns(std::size(numbers));
         py::list methods, statuses, messages;
-        for (const MethodPlan& p : plans) {
-          methods.append(enum_name(p.request.method));
-          std::vector<double> row(std::size(numbers), none);
-          if (p.usable()) {
-            const Manoeuvre& plan = *p.manoeuvre;
-            const ManoeuvreSummary s = checked_summary(plan, trolley);
-            row = {s.T,
-                   s.u_peak,
-                   s.psi_max,
-                   s.cost,
-                   s.F_max,
-                   residual_sway(plan, -0.1),
-                   residual_sway(plan, 0.1),
-                   model ? model_response(plan, *model).residual : none};
-            statuses.append("ok");
-          } else {
-            // The optimal rows keep their T (the two paper times tell them apart).
-            if (p.request.method == Method::kOptimal && p.request.T) row[0] = *p.request.T;
-            const bool refused = !p.manoeuvre || p.manoeuvre->status == PlanStatus::kPlanned;
-            statuses.append(refused ? std::string("refused") : std::string(enum_name(p.manoeuvre->status)));
-          }
-          messages.append(p.problem);
-          for (std::size_t k = 0; k < std::size(numbers); ++k) columns[numbers[k]].push_back(row[k]);
+        py::object numerical_failure = py::none();
+        for (const MethodComparison& r : rows) {
+          methods.append(enum_name(r.method));
+          const std::optional<ManoeuvreSummary>& s = r.summary;
+          const std::optional<double> values[] = {r.T,
+                                                  s ? std::optional(s->u_peak) : std::nullopt,
+                                                  s ? std::optional(s->psi_max) : std::nullopt,
+                                                  s ? std::optional(s->cost) : std::nullopt,
+                                                  s ? std::optional(s->F_max) : std::nullopt,
+                                                  r.residual_minus10,
+                                                  r.residual_plus10,
+                                                  r.residual_model};
+          for (std::size_t k = 0; k < std::size(numbers); ++k) columns[k].push_back(values[k].value_or(none));
+          statuses.append(r.status);
+          messages.append(r.message);
+          if (r.numerical_failure && numerical_failure.is_none())
+            numerical_failure = py::str(std::string(enum_name(r.method)) + ": " + r.message);
         }
         py::dict table;
         table["method"] = methods;
-        for (const char* name : numbers) {
-          if (std::string(name) == "residual_model" && !model) continue;
-          table[name] = array(columns[name]);
+        for (std::size_t k = 0; k < std::size(numbers); ++k) {
+          if (std::string(numbers[k]) == "residual_model" && !model) continue;
+          table[numbers[k]] = array(columns[k]);
         }
         table["status"] = statuses;
         table["message"] = messages;
-        const bool any_usable =
-            std::any_of(plans.begin(), plans.end(), [](const MethodPlan& p) { return p.usable(); });
-        if (!any_usable) throw py::value_error(plans.front().problem);
         py::dict d;
         d["task"] = task;
         d["L"] = L;
         d["V"] = V;
         d["methods"] = table;
-        const auto failed = std::find_if(plans.begin(), plans.end(), is_numerical_failure);
-        d["numerical_failure"] = failed == plans.end()
-                                     ? py::object(py::none())
-                                     : py::object(py::str(std::string(enum_name(failed->request.method)) +
-                                                          ": " + failed->problem));
+        d["numerical_failure"] = numerical_failure;
         return d;
       },
       py::arg("L"), py::arg("V"), py::arg("task"), py::arg("T"), py::arg("u_max"), py::arg("trolley"),

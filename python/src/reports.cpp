@@ -63,8 +63,8 @@ void bind_reports(py::module_& m) {
         }
         return d;
       },
-      py::arg("p"), py::kw_only(), py::arg("a_min") = 0.0, py::arg("a_max") = 30.0, py::arg("steps") = 301,
-      py::arg("model") = "eq12", py::arg("threads") = 0,
+      py::arg("p"), py::kw_only(), py::arg("a_min") = kCurveFrom, py::arg("a_max") = kCurveTo,
+      py::arg("steps") = kCurveSteps, py::arg("model") = "eq12", py::arg("threads") = 0,
       "b10..b14 of the monic characteristic polynomial (as stability()) at `steps` values of a from a_min to "
       "a_max [m] (paper 1, Fig. 3), as `liftdyn coeff-curve`: dict of arrays a [m], b10 .. b14 [1/s^i]; a = "
       "0 "

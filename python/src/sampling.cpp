@@ -91,6 +91,8 @@ py::dict uncertainty_dict(const UncertaintyProblem& problem, const UncertaintySu
   d["histogram_upper"] = py::array_t<double>(static_cast<py::ssize_t>(upper.size()), upper.data());
   d["histogram_count"] = py::array_t<std::uint64_t>(static_cast<py::ssize_t>(count.size()), count.data());
   d["outside_histogram"] = s.outside_histogram;
+  d["below_histogram"] = s.below_histogram;
+  d["above_histogram"] = s.above_histogram;
   return d;
 }
 
@@ -188,6 +190,8 @@ void bind_sampling(py::module_& m) {
       py::arg("criterion"), py::arg("model"), py::arg("bootstrap"), py::arg("threads"),
       py::arg("max_samples"), py::arg("progress"));
   m.attr("DEFAULT_MAX_SAMPLES") = numerics::kDefaultMaxSamples;
+  m.attr("DEFAULT_N_REQUIRED") = UncertaintyProblem{}.n_required;
+  m.attr("DEFAULT_BOOTSTRAP") = numerics::SobolPlan{}.bootstrap;
 }
 
 }  // namespace liftdyn::python

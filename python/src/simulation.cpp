@@ -105,10 +105,11 @@ void bind_simulation(py::module_& m) {
         }
         return to_arrays(s);
       },
-      py::arg("p"), py::arg("a"), py::kw_only(), py::arg("t_end") = kPaperSimulationTime, py::arg("dt") = 0.1,
-      py::arg("integrator") = "rk45", py::arg("undamped") = false, py::arg("model") = "eq12",
-      py::arg("q0") = py::none(), py::arg("v0") = py::none(), py::arg("rtol") = Rk45Options{}.rtol,
-      py::arg("atol") = Rk45Options{}.atol, py::arg("cvode_method") = enum_name(CvodeOptions{}.method),
+      py::arg("p"), py::arg("a"), py::kw_only(), py::arg("t_end") = SimulationOptions{}.t_end,
+      py::arg("dt") = SimulationOptions{}.dt, py::arg("integrator") = enum_name(IntegratorOptions{}.kind),
+      py::arg("undamped") = false, py::arg("model") = "eq12", py::arg("q0") = py::none(),
+      py::arg("v0") = py::none(), py::arg("rtol") = Rk45Options{}.rtol, py::arg("atol") = Rk45Options{}.atol,
+      py::arg("cvode_method") = enum_name(CvodeOptions{}.method),
       "Response of X' = A(a) X from q0 (default paper 1, Sec. 4) sampled every dt [s] up to t_end [s]. "
       "A failed integration is a status (result.status, result.message), never an exception.");
 }

@@ -28,12 +28,6 @@ HdDesignOptions hd_options(double H_min, double H_max, double d_min, double d_ma
   return o;
 }
 
-HdCriterion parse_hd_criterion(const std::string& text) {
-  for (const HdCriterion c : {HdCriterion::kEq18, HdCriterion::kStatic})
-    if (text == enum_name(c)) return c;
-  throw py::value_error("criterion must be 'eq18' or 'static', got '" + text + "'");
-}
-
 }  // namespace
 
 void bind_studies(py::module_& m) {
@@ -111,7 +105,7 @@ void bind_studies(py::module_& m) {
          double ratio, const std::string& model) {
         const HdBox box;
         return hd_critical_distance(
-            p, H, d, parse_hd_criterion(criterion),
+            p, H, d, parse_enum<HdCriterion>(criterion),
             hd_options(box.H_min, box.H_max, box.d_min, box.d_max, N, E, ratio, model));
       },
       py::arg("p"), py::arg("H"), py::arg("d"), py::kw_only(), py::arg("criterion") = "eq18",
@@ -141,8 +135,8 @@ void bind_studies(py::module_& m) {
         py::gil_scoped_release release;
         return minimize_coefficients(p, o);
       },
-      py::arg("p"), py::kw_only(), py::arg("a_min") = 0.0, py::arg("a_max") = 200.0,
-      py::arg("model") = "eq12", py::arg("threads") = 0,
+      py::arg("p"), py::kw_only(), py::arg("a_min") = CoefficientSearchOptions{}.a_min,
+      py::arg("a_max") = CoefficientSearchOptions{}.a_max, py::arg("model") = "eq12", py::arg("threads") = 0,
       "min b_i(a), i = 10..14, over [a_min, a_max] [m] by DIRECT-L + COBYLA (NLopt).");
   m.def(
       "coefficients_at",

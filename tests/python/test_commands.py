@@ -252,6 +252,7 @@ def test_plant_beyond_paper_2_is_the_program_s(cli_json, flags, keywords, method
     printed = cli_json("pendulum", "brake", "--method", method, "--L", "7", "--V", "1.05", *T, *flags)
     m = crane.plan("brake", method, L=7, V=1.05, T=5.3 if T else None, **keywords)
     response = m.model_response()
+    assert list(response) == list(printed["sway_model"])  # the program's group, hoist_speed included
     for key, value in response.items():
         assert same(value, printed["sway_model"][key]), key
     assert m.sample(0.01)["psi"].tolist() == [r["psi"] for r in printed["trajectory"]]
@@ -275,7 +276,12 @@ def test_length_profile_as_the_program(cli_json, tmp_path):
     printed = cli_json("pendulum", "brake", "--method", "zvd", "--L", "7", "--V", "1.05", "--length-profile",
                        str(profile))
     m = crane.plan("brake", "zvd", L=7, V=1.05, length_profile=profile)
-    assert m.model_response()["residual"] == printed["sway_model"]["residual"]
+    response = m.model_response()
+    assert list(response) == list(printed["sway_model"])
+    for key, value in response.items():
+        assert same(value, printed["sway_model"][key]), key
+    assert response["length_profile"] == str(profile) and response["hoist_speed"] is None
+    assert response["L_end"] == pytest.approx(7 - m.T / 10, rel=1e-14)
     bad = tmp_path / "bad.csv"
     bad.write_text("t,L\n0,7\n1,-1\n")
     with pytest.raises(ValueError, match="bad.csv:3"):
