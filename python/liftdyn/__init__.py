@@ -77,7 +77,6 @@ from ._liftdyn import (  # noqa: F401  (re-exported)
     stability,
     state_matrix,
     state_space,
-    sweep,
     t2_extrema_eq26_printed,
     t2_extrema_of_eta,
     with_modal_damping,
@@ -95,7 +94,7 @@ from ._sampling import SobolResult, UncertaintyResult, sobol, uncertainty  # noq
 from ._frames import to_dataframe  # noqa: F401
 from ._lifts import (  # noqa: F401
     Lifts, LiftsCheck, bundled_lift_records, bundled_lifts, lifts_check, parse_lifts, read_lift_records, read_lifts)
-from ._reports import BatchTable, Sensitivity, batch, sensitivity  # noqa: F401
+from ._reports import BatchTable, Sensitivity, Sweep, batch, sensitivity, sweep  # noqa: F401
 from . import crane  # noqa: F401
 
 
@@ -166,6 +165,7 @@ def _mode_columns(s):
 
 
 RootLocus.plot = _plot.root_locus
+Stability.plot = _plot.modes
 Simulation.plot = _plot.simulation
 crane.Manoeuvre.plot = _plot.manoeuvre
 

@@ -189,6 +189,8 @@ class Stability:
     def state_matrix(self) -> _FloatArray: ...
     def damp(self) -> Tuple[_FloatArray, _FloatArray, _ComplexArray]:
         """(wn [rad/s], zeta [-], poles [1/s]) of the 14 eigenvalues, like python-control's damp."""
+    def plot(self, ax: Any = ...) -> Any:
+        """The eigenvalues in the complex plane by dominant coordinate (matplotlib)."""
     def to_dict(self) -> Dict[str, Any]: ...
     def to_pandas(self) -> Any: ...
 
@@ -279,6 +281,8 @@ class UncertaintyResult:
     histogram_upper: _FloatArray  # [m]
     histogram_count: npt.NDArray[np.uint64]
     outside_histogram: int
+    below_histogram: int  # found samples below the first bin
+    above_histogram: int  # found samples above the last bin
     @property
     def histogram(self) -> Dict[str, Any]:
         """bin_lower, bin_upper [m], count: the histogram's table."""
@@ -398,7 +402,7 @@ class Simulation:
         """States (14, n): the shape of solve_ivp(...).y."""
     def __len__(self) -> int: ...
     def to_dataframe(self) -> Any: ...
-    def plot(self, ax: Any = ..., coordinates: Sequence[str] = ...) -> Any:
+    def plot(self, ax: Any = ..., coordinates: Sequence[str] = ..., **style: Any) -> Any:
         """The coordinates against t [s] (matplotlib)."""
     def to_dict(self) -> Dict[str, Any]: ...
     def to_pandas(self) -> Any: ...
@@ -410,8 +414,17 @@ def simulate(p: LiftParameters, a: float, *, t_end: float = ..., dt: float = ...
 def to_dataframe(result: Any) -> Any: ...
 
 def with_parameter(p: LiftParameters, name: str, value: float) -> LiftParameters: ...
-def sweep(p: LiftParameters, parameter: str, start: float, stop: float, steps: int, *, fixed: Sequence[Tuple[str, float]] = ..., model: _Model = ..., threads: int = ...) -> Dict[str, Any]:
-    """Critical distances [m] over a parameter range (paper 1, Figs. 4-7): dict of arrays + 'status'."""
+class Sweep(Dict[str, Any]):
+    """liftdyn sweep: a dict of the program's columns (arrays, 'status'), the swept values under `parameter`."""
+    parameter: str
+    def __init__(self, columns: Dict[str, Any], parameter: str) -> None: ...
+    def plot(self, ax: Any = ..., columns: Optional[Sequence[str]] = ..., **style: Any) -> Any:
+        """Columns (default the a_cr_* critical distances) against the swept parameter (matplotlib)."""
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def sweep(p: LiftParameters, parameter: str, start: float, stop: float, steps: int, *, fixed: Sequence[Tuple[str, float]] = ..., model: _Model = ..., threads: int = ...) -> Sweep:
+    """Critical distances [m] over a parameter range (paper 1, Figs. 4-7): a Sweep (dict of arrays + 'status')."""
 
 class SearchSummary:
     @property
@@ -591,7 +604,7 @@ class Sensitivity:
     rows: Dict[str, Any]
     units: Dict[str, str]
     def elasticities(self, criterion: Literal["static", "static_eigen", "eq18", "eq23", "eq29"] = ...) -> Dict[str, float]: ...
-    def plot(self, ax: Any = ..., criterion: str = ...) -> Any:
+    def plot(self, ax: Any = ..., criterion: Union[str, Sequence[str]] = ...) -> Any:
         """Tornado chart of the elasticities (matplotlib)."""
     def to_dict(self) -> Dict[str, Any]: ...
     def to_pandas(self) -> Any: ...

@@ -5,7 +5,7 @@ import numpy as np
 
 from . import _liftdyn, _plot
 from ._lifts import Lifts
-from ._results import Result
+from ._results import Result, html_repr, to_pandas
 
 
 class BatchTable(Result):
@@ -58,3 +58,37 @@ def sensitivity(p, a=None, *, model="eq12"):
     AD, as ``liftdyn sensitivity`` (a [m]: where d(max Re lambda)/dp is evaluated, default a0). A
     Sensitivity."""
     return Sensitivity(_liftdyn._sensitivity(p, a, model))
+
+
+class Sweep(dict):
+    """``liftdyn sweep``: a dict of the program's columns keyed by its column names (arrays of float, NaN
+    where a row has no value with the reason in 'status'), the swept values under the parameter's name
+    (``parameter``). A dict, so ``s["a_cr_static"]`` as before; also to_dict(), to_pandas(), an HTML
+    table and plot()."""
+
+    def __init__(self, columns, parameter):
+        super().__init__(columns)
+        self.parameter = parameter
+        self._columns = self  # the columns of the HTML table and of to_pandas(): the dict itself
+
+    _table = "_columns"
+    plot = _plot.sweep
+
+    def to_dict(self):
+        """The columns (a plain dict)."""
+        return dict(self)
+
+    def __repr__(self):
+        values = self[self.parameter]
+        return (f"Sweep(parameter={self.parameter!r}, steps={len(values)}, "
+                f"from={values[0]:.6g}, to={values[-1]:.6g}, columns={list(self)})")
+
+    _repr_html_ = html_repr
+    to_pandas = to_pandas
+
+
+def sweep(p, parameter, start, stop, steps, *, fixed=(), model="eq12", threads=0):
+    """Every critical distance [m] while ``parameter`` runs over ``steps`` values from start to stop, as
+    ``liftdyn sweep`` (paper 1, Figs. 4-7; fixed: (name, value) pairs set first, as --set). A Sweep."""
+    return Sweep(_liftdyn.sweep(p, parameter, start, stop, steps, fixed=list(fixed), model=model,
+                                threads=threads), parameter)

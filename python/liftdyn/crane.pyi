@@ -117,8 +117,8 @@ class Manoeuvre:
     def status(self) -> str: ...
     def model_response(self) -> Optional[Dict[str, Any]]:
         """The plan's plant (nonlinear, hoist_speed, length_profile) driven by u(t); None for paper 2's."""
-    def plot(self, ax: Any = ..., dt: float = ...) -> Any:
-        """u [m/s^2], v [m/s] and psi [rad] against t [s] (matplotlib)."""
+    def plot(self, ax: Any = ..., dt: Optional[float] = ..., quantities: Tuple[str, ...] = ..., **style: Any) -> Any:
+        """u [m/s^2], v [m/s] and psi [rad] (or `quantities` of sample()) against t [s] (matplotlib)."""
     def to_dict(self) -> Dict[str, Any]: ...
 
 def plan(task: _Task, method: _Method, *, L: float, V: float, T: Optional[float] = ..., u_max: Optional[float] = ..., g: float = ..., nonlinear: bool = ..., hoist_speed: Optional[float] = ..., length_profile: Optional[_Path] = ...) -> Manoeuvre: ...

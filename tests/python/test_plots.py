@@ -59,6 +59,42 @@ def test_uncertainty_histogram_marks_the_required_margin(p, data_dir):
     assert plot.artists["required"].get_xdata()[0] == pytest.approx(p.a0 / 1.9)
     assert "outside the bins" in plot.axes[0].get_title()
     assert "required" not in u.plot().artists
+    tails = [b.get_height() for b in plot.artists["tails"]]
+    assert tails == [u.below_histogram, u.above_histogram]
+    assert sum(tails) == u.outside_histogram and sum(u.histogram_count) + sum(tails) == u.found
+    assert plot.artists["tails"][0].get_x() < u.histogram_lower[0] < u.histogram_upper[-1] < \
+        plot.artists["tails"][1].get_x()
+
+
+def test_sensitivity_tornado_of_two_criteria(p):
+    s = liftdyn.sensitivity(p)
+    plot = s.plot(criterion=("static", "eq18"))
+    static, eq18 = s.elasticities("static"), s.elasticities("eq18")
+    names = [t.get_text() for t in plot.axes[0].get_yticklabels()]
+    assert [b.get_width() for b in plot.artists["bars"]] == [static[k] for k in names]
+    assert [b.get_width() for b in plot.artists["bars_eq18"]] == pytest.approx([eq18[k] for k in names], nan_ok=True)
+    assert abs(static[names[-1]]) == max(abs(v) for v in static.values())
+
+
+def test_modes_in_the_complex_plane(p):
+    s = liftdyn.stability(p, 36.2)
+    plot = s.plot()
+    order = lambda z: (z.real, z.imag)  # noqa: E731
+    drawn = sorted((complex(x, y) for line in plot.artists.values() for x, y in zip(line.get_xdata(), line.get_ydata())),
+                   key=order)
+    assert drawn == sorted(s.damp()[2], key=order)  # every eigenvalue once, exactly
+    assert set(plot.artists) == {m.dominant_dof for m in s.modes}
+
+
+def test_sweep_draws_its_columns_against_the_parameter(p):
+    sw = liftdyn.sweep(p, "t2", 0.5, 10, 20)
+    assert isinstance(sw, dict) and sw.parameter == "t2"
+    plot = sw.plot(ls="--")
+    assert set(plot.artists) == {k for k in sw if k.startswith("a_cr_")}
+    line = plot.artists["a_cr_static"]
+    assert (line.get_xdata() == sw["t2"]).all() and (line.get_ydata() == sw["a_cr_static"]).all()
+    assert line.get_linestyle() == "--"
+    assert list(sw.plot(columns=["eta_static"]).artists) == ["eta_static"]
 
 
 def test_sobol_bars_with_intervals(p, data_dir):

@@ -28,7 +28,7 @@ def instances(lifts):
         liftdyn.coeff_min(p)[0], locus, locus.crossings[0], liftdyn.batch_row(liftdyn.bundled_lift_records()[0]),
         liftdyn.a_cr_static(designs), liftdyn.uncertainty(p, spec, samples=200, seed=1),
         liftdyn.sobol(p, spec, samples=64, seed=1, bootstrap=20),
-        liftdyn.sensitivity(p), liftdyn.batch(time_domain=False),
+        liftdyn.sensitivity(p), liftdyn.batch(time_domain=False), liftdyn.sweep(p, "t2", 1, 2, 3),
         crane.Pendulum(7.0), crane.TrolleyData(), crane.adaptive_damping(7, 1)[0],
         crane.shaper_impulses("zvd", 7.0)[0], m.optimal, m, m.summary(), crane.time_optimal(7, 1.05, 0.3),
         crane.robustness(7, 1.05, steps=3), crane.compare(7, 1.05),
@@ -109,7 +109,7 @@ TABULAR = {"Simulation": ("t", "theta"), "RootLocus": ("a", "lambda_13"), "Stabi
            "CriticalDistances": ("a_cr", "status"), "UncertaintyResult": ("bin_lower", "count"),
            "SobolResult": ("parameter", "ST"), "Sensitivity": ("parameter", "elasticity_eq18"),
            "BatchTable": ("name", "a_cr_static"), "LiftsCheck": ("name", "K", "source"),
-           "Robustness": ("length_error", "zvd"), "Comparison": ("method", "status")}
+           "Robustness": ("length_error", "zvd"), "Comparison": ("method", "status"), "Sweep": ("t2", "a_cr_static")}
 
 
 @pytest.mark.parametrize("name", sorted(TABULAR))
