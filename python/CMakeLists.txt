@@ -32,4 +32,9 @@ if(LIFTDYN_BUILD_TESTS)
   add_test(NAME python.stubtest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${LIFTDYN_STUBTEST})
   set_tests_properties(python.pytest python.stubtest PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LIFTDYN_CLI=$<TARGET_FILE:liftdyn_cli>;LIFTDYN_DATA_DIR=${PROJECT_SOURCE_DIR}/data;LIFTDYN_EXAMPLE_OUTPUT=${PROJECT_BINARY_DIR}/examples")
+  # scripts/figures.sh draws every picture of docs/figures with the module's plot() methods (matplotlib:
+  # Debian's python3-matplotlib, scripts/install-deps.sh), into the build tree.
+  add_test(NAME docs.figures_script_draws_every_figure
+    COMMAND bash -c "rm -rf ${PROJECT_BINARY_DIR}/tests/figures && PYTHON=${Python_EXECUTABLE} bash ${PROJECT_SOURCE_DIR}/scripts/figures.sh --out ${PROJECT_BINARY_DIR}/tests/figures $<TARGET_FILE:liftdyn_cli> && test $(ls ${PROJECT_BINARY_DIR}/tests/figures/*.png | wc -l) -eq $(ls ${PROJECT_SOURCE_DIR}/docs/figures/*.png | wc -l)")
+  set_tests_properties(docs.figures_script_draws_every_figure PROPERTIES TIMEOUT 600)
 endif()

@@ -100,16 +100,15 @@ add_test(NAME layout.checker_refuses_each_violation
 # The generated documents are current: docs/reproduction.md is exactly what `liftdyn report` writes, and
 # the data behind every figure (docs/figures/data) is what scripts/figures.sh writes with this build,
 # compared by scripts/compare_figure_data.py at its stated precision. scripts/figures.sh also draws every
-# picture with Debian's /usr/bin/python3 and matplotlib (scripts/install-deps.sh), into the build tree.
+# picture with the Python module's plot() methods (the test docs.figures_script_draws_every_figure of
+# python/CMakeLists.txt, which knows the module's interpreter).
 add_test(NAME docs.reproduction_report_is_current
   COMMAND bash -c "$<TARGET_FILE:liftdyn_cli> report | diff -u ${PROJECT_SOURCE_DIR}/docs/reproduction.md -")
 set_tests_properties(docs.reproduction_report_is_current PROPERTIES TIMEOUT 300)
 if(LIFTDYN_PYTHON3)
   add_test(NAME docs.figure_data_is_current
     COMMAND bash -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/figure_data && bash ${PROJECT_SOURCE_DIR}/scripts/figures.sh --data-only --out ${CMAKE_CURRENT_BINARY_DIR}/figure_data $<TARGET_FILE:liftdyn_cli> && ${LIFTDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/compare_figure_data.py ${PROJECT_SOURCE_DIR}/docs/figures/data ${CMAKE_CURRENT_BINARY_DIR}/figure_data/data")
-  add_test(NAME docs.figures_script_draws_every_figure
-    COMMAND bash -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/figures && bash ${PROJECT_SOURCE_DIR}/scripts/figures.sh --out ${CMAKE_CURRENT_BINARY_DIR}/figures $<TARGET_FILE:liftdyn_cli> && test $(ls ${CMAKE_CURRENT_BINARY_DIR}/figures/*.png | wc -l) -eq $(ls ${PROJECT_SOURCE_DIR}/docs/figures/*.png | wc -l)")
-  set_tests_properties(docs.figure_data_is_current docs.figures_script_draws_every_figure PROPERTIES TIMEOUT 300)
+  set_tests_properties(docs.figure_data_is_current PROPERTIES TIMEOUT 300)
 endif()
 
 # Every code block of README.md and docs/*.md that claims to run does (tests/docs/run_snippets.py says

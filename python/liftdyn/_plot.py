@@ -88,7 +88,8 @@ def sweep(self, ax=None, columns=None, **style):
     lines = {name: axis.plot(x, np.asarray(self[name], dtype=float), **{"label": name, **style})[0]
              for name in names}
     axis.set_xlabel(self.parameter)
-    axis.legend(loc="best")
+    if any(not line.get_label().startswith("_") for line in lines.values()):
+        axis.legend(loc="best")
     return Plot(figure, [axis], lines)
 
 
