@@ -61,11 +61,18 @@ def test_the_notebook_prints_the_engine_s_numbers(run, data_dir):
         assert f"a_cr {method} = {c.a_cr:.6g} m (found)" in printed
     assert f"a_cr eigen = {18.0224:.6g} m" in printed  # docs/python.md's number
     assert "verdict at a0: stable" in printed
+    s = liftdyn.stability(p, p.a0)
+    assert f"verdict at a0: {s.verdict}, n = {p.a0 / liftdyn.a_cr_eigen(p).a_cr:.4g}" in printed
+    wn, zeta, _ = s.damp()
+    assert f"lowest mode: wn = {wn[0]:.4g} rad/s, zeta = {zeta[0]:.3g}" in printed
     for c in liftdyn.root_locus(p, 10, 40, 61).crossings:
         assert f"crossing at a = {c.a:.6g} m" in printed
     u = liftdyn.uncertainty(p, f"{data_dir}/uncertainty_example.csv", samples=2000, seed=1, n_required=1.9)
     assert f"P(n < 1.9) = {u.p_below_required['value']:.4g}" in printed
     assert 0 < u.p_below_required["value"] < 1
+    assert f"mean a_cr = {u.mean_a_cr['value']:.6g} m" in printed
+    m = crane.plan("brake", "optimal", L=7.0, V=1.05, T=5.3)
+    assert f"optimal brake: cost = {m.summary().cost:.6g}, psi_max = {m.summary().psi_max:.6g} rad" in printed
     assert f"time-optimal T_min = {crane.time_optimal(7.0, 1.05, 0.3).T_min:.6g} s" in printed
     e = liftdyn.sensitivity(p).elasticities()
     top = max(e, key=lambda k: abs(e[k]))
