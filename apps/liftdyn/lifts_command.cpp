@@ -8,6 +8,7 @@
 #include <set>
 
 #include "commands.hpp"
+#include "liftdyn/io/lifts_check.hpp"
 #include "options.hpp"
 
 namespace liftdyn::cli {
@@ -23,10 +24,7 @@ void run_check(const LiftsCheckCommand& command) {
   Document d = command.lifts.document(lifts);
   d.title = fmt::format("{}: {} lift(s), every value as the engine reads it", lifts.file, lifts.lifts.size());
   d.add("lift_count", "", static_cast<std::int64_t>(lifts.lifts.size()));
-  std::set<std::string> published;
-  for (const LiftRecord& r : lifts.lifts) {
-    for (const auto& entry : r.published) published.insert(entry.first);
-  }
+  const std::set<std::string> published = published_keys(lifts);
   Table& table = d.add_table("lifts");
   table.columns = {{"name", ""}, {"line", ""}};
   const std::vector<std::string> names = parameter_names();
@@ -53,14 +51,7 @@ void run_check(const LiftsCheckCommand& command) {
   }
   // A valid file can still describe a model no verdict can certify: all gammas 0 leave every mode
   // undamped (eigenvalues on the imaginary axis, stable_at_a0 unresolved).
-  Texts warnings;
-  for (const LiftRecord& r : lifts.lifts) {
-    if (!r.parameters.damped())
-      warnings.push_back(fmt::format(
-          "{} (line {}): gamma1 = gamma2 = gamma3 = 0: every mode undamped, stable_at_a0 will be unresolved: "
-          "give gamma1..gamma3 or --damping-ratio",
-          r.parameters.name, r.line));
-  }
+  const Texts warnings = undamped_warnings(lifts, OptionSpelling::kFlag);
   d.add("warnings", "", warnings);
   d.notes = {
       "the file is valid: every command reads these values (an empty cell: an optional column left "

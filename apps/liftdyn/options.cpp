@@ -8,8 +8,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
+#include <utility>
 
-#include "liftdyn/shiplift/modal_damping.hpp"
+#include "liftdyn/io/lifts_check.hpp"
 
 namespace liftdyn::cli {
 
@@ -17,11 +18,7 @@ LiftTable LiftsFileOptions::load() const {
   LiftTable table = !lifts_file          ? bundled_lift_table()
                     : *lifts_file == "-" ? parse_lift_table(std::cin, "standard input")
                                          : read_lift_table(*lifts_file);
-  if (damping_ratio) {
-    for (LiftRecord& record : table.lifts)
-      record.parameters = with_modal_damping(record.parameters, *damping_ratio);
-  }
-  return table;
+  return with_damping_ratio(std::move(table), damping_ratio);
 }
 
 Document LiftsFileOptions::document(const LiftTable& table) const {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "liftdyn/io/lifts_check.hpp"
 #include "liftdyn/shiplift/modal_damping.hpp"
 
 namespace liftdyn::python {
@@ -101,23 +102,11 @@ bool same_parameters(const LiftParameters& a, const LiftParameters& b) {
   return to_mapping(a).equal(to_mapping(b));
 }
 
-/// The table with every lift's gammas replaced by the modal-damping rule of ratio `damping_ratio` when it is
-/// given, as every command's --damping-ratio (with_modal_damping() checks the ratio and names it).
-LiftTable with_damping_ratio(LiftTable table, const std::optional<double>& damping_ratio) {
-  if (damping_ratio) {
-    for (LiftRecord& record : table.lifts)
-      record.parameters = with_modal_damping(record.parameters, *damping_ratio);
-  }
-  return table;
-}
-
 /// `liftdyn lifts check`: what the engine reads from the table, as columns (name, line, every numeric
 /// field, the published values as pub_*, source; an empty cell None in lists, NaN in arrays), their
 /// units, and the warnings of the program (every mode undamped).
 py::dict lifts_check(const LiftTable& table, const std::optional<double>& damping_ratio) {
-  std::set<std::string> published;
-  for (const LiftRecord& r : table.lifts)
-    for (const auto& entry : r.published) published.insert(entry.first);
+  const std::set<std::string> published = published_keys(table);
   const auto n = static_cast<py::ssize_t>(table.lifts.size());
   py::list names, sources;
   py::array_t<std::int64_t> lines(n);
@@ -152,12 +141,7 @@ py::dict lifts_check(const LiftTable& table, const std::optional<double>& dampin
         column([&](const LiftRecord& r) { return r.published_value(key).value_or(none); });
   columns["source"] = sources;
   py::list warnings;
-  for (const LiftRecord& r : table.lifts) {
-    if (!r.parameters.damped())
-      warnings.append(r.parameters.name + " (line " + std::to_string(r.line) +
-                      "): gamma1 = gamma2 = gamma3 = 0: every mode undamped, stable_at_a0 will be "
-                      "unresolved: give gamma1..gamma3 or damping_ratio");
-  }
+  for (const std::string& w : undamped_warnings(table, OptionSpelling::kKeyword)) warnings.append(w);
   py::dict d;
   d["lifts_file"] = table.file;
   if (damping_ratio) d["damping_ratio"] = *damping_ratio;

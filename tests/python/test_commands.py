@@ -172,6 +172,10 @@ def test_lifts_check_is_the_program_s(cli_json, data_dir):
     assert check.warnings == []
     undamped = liftdyn.lifts_check(path, damping_ratio=0.0)
     assert len(undamped.warnings) == 7 and "every mode undamped" in undamped.warnings[0]
+    # The program's words, naming the keyword where the program names its flag.
+    printed = cli_json("lifts", "check", path, "--damping-ratio", "0")
+    assert [w.replace("or damping_ratio", "or --damping-ratio") for w in undamped.warnings] == printed["warnings"]
+    assert all(w.endswith("give gamma1..gamma3 or damping_ratio") for w in undamped.warnings)
 
 
 def test_batch_is_the_program_s(cli_json):
