@@ -171,6 +171,10 @@ def test_lifts_check_is_the_program_s(cli_json, data_dir):
     assert check.warnings == []
     undamped = liftdyn.lifts_check(path, damping_ratio=0.0)
     assert len(undamped.warnings) == 7 and "every mode undamped" in undamped.warnings[0]
+    # The program's words, naming the keyword where the program names its flag.
+    printed = cli_json("lifts", "check", path, "--damping-ratio", "0")
+    assert [w.replace("or damping_ratio", "or --damping-ratio") for w in undamped.warnings] == printed["warnings"]
+    assert all(w.endswith("give gamma1..gamma3 or damping_ratio") for w in undamped.warnings)
 
 
 def test_batch_is_the_program_s(cli_json):
@@ -251,6 +255,7 @@ def test_plant_beyond_paper_2_is_the_program_s(cli_json, flags, keywords, method
     printed = cli_json("pendulum", "brake", "--method", method, "--L", "7", "--V", "1.05", *T, *flags)
     m = crane.plan("brake", method, L=7, V=1.05, T=5.3 if T else None, **keywords)
     response = m.model_response()
+    assert list(response) == list(printed["sway_model"])  # the program's group, hoist_speed included
     for key, value in response.items():
         assert same(value, printed["sway_model"][key]), key
     assert m.sample(0.01)["psi"].tolist() == [r["psi"] for r in printed["trajectory"]]
@@ -274,7 +279,12 @@ def test_length_profile_as_the_program(cli_json, tmp_path):
     printed = cli_json("pendulum", "brake", "--method", "zvd", "--L", "7", "--V", "1.05", "--length-profile",
                        str(profile))
     m = crane.plan("brake", "zvd", L=7, V=1.05, length_profile=profile)
-    assert m.model_response()["residual"] == printed["sway_model"]["residual"]
+    response = m.model_response()
+    assert list(response) == list(printed["sway_model"])
+    for key, value in response.items():
+        assert same(value, printed["sway_model"][key]), key
+    assert response["length_profile"] == str(profile) and response["hoist_speed"] is None
+    assert response["L_end"] == pytest.approx(7 - m.T / 10, rel=1e-14)
     bad = tmp_path / "bad.csv"
     bad.write_text("t,L\n0,7\n1,-1\n")
     with pytest.raises(ValueError, match="bad.csv:3"):
