@@ -8,11 +8,14 @@
 /// cannot be computed is null (JSON) / empty (CSV) / "-" (table), never inf or nan.
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <complex>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -81,6 +84,32 @@ class Value {
                std::shared_ptr<Table>>
       data_;
 };
+
+/// The entries of an Eigen vector in order (coefficients, error bounds, constants).
+template <class Derived>
+Numbers numbers(const Eigen::DenseBase<Derived>& v) {
+  Numbers out;
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v.derived()(i));
+  return out;
+}
+
+/// An Eigen matrix row by row (A, B, C, D of a state-space model); complex entries (eigenvalues, a
+/// column vector) as one [re, im] row each.
+template <class Derived>
+NumberRows number_rows(const Eigen::DenseBase<Derived>& m) {
+  NumberRows rows(static_cast<std::size_t>(m.rows()));
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      const auto x = m.derived()(i, j);
+      if constexpr (std::is_same_v<typename Derived::Scalar, std::complex<double>>)
+        rows[static_cast<std::size_t>(i)].insert(rows[static_cast<std::size_t>(i)].end(),
+                                                 {x.real(), x.imag()});
+      else
+        rows[static_cast<std::size_t>(i)].push_back(x);
+    }
+  }
+  return rows;
+}
 
 /// A number, or null when it is empty or not finite.
 Value number(double value);

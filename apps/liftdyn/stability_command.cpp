@@ -29,25 +29,14 @@ void run(const StabilityCommand& command) {
   d.add("lift", "", p.name);
   d.add("a", "m", command.a);
   d.add("damped", "", p.damped());
-  NumberRows eigenvalues;
-  for (int i = 0; i < kNumStates; ++i)
-    eigenvalues.push_back({report.eigenvalues(i).real(), report.eigenvalues(i).imag()});
-  d.add("eigenvalues", "1/s", eigenvalues);
-  d.add("eigenvalue_error_bounds", "1/s",
-        Numbers(report.eigenvalue_error_bounds.data(), report.eigenvalue_error_bounds.data() + kNumStates));
+  d.add("eigenvalues", "1/s", number_rows(report.eigenvalues));
+  d.add("eigenvalue_error_bounds", "1/s", numbers(report.eigenvalue_error_bounds));
   std::vector<Entry> scalars = field_entries(report);
-  insert_after(scalars, "spectral_abscissa",
-               {"coefficients", "1/s^i",
-                Numbers(report.coefficients.data(), report.coefficients.data() + kPolynomialDegree + 1)});
+  insert_after(scalars, "spectral_abscissa", {"coefficients", "1/s^i", numbers(report.coefficients)});
   d.add_entries(std::move(scalars));
   d.add_field_table("modes", modal_table(A, system.M.diagonal()));
   d.add_field_table("hurwitz_determinants", hurwitz_rows(report.hurwitz));
-  NumberRows matrix;
-  for (int i = 0; i < kNumStates; ++i) {
-    matrix.emplace_back();
-    for (int j = 0; j < kNumStates; ++j) matrix.back().push_back(A(i, j));
-  }
-  d.add("state_matrix", "SI", matrix);
+  d.add("state_matrix", "SI", number_rows(A));
   d.notes = {
       "coefficients: b0..b14 of the monic characteristic polynomial, b_i in 1/s^i; the verdict is the "
       "eigenvalues'" +

@@ -26,15 +26,6 @@ std::vector<E> parse_names(const std::vector<std::string>& names) {
   return values;
 }
 
-template <class Matrix>
-NumberRows rows_of(const Matrix& m) {
-  NumberRows rows(static_cast<std::size_t>(m.rows()));
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) rows[static_cast<std::size_t>(i)].push_back(m(i, j));
-  }
-  return rows;
-}
-
 void run(const StateSpaceCommand& command) {
   ChosenLift lift = command.lift.load_lift();
   const LiftParameters& p = lift.record.parameters;
@@ -60,10 +51,10 @@ void run(const StateSpaceCommand& command) {
   d.add("input_units", "", input_units);
   d.add("outputs", "", command.outputs);
   d.add("output_units", "", output_units);
-  d.add("A", "SI", rows_of(model.A));
-  d.add("B", "SI", rows_of(model.B));
-  d.add("C", "SI", rows_of(model.C));
-  d.add("D", "SI", rows_of(model.D));
+  d.add("A", "SI", number_rows(model.A));
+  d.add("B", "SI", number_rows(model.B));
+  d.add("C", "SI", number_rows(model.C));
+  d.add("D", "SI", number_rows(model.D));
   d.notes = {
       "A, B, C, D row by row; the unit of entry (i, j) is the unit of row i's quantity over the unit of "
       "column j's (the *_units lists); docs/model.md derives every column of B and row of C"};
