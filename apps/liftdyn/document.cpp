@@ -81,6 +81,29 @@ void Document::add_entries(std::vector<Entry> more) {
   for (Entry& e : more) entries.push_back(std::move(e));
 }
 
+std::vector<Entry> nest_dotted(std::vector<Entry> entries) {
+  std::vector<Entry> out;
+  for (Entry& e : entries) {
+    const std::size_t dot = e.name.find('.');
+    if (dot == std::string::npos) {
+      out.push_back(std::move(e));
+      continue;
+    }
+    const std::string group = e.name.substr(0, dot);
+    auto at = std::find_if(out.begin(), out.end(), [&](const Entry& x) {
+      return x.name == group && x.value.kind() == Value::Kind::kGroup;
+    });
+    if (at == out.end()) {
+      out.push_back({group, "", Group{}});
+      at = out.end() - 1;
+    }
+    std::vector<Entry> members = at->value.group().entries;
+    members.push_back({e.name.substr(dot + 1), std::move(e.unit), std::move(e.value)});
+    at->value = Group{nest_dotted(std::move(members))};
+  }
+  return out;
+}
+
 void insert_after(std::vector<Entry>& entries, const std::string& after, Entry entry) {
   const auto at =
       std::find_if(entries.begin(), entries.end(), [&](const Entry& e) { return e.name == after; });

@@ -175,14 +175,25 @@ std::vector<Value> field_row(const T& result) {
   return row;
 }
 
+/// `entries` with every entry named "group.name" moved into a group entry `group` (as "name"), the
+/// group placed where its first field was; nested the same way ("a.b.c" in group a, group b).
+std::vector<Entry> nest_dotted(std::vector<Entry> entries);
+
 /// One entry per field of `result` (name, unit, field_value()), in table order: the entries of a
-/// document or of a group.
+/// document or of a group. A field named "group.name" is the entry `name` of the group `group`
+/// (nest_dotted()): JSON nests it, the table format and one-row CSV show it as "group.name".
 template <class T>
 std::vector<Entry> field_entries(const T& result) {
   std::vector<Entry> entries;
   for (const Field<T>& field : field_table<T>())
     entries.push_back({field.name, field.unit, field_value(field.get(result))});
-  return entries;
+  return nest_dotted(std::move(entries));
+}
+
+/// field_entries() of `result` as a group: the value of a group entry.
+template <class T>
+Value field_group(const T& result) {
+  return Group{field_entries(result)};
 }
 
 /// Inserts `entry` right after the entry named `after` (a list or a group that a field table, being

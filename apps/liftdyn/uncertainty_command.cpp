@@ -33,20 +33,6 @@ UncertaintyPartial gather_partial(const UncertaintyProblem& problem, int threads
   return all;
 }
 
-/// "12 of 1000 samples failed (t1 = 0 or t2 = 0: 12; first sample 3: ...); they are excluded from
-/// every estimate", or "" when none failed.
-std::string failure_message(const UncertaintyProblem& problem, const UncertaintySummary& s) {
-  if (s.failed == 0) return "";
-  std::string counts;
-  for (int k = 0; k < kSampleFailureKinds; ++k) {
-    if (s.failures[k] == 0) continue;
-    counts += fmt::format("{}{}: {}", counts.empty() ? "" : "; ", sample_failure_name(SampleFailure(k)),
-                          s.failures[k]);
-  }
-  return fmt::format("{} of {} samples failed ({}; first {}); they are excluded from every estimate",
-                     s.failed, s.samples, counts, describe_sample_failure(problem, s.first_failed));
-}
-
 void print(const UncertaintyCommand& command, const LiftTable& lifts, const UncertaintyProblem& problem,
            const UncertaintySummary& s) {
   if (s.failed == s.samples) {
@@ -57,21 +43,9 @@ void print(const UncertaintyCommand& command, const LiftTable& lifts, const Unce
   Document d = sampling_document(command.sampling, lifts, problem);
   d.title = fmt::format("Monte Carlo distribution of a_cr of {}", problem.nominal.name);
   d.add("n_required", "-", problem.n_required);
-  d.add("outcomes", "",
-        Group{{{"found", "", std::int64_t(s.found)},
-               {"no_crossing", "", std::int64_t(s.no_crossing)},
-               {"unstable_at_maximum", "", std::int64_t(s.unstable_at_maximum)},
-               {"failed", "", std::int64_t(s.failed)}}});
-  const char* failure_keys[kSampleFailureKinds] = {"t1_or_t2_zero", "a_cr_overflow", "criterion",
-                                                   "model_error"};
-  Group failures;
-  for (int k = 0; k < kSampleFailureKinds; ++k)
-    failures.entries.push_back({failure_keys[k], "", std::int64_t(s.failures[k])});
-  d.add("failures", "", failures);
-  d.add("failure_message", "", failure_message(problem, s));
-  d.add("outside_histogram", "", std::int64_t(s.outside_histogram));
-  d.add("below_histogram", "", std::int64_t(s.below_histogram));
-  d.add("above_histogram", "", std::int64_t(s.above_histogram));
+  std::vector<Entry> counts = field_entries(s);
+  insert_after(counts, "failures", {"failure_message", "", uncertainty_failure_message(problem, s)});
+  d.add_entries(std::move(counts));
   // The statistics (the CSV's first block): a_cr values in m, probabilities -; an interval end that
   // cannot be given honestly is empty and `status` says why.
   d.add_field_table("statistics", uncertainty_statistics(s));

@@ -252,6 +252,44 @@ std::vector<UncertaintyStatistic> uncertainty_statistics(const UncertaintySummar
   return rows;
 }
 
+std::string uncertainty_failure_message(const UncertaintyProblem& problem, const UncertaintySummary& s) {
+  if (s.failed == 0) return "";
+  std::string counts;
+  for (int k = 0; k < kSampleFailureKinds; ++k) {
+    if (s.failures[k] == 0) continue;
+    counts += fmt::format("{}{}: {}", counts.empty() ? "" : "; ", sample_failure_name(SampleFailure(k)),
+                          s.failures[k]);
+  }
+  return fmt::format("{} of {} samples failed ({}; first {}); they are excluded from every estimate",
+                     s.failed, s.samples, counts, describe_sample_failure(problem, s.first_failed));
+}
+
+namespace {
+
+/// A count of the summary as a field value.
+FieldValue count(std::uint64_t n) { return static_cast<std::int64_t>(n); }
+
+}  // namespace
+
+template <>
+const FieldTable<UncertaintySummary>& field_table<UncertaintySummary>() {
+  using S = const UncertaintySummary&;
+  static const FieldTable<UncertaintySummary> table = {
+      {"outcomes.found", "", [](S s) { return count(s.found); }},
+      {"outcomes.no_crossing", "", [](S s) { return count(s.no_crossing); }},
+      {"outcomes.unstable_at_maximum", "", [](S s) { return count(s.unstable_at_maximum); }},
+      {"outcomes.failed", "", [](S s) { return count(s.failed); }},
+      {"failures.t1_or_t2_zero", "", [](S s) { return count(s.failures[int(SampleFailure::kDegenerate)]); }},
+      {"failures.a_cr_overflow", "", [](S s) { return count(s.failures[int(SampleFailure::kNotFinite)]); }},
+      {"failures.criterion", "", [](S s) { return count(s.failures[int(SampleFailure::kCriterion)]); }},
+      {"failures.model_error", "", [](S s) { return count(s.failures[int(SampleFailure::kModel)]); }},
+      {"outside_histogram", "", [](S s) { return count(s.outside_histogram); }},
+      {"below_histogram", "", [](S s) { return count(s.below_histogram); }},
+      {"above_histogram", "", [](S s) { return count(s.above_histogram); }},
+  };
+  return table;
+}
+
 template <>
 const FieldTable<UncertaintyStatistic>& field_table<UncertaintyStatistic>() {
   using R = const UncertaintyStatistic&;

@@ -176,6 +176,30 @@ TEST(Uncertainty, FailedSamplesAreCountedByReasonWithTheFirstOneDescribed) {
   EXPECT_EQ(s.mean.status, "no sample has an a_cr");
   const std::string why = describe_sample_failure(problem, s.first_failed);
   EXPECT_NE(why.find("sample 0: t1 = 0 or t2 = 0"), std::string::npos) << why;
+  EXPECT_EQ(uncertainty_failure_message(problem, s), "50 of 50 samples failed (t1 = 0 or t2 = 0: 50; first " +
+                                                         why + "); they are excluded from every estimate");
+  // The counts' fields: the outcomes, the failures by reason (each its own kind), then the samples
+  // outside the histogram.
+  auto get = [&](const char* name) { return find_field<UncertaintySummary>(name).get(s); };
+  EXPECT_EQ(get("outcomes.failed"), FieldValue(std::int64_t{50}));
+  EXPECT_EQ(get("outcomes.found"), FieldValue(std::int64_t{0}));
+  EXPECT_EQ(get("failures.t1_or_t2_zero"), FieldValue(std::int64_t{50}));
+  UncertaintySummary counts;
+  for (int k = 0; k < kSampleFailureKinds; ++k) counts.failures[k] = 10u + static_cast<std::uint64_t>(k);
+  counts.outside_histogram = 7;
+  const std::vector<FieldValue> values = field_values(counts);
+  ASSERT_EQ(values.size(), 9u);
+  const std::vector<FieldValue> by_kind(values.begin() + 4, values.begin() + 8);
+  EXPECT_EQ(by_kind, (std::vector<FieldValue>{std::int64_t{10}, std::int64_t{11}, std::int64_t{12},
+                                              std::int64_t{13}}));
+  EXPECT_EQ(get("outside_histogram"), FieldValue(std::int64_t{0}));
+  EXPECT_EQ(values.back(), FieldValue(std::int64_t{7}));
+}
+
+TEST(Uncertainty, NoFailureMessageWithoutAFailedSample) {
+  const UncertaintyProblem problem =
+      problem_with({{model_input_index("Cs"), numerics::Distribution::uniform(4.0e9, 5.5e9)}}, 100);
+  EXPECT_EQ(uncertainty_failure_message(problem, run_all(problem, 1)), "");
 }
 
 TEST(Uncertainty, RejectsBadProblems) {

@@ -181,6 +181,17 @@ struct UncertaintySummary {
 /// The summary of all chunks (partial.first_chunk == 0 and every chunk present).
 UncertaintySummary summarize_uncertainty(const UncertaintyProblem& problem, const UncertaintyPartial& all);
 
+/// "12 of 1000 samples failed (t1 = 0 or t2 = 0: 12; first sample 3: ...); they are excluded from
+/// every estimate", or "" when none failed.
+std::string uncertainty_failure_message(const UncertaintyProblem& problem, const UncertaintySummary& s);
+
+/// The counts of a summary (`uncertainty`): outcomes.found, outcomes.no_crossing,
+/// outcomes.unstable_at_maximum, outcomes.failed; failures.t1_or_t2_zero, failures.a_cr_overflow,
+/// failures.criterion, failures.model_error (the failed samples by SampleFailure); outside_histogram,
+/// below_histogram, above_histogram.
+template <>
+const FieldTable<UncertaintySummary>& field_table<UncertaintySummary>();
+
 /// One row of `uncertainty`'s statistics table: an estimate with the samples behind it.
 struct UncertaintyStatistic {
   std::string statistic;      ///< mean_a_cr, sd_a_cr, q01_a_cr .. q99_a_cr, p_unstable, p_below_required.
