@@ -24,12 +24,10 @@ void print(const SobolCommand& command, const LiftTable& lifts, const Uncertaint
   d.title = fmt::format("Sobol indices of a_cr of {} (Saltelli 2010, Jansen)", problem.nominal.name);
   d.add("bootstrap", "", std::int64_t{command.bootstrap});
   d.add("bootstrap_blocks", "", std::int64_t(numerics::sobol_block_count(problem.samples)));
-  d.add("rows", "", std::int64_t(r.rows));
-  d.add("excluded_rows", "", std::int64_t(r.excluded));
-  d.add("model_evaluations", "", std::int64_t(sobol_model_evaluations(problem)));
-  d.add("mean", "m", r.ok() ? number(r.mean) : Value());
-  d.add("variance", "m^2", r.ok() ? number(r.variance) : Value());
-  d.add("status", "", r.message);
+  std::vector<Entry> result = field_entries(r);
+  insert_after(result, "excluded_rows",
+               {"model_evaluations", "", std::int64_t(sobol_model_evaluations(problem))});
+  d.add_entries(std::move(result));
   d.add_field_table("indices", sobol_index_rows(problem, r));
   d.notes = {
       "S1: first-order index (Saltelli 2010); ST: total index (Jansen); 95 % bootstrap-t block-bootstrap "

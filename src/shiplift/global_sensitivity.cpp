@@ -79,6 +79,19 @@ std::vector<SobolIndexRow> sobol_index_rows(const UncertaintyProblem& problem,
 }
 
 template <>
+const FieldTable<numerics::SobolResult>& field_table<numerics::SobolResult>() {
+  using R = const numerics::SobolResult&;
+  static const FieldTable<numerics::SobolResult> table = {
+      {"rows", "", [](R r) -> FieldValue { return static_cast<std::int64_t>(r.rows); }},
+      {"excluded_rows", "", [](R r) -> FieldValue { return static_cast<std::int64_t>(r.excluded); }},
+      {"mean", "m", [](R r) { return r.ok() ? field_number(r.mean) : FieldValue(); }},
+      {"variance", "m^2", [](R r) { return r.ok() ? field_number(r.variance) : FieldValue(); }},
+      {"status", "", [](R r) -> FieldValue { return r.message; }},
+  };
+  return table;
+}
+
+template <>
 const FieldTable<SobolIndexRow>& field_table<SobolIndexRow>() {
   using R = const SobolIndexRow&;
   static const FieldTable<SobolIndexRow> table = {

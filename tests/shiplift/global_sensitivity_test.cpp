@@ -81,6 +81,25 @@ TEST(GlobalSensitivity, IndexRowsReadTheIndicesOfEachInput) {
   EXPECT_EQ(get(0, "ST_ci95_upper"), field_number(r.total[0].upper));
   EXPECT_EQ(get(0, "ST_status"), FieldValue(r.total[0].status));
   EXPECT_EQ(field_table<SobolIndexRow>().size(), 9u);
+  // The scalars: rows and exclusions, the mean and variance of a_cr, the message as status.
+  auto scalar = [&](const char* name) { return find_field<numerics::SobolResult>(name).get(r); };
+  EXPECT_EQ(scalar("rows"), FieldValue(static_cast<std::int64_t>(r.rows)));
+  EXPECT_EQ(scalar("excluded_rows"), FieldValue(static_cast<std::int64_t>(r.excluded)));
+  EXPECT_EQ(scalar("mean"), FieldValue(r.mean));
+  EXPECT_EQ(scalar("variance"), FieldValue(r.variance));
+  EXPECT_EQ(scalar("status"), FieldValue(std::string("ok")));
+}
+
+// Without indices the mean and variance are nothing (whatever the sums held) and the status is why.
+TEST(GlobalSensitivity, AResultWithoutIndicesHasNoMeanOrVariance) {
+  numerics::SobolResult r;
+  r.rows = 1;
+  r.mean = 18.0;
+  r.variance = 0.5;
+  r.status = numerics::SobolStatus::kTooFewRows;
+  r.message = "no variance: fewer than 2 rows with a value";
+  EXPECT_EQ(field_values(r), (std::vector<FieldValue>{std::int64_t{1}, std::int64_t{0}, FieldValue(),
+                                                      FieldValue(), FieldValue(r.message)}));
 }
 
 TEST(GlobalSensitivity, EvaluationCountAndTheFailureOfAStudyWithoutRows) {

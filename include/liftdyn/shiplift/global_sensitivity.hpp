@@ -35,6 +35,12 @@ std::uint64_t sobol_model_evaluations(const UncertaintyProblem& problem);
 /// status and message).
 std::string sobol_failure(const UncertaintyProblem& problem, const numerics::SobolResult& result);
 
+/// The scalars of a Sobol result of a_cr (`sobol`): rows, excluded_rows (rows without a value), mean
+/// [m] and variance [m^2] of a_cr (nothing unless the status is ok), status (the result's message:
+/// "ok" or why there are no indices).
+template <>
+const FieldTable<numerics::SobolResult>& field_table<numerics::SobolResult>();
+
 /// One row of `sobol`'s indices table: the first-order and total index of one input.
 struct SobolIndexRow {
   std::string parameter;  ///< The input's name (model_input_name()).
