@@ -27,25 +27,12 @@ void run(const RootLocusCommand& command) {
   CriticalDistanceOptions critical;
   critical.variant = options.variant;
   const CriticalDistance eigen = a_cr_eigen(p, critical);
-  auto is_crossing_branch = [&](int j) {
-    for (const auto& c : locus.crossings) {
-      if (c.branch == j) return true;
-    }
-    return false;
-  };
 
   Document d = std::move(lift.document);
   d.title = fmt::format("root locus of {}: {} values of a in [{}, {}] m, {} crossing(s) of Re = 0", p.name,
                         locus.a.size(), options.from, options.to, locus.crossings.size());
   d.add("lift", "", p.name);
-  Table& points = d.add_table("points");
-  points.columns = {{"a", "m"}, {"branch", ""}, {"re", "1/s"}, {"im", "1/s"}, {"crosses", ""}};
-  for (std::size_t k = 0; k < locus.a.size(); ++k) {
-    for (int j = 0; j < kNumStates; ++j) {
-      points.add_row({locus.a[k], std::int64_t{j}, locus.branches[k](j).real(), locus.branches[k](j).imag(),
-                      is_crossing_branch(j)});
-    }
-  }
+  d.add_field_table("points", root_locus_points(locus));
   d.add_field_table("crossings", locus.crossings);
   d.add("a_cr_eigen", "m", number(eigen.value()));
   d.add("a_cr_eigen_status", "", enum_name(eigen.status));

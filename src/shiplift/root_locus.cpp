@@ -158,6 +158,31 @@ RootLocus root_locus(const LiftParameters& p, const RootLocusOptions& o) {
   return locus;
 }
 
+std::vector<RootLocusPoint> root_locus_points(const RootLocus& locus) {
+  std::array<bool, kNumStates> crosses{};
+  for (const RootLocusCrossing& c : locus.crossings) crosses[static_cast<std::size_t>(c.branch)] = true;
+  std::vector<RootLocusPoint> points;
+  points.reserve(locus.a.size() * kNumStates);
+  for (std::size_t k = 0; k < locus.a.size(); ++k) {
+    for (int j = 0; j < kNumStates; ++j)
+      points.push_back({locus.a[k], j, locus.branches[k](j), crosses[static_cast<std::size_t>(j)]});
+  }
+  return points;
+}
+
+template <>
+const FieldTable<RootLocusPoint>& field_table<RootLocusPoint>() {
+  using R = const RootLocusPoint&;
+  static const FieldTable<RootLocusPoint> table = {
+      {"a", "m", [](R p) { return field_number(p.a); }},
+      {"branch", "", [](R p) -> FieldValue { return std::int64_t{p.branch}; }},
+      {"re", "1/s", [](R p) { return field_number(p.eigenvalue.real()); }},
+      {"im", "1/s", [](R p) { return field_number(p.eigenvalue.imag()); }},
+      {"crosses", "", [](R p) -> FieldValue { return Flag(p.crosses); }},
+  };
+  return table;
+}
+
 template <>
 const FieldTable<RootLocusCrossing>& field_table<RootLocusCrossing>() {
   using R = const RootLocusCrossing&;

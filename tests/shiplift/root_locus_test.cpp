@@ -77,6 +77,22 @@ TEST(RootLocus, GouPitanCrossesAtTheStaticCriticalDistance) {
   RootLocusCrossing up = c;
   up.direction = 1;
   EXPECT_EQ(find_field<RootLocusCrossing>("direction").get(up), FieldValue(std::string("destabilising")));
+  // The points: a-major, each branch's eigenvalue at each a, flagged on the crossing branch alone.
+  const std::vector<RootLocusPoint> points = root_locus_points(locus);
+  ASSERT_EQ(points.size(), locus.a.size() * kNumStates);
+  for (std::size_t k = 0; k < locus.a.size(); ++k) {
+    for (int j = 0; j < kNumStates; ++j) {
+      const RootLocusPoint& point = points[k * kNumStates + static_cast<std::size_t>(j)];
+      ASSERT_EQ(point.a, locus.a[k]);
+      ASSERT_EQ(point.branch, j);
+      ASSERT_EQ(point.eigenvalue, locus.branches[k](j));
+      ASSERT_EQ(point.crosses, j == c.branch);
+    }
+  }
+  const RootLocusPoint& last = points.back();
+  EXPECT_EQ(field_values(last),
+            (std::vector<FieldValue>{last.a, std::int64_t{kNumStates - 1}, last.eigenvalue.real(),
+                                     last.eigenvalue.imag(), Flag(last.crosses)}));
   // Undamped, the stable modes are neutral (on the axis): no branch crosses, it only reaches the axis.
   EXPECT_TRUE(root_locus(p.undamped(), range(20.0, 30.0, 11)).crossings.empty());
 }

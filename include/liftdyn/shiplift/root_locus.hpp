@@ -46,6 +46,21 @@ struct RootLocus {
   std::vector<RootLocusCrossing> crossings;  ///< In order of step, then branch.
 };
 
+/// One point of the locus: branch `branch` at a[k].
+struct RootLocusPoint {
+  double a = 0.0;                   ///< [m]
+  int branch = 0;                   ///< 0..13.
+  std::complex<double> eigenvalue;  ///< [1/s]
+  bool crosses = false;             ///< The branch crosses Re = 0 somewhere in the range.
+};
+
+/// Every point of the locus, a-major (the 14 branches at a[0], then at a[1], ...).
+std::vector<RootLocusPoint> root_locus_points(const RootLocus& locus);
+
+/// The columns of `root-locus`'s points table: a [m], branch, re, im [1/s], crosses.
+template <>
+const FieldTable<RootLocusPoint>& field_table<RootLocusPoint>();
+
 /// Eigenvalues at every a (parallel), joined into branches step by step by the assignment of least
 /// total distance (Hungarian method) between each step's eigenvalues and the branches' linear
 /// extrapolation from the two previous steps; branch j starts as the j-th eigenvalue at a[0] in the
