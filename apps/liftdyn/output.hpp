@@ -233,6 +233,17 @@ struct Document {
     for (const T& result : results) table.add_row(field_row(result));
     return table;
   }
+  /// add_table() of the rows row_of(0) .. row_of(count - 1), each a result (or a view of one) with a
+  /// field table: rows whose values live in parallel arrays (the times and states of a simulation).
+  template <class RowOf>
+  Table& add_field_table(std::string name, std::size_t count, RowOf row_of) {
+    using T = std::decay_t<decltype(row_of(std::size_t{0}))>;
+    Table& table = add_table(std::move(name));
+    table.columns = field_columns<T>();
+    table.rows.reserve(count);
+    for (std::size_t k = 0; k < count; ++k) table.add_row(field_row(row_of(k)));
+    return table;
+  }
 };
 
 /// The program's version and the entries every JSON document starts with.

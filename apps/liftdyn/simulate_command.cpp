@@ -54,16 +54,9 @@ void run(const SimulateCommand& command) {
   d.add("integrator", "", command.integrator.integrator);
   d.add("integration_status", "", enum_name(s.summary.status));
   d.add("steps", "", std::int64_t{s.summary.steps});
-  Table& table = d.add_table("trajectory");
-  table.columns = {{"t", "s"}};
-  for (int i = 0; i < kNumDof; ++i)
-    table.columns.push_back({enum_name(static_cast<Dof>(i)), i < static_cast<int>(Dof::kY1) ? "rad" : "m"});
-  table.rows.reserve(s.t.size());
-  for (std::size_t k = 0; k < s.t.size(); ++k) {
-    std::vector<Value> row{s.t[k]};
-    for (int i = 0; i < kNumDof; ++i) row.push_back(number(s.x[k](position_index(static_cast<Dof>(i)))));
-    table.add_row(std::move(row));
-  }
+  d.add_field_table("trajectory", s.t.size(), [&](std::size_t k) {
+    return SimulationSample{s.t[k], s.x[k]};
+  });
   emit(d, parse_format(command.format));
 }
 

@@ -67,4 +67,29 @@ Simulation simulate(const StateMatrix& A, const StateVector& x0, const Simulatio
   return simulation;
 }
 
+namespace {
+
+/// The position of degree of freedom D in a sample.
+template <Dof D>
+FieldValue position(const SimulationSample& s) {
+  return field_number(s.x(position_index(D)));
+}
+
+}  // namespace
+
+template <>
+const FieldTable<SimulationSample>& field_table<SimulationSample>() {
+  static const FieldTable<SimulationSample> table = {
+      {"t", "s", [](const SimulationSample& s) { return field_number(s.t); }},
+      {enum_name(Dof::kPhi1), "rad", &position<Dof::kPhi1>},
+      {enum_name(Dof::kPhi2), "rad", &position<Dof::kPhi2>},
+      {enum_name(Dof::kAlpha), "rad", &position<Dof::kAlpha>},
+      {enum_name(Dof::kTheta), "rad", &position<Dof::kTheta>},
+      {enum_name(Dof::kY1), "m", &position<Dof::kY1>},
+      {enum_name(Dof::kY2), "m", &position<Dof::kY2>},
+      {enum_name(Dof::kY3), "m", &position<Dof::kY3>},
+  };
+  return table;
+}
+
 }  // namespace liftdyn

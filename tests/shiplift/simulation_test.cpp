@@ -32,6 +32,14 @@ TEST(Simulation, InitialStatePlacesPositionsAndVelocities) {
   EXPECT_EQ(x(position_index(Dof::kY2)), 0.5);
   EXPECT_EQ(x(velocity_index(Dof::kPhi1)), -2.0);
   EXPECT_EQ(x.cwiseAbs().sum(), 2.5);
+  // A trajectory row: t, then each position (not a velocity) under its degree of freedom's name.
+  const std::vector<FieldValue> row = field_values(SimulationSample{1.5, x});
+  ASSERT_EQ(row.size(), 1u + kNumDof);
+  EXPECT_EQ(row[0], FieldValue(1.5));
+  EXPECT_EQ(row[1 + static_cast<int>(Dof::kPhi1)], FieldValue(0.0));  // its velocity is -2
+  EXPECT_EQ(row[1 + static_cast<int>(Dof::kY2)], FieldValue(0.5));
+  EXPECT_STREQ(find_field<SimulationSample>("y2").unit, "m");
+  EXPECT_STREQ(find_field<SimulationSample>("alpha").unit, "rad");
 }
 
 TEST(Simulation, SamplesEveryDtFromZeroToEnd) {

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "liftdyn/field_table.hpp"
 #include "liftdyn/shiplift/integrator.hpp"
 #include "liftdyn/shiplift/types.hpp"
 
@@ -59,5 +60,16 @@ struct Simulation {
 /// for bad options (SimulationOptions::validate) or, with stop_on_divergence, a zero pitch norm of x0.
 /// A state that leaves the range of double ends the run with summary.status kOverflow.
 Simulation simulate(const StateMatrix& A, const StateVector& x0, const SimulationOptions& options = {});
+
+/// Sample k of a simulation: the time and the state there (a view into Simulation::t and x).
+struct SimulationSample {
+  double t;              ///< [s]
+  const StateVector& x;  ///< State of Eq. (15).
+};
+
+/// The columns of `simulate`'s trajectory: t [s], then the position of every degree of freedom in Dof
+/// order, named by EnumNames<Dof> (phi1, phi2, alpha, theta [rad]; y1, y2, y3 [m]).
+template <>
+const FieldTable<SimulationSample>& field_table<SimulationSample>();
 
 }  // namespace liftdyn
