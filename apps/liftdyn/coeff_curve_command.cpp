@@ -28,16 +28,9 @@ void run(const CoeffCurveCommand& command) {
   Document d = std::move(lift.document);
   d.title = fmt::format("coefficients b10..b14 of {} against a", p.name);
   d.add("lift", "", p.name);
-  Table& table = d.add_table("rows");
-  table.columns = {{"a", "m"}};
-  for (int i = kFirstSearchedCoefficient; i <= kLastSearchedCoefficient; ++i)
-    table.columns.push_back({fmt::format("b{}", i), fmt::format("1/s^{}", i)});
-  for (std::size_t k = 0; k < curve.a.size(); ++k) {
-    std::vector<Value> row{curve.a[k]};
-    for (int i = kFirstSearchedCoefficient; i <= kLastSearchedCoefficient; ++i)
-      row.push_back(number(curve.b[k](i)));
-    table.add_row(std::move(row));
-  }
+  d.add_field_table("rows", curve.a.size(), [&](std::size_t k) {
+    return CoefficientCurvePoint{curve.a[k], curve.b[k]};
+  });
   d.notes = {fmt::format("b_i monic, as `stability`; a = 0 is evaluated at {} m (the model needs a > 0)",
                          kSmallestDistance)};
   emit(d, parse_format(command.format));

@@ -163,4 +163,29 @@ const FieldTable<B14RootCheck>& field_table<B14RootCheck>() {
   return table;
 }
 
+namespace {
+
+/// b_I of a point of the curve.
+template <int I>
+FieldValue coefficient(const CoefficientCurvePoint& point) {
+  return field_number(point.b(I));
+}
+
+}  // namespace
+
+template <>
+const FieldTable<CoefficientCurvePoint>& field_table<CoefficientCurvePoint>() {
+  static_assert(kFirstSearchedCoefficient == 10 && kLastSearchedCoefficient == 14,
+                "one column per searched coefficient");
+  static const FieldTable<CoefficientCurvePoint> table = {
+      {"a", "m", [](const CoefficientCurvePoint& point) { return field_number(point.a); }},
+      {"b10", "1/s^10", &coefficient<10>},
+      {"b11", "1/s^11", &coefficient<11>},
+      {"b12", "1/s^12", &coefficient<12>},
+      {"b13", "1/s^13", &coefficient<13>},
+      {"b14", "1/s^14", &coefficient<14>},
+  };
+  return table;
+}
+
 }  // namespace liftdyn

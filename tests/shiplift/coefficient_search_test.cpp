@@ -130,6 +130,11 @@ TEST(CoefficientSearch, CurveStartsAtZeroAndMatchesPointEvaluations) {
   EXPECT_EQ(c.b[10], coefficients_at(p, 10.0));
   const CoefficientCurve serial = coefficient_curve(p, 0.0, 30.0, 31, ModelVariant::kEq12, 1);
   for (std::size_t k = 0; k < c.a.size(); ++k) EXPECT_EQ(c.b[k], serial.b[k]);
+  // A row of coeff-curve: a, then b10..b14 by their index (not b0..b4, not the reverse order).
+  const CoefficientCurvePoint point{c.a[10], c.b[10]};
+  EXPECT_EQ(field_values(point), (std::vector<FieldValue>{c.a[10], c.b[10](10), c.b[10](11), c.b[10](12),
+                                                          c.b[10](13), c.b[10](14)}));
+  EXPECT_STREQ(field_table<CoefficientCurvePoint>().back().unit, "1/s^14");
 }
 
 // The default grid of `coeff-curve` and Python's coeff_curve() is Fig. 3's: a = 0 .. 30 m every 0.1 m.

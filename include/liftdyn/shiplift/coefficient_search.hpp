@@ -96,6 +96,17 @@ inline constexpr double kCurveFrom = 0.0;
 inline constexpr double kCurveTo = 30.0;
 inline constexpr int kCurveSteps = 301;
 
+/// Row k of a coefficient curve (a view into CoefficientCurve::a and b).
+struct CoefficientCurvePoint {
+  double a;                         ///< [m]
+  const PolynomialCoefficients& b;  ///< b0..b14 [1/s^i].
+};
+
+/// The columns of `coeff-curve`: a [m], then b10..b14 (kFirstSearchedCoefficient ..
+/// kLastSearchedCoefficient) in 1/s^i.
+template <>
+const FieldTable<CoefficientCurvePoint>& field_table<CoefficientCurvePoint>();
+
 /// A polynomial c0 + c2 a^2 in the distance of the lifting points a [m]: the form of det S(a) and of
 /// every b_i(a) (file comment). Units those of the represented quantity.
 struct EvenQuadratic {
