@@ -27,25 +27,15 @@ void run_check(const LiftsCheckCommand& command) {
   const std::set<std::string> published = published_keys(lifts);
   Table& table = d.add_table("lifts");
   table.columns = {{"name", ""}, {"line", ""}};
-  const std::vector<std::string> names = parameter_names();
-  for (const std::string& name : names) table.columns.push_back({name, parameter_unit(name)});
+  for (const Column& c : field_columns<LiftParameters>()) table.columns.push_back(c);
   for (const std::string& key : published) table.columns.push_back({"pub_" + key, ""});
   table.columns.push_back({"source", ""});
   table.rows.reserve(lifts.lifts.size());
   for (const LiftRecord& r : lifts.lifts) {
     std::vector<Value> row{r.parameters.name, std::int64_t{r.line}};
     row.reserve(table.columns.size());
-    for (const std::string& name : names) {
-      const bool present = is_parameter_name(name);
-      try {
-        row.push_back(present ? number(parameter_value(r.parameters, name)) : Value(nullptr));
-      } catch (const std::invalid_argument&) {  // an optional field the row leaves empty
-        row.push_back(nullptr);
-      }
-    }
-    for (const std::string& key : published) {
-      row.push_back(number(r.published_value(key)));
-    }
+    for (Value& v : field_row(r.parameters)) row.push_back(std::move(v));
+    for (const std::string& key : published) row.push_back(number(r.published_value(key)));
     row.push_back(r.source);
     table.add_row(std::move(row));
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "liftdyn/shiplift/types.hpp"
 
@@ -47,6 +48,23 @@ constexpr OptionalField kOptionalFields[] = {
     {"H", &LiftParameters::H, "m"}, {"B", &LiftParameters::B, "m"},  {"d", &LiftParameters::d, "m"},
     {"N", &LiftParameters::N, "-"}, {"E", &LiftParameters::E, "Pa"},
 };
+
+/// The I-th required field's value.
+template <std::size_t I>
+FieldValue required_field(const LiftParameters& p) {
+  return field_number(p.*kRequiredFields[I].member);
+}
+/// The I-th optional field's value, nothing when absent.
+template <std::size_t I>
+FieldValue optional_field(const LiftParameters& p) {
+  return field_number(p.*kOptionalFields[I].member);
+}
+/// One field per entry of kRequiredFields, then of kOptionalFields.
+template <std::size_t... I, std::size_t... J>
+FieldTable<LiftParameters> parameter_fields(std::index_sequence<I...>, std::index_sequence<J...>) {
+  return {Field<LiftParameters>{kRequiredFields[I].name, kRequiredFields[I].unit, &required_field<I>}...,
+          Field<LiftParameters>{kOptionalFields[J].name, kOptionalFields[J].unit, &optional_field<J>}...};
+}
 
 std::string format_value(double v) {
   std::ostringstream os;
@@ -155,6 +173,14 @@ bool is_parameter_name(const std::string& field) {
     if (field == f.name) return true;
   }
   return false;
+}
+
+template <>
+const FieldTable<LiftParameters>& field_table<LiftParameters>() {
+  static const FieldTable<LiftParameters> table =
+      parameter_fields(std::make_index_sequence<std::size(kRequiredFields)>(),
+                       std::make_index_sequence<std::size(kOptionalFields)>());
+  return table;
 }
 
 }  // namespace liftdyn

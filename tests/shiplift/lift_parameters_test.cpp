@@ -71,6 +71,22 @@ TEST(LiftParameters, NamedAccessRoundTripsAndRejectsUnknownNames) {
   EXPECT_THROW(parameter_value(p, "B"), std::invalid_argument);
 }
 
+// The field table is the named access: every name of parameter_names() in order, with its unit and
+// its value, nothing for an absent optional field.
+TEST(LiftParameters, FieldTableIsTheNamedFields) {
+  LiftParameters p = test::goupitan();
+  p.B.reset();
+  const FieldTable<LiftParameters>& table = field_table<LiftParameters>();
+  const std::vector<std::string> names = parameter_names();
+  ASSERT_EQ(table.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(table[i].name, names[i]);
+    EXPECT_STREQ(table[i].unit, parameter_unit(names[i]));
+    EXPECT_EQ(table[i].get(p), names[i] == "B" ? FieldValue() : FieldValue(parameter_value(p, names[i])))
+        << names[i];
+  }
+}
+
 TEST(LiftParameters, SloshingTermOfEq5) {
   const LiftParameters p = test::goupitan();
   EXPECT_NEAR(p.sloshing_omega_squared(), 10.0 * 9.80665 * 2.5 / (71.0 * 71.0), 1e-15);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "liftdyn/field_table.hpp"
+
 namespace liftdyn {
 
 /// The range of a numeric field of LiftParameters: finite and > 0, or finite and >= 0 (t1, t2, gamma1..3).
@@ -115,5 +117,10 @@ bool is_parameter_name(const std::string& field);
 const char* parameter_unit(const std::string& field);
 /// Names of the numeric fields: the required ones in the lifts file's order, then H, B, d, N, E.
 std::vector<std::string> parameter_names();
+
+/// The numeric fields as columns (`lifts check`): parameter_names() in order with parameter_unit(),
+/// nothing for an absent optional field.
+template <>
+const FieldTable<LiftParameters>& field_table<LiftParameters>();
 
 }  // namespace liftdyn
