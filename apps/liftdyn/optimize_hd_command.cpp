@@ -27,7 +27,7 @@ std::vector<Entry> optimum_entries(const HdOptimum& o) {
   std::vector<Entry> entries = field_entries(o);
   insert_after(entries, "criterion", {"active_bounds", "", active});
   const bool found = o.summary.status != numerics::SearchStatus::kFailed;
-  const Group kkt{{{"H", "", Group{field_entries(o.kkt[0])}}, {"d", "", Group{field_entries(o.kkt[1])}}}};
+  const Group kkt{{{"H", "", field_group(o.kkt[0])}, {"d", "", field_group(o.kkt[1])}}};
   insert_after(entries, "R", {"kkt", "", found ? Value(kkt) : Value()});
   return entries;
 }
@@ -43,11 +43,8 @@ void run(const OptimizeHdCommand& command) {
   Document d = std::move(lift.document);
   d.title = fmt::format("a(H, d) of {} minimised over the box (Eq. 18 and the exact criterion)", base.name);
   d.add("lift", "", base.name);
-  d.add("box", "", Group{field_entries(command.box)});
-  d.add("rope", "",
-        Group{{{"N", "-", options.N},
-               {"E", "Pa", options.E},
-               {"hoist_diameter_ratio", "-", options.hoist_diameter_ratio}}});
+  d.add("box", "", field_group(command.box));
+  d.add_fields(options);  // the rope group
   for (Entry& e : optimum_entries(design.eq18)) d.entries.push_back(std::move(e));
   std::vector<Entry> exact = optimum_entries(design.exact);
   exact.push_back({"a_cr_static_check", "m", number(design.a_cr_static_check)});

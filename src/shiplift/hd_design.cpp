@@ -169,6 +169,17 @@ const FieldTable<HdBox>& field_table<HdBox>() {
 }
 
 template <>
+const FieldTable<HdDesignOptions>& field_table<HdDesignOptions>() {
+  using O = const HdDesignOptions&;
+  static const FieldTable<HdDesignOptions> table = {
+      {"rope.N", "-", [](O o) { return field_number(o.N); }},
+      {"rope.E", "Pa", [](O o) { return field_number(o.E); }},
+      {"rope.hoist_diameter_ratio", "-", [](O o) { return field_number(o.hoist_diameter_ratio); }},
+  };
+  return table;
+}
+
+template <>
 const FieldTable<HdVariableKkt>& field_table<HdVariableKkt>() {
   using R = const HdVariableKkt&;
   static const FieldTable<HdVariableKkt> table = {

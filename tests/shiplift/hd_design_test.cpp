@@ -118,6 +118,12 @@ TEST(HdDesign, ShuikouExactOptimumIsTheStiffestCorner) {
   EXPECT_EQ(find_field<HdOptimum>("criterion").get(design.exact),
             FieldValue(std::string(enum_name(design.exact.criterion))));
   EXPECT_EQ(field_values(HdBox{}), (std::vector<FieldValue>{120.0, 200.0, 0.032, 0.080}));
+  HdDesignOptions rope;
+  rope.N = 8.0;
+  rope.E = 1.2e11;
+  rope.hoist_diameter_ratio = 70.0;
+  EXPECT_EQ(field_values(rope), (std::vector<FieldValue>{8.0, 1.2e11, 70.0}));
+  EXPECT_STREQ(find_field<HdDesignOptions>("rope.E").unit, "Pa");
 }
 
 // A failed search has no optimum: its K and R are nothing.

@@ -95,6 +95,10 @@ struct HdOptimum {
 /// The entries of the box (`optimize-hd`'s `box`): H_min, H_max, d_min, d_max [m].
 template <>
 const FieldTable<HdBox>& field_table<HdBox>();
+/// The rope constants of the design (`optimize-hd`'s `rope` group; the box has its own table):
+/// rope.N [-], rope.E [Pa], rope.hoist_diameter_ratio [-].
+template <>
+const FieldTable<HdDesignOptions>& field_table<HdDesignOptions>();
 /// The entries of one variable's KKT data (`optimize-hd`): active ("lower", "upper" or "none"),
 /// derivative [-: m/m], multiplier [-: m/m].
 template <>
