@@ -47,11 +47,11 @@ void run_time_optimal(const TimeOptimalCommand& c) {
   d.add("u_max", "m/s^2", c.u_max);
   d.add("m1", "kg", c.trolley.m1);
   d.add("m2", "kg", c.trolley.m2);
-  d.add("T_min", "s", fastest.T_min);
-  d.add("T_min_dual", "s", shortest_feasible_time(request.pendulum, c.V, c.u_max));
-  d.add("pulses", "", std::int64_t{fastest.pulses});
-  d.add("pulse_width", "s", fastest.pulse_width);
-  d.add("switching", "s", Numbers(fastest.switching.begin(), fastest.switching.end()));
+  std::vector<Entry> bang_bang = field_entries(fastest);
+  insert_after(bang_bang, "T_min",
+               {"T_min_dual", "s", shortest_feasible_time(request.pendulum, c.V, c.u_max)});
+  insert_after(bang_bang, "pulse_width", {"switching", "s", fastest.switching});
+  d.add_entries(std::move(bang_bang));
   d.add_fields(s);
   d.add_field_table("stages", m.stages);
   Group fixed;

@@ -236,3 +236,18 @@ TimeOptimal time_optimal(const Pendulum& pendulum, Task task, double V, double u
 }
 
 }  // namespace liftdyn::crane
+
+namespace liftdyn {
+
+template <>
+const FieldTable<crane::TimeOptimal>& field_table<crane::TimeOptimal>() {
+  using R = const crane::TimeOptimal&;
+  static const FieldTable<crane::TimeOptimal> table = {
+      {"T_min", "s", [](R r) { return field_number(r.T_min); }},
+      {"pulses", "", [](R r) -> FieldValue { return std::int64_t{r.pulses}; }},
+      {"pulse_width", "s", [](R r) { return field_number(r.pulse_width); }},
+  };
+  return table;
+}
+
+}  // namespace liftdyn

@@ -90,6 +90,13 @@ TEST(TimeOptimal, NotLongerThanTheFixedTimeMethodsUnderTheSameBound) {
   }
 }
 
+TEST(TimeOptimal, EntriesAreTheTimeAndThePulses) {
+  const TimeOptimal t = time_optimal(Pendulum{7.0}, Task::kBrake, 1.05, 0.3);
+  ASSERT_TRUE(t.found());
+  EXPECT_EQ(field_values(t), (std::vector<FieldValue>{t.T_min, std::int64_t{t.pulses}, t.pulse_width}));
+  EXPECT_STREQ(find_field<TimeOptimal>("pulse_width").unit, "s");
+}
+
 TEST(TimeOptimal, RejectsBadArguments) {
   const Pendulum p{7.0};
   EXPECT_THROW(time_optimal(p, Task::kBrake, 1.0, 0.0), std::invalid_argument);

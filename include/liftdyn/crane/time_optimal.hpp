@@ -24,6 +24,7 @@
 #include "liftdyn/crane/damping.hpp"
 #include "liftdyn/crane/pendulum.hpp"
 #include "liftdyn/enum_names.hpp"
+#include "liftdyn/field_table.hpp"
 
 namespace liftdyn::crane {
 
@@ -98,5 +99,10 @@ struct EnumNames<crane::TimeOptimalStatus> {
   static constexpr std::array kEntries{std::pair{crane::TimeOptimalStatus::kFound, "found"},
                                        std::pair{crane::TimeOptimalStatus::kNotFound, "not-found"}};
 };
+
+/// The entries of `pendulum time-optimal`: T_min [s], pulses, pulse_width [s] (the switching times are
+/// a list, no field).
+template <>
+const FieldTable<crane::TimeOptimal>& field_table<crane::TimeOptimal>();
 
 }  // namespace liftdyn
