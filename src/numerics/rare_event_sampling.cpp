@@ -89,6 +89,10 @@ SamplingEstimate binomial_estimate(std::uint64_t k, std::uint64_t total) {
   return e;
 }
 
+/// 1 / p0 counts as an integer (the chains of subset simulation) within this absolute difference: the
+/// rounding of 1 / p0 for p0 = 1 / n given in decimal (0.1, 0.2) is about 1e-15 n, far below it.
+constexpr double kChainCountSlack = 1e-9;
+
 }  // namespace
 
 void RareEventOptions::validate(bool subset) const {
@@ -97,7 +101,7 @@ void RareEventOptions::validate(bool subset) const {
     throw std::invalid_argument(fmt::format("target-cov must be finite and >= 0, got {}", target_cov));
   if (!subset) return;
   const double chain = 1.0 / p0;
-  if (!(p0 > 0.0 && p0 <= 0.5 && std::abs(chain - std::round(chain)) < 1e-9))
+  if (!(p0 > 0.0 && p0 <= 0.5 && std::abs(chain - std::round(chain)) < kChainCountSlack))
     throw std::invalid_argument(fmt::format("p0 must be 1 / an integer in (0, 0.5], got {}", p0));
   if (max_levels < 1) throw std::invalid_argument(fmt::format("levels must be >= 1, got {}", max_levels));
   const auto per = static_cast<std::uint64_t>(std::round(chain));

@@ -18,6 +18,10 @@ constexpr int kDisplayBins = 40;
 constexpr int kBootstrapReplicates = 2000;
 // The bootstrap's uniforms: stream 62 of the generator; sampling uses streams 0 .. 17.
 constexpr std::uint32_t kBootstrapStream = 62;
+/// Relative widening of a bin edge used as a bound on an order statistic: histogram_bin_edge() is a
+/// pow() of a few roundings (each 1.1e-16 relative), so 1e-15 (about 9 of them) keeps the sample that
+/// lies on the edge inside the bound.
+constexpr double kBinEdgeRounding = 1e-15;
 
 /// The found samples' order statistics as seen through the histogram's fine bins.
 class HistogramQuantiles {
@@ -35,19 +39,19 @@ class HistogramQuantiles {
     return lo * std::pow(hi / lo, f);
   }
 
-  /// A lower bound on the order statistic X_(r) (1-based): the lower edge of its bin, one part in 1e15
+  /// A lower bound on the order statistic X_(r) (1-based): the lower edge of its bin, kBinEdgeRounding
   /// lower for the rounding of the edge; empty in the underflow bin (no lower edge).
   std::optional<double> lower_bound(std::uint64_t r) const {
     const std::size_t b = bin_of_rank(static_cast<double>(r));
     if (b == 0) return std::nullopt;
-    return histogram_bin_edge(b, reference_) * (1.0 - 1e-15);
+    return histogram_bin_edge(b, reference_) * (1.0 - kBinEdgeRounding);
   }
 
   /// An upper bound on X_(r): the upper edge of its bin; empty in the overflow bin.
   std::optional<double> upper_bound(std::uint64_t r) const {
     const std::size_t b = bin_of_rank(static_cast<double>(r));
     if (b >= h_.size() - 1) return std::nullopt;
-    return histogram_bin_edge(b + 1, reference_) * (1.0 + 1e-15);
+    return histogram_bin_edge(b + 1, reference_) * (1.0 + kBinEdgeRounding);
   }
 
  private:
