@@ -46,6 +46,12 @@ if(LIFTDYN_PYTHON3)
     COMMAND bash -c "${LIFTDYN_PYTHON3} ${PROJECT_SOURCE_DIR}/data/derive_ship_lifts.py | diff - ${PROJECT_SOURCE_DIR}/data/ship_lifts.csv")
 endif()
 
+# The bundled synthetic accelerogram is exactly what its generator writes (data/README.md).
+add_executable(make_synthetic_accelerogram ${PROJECT_SOURCE_DIR}/data/make_synthetic_accelerogram.cpp)
+target_link_libraries(make_synthetic_accelerogram PRIVATE liftdyn::liftdyn fmt::fmt liftdyn_warnings)
+add_test(NAME data.synthetic_accelerogram_reproduces
+  COMMAND bash -c "$<TARGET_FILE:make_synthetic_accelerogram> | diff - ${PROJECT_SOURCE_DIR}/data/synthetic_accelerogram.csv")
+
 # The hostile-input suite (tests/hostile/, docs/reliability.md): one ctest per group of cases.
 if(LIFTDYN_PYTHON3)
   set(hostile_flags "")

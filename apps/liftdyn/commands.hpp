@@ -44,6 +44,8 @@ void register_reliability_command(CLI::App& app);
 void register_reliability_design_command(CLI::App& app);
 void register_state_space_command(CLI::App& app);
 void register_frequency_response_command(CLI::App& app);
+void register_forced_response_command(CLI::App& app);
+void register_random_response_command(CLI::App& app);
 /// `pendulum time-optimal` (registered by register_pendulum_command under `pendulum`).
 void register_pendulum_time_optimal(CLI::App* pendulum);
 
@@ -68,6 +70,8 @@ inline void register_commands(CLI::App& app) {
   register_reliability_design_command(app);
   register_state_space_command(app);
   register_frequency_response_command(app);
+  register_forced_response_command(app);
+  register_random_response_command(app);
 }
 
 }  // namespace liftdyn::cli
