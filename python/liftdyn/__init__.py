@@ -96,6 +96,8 @@ from ._frames import to_dataframe  # noqa: F401
 from ._lifts import (  # noqa: F401
     Lifts, LiftsCheck, bundled_lift_records, bundled_lifts, lifts_check, parse_lifts, read_lift_records, read_lifts)
 from ._reports import BatchTable, Sensitivity, batch, sensitivity  # noqa: F401
+from ._loads import (  # noqa: F401
+    ForcedResponse, FrequencyResponse, RandomResponse, forced_response, frequency_response, random_response)
 from . import crane  # noqa: F401
 
 

@@ -604,3 +604,62 @@ def report() -> str:
     """docs/reproduction.md, as liftdyn report."""
 def damp(p: LiftParameters, a: float, *, model: _Model = ..., undamped: bool = ...) -> Tuple[_FloatArray, _FloatArray, _ComplexArray]:
     """(wn [rad/s], zeta [-], poles [1/s]) of A(a), like python-control's damp."""
+
+
+class FrequencyResponse:
+    """liftdyn frequency-response: omega [rad/s], magnitude, phase [rad], the grid's peak and the H-infinity norm."""
+    input: str
+    output: str
+    unit: str
+    omega: _FloatArray
+    magnitude: _FloatArray
+    phase: _FloatArray
+    peak_omega: float  # [rad/s]
+    peak_magnitude: float
+    hinf_norm: float  # NaN when unstable
+    hinf_omega: float  # [rad/s]
+    hinf_status: str  # "ok" | "unstable" | "not-converged"
+    hinf_message: str
+    def plot(self, ax: Any = ...) -> Any:
+        """Bode plot with the H-infinity norm (matplotlib)."""
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def frequency_response(p: LiftParameters, a: float, input: str, output: str, *, from_: float, to: float, steps: int, model: _Model = ...) -> FrequencyResponse:
+    """H(i omega) of one load and one response, its peak and H-infinity norm, as liftdyn frequency-response."""
+
+class ForcedResponse:
+    """liftdyn forced-response: t [s], y (output -> array), the peaks (peak, peak_value, peak_time), units, status."""
+    input: str
+    t: _FloatArray
+    y: Dict[str, _FloatArray]
+    peak: Dict[str, float]
+    peak_value: Dict[str, float]
+    peak_time: Dict[str, float]  # [s]
+    units: Dict[str, str]
+    status: str  # "success" | "overflow"
+    message: str
+    def plot(self, ax: Any = ..., outputs: Sequence[str] = ...) -> Any:
+        """The outputs against t with their peaks (matplotlib)."""
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def forced_response(p: LiftParameters, a: float, input: str, t: Optional[npt.ArrayLike] = ..., value: Optional[npt.ArrayLike] = ..., *, record: Union[None, str, os.PathLike[str]] = ..., outputs: Optional[List[str]] = ..., model: _Model = ...) -> ForcedResponse:
+    """The exact first-order-hold response to one sampled load from rest, as liftdyn forced-response."""
+
+class RandomResponse:
+    """liftdyn random-response: rows (output, rms, unit, rms_rate, upcrossing_rate, peak_factor, expected_peak, status, message)."""
+    input: str
+    spectrum: str
+    S0: float
+    duration: Optional[float]  # [s]
+    status: str  # "ok" | "unstable"
+    message: str
+    rows: Dict[str, Any]
+    def plot(self, ax: Any = ...) -> Any:
+        """rms and expected peak of every output, relative (matplotlib)."""
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_pandas(self) -> Any: ...
+
+def random_response(p: LiftParameters, a: float, input: str, spectrum: Literal["white", "kanai-tajimi", "clough-penzien"], S0: float, *, omega_g: Optional[float] = ..., zeta_g: Optional[float] = ..., omega_f: Optional[float] = ..., zeta_f: Optional[float] = ..., duration: Optional[float] = ..., model: _Model = ...) -> RandomResponse:
+    """Stationary rms and Davenport's expected peaks under a random load (Lyapunov), as liftdyn random-response."""

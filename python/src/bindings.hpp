@@ -30,6 +30,7 @@ void bind_studies(py::module_& m);
 void bind_vectorised(py::module_& m);
 void bind_sampling(py::module_& m);
 void bind_reports(py::module_& m);
+void bind_loads(py::module_& m);
 void bind_crane(py::module_& crane);
 void bind_crane_studies(py::module_& crane);
 

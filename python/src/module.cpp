@@ -45,6 +45,7 @@ PYBIND11_MODULE(_liftdyn, m) {
   bind_vectorised(m);
   bind_sampling(m);
   bind_reports(m);
+  bind_loads(m);
   py::module_ crane = m.def_submodule("crane", "Crane trolley with a constant-length pendulum (paper 2)");
   bind_crane(crane);
   bind_crane_studies(crane);

@@ -38,12 +38,11 @@ COUNTERPARTS = {
     "reliability": "pending",
     "reliability-design": "pending",
     "state-space": "state_space",
-    "forced-response": "pending",
-    "frequency-response": "pending",
-    "random-response": "pending",
+    "forced-response": "forced_response",
+    "frequency-response": "frequency_response",
+    "random-response": "random_response",
 }
-PENDING_ALLOWED = {"reliability", "reliability-design", "forced-response", "frequency-response",
-                   "random-response"}
+PENDING_ALLOWED = {"reliability", "reliability-design"}
 
 
 def subcommands(cli, *words):

@@ -32,6 +32,9 @@ def instances(lifts):
         crane.Pendulum(7.0), crane.TrolleyData(), crane.adaptive_damping(7, 1)[0],
         crane.shaper_impulses("zvd", 7.0)[0], m.optimal, m, m.summary(), crane.time_optimal(7, 1.05, 0.3),
         crane.robustness(7, 1.05, steps=3), crane.compare(7, 1.05),
+        liftdyn.frequency_response(p, 36.2, "ground-acceleration", "chamber-pitch", from_=0.0, to=1.0, steps=3),
+        liftdyn.forced_response(p, 36.2, "chamber-moment", [0.0, 1.0], [0.0, 1.0]),
+        liftdyn.random_response(p, 36.2, "ground-acceleration", "white", 1e-3),
     ]
     return {type(x).__name__: x for x in objects}
 
