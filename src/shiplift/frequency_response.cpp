@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "liftdyn/shiplift/stability.hpp"
 
@@ -22,6 +22,52 @@ constexpr int kMaxHinfIterations = 40;
 /// An eigenvalue of the Hamiltonian counts as imaginary when |Re| <= this times |lambda| (its real part
 /// is rounding of a structure-blind eigensolver, relative 1e-12 here, far below this).
 constexpr double kImaginaryAxisTolerance = 1e-7;
+
+/// c' (i omega I - A)^-1 b of one pair at many omega through the Hessenberg form A = Q H Q' (Laub, IEEE
+/// TAC 26, 1981): (Q' c)' (i omega I - H)^-1 (Q' b), one O(n^2) elimination with partial pivoting per
+/// frequency instead of an O(n^3) LU of i omega I - A. Not finite where i omega is an eigenvalue of A.
+class HarmonicGain {
+ public:
+  HarmonicGain(const StateMatrix& A, const StateVector& b, const StateVector& c) {
+    const Eigen::HessenbergDecomposition<StateMatrix> hessenberg(A);
+    H_ = hessenberg.matrixH();
+    const StateMatrix Q = hessenberg.matrixQ();
+    b_ = Q.transpose() * b;
+    c_ = Q.transpose() * c;
+  }
+
+  Complex operator()(double omega) const {
+    constexpr int n = kNumStates;
+    Eigen::Matrix<Complex, n, n> M = -H_.cast<Complex>();
+    M.diagonal().array() += Complex(0.0, omega);
+    Eigen::Matrix<Complex, n, 1> y = b_.cast<Complex>();
+    for (int k = 0; k + 1 < n; ++k) {  // only the subdiagonal entry is below the diagonal
+      if (magnitude(M(k + 1, k)) > magnitude(M(k, k))) {
+        for (int j = k; j < n; ++j) std::swap(M(k, j), M(k + 1, j));
+        std::swap(y(k), y(k + 1));
+      }
+      if (M(k + 1, k) == 0.0) continue;
+      const Complex l = M(k + 1, k) / M(k, k);
+      for (int j = k + 1; j < n; ++j) M(k + 1, j) -= l * M(k, j);
+      y(k + 1) -= l * y(k);
+    }
+    Complex gain = 0.0;
+    for (int k = n - 1; k >= 0; --k) {
+      Complex sum = y(k);
+      for (int j = k + 1; j < n; ++j) sum -= M(k, j) * y(j);
+      y(k) = sum / M(k, k);
+      gain += c_(k) * y(k);
+    }
+    return gain;
+  }
+
+ private:
+  /// |Re| + |Im|: the pivot size of LAPACK's complex eliminations (no square root).
+  static double magnitude(const Complex& z) { return std::abs(z.real()) + std::abs(z.imag()); }
+
+  StateMatrix H_;
+  StateVector b_, c_;
+};
 
 /// The pair as a scaled SISO system: b / |b|, c / |c|, d / (|b| |c|), so the Hamiltonian's blocks are of
 /// one size whatever the units (a hoist torque's column of B is ~1e-8, a rope force's row of C ~1e7).
@@ -45,17 +91,12 @@ ScaledPair scaled_pair(const StateSpaceModel& m, Eigen::Index output, Eigen::Ind
   return s;
 }
 
-/// x = (i omega I - A)^-1 b, the state amplitude of a unit harmonic load.
-Eigen::Matrix<Complex, kNumStates, 1> harmonic_state(const StateMatrix& A, const StateVector& b,
-                                                     double omega) {
-  const Eigen::Matrix<Complex, kNumStates, kNumStates> shifted =
-      Complex(0.0, omega) * StateMatrix::Identity().cast<Complex>() - A.cast<Complex>();
-  return shifted.partialPivLu().solve(b.cast<Complex>());
-}
-
-double scaled_gain(const ScaledPair& s, double omega) {
-  // dot() conjugates its first factor: c is real
-  return std::abs(s.c.cast<Complex>().dot(harmonic_state(s.A, s.b, omega)) + s.d);
+/// H(i omega) of the model's pair, NaN where it is not finite (a pole on the axis).
+Complex pair_gain(const HarmonicGain& gain, double d, double omega) {
+  const Complex h = gain(omega) + d;
+  if (!std::isfinite(h.real()) || !std::isfinite(h.imag()))
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  return h;
 }
 
 /// Frequencies omega > 0 where gamma is a singular value of H(i omega): the imaginary eigenvalues of the
@@ -117,11 +158,8 @@ void require_pair(const StateSpaceModel& m, Eigen::Index output, Eigen::Index in
 std::complex<double> transfer_gain(const StateSpaceModel& model, Eigen::Index output, Eigen::Index input,
                                    double omega) {
   require_pair(model, output, input);
-  const Eigen::Matrix<Complex, kNumStates, 1> x = harmonic_state(model.A, model.B.col(input), omega);
-  const Complex gain = (model.C.row(output).cast<Complex>() * x)(0, 0) + model.D(output, input);
-  if (!std::isfinite(gain.real()) || !std::isfinite(gain.imag()))
-    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-  return gain;
+  const HarmonicGain gain(model.A, model.B.col(input), model.C.row(output).transpose());
+  return pair_gain(gain, model.D(output, input), omega);
 }
 
 HinfNorm hinf_norm(const StateSpaceModel& model, Eigen::Index output, Eigen::Index input) {
@@ -138,17 +176,19 @@ HinfNorm hinf_norm(const StateSpaceModel& model, Eigen::Index output, Eigen::Ind
     return result;
   }
   const ScaledPair s = scaled_pair(model, output, input);
+  const HarmonicGain harmonic(s.A, s.b, s.c);
+  const auto scaled_gain = [&](double omega) { return std::abs(harmonic(omega) + s.d); };
   // Lower bound from omega = 0, infinity (|d|) and the natural frequency of every pole (Bruinsma and
   // Steinbuch's start), then the bisection on the crossings.
   double best = std::abs(s.d), best_omega = std::numeric_limits<double>::infinity();
   auto consider = [&](double omega) {
-    const double g = scaled_gain(s, omega);
+    const double g = scaled_gain(omega);
     if (g > best) best = g, best_omega = omega;
   };
   consider(0.0);
   for (const Complex& lambda : stability.eigenvalues) {
     consider(std::abs(lambda));
-    if (lambda.imag() > 0.0) refine_near_pole(lambda, consider, [&](double w) { return scaled_gain(s, w); });
+    if (lambda.imag() > 0.0) refine_near_pole(lambda, consider, scaled_gain);
   }
   if (best == 0.0) {
     result.message = "the input does not reach the output at any frequency tried: norm 0";
@@ -189,9 +229,10 @@ FrequencyResponse frequency_response(const StateSpaceModel& model, Eigen::Index 
   if (steps < 2) throw std::invalid_argument(fmt::format("steps must be >= 2, got {}", steps));
   FrequencyResponse r;
   r.peak_magnitude = -1.0;
+  const HarmonicGain gain(model.A, model.B.col(input), model.C.row(output).transpose());
   for (int k = 0; k < steps; ++k) {
     const double omega = k + 1 == steps ? to : from + (to - from) * k / (steps - 1);
-    const Complex h = transfer_gain(model, output, input, omega);
+    const Complex h = pair_gain(gain, model.D(output, input), omega);
     r.omega.push_back(omega);
     r.magnitude.push_back(std::abs(h));
     r.phase.push_back(std::arg(h));
