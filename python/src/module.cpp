@@ -46,6 +46,7 @@ PYBIND11_MODULE(_liftdyn, m) {
   bind_sampling(m);
   bind_reports(m);
   bind_reliability(m);
+  bind_loads(m);
   py::module_ crane = m.def_submodule("crane", "Crane trolley with a constant-length pendulum (paper 2)");
   bind_crane(crane);
   bind_crane_studies(crane);

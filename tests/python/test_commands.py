@@ -38,11 +38,11 @@ COUNTERPARTS = {
     "reliability": "reliability",
     "reliability-design": "reliability_design",
     "state-space": "state_space",
-    "forced-response": "pending",
-    "frequency-response": "pending",
-    "random-response": "pending",
+    "forced-response": "forced_response",
+    "frequency-response": "frequency_response",
+    "random-response": "random_response",
 }
-PENDING_ALLOWED = {"forced-response", "frequency-response", "random-response"}
+PENDING_ALLOWED: set[str] = set()
 
 
 def subcommands(cli, *words):
