@@ -179,7 +179,7 @@ TEST(Uncertainty, FailedSamplesAreCountedByReasonWithTheFirstOneDescribed) {
   EXPECT_EQ(uncertainty_failure_message(problem, s), "50 of 50 samples failed (t1 = 0 or t2 = 0: 50; first " +
                                                          why + "); they are excluded from every estimate");
   // The counts' fields: the outcomes, the failures by reason (each its own kind), then the samples
-  // outside the histogram.
+  // outside the histogram, below it and above it.
   auto get = [&](const char* name) { return find_field<UncertaintySummary>(name).get(s); };
   EXPECT_EQ(get("outcomes.failed"), FieldValue(std::int64_t{50}));
   EXPECT_EQ(get("outcomes.found"), FieldValue(std::int64_t{0}));
@@ -187,13 +187,16 @@ TEST(Uncertainty, FailedSamplesAreCountedByReasonWithTheFirstOneDescribed) {
   UncertaintySummary counts;
   for (int k = 0; k < kSampleFailureKinds; ++k) counts.failures[k] = 10u + static_cast<std::uint64_t>(k);
   counts.outside_histogram = 7;
+  counts.below_histogram = 3;
+  counts.above_histogram = 4;
   const std::vector<FieldValue> values = field_values(counts);
-  ASSERT_EQ(values.size(), 9u);
+  ASSERT_EQ(values.size(), 11u);
   const std::vector<FieldValue> by_kind(values.begin() + 4, values.begin() + 8);
   EXPECT_EQ(by_kind, (std::vector<FieldValue>{std::int64_t{10}, std::int64_t{11}, std::int64_t{12},
                                               std::int64_t{13}}));
   EXPECT_EQ(get("outside_histogram"), FieldValue(std::int64_t{0}));
-  EXPECT_EQ(values.back(), FieldValue(std::int64_t{7}));
+  EXPECT_EQ(std::vector<FieldValue>(values.begin() + 8, values.end()),
+            (std::vector<FieldValue>{std::int64_t{7}, std::int64_t{3}, std::int64_t{4}}));
 }
 
 TEST(Uncertainty, NoFailureMessageWithoutAFailedSample) {
