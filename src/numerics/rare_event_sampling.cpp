@@ -33,8 +33,10 @@ std::uint64_t block_count(std::uint64_t n) { return (n + kBlockSamples - 1) / kB
 template <class Fill>
 std::vector<double> unit_records(const RareEventOptions& o, std::uint64_t count, std::size_t width,
                                  const char* what, const Fill& fill) {
-  const auto [first, end] =
+  // Not a structured binding: C++17 lambdas cannot capture one (clang refuses it).
+  const std::pair<std::uint64_t, std::uint64_t> range =
       o.sharing.range ? o.sharing.range(count) : std::pair<std::uint64_t, std::uint64_t>{0, count};
+  const std::uint64_t first = range.first, end = range.second;
   std::vector<double> mine((end - first) * width, 0.0);
   parallel_for(end - first, resolve_threads(o.threads, end - first, what),
                [&](std::size_t i) { fill(first + i, mine.data() + i * width); });
