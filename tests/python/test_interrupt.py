@@ -2,8 +2,8 @@
 several threads.
 
 Each case runs in its own interpreter (a stray KeyboardInterrupt must not reach pytest): a timer
-thread sends SIGINT to the process 1 s into a call over 4e5 designs or samples (the eigen criterion
-takes minutes for them), and the child prints the seconds from the signal to the KeyboardInterrupt, which comes only
+thread sends SIGINT to the process 1 s into a call over 4e6 designs or samples (tens of seconds even on
+two threads: a_cr_eigen runs at about 1.4e5 designs per second per core), and the child prints the seconds from the signal to the KeyboardInterrupt, which comes only
 once every worker has stopped (the call joins them before it returns)."""
 
 import os
@@ -19,7 +19,7 @@ import liftdyn
 
 call, threads = sys.argv[1], int(sys.argv[2])
 p = liftdyn.bundled_lifts()["GouPitan2"]
-n = 400_000
+n = 4_000_000
 designs = {**{k: v for k, v in p.to_dict().items() if k != "name"}, "K": p.K * np.linspace(0.8, 1.25, n)}
 sent = []
 
@@ -33,7 +33,7 @@ spec = os.path.join(os.environ["LIFTDYN_DATA_DIR"], "uncertainty_example.csv")
 try:
     if call == "a_cr_eigen":
         liftdyn.a_cr_eigen(designs, threads=threads)
-    elif call in ("uncertainty", "sobol"):  # minutes with the eigen criterion
+    elif call in ("uncertainty", "sobol"):  # tens of seconds with the eigen criterion
         getattr(liftdyn, call)(p, spec, samples=n, seed=1, criterion="eigen", threads=threads)
     else:
         getattr(liftdyn, call)(designs, 30.0, threads=threads)
