@@ -99,11 +99,6 @@ struct ReliabilityCommand {
   int design_points = 4;
 };
 
-bool is_sampling(ReliabilityMethod m) {
-  return m == ReliabilityMethod::kImportance || m == ReliabilityMethod::kSubset ||
-         m == ReliabilityMethod::kMonteCarlo;
-}
-
 /// parameter -> value of each uncertain input, with its unit (or none: the importance factors, [-], share
 /// their names with the design point, and one name has one unit in a document).
 Group per_parameter(const std::vector<std::string>& names, const std::vector<double>& values, bool units) {
@@ -113,12 +108,23 @@ Group per_parameter(const std::vector<std::string>& names, const std::vector<dou
   return g;
 }
 
+/// `design_point` and `importance` (the first design point's), or nothing for each without one.
+void add_design_point(Document& d, const ReliabilityResult& r) {
+  if (r.design_points.empty()) {
+    d.add("design_point", "", nullptr);
+    d.add("importance", "", nullptr);
+    return;
+  }
+  d.add("design_point", "", per_parameter(r.parameters, r.design_points[0].x, true));
+  d.add("importance", "", per_parameter(r.parameters, r.design_points[0].importance, false));
+}
+
 void run(const ReliabilityCommand& command) {
   const ReliabilityMethod method = parse_enum<ReliabilityMethod>(command.method);
   const ReliabilityInputs& in = command.in;
-  if (is_sampling(method) && !in.samples)
+  if (is_sampling_method(method) && !in.samples)
     throw std::invalid_argument(fmt::format("--samples is required for --method {}", command.method));
-  if (!is_sampling(method) && (in.samples || in.target_cov))
+  if (!is_sampling_method(method) && (in.samples || in.target_cov))
     throw std::invalid_argument(fmt::format("--{} applies to the sampling methods, not to --method {}",
                                             in.samples ? "samples" : "target-cov", command.method));
   const LiftTable lifts = in.lift.load();
@@ -130,7 +136,7 @@ void run(const ReliabilityCommand& command) {
   d.title = fmt::format("probability that a0 <= {} a_cr ({}) for {}", problem.n_required,
                         enum_name(problem.criterion), problem.nominal.name);
   d.add("method", "", enum_name(r.method));
-  if (is_sampling(method)) {
+  if (is_sampling_method(method)) {
     d.add("samples", "", std::int64_t(options.samples));
     d.add("seed", "", std::to_string(options.seed));
   }
@@ -139,15 +145,8 @@ void run(const ReliabilityCommand& command) {
   d.add("pf_ci95_lower", "-", number(r.pf_lower));
   d.add("pf_ci95_upper", "-", number(r.pf_upper));
   d.add("cov", "-", number(r.cov));
-  if (!r.design_points.empty()) {
-    d.add("design_point", "", per_parameter(r.parameters, r.design_points[0].x, true));
-    d.add("importance", "", per_parameter(r.parameters, r.design_points[0].importance, false));
-    d.add("a_cr_at_design_point", "m", r.design_points[0].a_cr);
-  } else {
-    d.add("design_point", "", nullptr);
-    d.add("importance", "", nullptr);
-    d.add("a_cr_at_design_point", "m", nullptr);
-  }
+  add_design_point(d, r);
+  d.add("a_cr_at_design_point", "m", r.design_points.empty() ? Value() : Value(r.design_points[0].a_cr));
   if (method == ReliabilityMethod::kForm || method == ReliabilityMethod::kSorm ||
       method == ReliabilityMethod::kImportance)
     d.add("form_status", "", enum_name(r.form_status));
@@ -161,7 +160,7 @@ void run(const ReliabilityCommand& command) {
     d.add("curvatures", "-", Numbers(r.curvatures));
   }
   if (method == ReliabilityMethod::kSubset) d.add("levels", "", std::int64_t(r.levels));
-  if (is_sampling(method)) d.add("failing_samples", "", std::int64_t(r.failing_samples));
+  if (is_sampling_method(method)) d.add("failing_samples", "", std::int64_t(r.failing_samples));
   d.add("model_evaluations", "", std::int64_t(r.model_evaluations));
   d.add("model_failures", "", std::int64_t(r.model_failures));
   d.add("status", "", enum_name(r.status));
@@ -214,7 +213,7 @@ void run_design_hd(const DesignCommand& command) {
   const LiftTable lifts = in.lift.load();
   const UncertaintyProblem problem = in.problem(lifts);
   ReliabilityOptions check = in.options(ReliabilityMethod::kImportance);
-  if (!in.samples) check.samples = 4000;
+  if (!in.samples) check.samples = kDesignCheckSamples;
   HdDesignOptions hd;
   hd.box = command.box;
   hd.variant = problem.variant;
@@ -228,9 +227,8 @@ void run_design_hd(const DesignCommand& command) {
   d.add("vary", "", command.vary);
   d.add("pf_target", "-", command.pf_target);
   d.add("beta_target", "-", -numerics::normal_quantile(command.pf_target));
-  d.add("box", "", Group{field_entries(hd.box)});
-  d.add("rope", "",
-        Group{{{"N", "-", hd.N}, {"E", "Pa", hd.E}, {"hoist_diameter_ratio", "-", hd.hoist_diameter_ratio}}});
+  d.add("box", "", field_group(hd.box));
+  d.add_fields(hd);  // the rope group, as optimize-hd's
   d.add("cost", "", enum_name(cost));
   d.add("H", "m", number(r.H));
   d.add("d", "m", number(r.d));
@@ -248,13 +246,7 @@ void run_design_hd(const DesignCommand& command) {
   const ReliabilityResult& c = r.check;
   d.add("beta_form", "-", c.design_points.empty() ? Value() : Value(c.design_points[0].beta));
   d.add("pf_form", "-", number(c.pf_form));
-  if (!c.design_points.empty()) {
-    d.add("design_point", "", per_parameter(c.parameters, c.design_points[0].x, true));
-    d.add("importance", "", per_parameter(c.parameters, c.design_points[0].importance, false));
-  } else {
-    d.add("design_point", "", nullptr);
-    d.add("importance", "", nullptr);
-  }
+  add_design_point(d, c);
   add_check(d, check, c);
   d.add("model_evaluations", "", std::int64_t(r.model_evaluations));
   d.add("status", "", enum_name(r.status));
@@ -280,7 +272,7 @@ void run_design(const DesignCommand& command) {
   const LiftTable lifts = in.lift.load();
   const UncertaintyProblem problem = in.problem(lifts);
   ReliabilityOptions check = in.options(ReliabilityMethod::kImportance);
-  if (!in.samples) check.samples = 4000;
+  if (!in.samples) check.samples = kDesignCheckSamples;
   const ReliabilityDesign r = reliability_design_a0(problem, command.pf_target, check);
   Document d = in.document(lifts, problem);
   d.title = fmt::format("smallest mean a0 of {} with P(a0 <= {} a_cr) <= {}", problem.nominal.name,
@@ -351,7 +343,8 @@ void register_reliability_design_command(CLI::App& app) {
                   "--vary H,d: the cost minimised, a-cr (a(H, d), optimize-hd's objective; default) or rope "
                   "(rope volume N pi d^2 / 4 H)")
       ->check(CLI::IsMember(enum_name_list<HdCost>()));
-  sub->add_option("--samples", command->in.samples, "samples of the importance-sampling check (default 4000)")
+  sub->add_option("--samples", command->in.samples,
+                  fmt::format("samples of the importance-sampling check (default {})", kDesignCheckSamples))
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   add_inputs_options(sub, command->in);
 }

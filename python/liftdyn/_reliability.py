@@ -53,9 +53,9 @@ def reliability(p, spec, *, method, samples=0, seed=0, criterion="static", n_req
                                                    design_points))
 
 
-def reliability_design(p, spec, *, pf_target, vary, samples=4000, seed=0, criterion="static", n_required=1.0,
-                       model="eq12", threads=0, H_min=_H_MIN, H_max=_H_MAX, d_min=_D_MIN, d_max=_D_MAX,
-                       cost="a-cr"):
+def reliability_design(p, spec, *, pf_target, vary, samples=_liftdyn.DEFAULT_DESIGN_CHECK_SAMPLES, seed=0,
+                       criterion="static", n_required=1.0, model="eq12", threads=0, H_min=_H_MIN, H_max=_H_MAX,
+                       d_min=_D_MIN, d_max=_D_MAX, cost="a-cr"):
     """The smallest mean a0 (vary='a0') or the (H, d) of least cost (vary='H,d', cost 'a-cr' | 'rope', over
     the box H_min .. d_max [m]) with Pf <= pf_target, by inverse FORM, checked by importance sampling with
     ``samples``, as ``liftdyn reliability-design``. No design of the box meeting the target raises

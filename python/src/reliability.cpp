@@ -187,6 +187,7 @@ void bind_reliability(py::module_& m) {
       py::arg("samples"), py::arg("seed"), py::arg("criterion"), py::arg("n_required"), py::arg("model"),
       py::arg("threads"), py::arg("H_min"), py::arg("H_max"), py::arg("d_min"), py::arg("d_max"),
       py::arg("cost"));
+  m.attr("DEFAULT_DESIGN_CHECK_SAMPLES") = kDesignCheckSamples;
   m.attr("DEFAULT_HD_BOX") = py::make_tuple(HdBox{}.H_min, HdBox{}.H_max, HdBox{}.d_min, HdBox{}.d_max);
 }
 

@@ -192,6 +192,11 @@ void run_form_method(const LiftLimitState& ls, const numerics::StandardLimitStat
 
 }  // namespace
 
+bool is_sampling_method(ReliabilityMethod method) {
+  return method == ReliabilityMethod::kImportance || method == ReliabilityMethod::kSubset ||
+         method == ReliabilityMethod::kMonteCarlo;
+}
+
 numerics::RareEventOptions ReliabilityOptions::rare_event_options() const {
   numerics::RareEventOptions r;
   r.samples = samples;
@@ -204,9 +209,7 @@ numerics::RareEventOptions ReliabilityOptions::rare_event_options() const {
 }
 
 ReliabilityResult run_reliability(const UncertaintyProblem& problem, const ReliabilityOptions& options) {
-  const bool sampling = options.method == ReliabilityMethod::kImportance ||
-                        options.method == ReliabilityMethod::kSubset ||
-                        options.method == ReliabilityMethod::kMonteCarlo;
+  const bool sampling = is_sampling_method(options.method);
   if (sampling) options.rare_event_options().validate(options.method == ReliabilityMethod::kSubset);
   if (options.max_design_points < 1)
     throw std::invalid_argument(fmt::format("design-points must be >= 1, got {}", options.max_design_points));

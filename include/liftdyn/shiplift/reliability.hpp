@@ -31,6 +31,15 @@ struct EnumNames<ReliabilityMethod> {
                                        std::pair{ReliabilityMethod::kMonteCarlo, "monte-carlo"}};
 };
 
+/// True for the sampling methods (importance, subset, Monte Carlo), which take samples and a seed; FORM
+/// and SORM take neither.
+bool is_sampling_method(ReliabilityMethod method);
+
+/// Samples of the importance-sampling check of a design (reliability_design_a0(), reliability_design_hd())
+/// unless the caller chooses: the default of `reliability-design --samples` and of Python's
+/// reliability_design().
+inline constexpr std::uint64_t kDesignCheckSamples = 4000;
+
 /// Outcome of an analysis.
 enum class ReliabilityStatus {
   kOk,               ///< pf (and its interval for the sampling methods) as computed.
