@@ -96,6 +96,19 @@ TEST(EnumNames, ParseErrorNamesWhatAndTheChoices) {
   EXPECT_EQ(enum_choices<crane::Task>(), "brake or accelerate");
 }
 
+TEST(EnumNames, AListIsParsedInOrderAndItsFirstUnknownNameRefused) {
+  EXPECT_EQ(
+      parse_enum_list<ModelVariant>({"appendix-a", "eq12", "appendix-a"}),
+      (std::vector<ModelVariant>{ModelVariant::kAppendixA, ModelVariant::kEq12, ModelVariant::kAppendixA}));
+  EXPECT_TRUE(parse_enum_list<ModelVariant>({}).empty());
+  try {
+    parse_enum_list<ModelVariant>({"eq12", "eq13", "eq14"});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown model 'eq13': expected eq12 or appendix-a");
+  }
+}
+
 // The words of the option lists (CLI::IsMember) and of the spec file come from the tables.
 TEST(EnumNames, NameListsAndTheSpellingsOfOptionsAndFiles) {
   EXPECT_EQ(enum_choices<ModelVariant>(), "eq12 or appendix-a");

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "liftdyn/shiplift/frequency_response.hpp"
+#include "load_options.hpp"
 #include "options.hpp"
 
 namespace liftdyn::cli {
@@ -58,12 +59,8 @@ void register_frequency_response_command(CLI::App& app) {
       app, "frequency-response",
       "magnitude and phase of one load-to-response pair, its peak and H-infinity norm", run);
   add_lift_options(sub, command->lift);
-  sub->add_option("--a", command->a, "distance of the lifting points a [m], > 0")
-      ->required()
-      ->check(positive_finite());
-  sub->add_option("--input", command->input, "the load (state-space's input names)")
-      ->required()
-      ->check(CLI::IsMember(enum_name_list<LoadInput>()));
+  add_distance_option(sub, command->a);
+  add_load_input_option(sub, command->input);
   sub->add_option("--output", command->output, "the response (state-space's output names)")
       ->required()
       ->check(CLI::IsMember(enum_name_list<ResponseOutput>()));

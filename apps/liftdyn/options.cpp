@@ -52,6 +52,12 @@ void add_lift_options(CLI::App* command, LiftOptions& options) {
   add_lifts_file_options(command, options);
 }
 
+void add_distance_option(CLI::App* command, double& a) {
+  command->add_option("--a", a, "distance of the lifting points a [m], > 0")
+      ->required()
+      ->check(positive_finite());
+}
+
 void add_format_option(CLI::App* command, std::string& format, const std::vector<std::string>& allowed) {
   format = allowed.front();
   std::string list;

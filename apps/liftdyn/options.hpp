@@ -51,6 +51,9 @@ struct LiftOptions : LiftsFileOptions {
 
 void add_lifts_file_options(CLI::App* command, LiftsFileOptions& options);
 void add_lift_options(CLI::App* command, LiftOptions& options);
+/// --a, the distance of the lifting points [m]: required, finite and > 0 (stability, state-space and
+/// the load commands).
+void add_distance_option(CLI::App* command, double& a);
 /// --format with the allowed values, the first being the default.
 void add_format_option(CLI::App* command, std::string& format, const std::vector<std::string>& allowed);
 /// A finite number > 0 (e.g. --a): CLI11 validator with the option's name in the message.

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "liftdyn/io/load_record_file.hpp"
 #include "liftdyn/shiplift/forced_response.hpp"
+#include "load_options.hpp"
 #include "options.hpp"
 
 namespace liftdyn::cli {
@@ -25,8 +26,7 @@ void run(const ForcedResponseCommand& command) {
   ChosenLift lift = command.lift.load_lift();
   const LiftParameters& p = lift.record.parameters;
   const LoadInput input = parse_enum<LoadInput>(command.input);
-  std::vector<ResponseOutput> outputs;
-  for (const std::string& name : command.outputs) outputs.push_back(parse_enum<ResponseOutput>(name));
+  const std::vector<ResponseOutput> outputs = parse_enum_list<ResponseOutput>(command.outputs);
   const LoadRecord record = read_load_record(command.record);
   const StateSpaceModel model = state_space(p, command.a, {input}, outputs, command.lift.variant());
   const ForcedResponse r = forced_response(model, 0, record);
@@ -76,15 +76,9 @@ void register_forced_response_command(CLI::App& app) {
   auto [sub, command] = add_command<ForcedResponseCommand>(
       app, "forced-response", "time histories and peaks of the responses to one sampled load record", run);
   add_lift_options(sub, command->lift);
-  sub->add_option("--a", command->a, "distance of the lifting points a [m], > 0")
-      ->required()
-      ->check(positive_finite());
-  sub->add_option("--input", command->input, "the load (state-space's input names)")
-      ->required()
-      ->check(CLI::IsMember(enum_name_list<LoadInput>()));
-  sub->add_option("--outputs", command->outputs, "comma-separated responses (default: all)")
-      ->delimiter(',')
-      ->check(CLI::IsMember(enum_name_list<ResponseOutput>()));
+  add_distance_option(sub, command->a);
+  add_load_input_option(sub, command->input);
+  add_response_outputs_option(sub, command->outputs);
   sub->add_option("--record", command->record,
                   "t,value CSV of the load [s, input unit] (e.g. data/synthetic_accelerogram.csv)")
       ->required();

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "liftdyn/shiplift/random_response.hpp"
+#include "load_options.hpp"
 #include "options.hpp"
 
 namespace liftdyn::cli {
@@ -99,12 +100,8 @@ void register_random_response_command(CLI::App& app) {
                                          "white, Kanai-Tajimi or Clough-Penzien load",
                                          run);
   add_lift_options(sub, command->lift);
-  sub->add_option("--a", command->a, "distance of the lifting points a [m], > 0")
-      ->required()
-      ->check(positive_finite());
-  sub->add_option("--input", command->input, "the load (state-space's input names)")
-      ->required()
-      ->check(CLI::IsMember(enum_name_list<LoadInput>()));
+  add_distance_option(sub, command->a);
+  add_load_input_option(sub, command->input);
   sub->add_option("--spectrum", command->spectrum, "white, kanai-tajimi or clough-penzien")
       ->required()
       ->check(CLI::IsMember(enum_name_list<SpectrumKind>()));

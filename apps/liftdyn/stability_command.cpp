@@ -52,9 +52,7 @@ void register_stability_command(CLI::App& app) {
   auto [sub, command] = add_command<StabilityCommand>(
       app, "stability", "eigenvalues, characteristic polynomial and Hurwitz test at one a", run);
   add_lift_options(sub, command->lift);
-  sub->add_option("--a", command->a, "distance of the lifting points a [m], > 0")
-      ->required()
-      ->check(positive_finite());
+  add_distance_option(sub, command->a);
   sub->add_flag("--undamped", command->undamped, "set gamma1 = gamma2 = gamma3 = 0");
   add_format_option(sub, command->format, {"table", "csv", "json"});
 }

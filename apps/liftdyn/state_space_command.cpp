@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "liftdyn/shiplift/state_space.hpp"
+#include "load_options.hpp"
 #include "options.hpp"
 
 namespace liftdyn::cli {
@@ -19,19 +20,12 @@ struct StateSpaceCommand {
   std::string format;
 };
 
-template <class E>
-std::vector<E> parse_names(const std::vector<std::string>& names) {
-  std::vector<E> values;
-  for (const std::string& name : names) values.push_back(parse_enum<E>(name));
-  return values;
-}
-
 void run(const StateSpaceCommand& command) {
   ChosenLift lift = command.lift.load_lift();
   const LiftParameters& p = lift.record.parameters;
   const StateSpaceModel model =
-      state_space(p, command.a, parse_names<LoadInput>(command.inputs),
-                  parse_names<ResponseOutput>(command.outputs), command.lift.variant());
+      state_space(p, command.a, parse_enum_list<LoadInput>(command.inputs),
+                  parse_enum_list<ResponseOutput>(command.outputs), command.lift.variant());
   Texts states, state_units, input_units, output_units;
   for (int i = 0; i < kNumStates; ++i) {
     states.push_back(state_name(i));
@@ -67,15 +61,11 @@ void register_state_space_command(CLI::App& app) {
   auto [sub, command] = add_command<StateSpaceCommand>(
       app, "state-space", "the forced model (A, B, C, D) with named loads and responses at one a", run);
   add_lift_options(sub, command->lift);
-  sub->add_option("--a", command->a, "distance of the lifting points a [m], > 0")
-      ->required()
-      ->check(positive_finite());
+  add_distance_option(sub, command->a);
   sub->add_option("--inputs", command->inputs, "comma-separated loads (default: all)")
       ->delimiter(',')
       ->check(CLI::IsMember(enum_name_list<LoadInput>()));
-  sub->add_option("--outputs", command->outputs, "comma-separated responses (default: all)")
-      ->delimiter(',')
-      ->check(CLI::IsMember(enum_name_list<ResponseOutput>()));
+  add_response_outputs_option(sub, command->outputs);
   add_format_option(sub, command->format, {"json", "table"});
 }
 

@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace liftdyn {
 
@@ -63,6 +64,15 @@ E parse_enum(std::string_view text) {
   if (const std::optional<E> value = find_enum<E>(text)) return *value;
   throw std::invalid_argument(std::string("unknown ") + EnumNames<E>::kWhat + " '" + std::string(text) +
                               "': expected " + enum_choices<E>());
+}
+
+/// parse_enum() of each name, in order (e.g. the comma-separated list of an option).
+template <class E>
+std::vector<E> parse_enum_list(const std::vector<std::string>& names) {
+  std::vector<E> values;
+  values.reserve(names.size());
+  for (const std::string& name : names) values.push_back(parse_enum<E>(name));
+  return values;
 }
 
 /// How an error message names an option of a front end: as the program's flag ("--hoist-speed") or

@@ -60,11 +60,8 @@ void bind_loads(py::module_& m) {
          std::vector<double> value, std::optional<std::vector<std::string>> outputs,
          const std::string& model) {
         const LoadInput in = parse_enum<LoadInput>(input);
-        std::vector<ResponseOutput> outs = every_response_output();
-        if (outputs) {
-          outs.clear();
-          for (const std::string& name : *outputs) outs.push_back(parse_enum<ResponseOutput>(name));
-        }
+        const std::vector<ResponseOutput> outs =
+            outputs ? parse_enum_list<ResponseOutput>(*outputs) : every_response_output();
         ForcedResponse r;
         {
           py::gil_scoped_release release;

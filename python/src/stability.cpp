@@ -48,16 +48,9 @@ void bind_stability(py::module_& m) {
       "state_space",
       [](const LiftParameters& p, double a, std::optional<std::vector<std::string>> inputs,
          std::optional<std::vector<std::string>> outputs, const std::string& model) {
-        auto parse = [](const auto& names, auto every, auto tag) {
-          using E = typename decltype(tag)::type;
-          if (!names) return every();
-          std::vector<E> values;
-          for (const std::string& name : *names) values.push_back(parse_enum<E>(name));
-          return values;
-        };
         const StateSpaceModel s =
-            state_space(p, a, parse(inputs, every_load_input, std::common_type<LoadInput>{}),
-                        parse(outputs, every_response_output, std::common_type<ResponseOutput>{}),
+            state_space(p, a, inputs ? parse_enum_list<LoadInput>(*inputs) : every_load_input(),
+                        outputs ? parse_enum_list<ResponseOutput>(*outputs) : every_response_output(),
                         parse_enum<ModelVariant>(model));
         const Eigen::MatrixXd B = s.B, C = s.C;
         return py::make_tuple(StateMatrix(s.A), B, C, s.D);
