@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
 
 namespace liftdyn::detail {
 
@@ -181,6 +185,62 @@ std::optional<std::string> decimal_number_problem(const std::string& text, doubl
   if (ec != std::errc() || end != text.data() + text.size())
     return fmt::format("cannot parse '{}' as a number", shown);
   return std::nullopt;
+}
+
+void throw_invalid_argument(const std::string& message) { throw std::invalid_argument(message); }
+
+std::ifstream open_input_file(const std::string& path, const char* empty_message, const char* what,
+                              ReadFailure fail) {
+  if (path.empty()) fail(empty_message);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    fail(fmt::format("{}: cannot open {} (it is a directory)", escape_for_message(path), what));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(fmt::format("{}: cannot open {} ({})", escape_for_message(path), what, std::strerror(errno)));
+  return in;
+}
+
+std::vector<int> read_two_column_csv(std::istream& in, const std::string& source,
+                                     const LiftReadLimits& limits, const char* first, const char* second,
+                                     std::size_t max_rows,
+                                     const std::function<std::optional<std::string>(double, double)>& row) {
+  std::vector<int> lines;
+  LineReader reader(in, source, limits, throw_invalid_argument);
+  std::string line;
+  std::vector<std::string> fields;
+  int number = 0;
+  bool header = false;
+  const auto fail = [&](const std::string& what) {
+    throw std::invalid_argument(fmt::format("{}:{}: {}", source, number, what));
+  };
+  const auto number_of = [&](const std::string& field, const char* name) {
+    double v = 0.0;
+    if (const auto problem = decimal_number_problem(field, v)) fail(fmt::format("{}: {}", name, *problem));
+    return v;
+  };
+  while (reader.next(line)) {
+    ++number;
+    if (is_blank_or_comment(line)) continue;
+    split_csv(line, source, number, fields, throw_invalid_argument);
+    if (fields.size() != 2) {
+      fail(fmt::format("expected two comma-separated fields {},{}, got {} in '{}'", first, second,
+                       fields.size(), escape_for_message(std::string(trim(line)))));
+    }
+    if (!header) {
+      if (fields[0] != first || fields[1] != second)
+        fail(fmt::format("expected the header '{},{}', got '{}'", first, second,
+                         escape_for_message(std::string(trim(line)))));
+      header = true;
+      continue;
+    }
+    if (lines.size() == max_rows) fail(fmt::format("more than {} rows", max_rows));
+    const double a = number_of(fields[0], first);
+    const double b = number_of(fields[1], second);
+    if (const auto problem = row(a, b)) fail(*problem);
+    lines.push_back(number);
+  }
+  if (!header) throw std::invalid_argument(fmt::format("{}: no header row '{},{}'", source, first, second));
+  return lines;
 }
 
 }  // namespace liftdyn::detail

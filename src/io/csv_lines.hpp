@@ -1,7 +1,11 @@
 #pragma once
-// Internal: what the file readers share (the lifts file, the uncertainty spec, the length profile): the
-// line reader with its limits, the CSV field splitting and the one number grammar, linear in the input.
+// Internal: what the file readers share (the lifts file, the uncertainty spec, the length profile, the
+// load record): opening the file, the line reader with its limits, the CSV field splitting, the one
+// number grammar (linear in the input), and the reader of the two-column t,x files.
 
+#include <cstddef>
+#include <fstream>
+#include <functional>
 #include <istream>
 #include <optional>
 #include <string>
@@ -18,6 +22,15 @@ using ReadFailure = void (*)(const std::string& message);
 
 /// The lifts reader's failure: throws LiftDataError.
 [[noreturn]] void throw_lift_data_error(const std::string& message);
+
+/// The failure of the readers whose errors are std::invalid_argument (the length profile, the load record).
+[[noreturn]] void throw_invalid_argument(const std::string& message);
+
+/// `path` opened for reading (binary). Calls `fail` with `empty_message` for an empty path, and with
+/// "PATH: cannot open WHAT (it is a directory)" or "PATH: cannot open WHAT (<reason>)" (PATH escaped)
+/// when it cannot be opened.
+std::ifstream open_input_file(const std::string& path, const char* empty_message, const char* what,
+                              ReadFailure fail);
 
 /// `s` without leading and trailing blanks (space, tab).
 std::string_view trim(std::string_view s);
@@ -61,5 +74,16 @@ void split_csv(std::string_view line, const std::string& label, int line_number,
 /// beyond the largest double and nonzero values below the smallest subnormal are refused. Stores the
 /// number in `value` and returns nothing, or returns what is wrong with `text` (the text escaped).
 std::optional<std::string> decimal_number_problem(const std::string& text, double& value);
+
+/// The data rows of a CSV of two numeric columns under the header `first,second` (blank and `#` lines
+/// skipped; the length profile's t,L, the load record's t,value): calls row(a, b) for each row in order,
+/// and a message it returns is that row's error. Errors through `fail`, each "SOURCE:LINE: ...": a line
+/// without exactly two fields, another header, more than max_rows rows (checked before the row is
+/// read), a field that is not a number (named by its column), the row's own error; and
+/// "SOURCE: no header row 'first,second'". Returns the line number of each row.
+std::vector<int> read_two_column_csv(std::istream& in, const std::string& source,
+                                     const LiftReadLimits& limits, const char* first, const char* second,
+                                     std::size_t max_rows,
+                                     const std::function<std::optional<std::string>(double, double)>& row);
 
 }  // namespace liftdyn::detail

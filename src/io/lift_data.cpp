@@ -4,9 +4,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -216,17 +213,8 @@ LiftTable parse_lift_table(std::istream& in, const std::string& file_label, cons
 }
 
 LiftTable read_lift_table(const std::string& path) {
-  if (path.empty()) throw LiftDataError("the lifts file name is empty");
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw LiftDataError(
-        fmt::format("{}: cannot open lifts file (it is a directory)", escape_for_message(path)));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw LiftDataError(
-        fmt::format("{}: cannot open lifts file ({})", escape_for_message(path), std::strerror(errno)));
-  }
+  std::ifstream in = detail::open_input_file(path, "the lifts file name is empty", "lifts file",
+                                             detail::throw_lift_data_error);
   return parse_lift_table(in, escape_for_message(path));
 }
 

@@ -2,9 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -154,16 +151,9 @@ std::vector<UncertainInput> parse_uncertainty_spec(std::istream& in, const std::
 }
 
 std::vector<UncertainInput> read_uncertainty_spec(const std::string& path) {
-  if (path.empty()) throw UncertaintySpecError("the spec file name is empty");
-  const std::string shown = escape_for_message(path);
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw UncertaintySpecError(fmt::format("{}: cannot open spec file (it is a directory)", shown));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw UncertaintySpecError(fmt::format("{}: cannot open spec file ({})", shown, std::strerror(errno)));
-  return parse_uncertainty_spec(in, shown);
+  std::ifstream in =
+      detail::open_input_file(path, "the spec file name is empty", "spec file", throw_spec_error);
+  return parse_uncertainty_spec(in, escape_for_message(path));
 }
 
 }  // namespace liftdyn
